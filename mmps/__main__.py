@@ -1,0 +1,5 @@
+import sys
+
+from mmps.cli import main
+
+sys.exit(main())

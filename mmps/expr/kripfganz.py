@@ -1,0 +1,180 @@
+"""Kripfganz normal form ``f(z) = max_i(phi+_i(z)) - max_j(phi-_j(z))`` of MMPS functions.
+
+Every MMPS function is a difference of two convex piecewise-affine functions (Kripfganz &
+Schulze, 1987). The conversion is exact and structural, bottom-up, each node mapped to a pair
+``(P, M)`` of mode sets with value ``max(P) - max(M)``:
+
+- leaf ``a``:            ``({a}, {0})``
+- ``f + g``:             ``(P_f (+) P_g, M_f (+) M_g)``  with ``(+)`` the Minkowski sum of modes,
+                          since ``max(A) + max(B) = max_{i,j}(a_i + b_j)``
+- ``c f``, ``c >= 0``:   ``(c P, c M)``;  ``c < 0``: ``(|c| M, |c| P)``
+- ``max_k f_k``:         ``(U_k (P_k (+) sum_{l != k} M_l),  sum_l M_l)``, since
+                          ``max_k (p_k - m_k) = max_k (p_k + sum_{l != k} m_l) - sum_l m_l``
+- ``min_k f_k``:         ``-max_k(-f_k)``.
+
+Pruning keeps the value exact: duplicate modes are merged, and a mode that is never strictly
+larger than all others (over all of R^n for equal slopes, or over a box by an LP) is dropped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from mmps.errors import ExprError
+from mmps.expr.affine import ModeSet, Space
+from mmps.expr.tree import Leaf, Max, Min, Node, Scale, Sum, add, affine, maximum, scale
+
+#: Refuse conversions that would create more modes than this in one max (Minkowski sums grow
+#: multiplicatively); such functions are far beyond what a MILP can take anyway.
+MAX_MODES = 4096
+
+
+@dataclass(frozen=True, eq=False)
+class Kripfganz:
+    """``f(z) = max(plus(z)) - max(minus(z))`` with ``P+ = plus.count``, ``P- = minus.count``."""
+
+    plus: ModeSet
+    minus: ModeSet
+
+    def __post_init__(self) -> None:
+        if self.plus.space != self.minus.space:
+            raise ExprError("the + and - modes of a Kripfganz form must share one variable space")
+
+    @property
+    def space(self) -> Space:
+        return self.plus.space
+
+    @property
+    def counts(self) -> tuple[int, int]:
+        """``(P+, P-)``: the number of modes of each max (one binary each in the MILP)."""
+        return self.plus.count, self.minus.count
+
+    def evaluate(self, Z: np.ndarray) -> np.ndarray:
+        return self.plus.max(Z) - self.minus.max(Z)
+
+    def active(self, Z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Indices of the active ``+`` and ``-`` modes at each point."""
+        return self.plus.active(Z), self.minus.active(Z)
+
+    def bounds(self, lo, hi) -> tuple[float, float]:
+        pl, pu = self.plus.max_bounds(lo, hi)
+        ml, mu = self.minus.max_bounds(lo, hi)
+        return pl - mu, pu - ml
+
+    def prune(self, lo=None, hi=None) -> Kripfganz:
+        """Drop duplicate and dominated modes (over the box ``[lo, hi]`` when given)."""
+        return Kripfganz(prune_modes(self.plus, lo, hi), prune_modes(self.minus, lo, hi))
+
+    def to_tree(self) -> Node:
+        """The equivalent expression tree ``max(plus) - max(minus)``."""
+        def side(ms: ModeSet) -> Node:
+            return maximum(*(affine(ms.space, ms.A[i], ms.b[i]) for i in range(ms.count)))
+        return add(side(self.plus), scale(-1.0, side(self.minus)))
+
+    def __str__(self) -> str:
+        return str(self.to_tree())
+
+
+def to_kripfganz(node: Node, lo=None, hi=None) -> Kripfganz:
+    """Exact Kripfganz form of an MMPS tree, pruned (over the box ``[lo, hi]`` when given)."""
+    plus, minus = _convert(node)
+    return Kripfganz(plus, minus).prune(lo, hi)
+
+
+def _zero(space: Space) -> ModeSet:
+    return ModeSet(space, np.zeros((1, space.n)), np.zeros(1))
+
+
+def _checked_sum(a: ModeSet, b: ModeSet) -> ModeSet:
+    if a.count * b.count > MAX_MODES:
+        raise ExprError(
+            f"the Kripfganz form would need {a.count * b.count} modes in one max (limit {MAX_MODES}); "
+            "simplify the expression or write it in Kripfganz form directly"
+        )
+    return prune_modes(a.minkowski(b))
+
+
+def _convert(node: Node) -> tuple[ModeSet, ModeSet]:
+    space = node.space
+    if isinstance(node, Leaf):
+        a = node.affine
+        return ModeSet(space, a.coef[None, :], np.array([a.const])), _zero(space)
+    if isinstance(node, Scale):
+        p, m = _convert(node.child)
+        c = node.factor
+        return (p.scale(c), m.scale(c)) if c >= 0 else (m.scale(-c), p.scale(-c))
+    if isinstance(node, Sum):
+        parts = [_convert(c) for c in node.children]
+        p, m = parts[0]
+        for q, n in parts[1:]:
+            p, m = _checked_sum(p, q), _checked_sum(m, n)
+        return p, m
+    if isinstance(node, Max):
+        parts = [_convert(c) for c in node.children]
+        total_minus = parts[0][1]
+        for _, n in parts[1:]:
+            total_minus = _checked_sum(total_minus, n)
+        plus = None
+        for k, (p, _) in enumerate(parts):
+            term = p
+            for j, (_, n) in enumerate(parts):
+                if j != k:
+                    term = _checked_sum(term, n)
+            plus = term if plus is None else prune_modes(plus.stack(term))
+        return plus, total_minus
+    if isinstance(node, Min):
+        neg = Max(tuple(scale(-1.0, c) for c in node.children))
+        p, m = _convert(neg)
+        return m, p
+    raise ExprError(f"not an MMPS node: {type(node).__name__}")
+
+
+def prune_modes(ms: ModeSet, lo=None, hi=None, tol: float = 1e-12) -> ModeSet:
+    """Remove modes that never attain the max alone; the max's value is unchanged.
+
+    Without a box: exact duplicates and modes with the same slope and a lower offset. With a box:
+    also every mode ``i`` with ``max_z (phi_i(z) - max_{j != i} phi_j(z)) <= 0`` over the box,
+    decided by the LP ``max t s.t. phi_i(z) >= phi_j(z) + t  (j != i), lo <= z <= hi``.
+    """
+    A, b = ms.A, ms.b
+    keep: list[int] = []
+    # same slope: keep the largest offset (first on ties), in first-appearance order
+    best: dict[bytes, int] = {}
+    for i in range(ms.count):
+        key = np.round(A[i], 12).tobytes()
+        j = best.get(key)
+        if j is None:
+            best[key] = i
+            keep.append(i)
+        elif b[i] > b[j] + tol:
+            keep[keep.index(j)] = i
+            best[key] = i
+    kept = ModeSet(ms.space, A[keep], b[keep])
+    if lo is None or hi is None or kept.count == 1:
+        return kept
+    return _prune_over_box(kept, np.asarray(lo, float), np.asarray(hi, float), tol)
+
+
+def _prune_over_box(ms: ModeSet, lo: np.ndarray, hi: np.ndarray, tol: float) -> ModeSet:
+    from scipy.optimize import linprog
+
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        return ms
+    alive = list(range(ms.count))
+    for i in range(ms.count):
+        others = [j for j in alive if j != i]
+        if not others:
+            break
+        # variables (z, t): maximize t  s.t.  (A_j - A_i) z + t <= b_i - b_j
+        A_ub = np.hstack([ms.A[others] - ms.A[i], np.ones((len(others), 1))])
+        b_ub = ms.b[i] - ms.b[others]
+        c = np.zeros(ms.space.n + 1)
+        c[-1] = -1.0
+        bounds = list(zip(lo, hi, strict=False)) + [(None, None)]
+        res = linprog(c, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method="highs")
+        scale_ = 1.0 + np.abs(ms.b).max() + np.abs(ms.A).max() * max(np.abs(lo).max(), np.abs(hi).max())
+        if res.status == 0 and -res.fun <= tol * scale_:
+            alive.remove(i)
+    return ModeSet(ms.space, ms.A[alive], ms.b[alive])

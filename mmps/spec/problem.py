@@ -1,0 +1,179 @@
+"""The problem a spec declares, as plain data: what the loader produces and everything consumes.
+
+Variables ``z = (x, u)``: states then inputs, in the order the spec declares them. Expressions are
+kept as the parser's IR (:mod:`mmps.expr.parse`); hybrid objects are already in Kripfganz form or
+ellipsoid unions over the space ``z`` (or a named subset of it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+
+from mmps.expr import EllipsoidUnion, Expr, Kripfganz, Space
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A state or input with its box ``lo <= v <= hi``."""
+
+    name: str
+    lo: float
+    hi: float
+    unit: str = ""
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class NonlinearModel:
+    """The true model. ``discrete``: ``x+ = f(x, u)``. ``continuous``: ``dx/dt = f(x, u)``,
+    integrated by RK4 with ``substeps`` steps per control step ``sample_time`` (input held)."""
+
+    kind: Literal["discrete", "continuous"]
+    equations: dict[str, Expr]
+    sample_time: float | None = None
+    substeps: int = 1
+
+
+@dataclass(frozen=True)
+class NonlinearConstraint:
+    """``lo <= expr(x, u) <= hi`` on the true model."""
+
+    name: str
+    expr: Expr
+    lo: float
+    hi: float
+
+
+@dataclass(frozen=True)
+class HybridModel:
+    """An MMPS prediction model: ``x_s+ = f_s(x, u)`` in Kripfganz form for each state ``s``."""
+
+    name: str
+    outputs: dict[str, Kripfganz]
+    source: str = ""
+
+    @property
+    def modes(self) -> dict[str, tuple[int, int]]:
+        """``{state: (P_s+, P_s-)}``."""
+        return {s: k.counts for s, k in self.outputs.items()}
+
+
+@dataclass(frozen=True)
+class MmpsConstraint:
+    """``lo <= g(z) <= hi`` with ``g = max(gamma+) - max(gamma-)`` (a union of polytopes)."""
+
+    name: str
+    function: Kripfganz
+    lo: float = 0.0
+    hi: float = 1.0
+    source: str = ""
+
+    @property
+    def modes(self) -> tuple[int, int]:
+        """``(R+, R-)``."""
+        return self.function.counts
+
+
+@dataclass(frozen=True)
+class EllipsoidConstraint:
+    """``z`` (restricted to ``union.space``) lies in at least one ellipsoid of the union."""
+
+    name: str
+    union: EllipsoidUnion
+    source: str = ""
+
+
+HybridConstraint = MmpsConstraint | EllipsoidConstraint
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """A named controller: a prediction model paired with constraints, and how to solve it.
+
+    ``model`` is ``"nonlinear"`` or the name of a hybrid model; ``constraints`` names hybrid
+    constraints (or ``["nonlinear"]``); ``target`` is ``milp``, ``miqcp`` or ``nlp``.
+    """
+
+    name: str
+    model: str
+    constraints: tuple[str, ...]
+    target: Literal["milp", "miqcp", "nlp"]
+    solver: str | None = None
+    starts: int = 1
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A reference trajectory sampled at the control steps: ``states[k]``, ``inputs[k]`` at ``times[k]``."""
+
+    times: np.ndarray
+    states: np.ndarray
+    inputs: np.ndarray | None = None
+    source: str = ""
+
+    def window(self, k: int, horizon: int) -> np.ndarray:
+        """``x_ref(k+1), ..., x_ref(k+Np)``, holding the last sample past the end; ``(Np, n)``."""
+        idx = np.minimum(np.arange(k + 1, k + 1 + horizon), len(self.states) - 1)
+        return self.states[idx]
+
+
+@dataclass(frozen=True)
+class MpcSettings:
+    """The MPC problem of the paper: horizon ``Np``, diagonal weights ``Theta_x``, ``Theta_u``."""
+
+    horizon: int
+    theta_x: np.ndarray
+    theta_u: np.ndarray
+    reference: Reference
+    initial_state: np.ndarray
+    steps: int
+
+
+@dataclass
+class Problem:
+    """Everything a spec declares."""
+
+    name: str
+    file: Path | None
+    states: list[Variable]
+    inputs: list[Variable]
+    parameters: dict[str, float] = field(default_factory=dict)
+    definitions: dict[str, Expr] = field(default_factory=dict)
+    model: NonlinearModel | None = None
+    constraints: dict[str, NonlinearConstraint] = field(default_factory=dict)
+    hybrid_models: dict[str, HybridModel] = field(default_factory=dict)
+    hybrid_constraints: dict[str, HybridConstraint] = field(default_factory=dict)
+    controllers: dict[str, ControllerSpec] = field(default_factory=dict)
+    mpc: MpcSettings | None = None
+    scenarios: dict[str, dict[str, Any]] = field(default_factory=dict)
+    description: str = ""
+
+    @property
+    def variables(self) -> list[Variable]:
+        return self.states + self.inputs
+
+    @property
+    def space(self) -> Space:
+        """``z = (x, u)``."""
+        return Space.of([v.name for v in self.variables])
+
+    @property
+    def state_names(self) -> list[str]:
+        return [v.name for v in self.states]
+
+    @property
+    def input_names(self) -> list[str]:
+        return [v.name for v in self.inputs]
+
+    @property
+    def lo(self) -> np.ndarray:
+        return np.array([v.lo for v in self.variables], dtype=float)
+
+    @property
+    def hi(self) -> np.ndarray:
+        return np.array([v.hi for v in self.variables], dtype=float)
