@@ -1,0 +1,110 @@
+"""Plants for the closed loop: what the controller's first input is applied to.
+
+A :class:`Plant` advances the true system over one control step and reports the values of its true
+constraints ``lo <= g(x, u) <= hi`` at the applied ``(x(k), u(k))``. :class:`HybridPlant` is an MMPS
+prediction model used as its own plant (``x_s+ = max(A+ z + b+) - max(A- z + b-)``, ``z = (x, u)``),
+the "perfect model" case of the examples; the nonlinear vehicle plant comes from :mod:`mmps.system`
+through :class:`FunctionPlant`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from mmps.spec.problem import HybridConstraint, HybridModel, MmpsConstraint, Problem
+
+#: absolute tolerance of a true-constraint violation
+VIOLATION_TOL = 1e-6
+
+
+@runtime_checkable
+class Plant(Protocol):
+    constraint_names: list[str]
+    constraint_lo: np.ndarray
+    constraint_hi: np.ndarray
+
+    def reset(self) -> None:
+        """Start of a closed loop (e.g. restart a friction schedule)."""
+
+    def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """``x(k+1)`` from ``x(k)`` with ``u(k)`` held over control step ``k``."""
+
+    def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Values of the true constraints at ``(x(k), u(k))``."""
+
+
+def violated(values: np.ndarray, lo: np.ndarray, hi: np.ndarray, tol: float = VIOLATION_TOL) -> bool:
+    """True when some value leaves ``[lo - tol, hi + tol]`` (or is not finite)."""
+    v = np.asarray(values, float)
+    return bool(np.any(~np.isfinite(v)) or np.any(v < lo - tol) or np.any(v > hi + tol))
+
+
+class FunctionPlant:
+    """A plant from plain callables: ``step(k, x, u) -> x+`` and ``constraints(k, x, u) -> values``."""
+
+    def __init__(self, step: Callable, constraints: Callable | None = None, names: Sequence[str] = (),
+                 lo: Sequence[float] = (), hi: Sequence[float] = (), reset: Callable | None = None):
+        self._step, self._cons, self._reset = step, constraints, reset
+        self.constraint_names = list(names)
+        self.constraint_lo = np.asarray(lo, float).reshape(-1)
+        self.constraint_hi = np.asarray(hi, float).reshape(-1)
+
+    def reset(self) -> None:
+        if self._reset is not None:
+            self._reset()
+
+    def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return np.asarray(self._step(k, x, u), float).reshape(-1)
+
+    def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        if self._cons is None:
+            return np.zeros(0)
+        return np.asarray(self._cons(k, x, u), float).reshape(-1)
+
+
+class HybridPlant:
+    """An MMPS model as the plant; its true constraints are the given hybrid constraints.
+
+    An MMPS constraint contributes ``g(z) = max(gamma+) - max(gamma-)`` with its ``[lo, hi]``; an
+    ellipsoid union contributes ``min_e omega_e(z)`` with bounds ``(-inf, 0]`` (inside some ellipsoid).
+    """
+
+    def __init__(self, problem: Problem, model: HybridModel, constraints: Sequence[HybridConstraint] = ()):
+        space = problem.space
+        self.states = problem.state_names
+        for s in self.states:
+            if s not in model.outputs:
+                raise ValueError(f"hybrid model {model.name!r} has no function for state {s!r}")
+        self._f = [model.outputs[s] for s in self.states]
+        for f in self._f:
+            if f.space != space:
+                raise ValueError(f"hybrid model {model.name!r} must be over z = {list(space.names)}")
+        self._cons = list(constraints)
+        self._idx = [[space.index(n) for n in _space_of(c).names] for c in self._cons]
+        self.constraint_names = [c.name for c in self._cons]
+        self.constraint_lo = np.array([c.lo if isinstance(c, MmpsConstraint) else -np.inf for c in self._cons])
+        self.constraint_hi = np.array([c.hi if isinstance(c, MmpsConstraint) else 0.0 for c in self._cons])
+
+    def reset(self) -> None:
+        pass
+
+    def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        z = np.concatenate([x, u])[None, :]
+        return np.array([float(f.evaluate(z)[0]) for f in self._f])
+
+    def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        z = np.concatenate([x, u])
+        out = []
+        for c, idx in zip(self._cons, self._idx, strict=True):
+            zc = z[idx][None, :]
+            out.append(float(c.function.evaluate(zc)[0]) if isinstance(c, MmpsConstraint)
+                       else float(c.union.evaluate(zc)[0]))
+        return np.array(out)
+
+
+def _space_of(c: HybridConstraint):
+    return c.function.space if isinstance(c, MmpsConstraint) else c.union.space
+
