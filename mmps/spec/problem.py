@@ -55,6 +55,7 @@ class HybridModel:
     name: str
     outputs: dict[str, Kripfganz]
     source: str = ""
+    fit: dict[str, Any] = field(default_factory=dict)  # free-form metadata of a fitted model
 
     @property
     def modes(self) -> dict[str, tuple[int, int]]:
@@ -71,6 +72,7 @@ class MmpsConstraint:
     lo: float = 0.0
     hi: float = 1.0
     source: str = ""
+    fit: dict[str, Any] = field(default_factory=dict)
 
     @property
     def modes(self) -> tuple[int, int]:
@@ -85,6 +87,7 @@ class EllipsoidConstraint:
     name: str
     union: EllipsoidUnion
     source: str = ""
+    fit: dict[str, Any] = field(default_factory=dict)
 
 
 HybridConstraint = MmpsConstraint | EllipsoidConstraint
@@ -152,6 +155,10 @@ class Problem:
     mpc: MpcSettings | None = None
     scenarios: dict[str, dict[str, Any]] = field(default_factory=dict)
     description: str = ""
+    outputs: dict[str, Expr] = field(default_factory=dict)
+    #: the parameters as written (numbers as ``Num``), in order: re-evaluate with overrides via
+    #: :func:`mmps.spec.evaluate_parameters`
+    parameter_exprs: dict[str, Expr] = field(default_factory=dict)
 
     @property
     def variables(self) -> list[Variable]:

@@ -1,0 +1,130 @@
+"""What the loader knows while it reads a spec: the names declared so far, parameter values, the box.
+
+:class:`Scope` parses expressions against the declared names (wrapping :class:`ExprError` into a
+:class:`SpecError` at the right key path), evaluates constant expressions of the parameters, and lowers
+MMPS expressions (with MMPS definitions substituted) to Kripfganz form over the variable box.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mmps.errors import ExprError
+from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
+from mmps.spec.check import Where, found
+
+KIND_TEXT = {"state": "a state", "input": "an input", "parameter": "a parameter",
+             "definition": "a definition", "output": "an output"}
+
+
+@dataclass
+class Scope:
+    """Declared names (``name -> kind``) in declaration order, parameter values and the box."""
+
+    base_dir: Path
+    kinds: dict[str, str] = field(default_factory=dict)
+    parameters: dict[str, float] = field(default_factory=dict)
+    definitions: dict[str, Expr] = field(default_factory=dict)
+    space: Space | None = None
+    lo: np.ndarray | None = None
+    hi: np.ndarray | None = None
+
+    def declare(self, where: Where, name: str, kind: str) -> None:
+        where.identifier(name)
+        if name in self.kinds:
+            raise where.error(f"{name!r} is already declared as {KIND_TEXT[self.kinds[name]]}; names must be unique")
+        self.kinds[name] = kind
+
+    # --- expressions -----------------------------------------------------------------------------
+    def expression(self, where: Where, value: Any, allowed: Iterable[str], what: str) -> Expr:
+        """Parse ``value`` (text or a number); its names must be in ``allowed``.
+
+        Names that exist but are not allowed here get a message saying why (``what`` describes the
+        allowed names, e.g. "states, inputs, parameters and earlier definitions").
+        """
+        if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+            raise where.expected("an expression (text or a number)", value)
+        allowed = set(allowed)
+        try:
+            expr = parse(value, set(self.kinds) | allowed)
+        except ExprError as exc:
+            raise where.error(str(exc)) from None
+        bad = sorted(free_names(expr) - allowed)
+        if bad:
+            kind = KIND_TEXT.get(self.kinds.get(bad[0], ""), "a name")
+            raise where.error(f"{bad[0]!r} ({kind}) cannot be used here: only {what}")
+        return expr
+
+    def constant(self, where: Where, value: Any) -> float:
+        """A number, or an expression of the parameters evaluated to a finite number."""
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            return where.number(value)
+        expr = self.expression(where, value, self.parameters, "numbers and parameters")
+        return self.value(where, expr, self.parameters)
+
+    @staticmethod
+    def value(where: Where, expr: Expr, env: dict[str, float]) -> float:
+        try:
+            with np.errstate(all="raise"):
+                v = float(evaluate(expr, env))
+        except (ArithmeticError, FloatingPointError, ValueError, ExprError) as exc:
+            raise where.error(f"cannot evaluate to a number: {exc}") from None
+        if not np.isfinite(v):
+            raise where.error(f"evaluates to {v}, expected a finite number")
+        return v
+
+    # --- MMPS ------------------------------------------------------------------------------------
+    def kripfganz(self, where: Where, value: Any) -> Kripfganz:
+        """An MMPS expression over ``z`` (MMPS definitions allowed) in pruned Kripfganz form."""
+        assert self.space is not None
+        allowed = set(self.space.names) | set(self.parameters) | set(self.definitions)
+        expr = self.expression(where, value, allowed, "states, inputs, parameters and (MMPS) definitions")
+        return self.lower(where, expr)
+
+    def lower(self, where: Where, expr: Expr) -> Kripfganz:
+        """Lower an expression (definitions substituted) to Kripfganz form, pruned over the box."""
+        used = [d for d in self.definitions if d in _all_names(expr, self.definitions)]
+        full = substitute(expr, self.definitions)
+        try:
+            tree = to_mmps(full, self.space, self.parameters)
+        except ExprError as exc:
+            for d in used:
+                try:
+                    to_mmps(substitute(self.definitions[d], self.definitions), self.space, self.parameters)
+                except ExprError:
+                    raise where.error(f"uses the definition {d!r}, which is not MMPS "
+                                      f"(only max, min, +, - and scaling by constants): {exc}") from None
+            raise where.error(str(exc)) from None
+        try:
+            return to_kripfganz(tree, self.lo, self.hi)
+        except ExprError as exc:
+            raise where.error(str(exc)) from None
+
+    def file(self, where: Where, value: Any) -> Path:
+        name = where.text(value)
+        if not name.strip():
+            raise where.expected("a file path", value)
+        path = Path(name)
+        return path if path.is_absolute() else self.base_dir / path
+
+
+def _all_names(expr: Expr, definitions: dict[str, Expr]) -> set[str]:
+    """Names used by ``expr``, including through definitions (transitively)."""
+    seen: set[str] = set()
+    todo = list(free_names(expr))
+    while todo:
+        n = todo.pop()
+        if n in seen:
+            continue
+        seen.add(n)
+        if n in definitions:
+            todo.extend(free_names(definitions[n]))
+    return seen
+
+
+__all__ = ["Scope", "found"]

@@ -1,0 +1,184 @@
+"""The ``hybrid:`` section: MMPS prediction models and hybrid constraint approximations.
+
+A function of ``z`` is written either as an MMPS expression (lowered exactly to Kripfganz form and
+pruned over the variable box) or as mode matrices ``{plus: {A, b}, minus: {A, b}}`` with
+``f(z) = max(A+ z + b+) - max(A- z + b-)``, taken exactly as written (no pruning), optionally over a
+subset ``variables`` of ``z`` (columns of ``A`` in that order; other variables get coefficient 0).
+:func:`dump_hybrid_model` and :func:`dump_hybrid_constraint` write the mode-matrix form, which
+:func:`mmps.spec.load` reads back to identical arrays.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from mmps.errors import ExprError
+from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space
+from mmps.spec.check import Where
+from mmps.spec.context import Scope
+from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint
+from mmps.spec.safeyaml import load_yaml
+
+RESERVED_MODELS = ("nonlinear", "exact")
+MODEL_KEYS = ("outputs", "fit", "description")
+MMPS_CONSTRAINT_KEYS = ("mmps", "plus", "minus", "variables", "lo", "hi", "fit", "description")
+ELLIPSOID_KEYS = ("ellipsoids", "variables", "fit", "description")
+MAX_ELLIPSOIDS = 1000
+
+
+def _external(scope: Scope, where: Where, raw: dict) -> tuple[Any, Where, str]:
+    """Follow ``{file: path}``: the file's mapping, a :class:`Where` in it, and the source text."""
+    where.mapping(raw, required=("file",))
+    path = scope.file(where / "file", raw["file"])
+    data = load_yaml(path, str(path))
+    if isinstance(data, dict) and "file" in data:
+        raise Where(str(path), "file").error("a referenced file cannot itself refer to another file")
+    return data, Where(str(path)), str(path)
+
+
+def _variables(scope: Scope, where: Where, value: Any) -> list[str]:
+    names = list(scope.space.names)
+    if value is None:
+        return names
+    items = where.sequence(value, "a list of variable names")
+    out: list[str] = []
+    for i, v in enumerate(items):
+        w = where.at(i)
+        name = w.text(v)
+        if name not in names:
+            from mmps.spec.check import suggest
+
+            raise w.error(f"{name!r} is not a state or input{suggest(name, names)}")
+        if name in out:
+            raise w.error(f"{name!r} is listed twice")
+        out.append(name)
+    if not out:
+        raise where.error("expected at least one variable, found an empty list")
+    return out
+
+
+def _modeset(scope: Scope, where: Where, raw: Any, variables: list[str]) -> ModeSet:
+    m = where.mapping(raw, required=("A", "b"))
+    b = (where / "b").vector(m["b"])
+    A = (where / "A").matrix(m["A"], rows=len(b), cols=len(variables))
+    full = np.zeros((len(b), scope.space.n))
+    for j, name in enumerate(variables):
+        full[:, scope.space.index(name)] = A[:, j]
+    return ModeSet(scope.space, full, b)
+
+
+def _function(scope: Scope, where: Where, raw: Any, extra: tuple[str, ...] = ()) -> Kripfganz:
+    """An MMPS expression or a mode-matrix mapping ``{plus, minus?, variables?}``."""
+    if isinstance(raw, dict):
+        m = where.mapping(raw, required=("plus",), optional=("minus", "variables") + extra,
+                          what="an MMPS expression or a mapping {plus: {A, b}, minus: {A, b}}")
+        variables = _variables(scope, where / "variables", m.get("variables"))
+        plus = _modeset(scope, where / "plus", m["plus"], variables)
+        if "minus" in m:
+            minus = _modeset(scope, where / "minus", m["minus"], variables)
+        else:
+            minus = ModeSet(scope.space, np.zeros((1, scope.space.n)), np.zeros(1))
+        return Kripfganz(plus, minus)
+    return scope.kripfganz(where, raw)
+
+
+def hybrid_model(scope: Scope, where: Where, name: str, raw: Any, states: list[str]) -> HybridModel:
+    source = "inline"
+    if isinstance(raw, dict) and "file" in raw:
+        raw, where, source = _external(scope, where, raw)
+    m = where.mapping(raw, required=("outputs",), optional=MODEL_KEYS[1:],
+                      what="a mapping {outputs: {state: function}} or {file: path}")
+    w = where / "outputs"
+    outs = w.mapping(m["outputs"], required=states, what="a mapping with one function per state")
+    functions = {s: _function(scope, w / s, outs[s]) for s in states}
+    fit = m.get("fit", {})
+    if not isinstance(fit, dict):
+        raise (where / "fit").expected("a mapping (free-form fit metadata)", fit)
+    return HybridModel(name, functions, source, fit=fit)
+
+
+def hybrid_constraint(scope: Scope, where: Where, name: str, raw: Any) -> HybridConstraint:
+    source = "inline"
+    if isinstance(raw, dict) and "file" in raw:
+        raw, where, source = _external(scope, where, raw)
+    if not isinstance(raw, dict):
+        raise where.expected("a mapping {mmps: expr, lo, hi}, {plus, minus, lo, hi} or {ellipsoids: [...]}", raw)
+    fit = raw.get("fit", {})
+    if not isinstance(fit, dict):
+        raise (where / "fit").expected("a mapping (free-form fit metadata)", fit)
+    if "ellipsoids" in raw:
+        m = where.mapping(raw, required=("ellipsoids",), optional=ELLIPSOID_KEYS[1:])
+        return EllipsoidConstraint(name, _ellipsoids(scope, where, m), source, fit=fit)
+    if "mmps" in raw:
+        m = where.mapping(raw, required=("mmps",), optional=("lo", "hi", "fit", "description"))
+        function = scope.kripfganz(where / "mmps", m["mmps"])
+    elif "plus" in raw:
+        m = where.mapping(raw, required=("plus",), optional=("minus", "variables", "lo", "hi", "fit", "description"))
+        function = _function(scope, where, {k: m[k] for k in ("plus", "minus", "variables") if k in m})
+    else:
+        raise where.error("expected one of the keys mmps (an MMPS expression), plus/minus (mode matrices) "
+                          f"or ellipsoids, found keys {sorted(raw)}")
+    lo = scope.constant(where / "lo", m.get("lo", 0.0))
+    hi = scope.constant(where / "hi", m.get("hi", 1.0))
+    if lo > hi:
+        raise where.error(f"lo ({lo:g}) must not exceed hi ({hi:g})")
+    return MmpsConstraint(name, function, lo, hi, source, fit=fit)
+
+
+def _ellipsoids(scope: Scope, where: Where, m: dict) -> EllipsoidUnion:
+    variables = _variables(scope, where / "variables", m.get("variables"))
+    n = len(variables)
+    items = (where / "ellipsoids").sequence(m["ellipsoids"], "a list of {center, Q}")
+    if not items:
+        raise (where / "ellipsoids").error("expected at least one ellipsoid, found an empty list")
+    if len(items) > MAX_ELLIPSOIDS:
+        raise (where / "ellipsoids").error(f"{len(items)} ellipsoids (limit {MAX_ELLIPSOIDS})")
+    centers, Qs = [], []
+    for e, item in enumerate(items):
+        w = (where / "ellipsoids").at(e)
+        em = w.mapping(item, required=("center", "Q"))
+        centers.append((w / "center").vector(em["center"], n))
+        Qs.append((w / "Q").matrix(em["Q"], rows=n, cols=n))
+    try:
+        return EllipsoidUnion(Space.of(variables), np.array(centers), np.array(Qs))
+    except ExprError as exc:
+        raise (where / "ellipsoids").error(str(exc)) from None
+
+
+# --- dumping -------------------------------------------------------------------------------------
+def _floats(a: np.ndarray) -> list:
+    return np.asarray(a, dtype=float).tolist()
+
+
+def dump_function(k: Kripfganz) -> dict[str, Any]:
+    """``{variables, plus: {A, b}, minus: {A, b}}`` of a Kripfganz form (plain lists of floats)."""
+    return {
+        "variables": list(k.space.names),
+        "plus": {"A": _floats(k.plus.A), "b": _floats(k.plus.b)},
+        "minus": {"A": _floats(k.minus.A), "b": _floats(k.minus.b)},
+    }
+
+
+def dump_hybrid_model(model: HybridModel) -> dict[str, Any]:
+    """The mapping a fitted model file holds: ``{outputs: {state: modes}, fit: {...}}``."""
+    out: dict[str, Any] = {"outputs": {s: dump_function(k) for s, k in model.outputs.items()}}
+    if model.fit:
+        out["fit"] = model.fit
+    return out
+
+
+def dump_hybrid_constraint(c: HybridConstraint) -> dict[str, Any]:
+    """The mapping a fitted constraint file holds (modes with ``lo``/``hi``, or ``ellipsoids``)."""
+    if isinstance(c, EllipsoidConstraint):
+        u = c.union
+        out: dict[str, Any] = {
+            "variables": list(u.space.names),
+            "ellipsoids": [{"center": _floats(u.centers[e]), "Q": _floats(u.Q[e])} for e in range(u.count)],
+        }
+    else:
+        out = {**dump_function(c.function), "lo": float(c.lo), "hi": float(c.hi)}
+    if c.fit:
+        out["fit"] = c.fit
+    return out

@@ -1,0 +1,145 @@
+"""Reading YAML that may be hostile: safe loader, size and expansion limits, no duplicate keys.
+
+- The file size is checked before it is read (:data:`MAX_FILE_BYTES`), and at most that many bytes are read.
+- Only :class:`yaml.SafeLoader` is used; an explicit tag outside the YAML core schema (``!!python/...``,
+  ``!foo``) is refused before anything is constructed.
+- Aliases are limited (:data:`MAX_ALIASES`) and the size of the document *with aliases expanded* is
+  computed on the composed graph (memoized, so linear in its size) and refused above
+  :data:`MAX_NODES`: billion-laughs documents fail fast. Recursive aliases are refused.
+- Duplicate mapping keys are an error (PyYAML would silently keep the last one).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from mmps.errors import SpecError
+
+MAX_FILE_BYTES = 5 * 1024 * 1024
+MAX_ALIASES = 100
+MAX_NODES = 1_000_000
+
+_CORE = "tag:yaml.org,2002:"
+ALLOWED_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that counts aliases and refuses explicit non-core tags while composing."""
+
+    def __init__(self, stream: str, file: str | None):
+        super().__init__(stream)
+        self.aliases = 0
+        self.file = file
+
+    def compose_node(self, parent, index):  # noqa: D401 - PyYAML hook
+        if self.check_event(yaml.AliasEvent):
+            self.aliases += 1
+            if self.aliases > MAX_ALIASES:
+                mark = self.peek_event().start_mark
+                raise SpecError(
+                    f"too many YAML aliases (limit {MAX_ALIASES}) at line {mark.line + 1}; "
+                    "write the values out instead", file=self.file)
+        else:
+            event = self.peek_event()
+            tag = getattr(event, "tag", None)
+            if tag is not None and tag != "!" and tag not in ALLOWED_TAGS:
+                mark = event.start_mark
+                raise SpecError(
+                    f"YAML tag {tag!r} is not allowed (line {mark.line + 1}); specs use plain "
+                    "mappings, lists, numbers and strings only", file=self.file)
+        return super().compose_node(parent, index)
+
+
+def _check_graph(root: yaml.Node, file: str | None) -> None:
+    """Expanded node count (aliases counted as often as they are used) and duplicate keys."""
+    sizes: dict[int, int] = {}
+    active: set[int] = set()
+
+    def size(node: yaml.Node) -> int:
+        key = id(node)
+        if key in sizes:
+            return sizes[key]
+        if key in active:
+            raise SpecError("recursive YAML alias (a node contains itself)", file=file)
+        active.add(key)
+        total = 1
+        if isinstance(node, yaml.SequenceNode):
+            for child in node.value:
+                total += size(child)
+                if total > MAX_NODES:
+                    break
+        elif isinstance(node, yaml.MappingNode):
+            seen: set[str] = set()
+            for k, v in node.value:
+                if isinstance(k, yaml.ScalarNode) and k.tag != _CORE + "merge":
+                    if k.value in seen:
+                        raise SpecError(f"duplicate key {k.value!r} at line {k.start_mark.line + 1}", file=file)
+                    seen.add(k.value)
+                total += size(k) + size(v)
+                if total > MAX_NODES:
+                    break
+        active.discard(key)
+        if total > MAX_NODES:
+            raise SpecError(f"the YAML document expands to more than {MAX_NODES} nodes (alias expansion?)",
+                            file=file)
+        sizes[key] = total
+        return total
+
+    size(root)
+
+
+def loads_yaml(text: str, file: str | None = None) -> Any:
+    """Parse one YAML document safely (see the module docstring); ``None`` for an empty document."""
+    if len(text) > MAX_FILE_BYTES:
+        raise SpecError(f"the text is {len(text)} characters long (limit {MAX_FILE_BYTES})", file=file)
+    loader = _Loader(text, file)
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            return None
+        _check_graph(root, file)
+        return loader.construct_document(root)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        raise SpecError(f"invalid YAML{where}: {exc.problem or exc.context}", file=file) from None
+    except yaml.YAMLError as exc:
+        raise SpecError(f"invalid YAML: {exc}", file=file) from None
+    except RecursionError:
+        raise SpecError("the YAML document is nested too deeply", file=file) from None
+    finally:
+        loader.dispose()
+
+
+def read_text(path: Path, file: str | None = None) -> str:
+    """Read a UTF-8 text file, refusing files larger than :data:`MAX_FILE_BYTES` before reading them."""
+    name = file or str(path)
+    try:
+        size = path.stat().st_size
+    except FileNotFoundError:
+        raise SpecError("file not found", file=name) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read the file: {exc.strerror}", file=name) from None
+    if not path.is_file():
+        raise SpecError("not a regular file", file=name)
+    if size > MAX_FILE_BYTES:
+        raise SpecError(f"file is {size} bytes (limit {MAX_FILE_BYTES}); refusing to read it", file=name)
+    try:
+        with path.open("rb") as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise SpecError(f"cannot read the file: {exc.strerror}", file=name) from None
+    if len(data) > MAX_FILE_BYTES:
+        raise SpecError(f"file is larger than {MAX_FILE_BYTES} bytes; refusing to read it", file=name)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SpecError(f"file is not UTF-8 text (byte {exc.start})", file=name) from None
+
+
+def load_yaml(path: Path, file: str | None = None) -> Any:
+    """:func:`read_text` then :func:`loads_yaml`."""
+    return loads_yaml(read_text(path, file), file or str(path))

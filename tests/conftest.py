@@ -1,0 +1,33 @@
+"""Shared fixtures for the spec and expression tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+
+#: a minimal valid spec; tests extend or break it
+MINIMAL = """\
+mmps: 1
+name: tiny
+states:
+  x: {bounds: [-2, 2]}
+inputs:
+  u: {bounds: [-1, 1]}
+"""
+
+
+@pytest.fixture
+def write(tmp_path):
+    """``write(name, text) -> Path`` in a fresh temporary folder."""
+
+    def _write(name: str, text: str) -> Path:
+        path = tmp_path / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+        return path
+
+    return _write
