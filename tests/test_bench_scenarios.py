@@ -1,0 +1,87 @@
+"""The scenario file is the paper's, and its expansion into runs is exact."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from mmps.bench.scenarios import RunConfig, expand, load_scenarios, quick_variant, select
+from mmps.errors import SpecError
+
+ROOT = Path(__file__).resolve().parents[1]
+SCEN = ROOT / "specs" / "scenarios.yaml"
+ALL14 = ["NL-1", "NL-5"] + [f"{m}-{c}" for c in ("RMP", "BMP", "REL", "BEL") for m in "RST"]
+SIX = ["NL-1", "NL-5", "R-RMP", "R-BMP", "T-RMP", "T-BMP"]
+
+
+@pytest.fixture(scope="module")
+def sf():
+    return load_scenarios(SCEN)
+
+
+def test_paper_scenarios(sf):
+    assert sf.spec == (ROOT / "specs" / "vehicle.yaml").resolve()
+    ideal, offset, dist, lim = (sf.scenarios[n] for n in ("ideal", "offset", "disturbance", "limits"))
+    assert ideal.horizons == (5, 10, 15, 20, 25, 30) and ideal.maneuvers == (1, 2, 3, 4, 5)
+    assert ideal.controllers == ("all",) and ideal.mu == (None,) and ideal.disturbance is None
+    assert offset.horizons == (10,) and offset.maneuvers == (2, 3, 5)
+    assert offset.mu == pytest.approx([0.70 + 0.05 * i for i in range(7)])
+    assert dist.disturbance == (0.25, 0.5, 0.4) and dist.maneuvers == (1, 2, 3, 4, 5) and dist.mu == (None,)
+    assert lim.mu == (0.85,) and lim.maneuvers == (1,)
+    a = lim.peak_acceleration
+    assert a[0] == pytest.approx(0.5 * 9.81) and max(a) <= 0.85 * 9.81 and list(a) == sorted(a)
+    for s in (offset, dist, lim):
+        assert list(s.controllers) == SIX
+
+
+def test_expand_counts_and_order(sf):
+    runs = {s.name: expand(s, sf.spec, available=ALL14) for s in select(sf, "all")}
+    assert {k: len(v) for k, v in runs.items()} == {"ideal": 14 * 5 * 6, "offset": 6 * 3 * 7,
+                                                     "disturbance": 6 * 5, "limits": 6 * 5}
+    ideal = runs["ideal"]
+    assert len({r.canonical() for r in ideal}) == len(ideal)
+    assert [r.controller for r in ideal[:30]] == ["NL-1"] * 30 and ideal[0].horizon == 5 and ideal[1].horizon == 10
+    assert {r.controller for r in ideal} == set(ALL14)
+    assert all(r.disturbance == (0.25, 0.5, 0.4) for r in runs["disturbance"])
+    assert expand(sf.scenarios["ideal"], sf.spec, available=ALL14) == ideal  # pure: same input, same list
+
+
+def test_controller_override_and_unknown(sf):
+    runs = expand(sf.scenarios["offset"], sf.spec, controllers=["T-BEL"], available=ALL14)
+    assert {r.controller for r in runs} == {"T-BEL"} and len(runs) == 21
+    with pytest.raises(SpecError, match="unknown controller 'T-BPM'.*'T-BMP'"):
+        expand(sf.scenarios["offset"], sf.spec, controllers=["T-BPM"], available=ALL14)
+    with pytest.raises(SpecError, match="unknown scenario 'ofset'.*'offset'"):
+        select(sf, "ofset")
+
+
+def test_quick_variant(sf):
+    q = {s.name: quick_variant(s, sf.quick) for s in select(sf, "all")}
+    assert q["ideal"].maneuvers == (1, 2) and q["ideal"].horizons == (10,) and list(q["ideal"].controllers) == SIX
+    assert q["offset"].maneuvers == (2,) and q["offset"].mu == pytest.approx((0.70, 1.00))
+    assert q["limits"].maneuvers == (1,) and len(q["limits"].peak_acceleration) == 2
+    assert all(s.time_limit == sf.quick["time_limit"] for s in q.values())
+    assert sum(len(expand(s, sf.spec, available=ALL14)) for s in q.values()) == 12 * 4
+
+
+def test_runconfig_roundtrip():
+    c = RunConfig("disturbance", "s.yaml", "T-BMP", 3, 10, None, (0.25, 0.5, 0.4), None, 40, 0.5)
+    assert RunConfig.from_dict(c.to_dict()) == c
+    assert "mu=0.4@[0.25,0.5)" in c.label()
+
+
+@pytest.mark.parametrize("text, match", [
+    ("mmps-scenarios: 2\nspec: v.yaml\nscenarios: {a: {}}", "format version"),
+    ("mmps-scenarios: 1\nspec: v.yaml\nscenarios: {a: {horizon: [5]}}", "did you mean 'horizons'"),
+    ("mmps-scenarios: 1\nspec: v.yaml\nscenarios: {a: {controllers: [x], maneuvers: [1]}}", "a.horizons: missing"),
+    ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [0]}\n"
+     "scenarios: {a: {}}", r"horizons\[0\]: expected a positive integer"),
+    ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
+     "scenarios: {a: {disturbance: {mu: 0.4, window: [0.5, 0.25]}}}", "window"),
+])
+def test_bad_scenario_files(tmp_path, text, match):
+    p = tmp_path / "s.yaml"
+    p.write_text(text)
+    with pytest.raises(SpecError, match=match):
+        load_scenarios(p)
