@@ -108,3 +108,54 @@ class HybridPlant:
 def _space_of(c: HybridConstraint):
     return c.function.space if isinstance(c, MmpsConstraint) else c.union.space
 
+
+
+class SystemPlant:
+    """The nonlinear system of a spec (:class:`mmps.system.System`) as the plant.
+
+    Continuous models: ``substeps`` RK4 steps of ``t_sm`` per control step with the input held, the
+    friction parameter taken from ``friction`` (a :class:`mmps.system.FrictionSchedule`, a number for
+    a constant, or None for the spec's value) at the start of each RK4 step, as
+    :func:`mmps.system.simulate` does. Discrete models iterate ``x+ = f(x, u)``. The true constraints
+    are the spec's nonlinear constraints, evaluated with the friction at the start of the step.
+    """
+
+    def __init__(self, system, friction=None, friction_parameter: str = "mu0"):
+        from mmps.system import FrictionSchedule
+
+        self.system = system
+        self.schedule = friction if isinstance(friction, FrictionSchedule) else FrictionSchedule.constant(friction)
+        self.imu = system.param_names.index(friction_parameter) if friction_parameter in system.param_names else None
+        if self.imu is None and (self.schedule.base is not None or self.schedule.windows):
+            raise ValueError(f"a friction schedule needs parameter {friction_parameter!r}; "
+                             f"the spec declares {system.param_names}")
+        self.constraint_names = list(system.constraint_names)
+        self.constraint_lo = np.asarray(system.constraint_lo, float)
+        self.constraint_hi = np.asarray(system.constraint_hi, float)
+        self.continuous = system.kind == "continuous"
+        self.t_sc = float(system.sample_time) if self.continuous else 1.0
+        self.n_sub = int(system.substeps) if self.continuous else 1
+
+    def reset(self) -> None:
+        pass
+
+    def params_at(self, t: float) -> np.ndarray:
+        p = self.system.p0.copy()
+        if self.imu is not None:
+            p[self.imu] = self.schedule(t, self.system.p0[self.imu])
+        return p
+
+    def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, float)
+        if not self.continuous:
+            return np.asarray(self.system.casadi_step(x, u, self.params_at(k)), float).ravel()
+        h = self.t_sc / self.n_sub
+        sub = self.system.casadi_substep
+        for j in range(self.n_sub):
+            x = np.asarray(sub(x, u, self.params_at(k * self.t_sc + j * h), h), float).ravel()
+        return x
+
+    def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        p = self.params_at(k * self.t_sc)
+        return np.asarray(self.system.constraints_np(np.asarray(x, float)[None], np.asarray(u, float)[None], p),
+                          float).ravel()

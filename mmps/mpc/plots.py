@@ -109,3 +109,28 @@ def _save(fig, path: str | Path) -> Path:
     fig.savefig(path, dpi=110)
     _plt().close(fig)
     return path
+
+
+def plot_vehicle(result: LoopResult, system, plant, out_dir: str | Path, stem: str) -> list[Path]:
+    """g-g and Kamm plots of a vehicle closed loop, when the system declares the quantities they need
+    (``ax``, ``ay``, ``Fyf``, ``Fyr``, ``Fzf``, ``Fzr``, ``mu_f``, ``mu_r``; inputs ``Fxf``, ``Fxr``).
+
+    Values at ``(x(k), u(k))`` with the plant's parameters at the start of each step; the circles use
+    the smallest friction seen (``min(mu_f, mu_r) g`` and ``mu_a F_za``)."""
+    need = ["ax", "ay", "Fyf", "Fyr", "Fzf", "Fzr", "mu_f", "mu_r"]
+    if any(n not in system.definitions for n in need) or not {"Fxf", "Fxr"} <= set(system.input_names):
+        return []
+    X, U = result.states[:-1], result.inputs
+    P = np.array([plant.params_at(k * plant.t_sc) for k in range(len(U))]) if hasattr(plant, "params_at") else None
+    V = system.eval_np(need, X, U, P)
+    val = dict(zip(need, V.T, strict=True))
+    g = float(system.p0[system.param_index("g")]) if "g" in system.param_names else 9.81
+    out = Path(out_dir)
+    mu = np.minimum(val["mu_f"], val["mu_r"])
+    paths = [plot_gg({result.controller: (val["ax"], val["ay"])}, float(mu.min() * g), out / f"{stem}-gg.png",
+                     title=f"g-g: {result.controller}, Np={result.horizon}")]
+    fx = {"front": U[:, system.input_names.index("Fxf")], "rear": U[:, system.input_names.index("Fxr")]}
+    axles = {"front": (fx["front"], val["Fyf"], float((val["mu_f"] * val["Fzf"]).min())),
+             "rear": (fx["rear"], val["Fyr"], float((val["mu_r"] * val["Fzr"]).min()))}
+    paths.append(plot_kamm(axles, out / f"{stem}-kamm.png", title=f"Kamm circles: {result.controller}"))
+    return paths

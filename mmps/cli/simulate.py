@@ -1,0 +1,154 @@
+"""``mmps simulate SPEC --controller NAME [--maneuver N] [--horizon NP] ...``: one closed loop.
+
+Prints the metrics, writes the trajectory CSV and a JSON summary to ``--out`` (default
+``results/simulate``), and with ``--plot`` the time plots and (vehicle) the g-g and Kamm plots.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from mmps.errors import MmpsError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("simulate", help="run one controller in closed loop on the spec's plant",
+                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("spec", help="spec YAML file")
+    p.add_argument("--controller", "-c", required=True, help="a controller the spec declares (e.g. T-BMP, NL-1)")
+    p.add_argument("--maneuver", "-m", type=int, help="maneuver number: <spec dir>/maneuvers/maneuver-N.csv "
+                   "(default: the spec's own mpc reference)")
+    p.add_argument("--horizon", "-N", type=int, help="prediction horizon Np (default: the spec's mpc.horizon)")
+    fr = p.add_mutually_exclusive_group()
+    fr.add_argument("--mu", type=float, help="road friction of the plant (the prediction model keeps mu0)")
+    fr.add_argument("--disturbance", action="store_true",
+                    help="friction disturbance: mu = 0.4 during the second quarter of the maneuver")
+    p.add_argument("--steps", type=int, help="control steps (default: the spec's mpc.steps, or the reference)")
+    p.add_argument("--time-limit", type=float, help="solver time limit per control step in seconds")
+    p.add_argument("--mip-gap", type=float, help="relative MIP gap of the hybrid controllers")
+    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip), overriding the spec")
+    p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
+    p.add_argument("--plot", action="store_true", help="also write PNG plots")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=run)
+
+
+def maneuver_files(spec: Path) -> dict[int, Path]:
+    """``{N: path}`` of ``<spec dir>/maneuvers/maneuver-N.csv``."""
+    out = {}
+    for f in sorted((spec.parent / "maneuvers").glob("maneuver-*.csv")):
+        tail = f.stem.split("-", 1)[1]
+        if tail.isdigit():
+            out[int(tail)] = f
+    return dict(sorted(out.items()))
+
+
+def load_reference(problem, spec: Path, maneuver: int):
+    from mmps.spec.check import Where
+    from mmps.spec.reference import read_csv_reference
+
+    files = maneuver_files(spec)
+    if maneuver not in files:
+        valid = ", ".join(str(k) for k in files) or f"none (no {spec.parent / 'maneuvers'}/maneuver-N.csv)"
+        raise MmpsError(f"unknown maneuver {maneuver} for {spec} (valid: {valid})")
+    dt = problem.model.sample_time if problem.model is not None else None
+    return read_csv_reference(files[maneuver], problem.state_names, problem.input_names, dt,
+                              Where(str(files[maneuver])))
+
+
+def run(args: argparse.Namespace) -> int:
+    from mmps.mpc import closed_loop
+    from mmps.mpc.factory import controller_names, make_controller, make_plant, unknown
+    from mmps.mpc.io import summary, write_csv, write_json
+    from mmps.spec import load
+
+    spec = Path(args.spec)
+    problem = load(spec)
+    if args.controller not in problem.controllers:
+        raise unknown("controller", args.controller, controller_names(problem))
+    for opt in ("horizon", "steps"):
+        v = getattr(args, opt)
+        if v is not None and v < 1:
+            raise MmpsError(f"--{opt} must be at least 1, got {v}")
+    if args.time_limit is not None and args.time_limit < 0:
+        raise MmpsError(f"--time-limit must be >= 0 seconds, got {args.time_limit}")
+    if args.mu is not None and not 0 < args.mu <= 2:
+        raise MmpsError(f"--mu must be in (0, 2], got {args.mu}")
+    if args.maneuver is not None:
+        reference = load_reference(problem, spec, args.maneuver)
+    elif problem.mpc is not None:
+        reference = problem.mpc.reference
+    else:
+        raise MmpsError(f"{spec} has no mpc reference; give --maneuver (valid: "
+                        f"{', '.join(map(str, maneuver_files(spec))) or 'none'})")
+    if args.steps is not None:
+        steps = args.steps
+    elif problem.mpc is not None and problem.mpc.steps:
+        steps = problem.mpc.steps
+    else:
+        steps = len(reference.states) - 1
+    horizon = args.horizon or (problem.mpc.horizon if problem.mpc else None)
+    if horizon is None:
+        raise MmpsError(f"{spec} has no mpc.horizon; give --horizon")
+    system = None
+    if problem.model is not None:
+        from mmps.system import System
+
+        system = System.from_problem(problem)
+    dt = problem.model.sample_time if problem.model is not None and problem.model.sample_time else 1.0
+    plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=steps * dt, system=system)
+    controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
+                                 mip_gap=args.mip_gap, solver=args.solver, system=system)
+    x0 = reference.states[0] if args.maneuver is not None else None
+    settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
+                "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver}
+    result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
+                         settings=settings)
+    out = Path(args.out)
+    stem = _stem(problem.name, args)
+    paths = [write_csv(result, out / f"{stem}.csv"), write_json(result, out / f"{stem}.json")]
+    if args.plot:
+        from mmps.mpc.plots import plot_time, plot_vehicle
+
+        paths.append(plot_time(result, out / f"{stem}-time.png"))
+        if system is not None:
+            paths.extend(plot_vehicle(result, system, plant, out, stem))
+    if args.json:
+        json.dump(summary(result) | {"files": [str(p) for p in paths]}, sys.stdout, indent=2)
+        print()
+    else:
+        print(format_metrics(result))
+        for p in paths:
+            print(f"wrote {p}")
+    return 0
+
+
+def _stem(name: str, args) -> str:
+    parts = [name, args.controller, f"Np{args.horizon}" if args.horizon else "", ]
+    if args.maneuver is not None:
+        parts.append(f"m{args.maneuver}")
+    if args.mu is not None:
+        parts.append(f"mu{args.mu:g}")
+    if args.disturbance:
+        parts.append("dist")
+    return "-".join(p for p in parts if p)
+
+
+def format_metrics(result) -> str:
+    m = result.metrics
+    ms = 1e3
+    lines = [
+        f"{result.problem}: {result.controller}, Np = {result.horizon}, {m['steps']} steps, "
+        f"{result.builds} model build(s)",
+        f"  tracking error   mean {m['error_mean']:.3f} %   max {m['error_max']:.3f} %",
+        f"  step time        mean {m['time_mean'] * ms:.1f} ms   median {m['time_median'] * ms:.1f} ms   "
+        f"p95 {m['time_p95'] * ms:.1f} ms   max {m['time_max'] * ms:.1f} ms",
+        f"  fallbacks        {m['fallbacks']}",
+        f"  violations       {m['violations']} step(s) with a true constraint violated",
+        "  statuses         " + ", ".join(f"{k}: {v}" for k, v in m["statuses"].items()),
+    ]
+    return "\n".join(lines)
