@@ -1,0 +1,116 @@
+"""Sampling grids over ``z = (x, u)`` for fitting the one-control-step map ``x+ = F(x, u)``.
+
+- **R** (domain-based): ``z`` uniform in the box ``[lo, hi]``.
+- **S** (trajectory-based, steady-state initiated): trajectories of ``F`` started at steady-state
+  driving states (``x0 = steady(v)`` for random speeds ``v``) and driven by random input sequences.
+- **T** (trajectory-based, randomly initiated): trajectories from random initial states in the box.
+
+Random input sequences are piecewise constant: every ``hold`` control steps a new input is drawn,
+uniform in the input box scaled by ``input_scale`` (around the box centre of each input). A
+trajectory stops when its state leaves the state box (the model is only needed where the MPC may
+go); only the samples ``(x(k), u(k)) -> x(k+1)`` with ``x(k+1)`` still inside the box are kept.
+All grids are seeded and reproducible.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from mmps.errors import MmpsError
+
+StepMap = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
+class Samples:
+    """Inputs ``Z = (X, U)`` of shape ``(N, nx + nu)`` and one-step successors ``Xn`` of shape ``(N, nx)``."""
+
+    Z: np.ndarray
+    Xn: np.ndarray
+    grid: str
+
+    def __len__(self) -> int:
+        return len(self.Z)
+
+
+def grid_r(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0) -> Samples:
+    """R: ``n`` points uniform in the box; their successors by one call of ``step``."""
+    rng = np.random.default_rng([seed, 0])
+    Z = rng.uniform(lo, hi, size=(n, len(lo)))
+    return Samples(Z, step(Z[:, :nx], Z[:, nx:]), "R")
+
+
+def trajectories(step: StepMap, X0: np.ndarray, lo: np.ndarray, hi: np.ndarray, length: int,
+                 rng: np.random.Generator, hold: int = 4, input_scale: float = 1.0,
+                 accept: Callable[[np.ndarray], np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Simulate ``len(X0)`` trajectories of ``length`` steps with random piecewise-constant inputs.
+
+    Returns ``(Z, Xn)`` of the samples whose state and successor stay inside the state box (and, if
+    given, inside the operating domain ``accept(X)``).
+    """
+    nx = X0.shape[1]
+    ulo, uhi = lo[nx:], hi[nx:]
+    mid, half = 0.5 * (ulo + uhi), 0.5 * (uhi - ulo) * input_scale
+    X = X0.copy()
+    alive = np.ones(len(X0), dtype=bool)
+    Zs, Ns = [], []
+    U = rng.uniform(mid - half, mid + half, size=(len(X0), len(mid)))
+    for k in range(length):
+        if k % hold == 0 and k > 0:
+            U = rng.uniform(mid - half, mid + half, size=U.shape)
+        Xn = step(X, U)
+        ok = alive & np.all(np.isfinite(Xn), axis=1) & np.all((Xn >= lo[:nx]) & (Xn <= hi[:nx]), axis=1)
+        if accept is not None:
+            ok &= accept(np.where(ok[:, None], Xn, X))
+        Zs.append(np.hstack([X[ok], U[ok]]))
+        Ns.append(Xn[ok])
+        alive = ok
+        X = np.where(ok[:, None], Xn, X)
+        if not alive.any():
+            break
+    return np.vstack(Zs), np.vstack(Ns)
+
+
+def grid_s(step: StepMap, steady: Callable[[np.ndarray], np.ndarray], speed_range: tuple[float, float],
+           lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0, length: int = 40, hold: int = 4,
+           input_scale: float = 1.0, domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
+    """S: trajectories from steady-state driving ``steady(v)`` (shape ``(N, nx)``) at random speeds."""
+    def init(rng, m):
+        return steady(rng.uniform(*speed_range, size=m))
+    return _collect(init, step, lo, hi, n, seed, 1, length, hold, input_scale, domain, "S")
+
+
+def grid_t(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0, length: int = 40,
+           hold: int = 4, input_scale: float = 1.0,
+           domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
+    """T: trajectories from random initial states, uniform in the state box (within ``domain``)."""
+    def init(rng, m):
+        X0 = rng.uniform(lo[:nx], hi[:nx], size=(8 * m, nx))
+        if domain is not None:
+            X0 = X0[domain(X0)]
+        return X0[:m]
+    return _collect(init, step, lo, hi, n, seed, 2, length, hold, input_scale, domain, "T")
+
+
+def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_scale, domain, name) -> Samples:
+    rng = np.random.default_rng([seed, stream])
+    Zs, Ns, total = [], [], 0
+    batch = max(8, n // max(1, length // 4))
+    for _ in range(1000):
+        X0 = init(rng, batch)
+        if len(X0) == 0:
+            continue
+        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, input_scale, domain)
+        Zs.append(Z)
+        Ns.append(Xn)
+        total += len(Z)
+        if total >= n:
+            break
+    else:
+        raise MmpsError(f"grid {name}: trajectories left the box too soon; got {total} of {n} samples")
+    Z, Xn = np.vstack(Zs), np.vstack(Ns)
+    idx = np.sort(rng.choice(len(Z), size=n, replace=False))
+    return Samples(Z[idx], Xn[idx], name)
