@@ -1,0 +1,149 @@
+"""From a :class:`Problem` to a compiled MPC problem: pick the model and constraints, build the target.
+
+Selection: with a controller name, that controller's hybrid model and constraints; without, the
+only hybrid model of the spec (or the controller-free default when unambiguous) and all hybrid
+constraints that fit the target. Ambiguity is an :class:`EncodeError` listing the choices.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from mmps.encode.mpc import MpcModel, build_mpc, expected_binaries
+from mmps.encode.scaling import scaling_report
+from mmps.errors import EncodeError
+from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Problem
+
+#: default log-sum-exp temperature of the smoothed hybrid NLP
+DEFAULT_TEMPERATURE = 1e-2
+
+
+@dataclass
+class Selection:
+    model: HybridModel
+    constraints: list[HybridConstraint]
+    target: str
+    solver: str | None = None
+    controller: str | None = None
+
+
+def select(problem: Problem, target: str | None = None, controller: str | None = None) -> Selection:
+    """The hybrid model, constraints and target to compile (see the module docstring)."""
+    if controller is not None:
+        if controller not in problem.controllers:
+            raise EncodeError(f"unknown controller {controller!r}; the spec declares {sorted(problem.controllers)}")
+        c = problem.controllers[controller]
+        if c.model == "nonlinear":
+            raise EncodeError(f"controller {controller!r} uses the nonlinear model; compile and solve it with "
+                              "the nonlinear-model controllers (mmps.mpc), not the hybrid compiler")
+        if c.model not in problem.hybrid_models:
+            raise EncodeError(f"controller {controller!r} names model {c.model!r}, which is not among the hybrid "
+                              f"models {sorted(problem.hybrid_models)}")
+        missing = [n for n in c.constraints if n not in problem.hybrid_constraints]
+        if missing:
+            raise EncodeError(f"controller {controller!r} names constraints {missing} that are not hybrid "
+                              f"constraints {sorted(problem.hybrid_constraints)}")
+        cons = [problem.hybrid_constraints[n] for n in c.constraints]
+        return Selection(problem.hybrid_models[c.model], cons, target or c.target, c.solver, controller)
+    if not problem.hybrid_models:
+        raise EncodeError("the spec declares no hybrid model (hybrid: models:); nothing to compile")
+    if len(problem.hybrid_models) > 1:
+        raise EncodeError(f"the spec declares several hybrid models {sorted(problem.hybrid_models)}; choose one "
+                          f"with --controller NAME (controllers: {sorted(problem.controllers) or 'none declared'})")
+    model = next(iter(problem.hybrid_models.values()))
+    cons = list(problem.hybrid_constraints.values())
+    if target is None:
+        target = "miqcp" if any(isinstance(c, EllipsoidConstraint) for c in cons) else "milp"
+    if target == "milp" and any(isinstance(c, EllipsoidConstraint) for c in cons):
+        names = [c.name for c in cons if isinstance(c, EllipsoidConstraint)]
+        raise EncodeError(f"constraints {names} are unions of ellipsoids, which need quadratic rows; use "
+                          "--target miqcp, or --controller NAME to pick a controller's constraints")
+    return Selection(model, cons, target)
+
+
+def _weights(problem: Problem):
+    if problem.mpc is None:
+        return None, None
+    return problem.mpc.theta_x, problem.mpc.theta_u
+
+
+def _horizon(problem: Problem, horizon: int | None) -> int:
+    if horizon is not None:
+        return horizon
+    if problem.mpc is None:
+        raise EncodeError("no horizon: give --horizon N or declare mpc: horizon: in the spec")
+    return int(problem.mpc.horizon)
+
+
+def initial_state(problem: Problem) -> np.ndarray | None:
+    return None if problem.mpc is None else np.asarray(problem.mpc.initial_state, float)
+
+
+def reference_window(problem: Problem, horizon: int, k: int = 0) -> np.ndarray | None:
+    if problem.mpc is None:
+        return None
+    return problem.mpc.reference.window(k, horizon)
+
+
+def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None = None,
+                controller: str | None = None, x0=None) -> tuple[MpcModel, Selection]:
+    """The MILP / MIQCP MPC problem of the spec at step 0 (``x0`` overrides the spec's initial state)."""
+    sel = select(problem, target, controller)
+    if sel.target not in ("milp", "miqcp"):
+        raise EncodeError(f"compile_mpc builds milp or miqcp, got {sel.target!r}")
+    Np = _horizon(problem, horizon)
+    tx, tu = _weights(problem)
+    x0 = initial_state(problem) if x0 is None else x0
+    mpc = build_mpc(problem.states, problem.inputs, sel.model, sel.constraints, Np, theta_x=tx, theta_u=tu,
+                    target=sel.target, x0=x0, xref=reference_window(problem, Np), name=problem.name)
+    return mpc, sel
+
+
+def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | None = None,
+                temperature: float = DEFAULT_TEMPERATURE, time_limit: float | None = None):
+    """The smoothed hybrid MPC problem as an NLP (:func:`mmps.encode.nlp.build_nlp`)."""
+    from mmps.encode.nlp import build_nlp
+    from mmps.encode.smooth import smooth_constraints, smooth_model
+
+    sel = select(problem, "nlp", controller)
+    Np = _horizon(problem, horizon)
+    full, nx = problem.space, len(problem.states)
+    F = smooth_model(sel.model, full, nx, temperature)
+    G, glo, ghi = smooth_constraints(sel.constraints, full, nx, temperature)
+    tx, tu = _weights(problem)
+    tx = np.ones(nx) if tx is None else tx
+    tu = np.zeros(len(problem.inputs)) if tu is None else tu
+    lo, hi = problem.lo, problem.hi
+    nlp = build_nlp(F, G, Np, x_bounds=(lo[:nx], hi[:nx]), u_bounds=(lo[nx:], hi[nx:]), theta_x=tx, theta_u=tu,
+                    g_bounds=(glo, ghi) if G is not None else None, time_limit=time_limit)
+    nlp.info["T"] = temperature
+    return nlp, sel
+
+
+def summary(problem: Problem, target: str, horizon: int, sel: Selection, compiled, file: str | None = None) -> dict:
+    """The ``mmps compile --json`` object."""
+    out: dict = {"spec": problem.name, "target": target, "horizon": horizon, "controller": sel.controller,
+                 "model": sel.model.name, "hybrid_constraints": [c.name for c in sel.constraints]}
+    out["modes"] = {s: list(pm) for s, pm in sel.model.modes.items()}
+    mmps_c = [c for c in sel.constraints if isinstance(c, MmpsConstraint)]
+    ell_c = [c for c in sel.constraints if isinstance(c, EllipsoidConstraint)]
+    if target == "milp" or mmps_c:
+        out["constraint_modes"] = {c.name: list(c.modes) for c in mmps_c}
+    if target == "miqcp" or ell_c:
+        out["ellipsoids"] = {c.name: c.union.count for c in ell_c}
+    if isinstance(compiled, MpcModel):
+        m = compiled.model
+        rep = scaling_report(m, compiled.big_m_values())
+        out.update(variables=m.num_cols, binaries=m.num_integers,
+                   binaries_expected=expected_binaries(sel.model, sel.constraints, horizon),
+                   constraints=m.num_rows + len(m.quad_rows), quadratic_constraints=len(m.quad_rows),
+                   big_m={"min": rep["big_m"]["min"], "max": rep["big_m"]["max"]},
+                   coefficients={"min": rep["coefficients"]["min"], "max": rep["coefficients"]["max"]},
+                   warnings=rep["warnings"])
+    else:
+        out.update(variables=compiled.num_w, binaries=0, binaries_expected=0, temperature=compiled.info.get("T"),
+                   constraints=int(compiled.lbg.size), big_m=None, warnings=[])
+    out["file"] = file
+    return out

@@ -1,0 +1,278 @@
+"""The hybrid MPC problem of the paper over a horizon, as a MILP or MIQCP (paper eqs. hmpcj-hmpcphi,
+milp, miqp), built once, with the initial state and the reference as parameters.
+
+Columns: ``t0.x[s]`` (``x(0)``, fixed by its bounds to the measured state), and for each step
+``k = 0..Np-1`` a *block* created in the same order: ``t{k}.u[i]``, ``t{k}.e_u[i]``,
+``t{k+1}.x[s]``, ``t{k+1}.e_x[s]``, then the encodings on ``z(k) = (x(k), u(k))``:
+``t{k}.f[s].max+/-...`` (dynamics, one per state) and ``t{k}.g[name]...`` (hybrid constraints).
+
+::
+
+    min   sum_{k=1..Np} Theta_x e_x(k) + sum_{k=0..Np-1} Theta_u e_u(k)
+    s.t.  -e_x(k) <= x(k) - x_ref(k) <= e_x(k)           rows t{k}.e_x[s].pos / .neg
+          -e_u(k) <= u(k) - u_ref(k) <= e_u(k)           rows t{k}.e_u[i].pos / .neg  (u_ref = 0 in the paper)
+          x_s(k+1) = max(phi_s+(z(k))) - max(phi_s-(z(k)))
+          hybrid constraints on z(k), k = 0..Np-1
+          x(k), u(k) within their declared bounds
+
+Binaries: ``Np (R+ + R- + sum_s (P_s+ + P_s-))`` (MILP) or ``Np (n_e + sum_s (P_s+ + P_s-))`` (MIQCP),
+summing ``R+ + R-`` / ``n_e`` over the constraints (paper, Remark 1). The big-M box of step ``k`` is
+the declared bounds, widened at ``k = 0`` to contain the measured state; :meth:`MpcModel.set_step_box`
+replaces it (e.g. by bounds propagated from the measured state) and recomputes the M of that step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from mmps.encode.model import INF, LinearModel, ModelUpdate, apply_update
+from mmps.encode.registry import encoder
+from mmps.errors import EncodeError
+from mmps.expr import Space
+from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Variable
+
+
+def expected_binaries(model: HybridModel, constraints: Sequence[HybridConstraint], horizon: int) -> int:
+    """The paper's count (Remark 1) from the mode counts."""
+    per_step = sum(p + m for p, m in model.modes.values())
+    for c in constraints:
+        per_step += sum(c.modes) if isinstance(c, MmpsConstraint) else c.union.count
+    return horizon * per_step
+
+
+@dataclass
+class MpcModel:
+    """The compiled MPC problem and the index maps a controller needs (see the module docstring).
+
+    Index arrays (all ``int32``): ``x_cols (Np+1, nx)``, ``u_cols (Np, nu)``, ``ex_cols (Np, nx)``
+    (for ``x(1..Np)``), ``eu_cols (Np, nu)``, ``ex_rows_pos/neg (Np, nx)``, ``eu_rows_pos/neg (Np, nu)``,
+    ``blocks (Np, block_size)``: the columns created for step ``k``, in the same order for every ``k``,
+    ``integer_cols``: every binary.
+    """
+
+    model: LinearModel
+    target: str
+    horizon: int
+    states: list[Variable]
+    inputs: list[Variable]
+    hybrid_model: HybridModel
+    constraints: list[HybridConstraint]
+    x_cols: np.ndarray
+    u_cols: np.ndarray
+    ex_cols: np.ndarray
+    eu_cols: np.ndarray
+    ex_rows_pos: np.ndarray
+    ex_rows_neg: np.ndarray
+    eu_rows_pos: np.ndarray
+    eu_rows_neg: np.ndarray
+    blocks: np.ndarray
+    encodings: list[dict[str, object]]
+    boxes: np.ndarray
+    x0: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    xref: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    # --- sizes -----------------------------------------------------------------------------------
+    @property
+    def nx(self) -> int:
+        return len(self.states)
+
+    @property
+    def nu(self) -> int:
+        return len(self.inputs)
+
+    @property
+    def space(self) -> Space:
+        return Space.of([v.name for v in self.states + self.inputs])
+
+    @property
+    def integer_cols(self) -> np.ndarray:
+        return self.model.arrays()["integer"]
+
+    @property
+    def binaries_expected(self) -> int:
+        return expected_binaries(self.hybrid_model, self.constraints, self.horizon)
+
+    @property
+    def declared_lo(self) -> np.ndarray:
+        return np.array([v.lo for v in self.states + self.inputs], float)
+
+    @property
+    def declared_hi(self) -> np.ndarray:
+        return np.array([v.hi for v in self.states + self.inputs], float)
+
+    def big_m_values(self) -> np.ndarray:
+        return np.concatenate([e.M for step in self.encodings for e in step.values()])
+
+    def m_sources(self) -> list[str]:
+        return [line for step in self.encodings for e in step.values() for line in e.m_sources()]
+
+    # --- parameters ------------------------------------------------------------------------------
+    def set_initial_state(self, x0) -> ModelUpdate:
+        """Fix ``x(0) = x0`` by its column bounds; widen the step-0 big-M box if ``x0`` leaves it."""
+        x0 = _vector(x0, self.nx, "initial state")
+        upd = ModelUpdate()
+        for j, v in zip(self.x_cols[0], x0, strict=True):
+            upd.col(j, v, v)
+        box_lo, box_hi = self.boxes[0, 0].copy(), self.boxes[0, 1].copy()
+        if np.any(x0 < box_lo[: self.nx]) or np.any(x0 > box_hi[: self.nx]):
+            box_lo[: self.nx] = np.minimum(box_lo[: self.nx], x0)
+            box_hi[: self.nx] = np.maximum(box_hi[: self.nx], x0)
+            upd.extend(self._step_box_update(0, box_lo, box_hi))
+        apply_update(self.model, upd)
+        self.x0 = x0
+        return upd
+
+    def set_reference(self, xref, uref=None) -> ModelUpdate:
+        """Set ``x_ref(1..Np)`` (shape ``(Np, nx)``) and optionally ``u_ref(0..Np-1)`` (``(Np, nu)``)."""
+        xref = np.asarray(xref, float)
+        if xref.shape != (self.horizon, self.nx) or not np.all(np.isfinite(xref)):
+            raise EncodeError(f"the reference window must be finite with shape ({self.horizon}, {self.nx}), "
+                              f"got {xref.shape}")
+        upd = ModelUpdate()
+        for pos, neg, r in zip(self.ex_rows_pos.ravel(), self.ex_rows_neg.ravel(), xref.ravel(), strict=True):
+            upd.row(pos, -INF, r)
+            upd.row(neg, r, INF)
+        if uref is not None:
+            uref = np.asarray(uref, float)
+            if uref.shape != (self.horizon, self.nu):
+                raise EncodeError(f"the input reference must have shape ({self.horizon}, {self.nu}), got {uref.shape}")
+            for pos, neg, r in zip(self.eu_rows_pos.ravel(), self.eu_rows_neg.ravel(), uref.ravel(), strict=True):
+                upd.row(pos, -INF, r)
+                upd.row(neg, r, INF)
+        apply_update(self.model, upd)
+        self.xref = xref
+        return upd
+
+    def set_step_box(self, k: int, lo, hi) -> ModelUpdate:
+        """Use the box ``[lo, hi]`` over ``z(k) = (x(k), u(k))`` for the big-M values of step ``k``.
+
+        The caller must make sure every feasible ``z(k)`` lies in the box (e.g. by interval
+        propagation from the measured state); the box does not constrain ``z(k)`` itself.
+        """
+        n = self.nx + self.nu
+        lo, hi = _vector(lo, n, f"step {k} box lower bound"), _vector(hi, n, f"step {k} box upper bound")
+        if np.any(lo > hi):
+            raise EncodeError(f"step {k} box has lo > hi at {list(np.flatnonzero(lo > hi))}")
+        upd = self._step_box_update(k, lo, hi)
+        apply_update(self.model, upd)
+        return upd
+
+    def _step_box_update(self, k: int, lo: np.ndarray, hi: np.ndarray) -> ModelUpdate:
+        upd = ModelUpdate()
+        for enc in self.encodings[k].values():
+            sub = enc.z_index
+            upd.extend(enc.update_box(self.model, lo[sub], hi[sub]))
+        self.boxes[k, 0], self.boxes[k, 1] = lo, hi
+        return upd
+
+    # --- solutions -------------------------------------------------------------------------------
+    def shifted_start(self, prev, x0=None) -> np.ndarray:
+        """The previous solution shifted one step: block ``k`` takes block ``k+1``'s values, the last
+        block keeps its own; ``x(0) = x0`` (default: the current initial state). A full vector; its
+        binaries are ``start[integer_cols]`` (DESIGN section 5: a binaries-only start worked best)."""
+        prev = np.asarray(prev, float)
+        start = prev.copy()
+        start[self.blocks[:-1].ravel()] = prev[self.blocks[1:].ravel()]
+        start[self.x_cols[0]] = self.x0 if x0 is None else _vector(x0, self.nx, "initial state")
+        return start
+
+    def states_of(self, v) -> np.ndarray:
+        """``x(0..Np)``, shape ``(Np+1, nx)``."""
+        return np.asarray(v, float)[self.x_cols]
+
+    def inputs_of(self, v) -> np.ndarray:
+        """``u(0..Np-1)``, shape ``(Np, nu)``."""
+        return np.asarray(v, float)[self.u_cols]
+
+    def active_modes(self, v) -> list[dict[str, object]]:
+        """Per step, ``{encoding name: active mode}`` (``(i+, i-)`` for a max difference, ``e`` for ellipsoids)."""
+        return [{name: enc.active(v) for name, enc in step.items()} for step in self.encodings]
+
+
+def _vector(v, n: int, what: str) -> np.ndarray:
+    v = np.asarray(v, float).reshape(-1)
+    if v.shape != (n,) or not np.all(np.isfinite(v)):
+        raise EncodeError(f"the {what} must be {n} finite numbers, got {v.tolist()}")
+    return v
+
+
+def _sub_index(space: Space, full: Space, what: str) -> np.ndarray:
+    missing = [s for s in space.names if s not in full.names]
+    if missing:
+        raise EncodeError(f"{what} uses variables {missing} that are not states or inputs {list(full.names)}")
+    return np.array([full.names.index(s) for s in space.names], dtype=np.int64)
+
+
+def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_model: HybridModel,
+              constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
+              target: str = "milp", x0=None, xref=None, name: str = "mpc") -> MpcModel:
+    """Compile the MPC problem once; see the module docstring. ``theta_x`` defaults to ones, ``theta_u``
+    to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon."""
+    states, inputs, constraints = list(states), list(inputs), list(constraints)
+    if target not in ("milp", "miqcp"):
+        raise EncodeError(f"build_mpc compiles milp or miqcp, got {target!r} (use mmps.encode.nlp for nlp)")
+    if not isinstance(horizon, (int, np.integer)) or horizon < 1:
+        raise EncodeError(f"the horizon must be a positive integer, got {horizon!r}")
+    nx, nu = len(states), len(inputs)
+    full = Space.of([v.name for v in states + inputs])
+    names = [v.name for v in states]
+    if set(hybrid_model.outputs) != set(names):
+        raise EncodeError(f"hybrid model {hybrid_model.name!r} must give one function per state {names}, "
+                          f"got {list(hybrid_model.outputs)}")
+    theta_x = np.ones(nx) if theta_x is None else _vector(theta_x, nx, "state weights Theta_x")
+    theta_u = np.zeros(nu) if theta_u is None else _vector(theta_u, nu, "input weights Theta_u")
+    lo = np.array([v.lo for v in states + inputs], float)
+    hi = np.array([v.hi for v in states + inputs], float)
+    dyn_index = {s: _sub_index(hybrid_model.outputs[s].space, full, f"model {hybrid_model.name!r}[{s}]")
+                 for s in names}
+    con_index = [_sub_index(c.union.space if isinstance(c, EllipsoidConstraint) else c.function.space, full,
+                            f"constraint {c.name!r}") for c in constraints]
+    encs = [encoder(target, "dynamics")] + [encoder(target, c) for c in constraints]
+
+    m = LinearModel(name=name)
+    x_cols = np.zeros((horizon + 1, nx), np.int32)
+    u_cols, eu_cols, eu_pos, eu_neg = (np.zeros((horizon, nu), np.int32) for _ in range(4))
+    ex_cols, ex_pos, ex_neg = (np.zeros((horizon, nx), np.int32) for _ in range(3))
+    for s, v in enumerate(states):
+        x_cols[0, s] = m.add_var(f"t0.x[{v.name}]", v.lo, v.hi, source=("state", 0, v.name))
+    blocks, encodings = [], []
+    for k in range(horizon):
+        first = m.num_cols
+        for i, v in enumerate(inputs):
+            u_cols[k, i] = m.add_var(f"t{k}.u[{v.name}]", v.lo, v.hi, source=("input", k, v.name))
+            eu_cols[k, i] = m.add_var(f"t{k}.e_u[{v.name}]", 0.0, INF, cost=theta_u[i], source=("slack", k, v.name))
+            eu_pos[k, i] = m.add_row(f"t{k}.e_u[{v.name}].pos", {u_cols[k, i]: 1.0, eu_cols[k, i]: -1.0}, -INF, 0.0)
+            eu_neg[k, i] = m.add_row(f"t{k}.e_u[{v.name}].neg", {u_cols[k, i]: 1.0, eu_cols[k, i]: 1.0}, 0.0, INF)
+        for s, v in enumerate(states):
+            x_cols[k + 1, s] = m.add_var(f"t{k + 1}.x[{v.name}]", v.lo, v.hi, source=("state", k + 1, v.name))
+            ex_cols[k, s] = m.add_var(f"t{k + 1}.e_x[{v.name}]", 0.0, INF, cost=theta_x[s],
+                                      source=("slack", k + 1, v.name))
+            ex_pos[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].pos", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: -1.0},
+                                     -INF, 0.0)
+            ex_neg[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].neg", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: 1.0},
+                                     0.0, INF)
+        z = np.concatenate([x_cols[k], u_cols[k]])
+        step: dict[str, object] = {}
+        for s, v in enumerate(states):
+            idx = dyn_index[v.name]
+            enc = encs[0](m, hybrid_model.outputs[v.name], z[idx], lo[idx], hi[idx], int(x_cols[k + 1, s]),
+                          f"t{k}.f[{v.name}]", source=hybrid_model.name)
+            enc.z_index = idx
+            step[f"f[{v.name}]"] = enc
+        for c, idx, fn in zip(constraints, con_index, encs[1:], strict=True):
+            enc = fn(m, c, z[idx], lo[idx], hi[idx], f"t{k}.g[{c.name}]")
+            enc.z_index = idx
+            step[f"g[{c.name}]"] = enc
+        encodings.append(step)
+        blocks.append(np.arange(first, m.num_cols, dtype=np.int32))
+    boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
+    mpc = MpcModel(m, target, horizon, states, inputs, hybrid_model, constraints, x_cols, u_cols, ex_cols,
+                   eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes)
+    if x0 is None:
+        x0 = np.where(np.isfinite(lo[:nx] + hi[:nx]), 0.5 * (lo[:nx] + hi[:nx]), 0.0)
+    mpc.set_initial_state(x0)
+    mpc.set_reference(np.tile(mpc.x0, (horizon, 1)) if xref is None else xref)
+    return mpc

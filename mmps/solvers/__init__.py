@@ -1,0 +1,42 @@
+"""Thin back ends: HiGHS and SCIP for MILP/MIQCP models, IPOPT (CasADi) for NLPs; export to MPS/LP.
+
+``solve(model, solver, options)`` checks the back end's capabilities before solving; every back end
+returns a :class:`Solution` with one status vocabulary (:data:`STATUSES`).
+"""
+
+from __future__ import annotations
+
+from mmps.encode.model import LinearModel
+from mmps.errors import SolverError
+from mmps.solvers.base import HAS_SOLUTION, STATUSES, Capabilities, Solution, SolveOptions, check_capabilities
+
+#: back ends for solver-neutral (linear / quadratic-row) models
+MIP_SOLVERS = ("highs", "scip")
+SOLVERS = ("highs", "scip", "ipopt")
+
+
+def backend(name: str):
+    """The back-end module ``mmps.solvers.<name>`` (``highs``, ``scip``)."""
+    if name == "highs":
+        from mmps.solvers import highs as mod
+    elif name == "scip":
+        from mmps.solvers import scip as mod
+    elif name == "ipopt":
+        from mmps.solvers import ipopt as mod
+    else:
+        raise SolverError(f"unknown solver {name!r}; expected one of {list(SOLVERS)}")
+    return mod
+
+
+def solve(model: LinearModel, solver: str = "highs", options: SolveOptions | None = None,
+          start: tuple | None = None) -> Solution:
+    """Solve a :class:`LinearModel` with the named back end (capabilities checked first)."""
+    mod = backend(solver)
+    if not hasattr(mod, "solve") or solver == "ipopt":
+        check_capabilities(solver, mod.CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
+                           nonlinear=False, target=model.name)
+    return mod.solve(model, options, start)
+
+
+__all__ = ["HAS_SOLUTION", "STATUSES", "Capabilities", "Solution", "SolveOptions", "check_capabilities",
+           "backend", "solve", "MIP_SOLVERS", "SOLVERS"]
