@@ -64,7 +64,7 @@ class Scope:
         """A number, or an expression of the parameters evaluated to a finite number."""
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             return where.number(value)
-        expr = self.expression(where, value, self.parameters, "numbers and parameters")
+        expr = self.expression(where, value, self.parameters, "numbers and parameters (a constant is expected)")
         return self.value(where, expr, self.parameters)
 
     @staticmethod
@@ -110,7 +110,12 @@ class Scope:
         if not name.strip():
             raise where.expected("a file path", value)
         path = Path(name)
-        return path if path.is_absolute() else self.base_dir / path
+        path = path if path.is_absolute() else self.base_dir / path
+        if not path.exists():
+            raise where.error(f"file not found: {path}")
+        if not path.is_file():
+            raise where.error(f"not a regular file: {path}")
+        return path
 
 
 def _all_names(expr: Expr, definitions: dict[str, Expr]) -> set[str]:

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from mmps.errors import ExprError
-from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space
+from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space, check_positive_definite
 from mmps.spec.check import Where
 from mmps.spec.context import Scope
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint
@@ -60,9 +60,11 @@ def _variables(scope: Scope, where: Where, value: Any) -> list[str]:
 
 
 def _modeset(scope: Scope, where: Where, raw: Any, variables: list[str]) -> ModeSet:
-    m = where.mapping(raw, required=("A", "b"))
+    m = where.mapping(raw, required=("A", "b"), what="a mapping {A: matrix, b: vector}")
+    A = (where / "A").matrix(m["A"], cols=len(variables))
     b = (where / "b").vector(m["b"])
-    A = (where / "A").matrix(m["A"], rows=len(b), cols=len(variables))
+    if len(b) != A.shape[0]:
+        raise (where / "b").error(f"expected {A.shape[0]} numbers (one per row of A), found a list of {len(b)}")
     full = np.zeros((len(b), scope.space.n))
     for j, name in enumerate(variables):
         full[:, scope.space.index(name)] = A[:, j]
@@ -140,7 +142,12 @@ def _ellipsoids(scope: Scope, where: Where, m: dict) -> EllipsoidUnion:
         w = (where / "ellipsoids").at(e)
         em = w.mapping(item, required=("center", "Q"))
         centers.append((w / "center").vector(em["center"], n))
-        Qs.append((w / "Q").matrix(em["Q"], rows=n, cols=n))
+        Q = (w / "Q").matrix(em["Q"], rows=n, cols=n)
+        try:
+            check_positive_definite(Q, "Q")
+        except ExprError as exc:
+            raise (w / "Q").error(str(exc)) from None
+        Qs.append(Q)
     try:
         return EllipsoidUnion(Space.of(variables), np.array(centers), np.array(Qs))
     except ExprError as exc:

@@ -106,9 +106,10 @@ class _Loader:
         items = w.named(raw, "a mapping of parameter names to numbers or expressions")
         values: dict[str, float] = {}
         exprs: dict[str, Expr] = {}
+        for key in items:  # declare all first so a forward reference gets a precise message
+            self.s.declare(w / key, key, "parameter")
         for key, value in items.items():
             kw = w / key
-            self.s.declare(kw, key, "parameter")
             if isinstance(value, dict):
                 m = kw.mapping(value, required=("value",), optional=("description", "unit"))
                 value, kw = m["value"], kw / "value"

@@ -1,11 +1,15 @@
 """Reading YAML that may be hostile: safe loader, size and expansion limits, no duplicate keys.
 
 - The file size is checked before it is read (:data:`MAX_FILE_BYTES`), and at most that many bytes are read.
-- Only :class:`yaml.SafeLoader` is used; an explicit tag outside the YAML core schema (``!!python/...``,
-  ``!foo``) is refused before anything is constructed.
+- Only the safe loader is used (libyaml's ``CSafeLoader`` when available, for speed); a first pass over
+  the parser's events (iterative) refuses explicit tags outside the YAML core schema (``!!python/...``,
+  ``!foo``), more than :data:`MAX_ALIASES` aliases and nesting deeper than :data:`MAX_DEPTH`, before
+  anything is composed or constructed.
 - Aliases are limited (:data:`MAX_ALIASES`) and the size of the document *with aliases expanded* is
   computed on the composed graph (memoized, so linear in its size) and refused above
   :data:`MAX_NODES`: billion-laughs documents fail fast. Recursive aliases are refused.
+- The depth check comes first because composing is recursive (libyaml's composer crashes the
+  interpreter on documents nested ~100000 deep; PyYAML's raises RecursionError).
 - Duplicate mapping keys are an error (PyYAML would silently keep the last one).
 """
 
@@ -21,36 +25,38 @@ from mmps.errors import SpecError
 MAX_FILE_BYTES = 5 * 1024 * 1024
 MAX_ALIASES = 100
 MAX_NODES = 1_000_000
+MAX_DEPTH = 100
 
 _CORE = "tag:yaml.org,2002:"
 ALLOWED_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
 
 
-class _Loader(yaml.SafeLoader):
-    """SafeLoader that counts aliases and refuses explicit non-core tags while composing."""
+_FastLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_OPEN = (yaml.SequenceStartEvent, yaml.MappingStartEvent)
+_CLOSE = (yaml.SequenceEndEvent, yaml.MappingEndEvent)
 
-    def __init__(self, stream: str, file: str | None):
-        super().__init__(stream)
-        self.aliases = 0
-        self.file = file
 
-    def compose_node(self, parent, index):  # noqa: D401 - PyYAML hook
-        if self.check_event(yaml.AliasEvent):
-            self.aliases += 1
-            if self.aliases > MAX_ALIASES:
-                mark = self.peek_event().start_mark
-                raise SpecError(
-                    f"too many YAML aliases (limit {MAX_ALIASES}) at line {mark.line + 1}; "
-                    "write the values out instead", file=self.file)
-        else:
-            event = self.peek_event()
-            tag = getattr(event, "tag", None)
-            if tag is not None and tag != "!" and tag not in ALLOWED_TAGS:
-                mark = event.start_mark
-                raise SpecError(
-                    f"YAML tag {tag!r} is not allowed (line {mark.line + 1}); specs use plain "
-                    "mappings, lists, numbers and strings only", file=self.file)
-        return super().compose_node(parent, index)
+def _check_events(text: str, file: str | None) -> None:
+    """One pass over the parser's events (iterative, no recursion): depth, aliases and explicit tags."""
+    depth = aliases = 0
+    for event in yaml.parse(text, Loader=_FastLoader):
+        if isinstance(event, yaml.AliasEvent):
+            aliases += 1
+            if aliases > MAX_ALIASES:
+                raise SpecError(f"too many YAML aliases (limit {MAX_ALIASES}) at line {event.start_mark.line + 1}; "
+                                "write the values out instead", file=file)
+            continue
+        tag = getattr(event, "tag", None)
+        if tag is not None and tag != "!" and tag not in ALLOWED_TAGS:
+            raise SpecError(f"YAML tag {tag!r} is not allowed (line {event.start_mark.line + 1}); specs use plain "
+                            "mappings, lists, numbers and strings only", file=file)
+        if isinstance(event, _OPEN):
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise SpecError(f"the YAML document nests more than {MAX_DEPTH} levels deep "
+                                f"(line {event.start_mark.line + 1})", file=file)
+        elif isinstance(event, _CLOSE):
+            depth -= 1
 
 
 def _check_graph(root: yaml.Node, file: str | None) -> None:
@@ -95,8 +101,10 @@ def loads_yaml(text: str, file: str | None = None) -> Any:
     """Parse one YAML document safely (see the module docstring); ``None`` for an empty document."""
     if len(text) > MAX_FILE_BYTES:
         raise SpecError(f"the text is {len(text)} characters long (limit {MAX_FILE_BYTES})", file=file)
-    loader = _Loader(text, file)
+    loader = None
     try:
+        _check_events(text, file)
+        loader = _FastLoader(text)
         root = loader.get_single_node()
         if root is None:
             return None
@@ -111,7 +119,8 @@ def loads_yaml(text: str, file: str | None = None) -> Any:
     except RecursionError:
         raise SpecError("the YAML document is nested too deeply", file=file) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def read_text(path: Path, file: str | None = None) -> str:
