@@ -9,6 +9,9 @@ from conftest import MINIMAL as M
 from mmps.errors import SpecError
 from mmps.spec import loads
 
+#: messages pinned by their start only (an absolute path; libyaml and PyYAML word syntax errors differently)
+PREFIX_ONLY = {"hyb_file", "yaml_syntax"}
+
 CASES = [
     ('version', M.replace("mmps: 1", "mmps: 2"),
      'spec.yaml: mmps: expected the format version 1, found 2'),
@@ -89,7 +92,7 @@ CASES = [
     ('dup_key', M + "parameters: {a: 1, a: 2}\n",
      "spec.yaml: duplicate key 'a' at line 7"),
     ('yaml_syntax', M + "parameters: {a: [1, 2}\n",
-     "spec.yaml: invalid YAML (line 7, column 22): expected ',' or ']', but got '}'"),
+     "spec.yaml: invalid YAML (line 7, column 22): "),
     ('not_mapping', "- 1\n- 2\n",
      "spec.yaml: expected a mapping (the spec's top-level keys), found a list of 2"),
     ('empty', "",
@@ -103,7 +106,7 @@ CASES = [
 def test_broken_spec_message(name, text, message):
     with pytest.raises(SpecError) as info:
         loads(text, file="spec.yaml")
-    if name == "hyb_file":
+    if name in PREFIX_ONLY:
         assert str(info.value).startswith(message)
     else:
         assert str(info.value) == message
