@@ -111,24 +111,35 @@ class Generated:
     trajectory: Trajectory
 
     def table(self, steps: int = STEPS) -> dict[str, tuple[float, float] | float]:
-        """Average vx [km/h] and the normalized ranges (min, max) over control steps ``0..steps-1``.
-
-        g-g: ``sqrt(ax^2+ay^2) / (min(mu_f, mu_r) g)``; beta-r: ``max(|beta|/5deg, |r| vx/(mu0 g))``;
-        Kamm: ``sqrt(Fx^2+Fy^2)/(mu_a Fz_a)`` over both axles.
-        """
+        """Table II metrics of this run (see :func:`metrics`)."""
         tr = self.trajectory
-        k = slice(0, steps)
-        kamm = np.concatenate([tr.output("kamm_f")[k], tr.output("kamm_r")[k]])
+        return metrics(tr.states, tr.outputs, tr.output_names, steps)
 
-        def span(a: np.ndarray) -> tuple[float, float]:
-            return float(np.min(a)), float(np.max(a))
 
-        return {
-            "vx_kmh": float(np.mean(tr.states[: steps + 1, 0]) * 3.6),
-            "gg": span(tr.output("gg_ratio")[k]),
-            "beta_r": span(tr.output("beta_r")[k]),
-            "kamm": span(kamm),
-        }
+def metrics(states: np.ndarray, outputs: np.ndarray, output_names: list[str], steps: int = STEPS) -> dict:
+    """Average vx [km/h] over ``t_0..t_steps`` and the normalized ranges (min, max) over control steps
+    ``0..steps-1`` (outputs at ``(x_k, u_k)``):
+
+    g-g ``sqrt(ax^2+ay^2) / (min(mu_f, mu_r) g)``; beta-r ``max(|beta|/5deg, |r| vx/(mu0 g))``;
+    Kamm ``sqrt(Fx^2+Fy^2)/(mu_a Fz_a)`` over both axles.
+    """
+    col = {n: outputs[:steps, i] for i, n in enumerate(output_names)}
+
+    def span(a: np.ndarray) -> tuple[float, float]:
+        return float(np.min(a)), float(np.max(a))
+
+    return {
+        "vx_kmh": float(np.mean(states[: steps + 1, 0]) * 3.6),
+        "gg": span(col["gg_ratio"]),
+        "beta_r": span(col["beta_r"]),
+        "kamm": span(np.concatenate([col["kamm_f"], col["kamm_r"]])),
+    }
+
+
+def csv_metrics(system: System, path: Path, steps: int = STEPS) -> dict:
+    """Table II metrics of a shipped maneuver CSV (outputs evaluated at its states and inputs)."""
+    _, X, U = read_csv(path)
+    return metrics(X, system.outputs_np(X, U), system.output_names, steps)
 
 
 def generate(system: System, maneuver: Maneuver) -> Generated:
