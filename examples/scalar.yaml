@@ -51,6 +51,6 @@ mpc:
   weights:
     states: {x: 1.0}
     inputs: {u: 0.1}
-  reference: {x: 0.0}
+  reference: {csv: scalar-reference.csv}   # x_ref = 0 for steps 0..6, then 2 (the unstable equilibrium, u = 0)
   initial_state: {x: 2.5}
-  steps: 10
+  steps: 10                                # the reference holds 14 rows: steps + horizon + 1

@@ -106,6 +106,7 @@ def test_round_trip_of_fitted_files(tmp_path):
     E2: {file: fitted/ellipses.yaml}
     diamond:""")
     (tmp_path / "spec.yaml").write_text(spec)
+    (tmp_path / "scalar-reference.csv").write_text((EXAMPLES / "scalar-reference.csv").read_text())
     q = load(tmp_path / "spec.yaml")
     back = q.hybrid_models["M"]
     assert back.fit == {"method": "exact", "rmse": 0.0}
