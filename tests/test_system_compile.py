@@ -114,3 +114,19 @@ def test_a_spec_without_a_model_is_refused():
     p = loads("mmps: 1\nname: n\nstates: {x: {bounds: [0, 1]}}\ninputs: {u: {bounds: [0, 1]}}\n")
     with pytest.raises(SpecError, match="no 'model:' section"):
         System.from_problem(p)
+
+
+def test_numpy_blocks_give_the_same_values_as_one_block():
+    s = System.from_problem(loads(CONTINUOUS))
+    rng = np.random.default_rng(3)
+    X, U = rng.uniform(-10, 10, (1001, 1)), rng.uniform(-1, 1, (1001, 1))
+    P = np.column_stack([rng.uniform(0.5, 3.0, 1001), np.ones(1001)])
+    whole = s.step_np(X, U, P), s.constraints_np(X, U, P), s.outputs_np(X, U, P)
+    s.chunk = 64
+    blocks = s.step_np(X, U, P), s.constraints_np(X, U, P), s.outputs_np(X, U, P)
+    for a, b in zip(whole, blocks, strict=True):
+        np.testing.assert_array_equal(a, b)
+    # and the per-row parameters are used: each row decays with its own rate
+    z = -P[:, 0] * 0.025
+    s4 = (1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24) ** 4
+    np.testing.assert_allclose(blocks[0][:, 0], U[:, 0] / P[:, 0] + (X[:, 0] - U[:, 0] / P[:, 0]) * s4, rtol=1e-12)

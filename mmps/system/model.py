@@ -68,6 +68,8 @@ class System:
     constraint_hi: np.ndarray
     output_names: list[str]
     output_exprs: list[Expr]
+    #: rows per block in the numpy functions
+    chunk: int = 1 << 15
     _casadi: dict[str, Any] = field(default_factory=dict, repr=False)
 
     # ------------------------------------------------------------------ construction
@@ -154,7 +156,23 @@ class System:
             env[name] = evaluate(self.definitions[name], env, NUMPY)
         return env
 
+    def _chunked(self, fn, X, U, p) -> np.ndarray:
+        """Apply ``fn(X, U, p)`` in blocks of :attr:`chunk` rows (bounded memory, better cache use)."""
+        X, U = np.asarray(X, dtype=float), np.asarray(U, dtype=float)
+        n = max(len(X) if X.ndim > 1 else 1, len(U) if U.ndim > 1 else 1)
+        if X.ndim != 2 or U.ndim != 2 or n <= self.chunk:
+            return fn(X, U, p)
+        P = None if p is None else np.asarray(p, dtype=float)
+        rows = P is not None and P.ndim == 2
+        X, U = np.broadcast_to(X, (n, X.shape[1])), np.broadcast_to(U, (n, U.shape[1]))
+        parts = [fn(X[i:i + self.chunk], U[i:i + self.chunk], P[i:i + self.chunk] if rows else P)
+                 for i in range(0, n, self.chunk)]
+        return np.concatenate(parts, axis=0)
+
     def _eval_np(self, exprs: list[Expr], X, U, p) -> np.ndarray:
+        return self._chunked(lambda X, U, p: self._eval_block(exprs, X, U, p), X, U, p)
+
+    def _eval_block(self, exprs: list[Expr], X, U, p) -> np.ndarray:
         env = self._env_np(X, U, p, exprs)
         shape = np.broadcast_shapes(np.shape(X)[:-1], np.shape(U)[:-1])
         cols = [np.broadcast_to(np.asarray(evaluate(e, env, NUMPY), dtype=float), shape) for e in exprs]
@@ -166,12 +184,16 @@ class System:
 
     def step_np(self, X: np.ndarray, U: np.ndarray, p: np.ndarray | None = None) -> np.ndarray:
         """The one-control-step map ``F(x, u, p)`` on arrays, ``(N, nx)``."""
-        X = np.asarray(X, dtype=float)
         if self.kind == "discrete":
             return self.rhs_np(X, U, p)
-        h = self.t_sm
+        return self._chunked(self._step_block, X, U, p)
+
+    def _step_block(self, X, U, p) -> np.ndarray:
+        def f(X, U, p):
+            return self._eval_block(self.equations, X, U, p)
+
         for _ in range(self.substeps):
-            X = rk4(self.rhs_np, X, U, p, h)
+            X = rk4(f, X, U, p, self.t_sm)
         return X
 
     def constraints_np(self, X: np.ndarray, U: np.ndarray, p: np.ndarray | None = None) -> np.ndarray:
