@@ -136,5 +136,14 @@ class Store:
                            json.loads(metrics or "{}"), json.loads(series or "{}"), wall, worker, at))
         return out
 
+    def set_meta(self, name: str, value: Any) -> None:
+        """Store a JSON value under ``name`` (e.g. the last sweep's engine and wall time)."""
+        self._db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (name, json.dumps(_clean(value))))
+        self._db.commit()
+
+    def get_meta(self, name: str, default: Any = None) -> Any:
+        got = self._db.execute("SELECT value FROM meta WHERE name = ?", (name,)).fetchone()
+        return default if got is None else json.loads(got[0])
+
     def count(self) -> int:
         return int(self._db.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
