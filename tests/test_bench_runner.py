@@ -1,0 +1,77 @@
+"""The real run function on the vehicle: references, friction schedules, and the CLI end to end."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mmps.bench.runner import (
+    _problem_and_system,
+    _schedule,
+    maneuver_reference,
+    peak_acceleration,
+    run_one,
+    scaled_reference,
+)
+from mmps.bench.scenarios import RunConfig
+from mmps.bench.store import Store
+from mmps.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+SPEC = str(ROOT / "specs" / "vehicle.yaml")
+
+
+def test_schedule_windows_are_fractions_of_the_maneuver():
+    s = _schedule(RunConfig("disturbance", SPEC, "NL-1", 1, 10, mu=0.9, disturbance=(0.25, 0.5, 0.4)), 2.0)
+    assert [s(t, 1.076) for t in (0.0, 0.49, 0.5, 0.99, 1.0)] == [0.9, 0.9, 0.4, 0.4, 0.9]
+    assert _schedule(RunConfig("ideal", SPEC, "NL-1", 1, 10), 2.0)(0.7, 1.076) == 1.076
+
+
+def test_scaled_reference_hits_the_target_and_scale_one_is_the_shipped_maneuver():
+    _, system = _problem_and_system(SPEC)
+    ref = maneuver_reference(SPEC, 1)
+    peak = peak_acceleration(system, ref.states, ref.inputs)
+    same, scale, got = scaled_reference(SPEC, 1, peak)
+    assert scale == pytest.approx(1.0, abs=2e-3) and got == pytest.approx(peak, rel=1e-3)
+    assert np.allclose(same.states[:41], ref.states[:41], rtol=1e-3, atol=1e-3)
+    hard, scale, got = scaled_reference(SPEC, 1, 7.14)
+    assert got == pytest.approx(7.14, rel=1e-3) and scale > 1
+    assert np.allclose(hard.inputs[:40, 2], np.clip(scale * ref.inputs[:40, 2], -0.5, 0.5))
+    assert got == pytest.approx(peak_acceleration(system, hard.states, hard.inputs))
+
+
+def test_run_one_vehicle_disturbance_series():
+    out = run_one(RunConfig("disturbance", SPEC, "NL-1", 1, 5, disturbance=(0.25, 0.5, 0.4), steps=12,
+                            time_limit=0.2).to_dict())
+    m, s = out["metrics"], out["series"]
+    assert m["steps"] == 12 and m["target"] == "nlp" and len(s["error"]) == 12
+    assert s["mu"][:10] == [pytest.approx(1.076)] * 10 and s["mu"][10:] == [0.4, 0.4]
+    assert s["t"][0] == pytest.approx(0.05) and m["error_max"] == pytest.approx(max(s["error"]))
+    assert m["error_mean"] >= 0 and all(t > 0 for t in s["step_time"])
+
+
+def test_cli_bench_then_report(tmp_path, capsys):
+    scen = tmp_path / "scen.yaml"
+    scen.write_text(f"mmps-scenarios: 1\nspec: {SPEC}\n"
+                    "scenarios:\n  ideal: {controllers: [NL-1], maneuvers: [1, 2], horizons: [5], steps: 2,"
+                    " time_limit: 0.2}\n")
+    out = tmp_path / "out"
+    args = ["bench", "--scenarios-file", str(scen), "--out", str(out), "--no-progress"]
+    assert main(args + ["--dry-run"]) == 0
+    assert capsys.readouterr().out.count("todo") == 2
+    assert main(args + ["--workers", "1", "--scheduler", "local"]) == 0
+    assert main(args + ["--dry-run"]) == 0
+    assert capsys.readouterr().out.count("stored") == 2
+    assert main(args + ["--workers", "1"]) == 0  # resumes: nothing to do
+    assert "2 already stored" in capsys.readouterr().err
+    with Store(out) as st:
+        assert st.count() == 2 and st.get_meta("last_sweep")["skipped"] == 2
+    assert main(["report", str(out)]) == 0
+    with open(out / "runs.csv") as fh:
+        assert [r["status"] for r in csv.DictReader(fh)] == ["ok", "ok"]
+    assert (out / "figures" / "ideal-maneuver-1.png").read_bytes()[:4] == b"\x89PNG"
+    assert main(args + ["--controllers", "NL-9"]) == 2
+    assert "unknown controller 'NL-9'" in capsys.readouterr().err
