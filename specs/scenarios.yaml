@@ -39,5 +39,5 @@ quick:
   horizons: [10]
   maneuvers: [1, 2]    # intersected with the scenario's; the first of the scenario's if none is left
   controllers: *selected
-  time_limit: 0.5
+  time_limit: 0.2
   thin: true           # keep only the first and last friction value / acceleration level
