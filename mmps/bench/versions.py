@@ -1,10 +1,10 @@
 """Versions that key a stored run besides its configuration.
 
 ``code_version()``: ``mmps.__version__`` plus a hash of the sources that compute a closed-loop run
-(every ``.py`` under ``mmps/`` except the CLI and the report side of ``mmps/bench``), so editing a
-figure never invalidates stored runs while editing a controller does. ``spec_hash(path)``: a hash of
-the spec file and of every file it references (``file:``/``csv:`` values) plus the maneuver data
-shipped beside it.
+(every ``.py`` under ``mmps/`` except the CLI and, of ``mmps/bench``, all but ``runner.py``), so
+editing a figure or the sweep machinery never invalidates stored runs while editing a controller does.
+``spec_hash(path)``: a hash of the spec file and of every file it references (``file:``/``csv:``
+values) plus the maneuver data shipped beside it.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ import yaml
 
 import mmps
 
-#: modules of mmps/bench that do not change a run's result
-_REPORT_SIDE = {"figures.py", "tables.py", "report.py", "store.py", "sweep.py", "versions.py", "__init__.py"}
+#: the one module of mmps/bench that decides a run's result
+_RUN_SIDE = {"runner.py"}
 
 
 @lru_cache(maxsize=1)
@@ -28,7 +28,7 @@ def code_version() -> str:
     h = hashlib.sha256()
     for p in sorted(root.rglob("*.py")):
         rel = p.relative_to(root)
-        if rel.parts[0] == "cli" or (rel.parts[0] == "bench" and rel.name in _REPORT_SIDE):
+        if rel.parts[0] == "cli" or (rel.parts[0] == "bench" and rel.name not in _RUN_SIDE):
             continue
         h.update(str(rel).encode() + b"\0" + p.read_bytes() + b"\0")
     return f"{mmps.__version__}+{h.hexdigest()[:12]}"
