@@ -1,8 +1,9 @@
 """From a :class:`Problem` to a compiled MPC problem: pick the model and constraints, build the target.
 
 Selection: with a controller name, that controller's hybrid model and constraints; without, the
-only hybrid model of the spec (or the controller-free default when unambiguous) and all hybrid
-constraints that fit the target. Ambiguity is an :class:`EncodeError` listing the choices.
+first hybrid model of the spec and the hybrid constraints of the target's kind, as the paper pairs
+them: MMPS constraints for ``milp``, ellipsoid unions for ``miqcp`` (MMPS ones if there are none),
+all of them for ``nlp``. The default target is ``milp`` unless the spec only has ellipsoid unions.
 """
 
 from __future__ import annotations
@@ -49,17 +50,18 @@ def select(problem: Problem, target: str | None = None, controller: str | None =
         return Selection(problem.hybrid_models[c.model], cons, target or c.target, c.solver, controller)
     if not problem.hybrid_models:
         raise EncodeError("the spec declares no hybrid model (hybrid: models:); nothing to compile")
-    if len(problem.hybrid_models) > 1:
-        raise EncodeError(f"the spec declares several hybrid models {sorted(problem.hybrid_models)}; choose one "
-                          f"with --controller NAME (controllers: {sorted(problem.controllers) or 'none declared'})")
     model = next(iter(problem.hybrid_models.values()))
-    cons = list(problem.hybrid_constraints.values())
+    every = list(problem.hybrid_constraints.values())
+    mmps_c = [c for c in every if isinstance(c, MmpsConstraint)]
+    ell_c = [c for c in every if isinstance(c, EllipsoidConstraint)]
     if target is None:
-        target = "miqcp" if any(isinstance(c, EllipsoidConstraint) for c in cons) else "milp"
-    if target == "milp" and any(isinstance(c, EllipsoidConstraint) for c in cons):
-        names = [c.name for c in cons if isinstance(c, EllipsoidConstraint)]
-        raise EncodeError(f"constraints {names} are unions of ellipsoids, which need quadratic rows; use "
-                          "--target miqcp, or --controller NAME to pick a controller's constraints")
+        target = "miqcp" if ell_c and not mmps_c else "milp"
+    if target == "milp":
+        cons = mmps_c
+    elif target == "miqcp":
+        cons = ell_c or mmps_c
+    else:
+        cons = every
     return Selection(model, cons, target)
 
 

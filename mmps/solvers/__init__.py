@@ -32,9 +32,8 @@ def solve(model: LinearModel, solver: str = "highs", options: SolveOptions | Non
           start: tuple | None = None) -> Solution:
     """Solve a :class:`LinearModel` with the named back end (capabilities checked first)."""
     mod = backend(solver)
-    if not hasattr(mod, "solve") or solver == "ipopt":
-        check_capabilities(solver, mod.CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
-                           nonlinear=False, target=model.name)
+    check_capabilities(solver, mod.CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
+                       nonlinear=False, target=model.name)
     return mod.solve(model, options, start)
 
 

@@ -20,11 +20,12 @@ from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabi
 NAME = "highs"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
 _banner_done = False
+_scheduler_threads: int | None = None
 
 
 def new_highs(options: SolveOptions | None = None):
     """A silent ``highspy.Highs`` object with the options set."""
-    global _banner_done
+    global _banner_done, _scheduler_threads
     import highspy
 
     if not _banner_done:
@@ -40,6 +41,10 @@ def new_highs(options: SolveOptions | None = None):
     if opts.mip_gap is not None:
         h.setOptionValue("mip_rel_gap", float(opts.mip_gap))
     if opts.threads is not None:
+        if opts.threads != _scheduler_threads:
+            # the thread pool is global and fixed at the first run: a different count makes run() fail
+            highspy.Highs.resetGlobalScheduler(True)
+        _scheduler_threads = int(opts.threads)
         h.setOptionValue("threads", int(opts.threads))
     return h
 

@@ -18,8 +18,17 @@ NAME = "scip"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=True, nonlinear=False)
 
 
-def to_scip(model: LinearModel, options: SolveOptions | None = None):
-    """A ``pyscipopt.Model`` of ``model`` and its variables in column order."""
+def file_name(name: str) -> str:
+    """A name the LP file format accepts: ``[ ]`` open quadratic sections and ``+ -`` are operators
+    there, so ``t0.f[x].max+[2].d`` is written ``t0.f(x).maxp(2).d``."""
+    return name.translate(_FILE_CHARS)
+
+
+_FILE_CHARS = str.maketrans({"[": "(", "]": ")", "+": "p", "-": "m"})
+
+
+def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
+    """A ``pyscipopt.Model`` of ``model`` and its variables in column order (``names`` maps names)."""
     import pyscipopt as ps
 
     opts = options or SolveOptions()
@@ -35,7 +44,7 @@ def to_scip(model: LinearModel, options: SolveOptions | None = None):
     def fin(v: float) -> float | None:
         return None if abs(v) == INF else v
 
-    xs = [s.addVar(name=n, vtype="I" if i else "C", lb=fin(lo), ub=fin(hi), obj=c)
+    xs = [s.addVar(name=names(n), vtype="I" if i else "C", lb=fin(lo), ub=fin(hi), obj=c)
           for n, lo, hi, i, c in zip(model.col_names, model.lb, model.ub, model.is_int, model.cost, strict=True)]
     A = model.matrix()
     for r in range(model.num_rows):
@@ -43,11 +52,11 @@ def to_scip(model: LinearModel, options: SolveOptions | None = None):
         sl = slice(A.indptr[r], A.indptr[r + 1])
         expr = ps.quicksum(float(a) * xs[j] for j, a in zip(A.indices[sl], A.data[sl], strict=True))
         cons = expr <= (hi if hi != INF else big)
-        s.addCons(lo <= cons if lo != -INF else cons, name=model.row_names[r])
+        s.addCons(lo <= cons if lo != -INF else cons, name=names(model.row_names[r]))
     for q in model.quad_rows:
         expr = ps.quicksum(float(c) * xs[i] * xs[j] for i, j, c in zip(q.q_row, q.q_col, q.q_val, strict=True))
         expr += ps.quicksum(float(c) * xs[j] for j, c in zip(q.lin_idx, q.lin_val, strict=True))
-        s.addCons(expr <= q.rhs, name=q.name)
+        s.addCons(expr <= q.rhs, name=names(q.name))
     if model.offset:
         s.addObjoffset(model.offset)
     return s, xs
@@ -87,6 +96,7 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
 
 
 def write(model: LinearModel, path: str) -> None:
-    """Write ``model`` (quadratic rows included) as ``.mps`` or ``.lp`` through SCIP."""
-    s, _ = to_scip(model)
+    """Write ``model`` (quadratic rows included) as ``.mps`` or ``.lp`` through SCIP; brackets in
+    names become parentheses (:func:`file_name`)."""
+    s, _ = to_scip(model, names=file_name)
     s.writeProblem(str(path), trans=False, verbose=False)

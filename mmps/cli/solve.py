@@ -1,0 +1,128 @@
+"""``mmps solve SPEC``: solve one MPC problem of a spec and print the plan.
+
+Prints the input sequence, the objective, the status, the active modes per step and the time; with
+``--json`` one JSON object. Exit 0 with a solution, 1 without one (infeasible, limit, error), 2 on a
+bad spec or option.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from mmps.cli.compile import add_selection_args, build
+from mmps.errors import MmpsError, SolverError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("solve", help="solve one MPC problem of a spec and print the plan",
+                              description="Compile and solve the MPC problem at the spec's initial state "
+                                          "(or --x0) and print the input sequence, objective, status, active modes.")
+    add_selection_args(p)
+    p.add_argument("--solver", choices=["highs", "scip", "ipopt"], default=None,
+                   help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
+    p.add_argument("--x0", nargs="+", default=None, metavar="V",
+                   help="initial state: one number per state in order, or NAME=VALUE pairs")
+    p.add_argument("--time-limit", type=float, default=None, help="seconds")
+    p.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap")
+    p.add_argument("--threads", type=int, default=None)
+    p.set_defaults(run=run)
+
+
+def parse_x0(tokens: list[str] | None, names: list[str]):
+    if tokens is None:
+        return None
+    values: dict[str, float] = {}
+    plain: list[float] = []
+    for t in tokens:
+        key, sep, val = t.partition("=")
+        try:
+            if sep:
+                if key not in names:
+                    raise MmpsError(f"--x0: unknown state {key!r}; the states are {names}")
+                values[key] = float(val)
+            else:
+                plain.append(float(t))
+        except ValueError:
+            raise MmpsError(f"--x0: {t!r} is not a number or NAME=NUMBER") from None
+    if plain and values:
+        raise MmpsError("--x0: give either one number per state or NAME=VALUE pairs, not both")
+    if plain:
+        if len(plain) != len(names):
+            raise MmpsError(f"--x0: expected {len(names)} numbers (states {names}), got {len(plain)}")
+        return np.array(plain)
+    missing = [n for n in names if n not in values]
+    if missing:
+        raise MmpsError(f"--x0: missing states {missing}")
+    return np.array([values[n] for n in names])
+
+
+def run(args: argparse.Namespace) -> int:
+    from mmps.encode.compile import initial_state, reference_window
+    from mmps.solvers import SolveOptions, backend, check_capabilities
+    from mmps.solvers._quiet import silence_stdout
+    from mmps.spec import load
+
+    with silence_stdout():
+        names = load(args.spec).state_names
+        x0 = parse_x0(args.x0, names)
+        options = SolveOptions(time_limit=args.time_limit, mip_gap=args.mip_gap, threads=args.threads)
+        problem, compiled, sel, horizon = build(args, x0)
+        default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
+        solver = args.solver or sel.solver or default
+        mod = backend(solver)
+        if sel.target == "nlp":
+            check_capabilities(solver, mod.CAPABILITIES, integer=False, quadratic=False, nonlinear=True,
+                               target="nlp")
+            x0v = x0 if x0 is not None else initial_state(problem)
+            if x0v is None:
+                raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")
+            xref = reference_window(problem, horizon)
+            if xref is None:
+                xref = np.tile(x0v, (horizon, 1))
+            sol = compiled.solve(x0v, xref)
+            X = compiled.states_of(sol.x, x0v) if sol.x is not None else None
+            U = compiled.inputs_of(sol.x) if sol.x is not None else None
+            modes = None
+        else:
+            model = compiled.model
+            check_capabilities(solver, mod.CAPABILITIES, integer=model.num_integers > 0,
+                               quadratic=model.is_quadratic, nonlinear=False, target=sel.target)
+            if solver == "ipopt":
+                raise SolverError("internal: ipopt cannot take a MIP")
+            sol = mod.solve(model, options)
+            X = compiled.states_of(sol.x) if sol.x is not None else None
+            U = compiled.inputs_of(sol.x) if sol.x is not None else None
+            modes = compiled.active_modes(sol.x) if sol.x is not None else None
+    out = {"spec": problem.name, "target": sel.target, "solver": solver, "controller": sel.controller,
+           "model": sel.model.name, "horizon": horizon, "status": sol.status,
+           "objective": None if not np.isfinite(sol.objective) else sol.objective,
+           "gap": None if not np.isfinite(sol.gap) else sol.gap, "time": sol.time, "nodes": sol.nodes,
+           "inputs": None if U is None else U.tolist(), "states": None if X is None else X.tolist(),
+           "input_names": problem.input_names, "state_names": problem.state_names,
+           "active_modes": None if modes is None else [{k: list(v) if isinstance(v, tuple) else v
+                                                        for k, v in step.items()} for step in modes],
+           "message": sol.message}
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(format_result(out))
+    return 0 if sol.has_solution else 1
+
+
+def format_result(out: dict) -> str:
+    lines = [f"{out['spec']}: {out['target']} with {out['solver']}, horizon {out['horizon']}: {out['status']}"
+             f" ({out['message']}) in {out['time']:.3f} s"]
+    if out["objective"] is not None:
+        gap = f", gap {out['gap']:.2g}" if out["gap"] is not None else ""
+        lines.append(f"  objective {out['objective']:.6g}{gap}, nodes {out['nodes']}")
+    if out["inputs"] is not None:
+        lines.append(f"  k  {'  '.join(f'{n:>10}' for n in out['input_names'])}  | modes")
+        for k, u in enumerate(out["inputs"]):
+            modes = ""
+            if out["active_modes"] is not None:
+                modes = " ".join(f"{n}={v}" for n, v in out["active_modes"][k].items())
+            lines.append(f"  {k:<2} {'  '.join(f'{v:10.4g}' for v in u)}  | {modes}")
+    return "\n".join(lines)
