@@ -37,3 +37,14 @@ def test_spec_hash_follows_spec_referenced_files_and_maneuvers(tmp_path):
     assert h2 != h1
     spec.write_text(spec.read_text() + "# comment\n")
     assert spec_hash(spec) != h2
+
+
+def test_run_key_uses_the_spec_hash_not_its_path():
+    from mmps.bench.scenarios import RunConfig
+    from mmps.bench.store import run_key
+
+    a = RunConfig("ideal", "/a/vehicle.yaml", "T-BMP", 1, 10)
+    b = RunConfig("ideal", "/b/vehicle.yaml", "T-BMP", 1, 10)
+    assert run_key(a, "v", "h") == run_key(b, "v", "h")
+    assert len({run_key(a, "v", "h"), run_key(a, "v2", "h"), run_key(a, "v", "h2"),
+                run_key(RunConfig("ideal", "/a/vehicle.yaml", "T-BMP", 1, 15), "v", "h")}) == 4

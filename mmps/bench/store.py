@@ -40,8 +40,11 @@ CREATE INDEX IF NOT EXISTS runs_scenario ON runs (scenario, controller, maneuver
 
 
 def run_key(config: RunConfig, code_version: str, spec_hash: str) -> str:
-    """24 hex digits of ``sha256(canonical config | code version | spec hash)``."""
-    text = f"{config.canonical()}|{code_version}|{spec_hash}"
+    """24 hex digits of ``sha256(canonical config | code version | spec hash)``; the spec enters by its
+    hash, not its path, so a moved checkout still finds its stored runs."""
+    d = config.to_dict()
+    d.pop("spec")
+    text = f"{json.dumps(d, sort_keys=True, separators=(',', ':'))}|{code_version}|{spec_hash}"
     return hashlib.sha256(text.encode()).hexdigest()[:24]
 
 
