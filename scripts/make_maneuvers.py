@@ -63,14 +63,20 @@ def loss(system: System, m) -> float:
     return err
 
 
-def tune(system: System, number: int) -> None:
+def tune(system: System, number: int, start: dict[str, float] | None = None) -> None:
     from scipy.optimize import minimize
 
     m = MANEUVERS[number]
     names = TUNABLE[number]
+    if start:
+        unknown = sorted(set(start) - set(names))
+        if unknown:
+            raise SystemExit(f"--start: maneuver {number} tunes {names}, not {unknown}")
+        m = _with(m, list(start), list(start.values()))
     x0 = np.array([m.vx0 if n == "vx0" else m.p[n] for n in names])
-    scale = np.where(np.abs(x0) > 0, np.abs(x0), 1.0)
-    res = minimize(lambda s: loss(system, _with(m, names, s * scale)), np.ones_like(x0), method="Nelder-Mead",
+    typical = {"F": 1000.0, "d": 0.01, "A": 0.01, "t": 0.2, "T": 0.2, "v": 1.0}  # by the name's first letter
+    scale = np.maximum(np.abs(x0), [typical[n[0]] for n in names])
+    res = minimize(lambda s: loss(system, _with(m, names, s * scale)), x0 / scale, method="Nelder-Mead",
                    options={"maxfev": 400, "xatol": 1e-3, "fatol": 1e-5})
     best = _with(m, names, res.x * scale)
     print(f"maneuver {number}: loss {loss(system, m):.4g} -> {res.fun:.4g}")
@@ -93,10 +99,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--spec", default="specs/vehicle.yaml")
     ap.add_argument("--out", default=None, help="directory of the CSVs (default: maneuvers/ next to the spec)")
     ap.add_argument("--tune", type=int, choices=sorted(MANEUVERS), help="search the profile numbers of one maneuver")
+    ap.add_argument("--start", nargs="*", default=[], metavar="NAME=VALUE", help="start the search here (with --tune)")
     args = ap.parse_args(argv)
     system = System.from_problem(_load_without_reference(args.spec))
     if args.tune:
-        tune(system, args.tune)
+        tune(system, args.tune, {k: float(v) for k, v in (s.split("=", 1) for s in args.start)})
         return 0
     out = Path(args.out) if args.out else Path(args.spec).parent / "maneuvers"
     out.mkdir(parents=True, exist_ok=True)

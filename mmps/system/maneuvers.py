@@ -77,8 +77,8 @@ class Maneuver:
 
 #: The designed profiles (numbers chosen by hand and a small offline search to land near Table II).
 MANEUVERS: dict[int, Maneuver] = {
-    1: Maneuver(1, "safe lane change", 130, (0.0, 0.5), (0.0, 0.4), (0.0, 0.7), "lane", 36.16, False,
-                {"A": 0.0243, "t0": 0.0, "T": 2.0, "Fb": -5000.0, "tb": 0.79, "Fr": 3200.0}),
+    1: Maneuver(1, "safe lane change", 130, (0.0, 0.5), (0.0, 0.4), (0.0, 0.7), "lane", 38.77, False,
+                {"A": 0.0236, "t0": 0.0, "T": 2.0, "Fb": -5000.0, "tb": 0.1, "Fr": -400.0}),
     2: Maneuver(2, "aggressive lane change", 128, (0.0, 0.6), (0.0, 0.9), (0.0, 0.9), "lane", 35.0, False,
                 {"A": 0.0487, "t0": 0.0, "T": 2.0, "Fb": -4770.0, "tb": 0.5, "Fr": 5000.0}),
     3: Maneuver(3, "drift cornering", 73, (0.2, 0.8), (0.0, 0.9), (0.0, 1.0), "drift", 17.99, False,
@@ -86,8 +86,8 @@ MANEUVERS: dict[int, Maneuver] = {
                  "Fb": 0.0, "Fr0": 5000.0, "Fr1": 5000.0}),
     4: Maneuver(4, "high-speed cornering", 154, (0.3, 0.7), (0.3, 1.1), (0.4, 0.9), "corner", 43.56, True,
                 {"d0": 0.0152, "d1": 0.0798, "t0": 0.3, "t1": 1.3, "Fb": -2344.0, "Fr0": 0.0, "Fr1": 0.0}),
-    5: Maneuver(5, "low-speed cornering", 75, (0.2, 0.8), (0.2, 0.8), (0.0, 1.0), "corner", 20.99, True,
-                {"d0": 0.0167, "d1": 0.1087, "t0": 0.3, "t1": 1.3, "Fb": 0.0, "Fr0": 0.0, "Fr1": 0.0}),
+    5: Maneuver(5, "low-speed cornering", 75, (0.2, 0.8), (0.2, 0.8), (0.0, 1.0), "corner", 18.80, True,
+                {"d0": 0.0116, "d1": 0.0733, "t0": 0.3, "t1": 1.3, "Fb": 0.0, "Fr0": 3835.0, "Fr1": 5000.0}),
 }
 
 
