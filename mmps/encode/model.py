@@ -54,6 +54,7 @@ class LinearModel:
     row_hi: list[float] = field(default_factory=list)
     quad_rows: list[QuadRow] = field(default_factory=list)
     _coef: list[dict[int, float]] = field(default_factory=list)
+    _csr: sp.csr_matrix | None = field(default=None, repr=False)
 
     # --- building --------------------------------------------------------------------------------
     def add_var(self, name: str, lb: float = -INF, ub: float = INF, *, integer: bool = False,
@@ -75,6 +76,7 @@ class LinearModel:
         self.row_lo.append(float(lo))
         self.row_hi.append(float(hi))
         self._coef.append({int(j): float(a) for j, a in coefs.items() if a != 0.0})
+        self._csr = None
         return len(self.row_names) - 1
 
     def add_quad_row(self, row: QuadRow) -> int:
@@ -83,7 +85,16 @@ class LinearModel:
 
     # --- parameter updates (no rebuild) ----------------------------------------------------------
     def set_coef(self, row: int, col: int, value: float) -> None:
+        """Change one coefficient; the cached sparse matrix is updated in place when the entry exists."""
         self._coef[row][col] = float(value)
+        A = self._csr
+        if A is not None:
+            lo, hi = A.indptr[row], A.indptr[row + 1]
+            pos = lo + int(np.searchsorted(A.indices[lo:hi], col))
+            if pos < hi and A.indices[pos] == col:
+                A.data[pos] = float(value)
+            else:
+                self._csr = None
 
     def coef(self, row: int, col: int) -> float:
         return self._coef[row].get(col, 0.0)
@@ -114,7 +125,10 @@ class LinearModel:
         }
 
     def matrix(self) -> sp.csr_matrix:
-        """The constraint matrix ``A`` (rows in order, columns sorted within a row)."""
+        """The constraint matrix ``A`` (rows in order, columns sorted within a row); cached, so treat it as
+        read-only (change coefficients with :meth:`set_coef`)."""
+        if self._csr is not None and self._csr.shape == (self.num_rows, self.num_cols):
+            return self._csr
         indptr = [0]
         indices: list[int] = []
         data: list[float] = []
@@ -123,8 +137,9 @@ class LinearModel:
                 indices.append(j)
                 data.append(coefs[j])
             indptr.append(len(indices))
-        return sp.csr_matrix((np.array(data, float), np.array(indices, np.int32), np.array(indptr, np.int32)),
-                             shape=(self.num_rows, self.num_cols))
+        self._csr = sp.csr_matrix((np.array(data, float), np.array(indices, np.int32), np.array(indptr, np.int32)),
+                                  shape=(self.num_rows, self.num_cols))
+        return self._csr
 
     def row_activity(self, v: np.ndarray) -> np.ndarray:
         return self.matrix() @ np.asarray(v, float)

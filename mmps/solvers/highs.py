@@ -49,8 +49,9 @@ def new_highs(options: SolveOptions | None = None):
     return h
 
 
-def pass_model(h, model: LinearModel) -> None:
-    """Load ``model`` into the ``Highs`` object ``h`` (rowwise sparse matrix, integrality)."""
+def pass_model(h, model: LinearModel, names: bool = False) -> None:
+    """Load ``model`` into the ``Highs`` object ``h`` (rowwise sparse matrix, integrality; the column and
+    row names only with ``names``, as they cost more than the rest for a one-shot solve)."""
     import highspy
 
     check_capabilities(NAME, CAPABILITIES, integer=False, quadratic=model.is_quadratic, nonlinear=False)
@@ -68,8 +69,9 @@ def pass_model(h, model: LinearModel) -> None:
     if model.num_integers:
         kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
         lp.integrality_ = [kint if i else kcont for i in model.is_int]
-    lp.col_names_ = list(model.col_names)
-    lp.row_names_ = list(model.row_names)
+    if names:
+        lp.col_names_ = list(model.col_names)
+        lp.row_names_ = list(model.row_names)
     status = h.passModel(lp)
     if status == highspy.HighsStatus.kError:
         raise RuntimeError(f"internal: HiGHS rejected the model {model.name!r}")
@@ -133,5 +135,5 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
 def write(model: LinearModel, path: str) -> None:
     """Write ``model`` as ``.mps`` or ``.lp`` (by the extension) through HiGHS."""
     h = new_highs()
-    pass_model(h, model)
+    pass_model(h, model, names=True)
     h.writeModel(str(path))
