@@ -1,0 +1,216 @@
+"""A real-time hybrid MPC controller: the paper's MILP, built once, made fast per control step.
+
+Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same optimum):
+
+1. ``x(0)`` and the reference window as bounds (as the base class), written into flat arrays
+   (:class:`~mmps.encode.arrays.ArrayModel`) instead of rebuilding the sparse matrix;
+2. ``tighten``: reachable boxes of ``x(1..Np)`` propagated from the measured state
+   (:class:`~mmps.encode.tighten.MpcTightener`): per-step pairwise big-M, dominated modes fixed off,
+   state bounds; every change valid, so the optimum is unchanged;
+3. ``incumbent="lp"``: a first incumbent from the LP with the modes fixed, first the shifted
+   previous plan's modes, else the modes of a rollout of the MMPS model from ``x(0)`` with the
+   shifted inputs; the LP's solution is a feasible MILP point and goes in as a full MIP start;
+4. ``budget``: a per-step wall-time budget (s; default off, 0.05 in real-time mode) for the whole
+   step; the solver gets what is left, and when it runs out the best incumbent is applied.
+
+``encoding="log"`` builds the model with the logarithmic mode encoding
+(:mod:`mmps.encode.logenc`). Back ends: ``highs`` (a fresh ``Highs`` per step, DESIGN section 5),
+``gurobi`` (persistent model, if importable and licensed), ``scip`` (rebuilt per step).
+``info`` of each step has ``milp_time``, ``lp_time``, ``model_time``, ``nodes``, ``incumbent``
+(where the start came from), ``first_incumbent`` (LP objective) and the tightening statistics.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from mmps.errors import MmpsError
+from mmps.mpc.hybrid import HybridController
+from mmps.mpc.result import StepResult
+from mmps.solvers.base import Solution, SolveOptions
+
+#: the physical limit of one control sampling time (s)
+DEFAULT_BUDGET = 0.05
+#: the smallest time limit handed to a solver (s)
+MIN_SOLVER_TIME = 1e-3
+
+
+class RealtimeController(HybridController):
+    """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim."""
+
+    def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
+                 mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
+                 fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
+                 threads: int | None = 1, highs_options: dict[str, Any] | None = None):
+        from mmps.encode.arrays import ArrayModel
+        from mmps.encode.tighten import MpcTightener
+
+        if tighten not in ("none", "interval", "lp"):
+            raise MmpsError(f"tighten must be 'none', 'interval' or 'lp', got {tighten!r}")
+        if incumbent not in ("none", "lp"):
+            raise MmpsError(f"incumbent must be 'none' or 'lp', got {incumbent!r}")
+        if encoding not in ("onehot", "log"):
+            raise MmpsError(f"encoding must be 'onehot' or 'log', got {encoding!r}")
+        if budget is not None and not budget > 0:
+            raise MmpsError(f"the time budget must be positive seconds, got {budget}")
+        solver = solver or "highs"
+        if solver not in ("highs", "scip", "gurobi"):
+            raise MmpsError(f"unknown solver {solver!r} for the real-time controller; expected highs, scip or gurobi")
+        base_solver = "scip" if solver == "scip" else "highs"
+        if encoding == "log":
+            from mmps.encode.logenc import log_encoding
+
+            with log_encoding():
+                super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
+                                 start=start if start != "none" else "none", threads=threads)
+        else:
+            super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
+                             start=start, threads=threads)
+        self.solver = solver
+        self.budget = budget
+        self.encoding = encoding
+        self.incumbent = incumbent
+        self.arrays = ArrayModel(self.mpc.model)
+        self.tightener = None if tighten == "none" else MpcTightener(self.mpc, self.arrays, tighten, fix_modes)
+        self.highs_options = dict(highs_options or {})
+        self.int_cols = self.mpc.integer_cols
+        self.functions = [self.mpc.hybrid_model.outputs[v.name] for v in self.mpc.states]
+        full = self.mpc.space
+        self.f_index = [np.array([full.names.index(n) for n in f.space.names]) for f in self.functions]
+        self._gurobi = None
+        if solver == "gurobi":
+            from mmps.solvers.gurobi import GurobiPersistent
+
+            self._gurobi = GurobiPersistent(self.arrays, threads=threads)
+
+    # --- one step --------------------------------------------------------------------------------
+    def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm) -> StepResult:
+        t0 = time.perf_counter()
+        upd = self.mpc.set_initial_state(x0)
+        upd.extend(self.mpc.set_reference(ref_window))
+        self.arrays.apply(upd)
+        info: dict[str, Any] = {"solver": self.solver, "updates": len(upd)}
+        if self.tightener is not None:
+            info.update(self.tightener.update(x0))
+        lp_time = 0.0
+        start_vec, info["incumbent"] = None, "none"
+        if self.incumbent == "lp":
+            start_vec, lp_time, info["incumbent"] = self._lp_incumbent(x0)
+            if start_vec is not None:
+                info["first_incumbent"] = self.arrays.objective(start_vec)
+        start = None
+        if start_vec is not None:
+            start = (np.arange(start_vec.size, dtype=np.int32), start_vec)
+        elif self.start != "none" and self.last_vector is not None:
+            v = self.mpc.shifted_start(self.last_vector)
+            idx = self.int_cols if self.start == "binaries" else np.arange(v.size, dtype=np.int32)
+            start = (idx, np.round(v[idx]) if self.start == "binaries" else v[idx])
+            info["incumbent"] = "shifted " + self.start
+        limit = self.options.time_limit
+        if self.budget is not None:
+            limit = max(self.budget - (time.perf_counter() - t0), MIN_SOLVER_TIME)
+        sol = self._solve_milp(limit, start)
+        if not sol.has_solution and start_vec is not None:  # budget ran out before the solver kept the start
+            sol = Solution("time_limit_feasible", x=start_vec, objective=self.arrays.objective(start_vec),
+                           gap=float("inf"), time=sol.time, nodes=sol.nodes, solver=sol.solver, message=sol.message)
+        elapsed = time.perf_counter() - t0
+        info.update(milp_time=sol.time, lp_time=lp_time, nodes=sol.nodes, solver_time=sol.time + lp_time,
+                    model_time=elapsed - sol.time - lp_time)
+        if not sol.has_solution:
+            return StepResult(np.empty((0, 0)), np.empty((0, 0)), sol.status, gap=sol.gap,
+                              solve_time=sol.time + lp_time, message=sol.message, info=info)
+        v = np.asarray(sol.x, float)
+        self.last_vector = v
+        modes = self.mpc.active_modes(v)
+        return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
+                          gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
+                          solve_time=sol.time + lp_time, message=sol.message, info=info)
+
+    # --- first incumbent -------------------------------------------------------------------------
+    def _lp_incumbent(self, x0) -> tuple[np.ndarray | None, float, str]:
+        """The LP with the binaries fixed: the shifted plan's modes, else a rollout's modes."""
+        spent = 0.0
+        tries = []
+        if self.last_vector is not None:
+            tries.append(("shifted modes", np.round(self.mpc.shifted_start(self.last_vector, x0)[self.int_cols])))
+        tries.append(("rollout modes", self.rollout_binaries(x0)))
+        for what, bins in tries:
+            x, t = self.solve_fixed_lp(bins)
+            spent += t
+            if x is not None:
+                return x, spent, what
+        return None, spent, "none"
+
+    def solve_fixed_lp(self, binaries) -> tuple[np.ndarray | None, float]:
+        """Solve the LP with ``v[integer_cols] = binaries``; ``(solution or None, solver seconds)``."""
+        from mmps.solvers.highs import new_highs
+
+        lo, hi = self.arrays.lb[self.int_cols], self.arrays.ub[self.int_cols]
+        if np.any(binaries < lo - 0.5) or np.any(binaries > hi + 0.5):
+            return None, 0.0  # a mode fixed off by the tightening
+        h = new_highs(SolveOptions(threads=self.options.threads))
+        h.passModel(self.arrays.highs_lp(integer=False, fixed=(self.int_cols, binaries)))
+        t0 = time.perf_counter()
+        h.run()
+        t = time.perf_counter() - t0
+        import highspy
+
+        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+            return None, t
+        x = np.array(h.getSolution().col_value, float)
+        x[self.int_cols] = binaries
+        return x, t
+
+    def rollout_binaries(self, x0) -> np.ndarray:
+        """The binaries of the modes active along ``x(k+1) = f(x(k), u(k))`` from ``x0`` with the
+        shifted previous inputs (the held default at the first step), states clipped to their box."""
+        mpc = self.mpc
+        nx = mpc.nx
+        if self.last_vector is not None:
+            U = mpc.inputs_of(mpc.shifted_start(self.last_vector, x0))
+        else:
+            U = np.tile(self.u_hold, (mpc.horizon, 1))
+        lo, hi = mpc.declared_lo, mpc.declared_hi
+        U = np.clip(U, lo[nx:], hi[nx:])
+        v = np.zeros(mpc.model.num_cols)
+        x = np.asarray(x0, float)
+        for k in range(mpc.horizon):
+            z = np.concatenate([x, U[k]])
+            for enc in mpc.encodings[k].values():
+                zs = z[np.asarray(enc.z_index)][None]
+                for side in (enc.plus, enc.minus):
+                    set_mode(side, v, int(side.modes.active(zs)[0]))
+            x = np.clip([float(f.evaluate(z[idx][None])[0]) for f, idx in zip(self.functions, self.f_index,
+                                                                                strict=True)], lo[:nx], hi[:nx])
+        return v[self.int_cols]
+
+    # --- back ends -------------------------------------------------------------------------------
+    def _solve_milp(self, limit: float | None, start) -> Solution:
+        opts = SolveOptions(time_limit=limit, mip_gap=self.options.mip_gap, threads=self.options.threads)
+        if self.solver == "gurobi":
+            return self._gurobi.solve(opts, start)
+        if self.solver == "scip":
+            from mmps.solvers.scip_arrays import solve_arrays
+
+            return solve_arrays(self.arrays, opts, start)
+        from mmps.solvers.highs import new_highs, set_start, solve_loaded
+
+        h = new_highs(opts)
+        for key, value in self.highs_options.items():
+            h.setOptionValue(key, value)
+        h.passModel(self.arrays.highs_lp())
+        if start is not None:
+            set_start(h, *start)
+        return solve_loaded(h, True)
+
+
+def set_mode(enc, v: np.ndarray, i: int) -> None:
+    """Write the binaries of mode ``i`` of a max encoding (one-hot or logarithmic) into ``v``."""
+    if hasattr(enc, "codes"):
+        v[enc.bits] = enc.codes[i]
+    else:
+        v[enc.d] = 0.0
+        v[enc.d[i]] = 1.0
