@@ -130,3 +130,9 @@ def test_mip_start_is_accepted_by_both_back_ends():
     for mod in (highs, scip):
         sol = mod.solve(model, start=(np.array([0, 1, 2], np.int32), np.array([1.0, 0.0, 1.0])))
         assert sol.status == "optimal" and sol.objective == pytest.approx(-9.0)
+
+
+def test_highs_thread_counts_can_change_within_a_process():
+    """HiGHS fixes its global thread pool at the first run; a later different count must still solve."""
+    for threads in (None, 1, 1, 2, None, 1):
+        assert highs.solve(_knapsack(), SolveOptions(threads=threads)).status == "optimal"

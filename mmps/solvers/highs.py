@@ -44,7 +44,7 @@ def new_highs(options: SolveOptions | None = None):
         if opts.threads != _scheduler_threads:
             # the thread pool is global and fixed at the first run: a different count makes run() fail
             highspy.Highs.resetGlobalScheduler(True)
-        _scheduler_threads = int(opts.threads)
+            _scheduler_threads = None
         h.setOptionValue("threads", int(opts.threads))
     return h
 
@@ -98,9 +98,12 @@ def solve_loaded(h, is_mip: bool = True) -> Solution:
     """``run()`` the loaded model and translate the result."""
     import highspy
 
+    global _scheduler_threads
     t0 = time.perf_counter()
     h.run()
     elapsed = time.perf_counter() - t0
+    if _scheduler_threads is None:  # the first run since a reset fixes the pool size (0: HiGHS's default)
+        _scheduler_threads = int(h.getOptionValue("threads")[1])
     ms = h.getModelStatus()
     info = h.getInfo()
     feasible = info.primal_solution_status == 2  # kSolutionStatusFeasible
