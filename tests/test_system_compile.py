@@ -130,3 +130,15 @@ def test_numpy_blocks_give_the_same_values_as_one_block():
     z = -P[:, 0] * 0.025
     s4 = (1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24) ** 4
     np.testing.assert_allclose(blocks[0][:, 0], U[:, 0] / P[:, 0] + (X[:, 0] - U[:, 0] / P[:, 0]) * s4, rtol=1e-12)
+
+
+def test_constraints_and_outputs_may_use_outputs():
+    spec = CONTINUOUS.replace('outputs: {twice: "2*x"}', 'outputs: {twice: "2*x", four: "2*twice"}').replace(
+        'constraints: {c: {expr: "x**2 + u", lo: -1, hi: 1}}', 'constraints: {c: {expr: "four + u", lo: -1, hi: 1}}')
+    s = System.from_problem(loads(spec))
+    X, U = np.array([[1.5]]), np.array([[0.5]])
+    np.testing.assert_allclose(s.constraints_np(X, U), [[6.5]])
+    np.testing.assert_allclose(s.constraints(X[0], U[0]), [6.5])
+    np.testing.assert_allclose(s.outputs_np(X, U), [[3.0, 6.0]])
+    with pytest.raises(MmpsError, match=r"unknown name\(s\) \['nope'\]"):
+        s.eval_np(["four", "nope"], X, U)

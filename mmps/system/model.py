@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from mmps.errors import SpecError
-from mmps.expr import NUMPY, Expr, casadi_backend, evaluate, free_names
+from mmps.errors import MmpsError, SpecError
+from mmps.expr import NUMPY, Expr, Sym, casadi_backend, evaluate, free_names
 from mmps.spec.problem import Problem
 
 
@@ -152,9 +152,16 @@ class System:
             env[name] = U[..., i]
         for i, name in enumerate(self.param_names):
             env[name] = p[..., i]
-        for name in _closure(exprs, self.definitions):
-            env[name] = evaluate(self.definitions[name], env, NUMPY)
+        scope = self.scope
+        for name in _closure(exprs, scope):
+            env[name] = evaluate(scope[name], env, NUMPY)
         return env
+
+    @property
+    def scope(self) -> dict[str, Expr]:
+        """Named intermediate expressions in evaluation order: the definitions, then the outputs
+        (constraints and later outputs may refer to outputs)."""
+        return {**self.definitions, **dict(zip(self.output_names, self.output_exprs, strict=True))}
 
     def _chunked(self, fn, X, U, p) -> np.ndarray:
         """Apply ``fn(X, U, p)`` in blocks of :attr:`chunk` rows (bounded memory, better cache use)."""
@@ -206,10 +213,12 @@ class System:
 
     def eval_np(self, names: list[str], X: np.ndarray, U: np.ndarray, p: np.ndarray | None = None) -> np.ndarray:
         """Any named quantities (definitions, outputs, constraints, states, inputs) on arrays, ``(N, len(names))``."""
-        table = {**dict(zip(self.output_names, self.output_exprs, strict=True)),
-                 **dict(zip(self.constraint_names, self.constraint_exprs, strict=True))}
-        from mmps.expr import Sym
-
+        table = dict(zip(self.constraint_names, self.constraint_exprs, strict=True))
+        known = set(self.scope) | set(table) | set(self.state_names) | set(self.input_names) | set(self.param_names)
+        unknown = [n for n in names if n not in known]
+        if unknown:
+            raise MmpsError(f"eval_np: unknown name(s) {unknown}; known: definitions, outputs, constraints, "
+                            "states, inputs and parameters of the spec")
         exprs = [table.get(n, Sym(n)) for n in names]
         return self._eval_np(exprs, X, U, p)
 
@@ -228,7 +237,7 @@ class System:
         for i, name in enumerate(self.param_names):
             env[name] = p[i]
         backend = casadi_backend()
-        for name, expr in self.definitions.items():
+        for name, expr in self.scope.items():
             env[name] = evaluate(expr, env, backend)
 
         def vec(exprs: list[Expr]):
