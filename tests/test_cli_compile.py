@@ -150,3 +150,17 @@ def test_the_scalar_example_compiles_and_solves(capsys):
     assert d["binaries"] == d["binaries_expected"]
     s = _json(capsys, ["solve", str(SCALAR), "--json"])
     assert s["status"] == "optimal"
+
+
+@pytest.mark.skipif(not SCALAR.exists(), reason="example not present")
+def test_a_nonlinear_controller_compiles_to_nlp_and_matches_the_exact_milp(capsys):
+    """The scalar example's nonlinear model is MMPS and its constraint set is empty for NL-1; the exact
+    hybrid MILP with the (inactive here) diamond constraint reaches the same optimum."""
+    d = _json(capsys, ["compile", str(SCALAR), "--controller", "NL-1", "--json"])
+    assert d["target"] == "nlp" and d["model"] == "nonlinear" and d["binaries"] == 0
+    nl = _json(capsys, ["solve", str(SCALAR), "--controller", "NL-1", "--json"])
+    milp = _json(capsys, ["solve", str(SCALAR), "--controller", "exact-diamond", "--json"])
+    assert nl["status"] == "locally_optimal" and milp["status"] == "optimal"
+    assert nl["objective"] == pytest.approx(milp["objective"], abs=1e-5)
+    assert main(["compile", str(SCALAR), "--controller", "NL-1", "--target", "milp"]) == 2
+    assert "compiles only to --target nlp" in capsys.readouterr().err

@@ -83,15 +83,16 @@ def format_summary(info: dict) -> str:
     cons = ", ".join(info["hybrid_constraints"]) or "none"
     lines = [f"{info['spec']}: {info['target']} over horizon {info['horizon']}, model {info['model']}, "
              f"hybrid constraints {cons}" + (f" (controller {info['controller']})" if info["controller"] else "")]
-    modes = ", ".join(f"{s} {p}+{m}" for s, (p, m) in info["modes"].items())
-    lines.append(f"  modes per state: {modes}")
+    if info["modes"]:
+        lines.append("  modes per state: " + ", ".join(f"{s} {p}+{m}" for s, (p, m) in info["modes"].items()))
     if info.get("constraint_modes"):
         cm = info["constraint_modes"].items()
         lines.append("  constraint modes: " + ", ".join(f"{n} {p}+{m}" for n, (p, m) in cm))
     if info.get("ellipsoids"):
         lines.append("  ellipsoids: " + ", ".join(f"{n} {k}" for n, k in info["ellipsoids"].items()))
-    lines.append(f"  variables {info['variables']}, binaries {info['binaries']} (paper's formula: "
-                 f"{info['binaries_expected']}), constraints {info['constraints']}")
+    formula = f" (paper's formula: {info['binaries_expected']})" if info["target"] != "nlp" else ""
+    lines.append(f"  variables {info['variables']}, binaries {info['binaries']}{formula}, "
+                 f"constraints {info['constraints']}")
     if info.get("big_m"):
         bm, co = info["big_m"], info["coefficients"]
         lines.append(f"  big-M in [{bm['min']:.4g}, {bm['max']:.4g}], |matrix coefficients| in "

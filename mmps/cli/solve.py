@@ -61,7 +61,7 @@ def parse_x0(tokens: list[str] | None, names: list[str]):
 
 def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import initial_state, reference_window
-    from mmps.solvers import SolveOptions, backend, check_capabilities
+    from mmps.solvers import Solution, SolveOptions, backend, check_capabilities
     from mmps.solvers._quiet import silence_stdout
     from mmps.spec import load
 
@@ -82,9 +82,18 @@ def run(args: argparse.Namespace) -> int:
             xref = reference_window(problem, horizon)
             if xref is None:
                 xref = np.tile(x0v, (horizon, 1))
-            sol = compiled.solve(x0v, xref)
-            X = compiled.states_of(sol.x, x0v) if sol.x is not None else None
-            U = compiled.inputs_of(sol.x) if sol.x is not None else None
+            ctrl = compiled.info.get("controller")
+            if ctrl is not None:  # NL-1 / NL-5: the controller's own starts
+                step = ctrl.solve(0, x0v, xref, None)
+                ok = step.u_plan.size > 0
+                sol = Solution(status=step.status, x=np.zeros(0) if ok else None, objective=step.objective,
+                               time=step.solve_time, solver="ipopt", message=step.message)
+                X = np.vstack([x0v[None], step.x_plan]) if ok else None
+                U = step.u_plan if ok else None
+            else:
+                sol = compiled.solve(x0v, xref)
+                X = compiled.states_of(sol.x, x0v) if sol.x is not None else None
+                U = compiled.inputs_of(sol.x) if sol.x is not None else None
             modes = None
         else:
             model = compiled.model
@@ -97,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
             U = compiled.inputs_of(sol.x) if sol.x is not None else None
             modes = compiled.active_modes(sol.x) if sol.x is not None else None
     out = {"spec": problem.name, "target": sel.target, "solver": solver, "controller": sel.controller,
-           "model": sel.model.name, "horizon": horizon, "status": sol.status,
+           "model": "nonlinear" if sel.nonlinear else sel.model.name, "horizon": horizon, "status": sol.status,
            "objective": None if not np.isfinite(sol.objective) else sol.objective,
            "gap": None if not np.isfinite(sol.gap) else sol.gap, "time": sol.time, "nodes": sol.nodes,
            "inputs": None if U is None else U.tolist(), "states": None if X is None else X.tolist(),

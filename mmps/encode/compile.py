@@ -23,11 +23,17 @@ DEFAULT_TEMPERATURE = 1e-2
 
 @dataclass
 class Selection:
-    model: HybridModel
+    """What to compile: a hybrid ``model`` (``None`` for a nonlinear-model controller) and constraints."""
+
+    model: HybridModel | None
     constraints: list[HybridConstraint]
     target: str
     solver: str | None = None
     controller: str | None = None
+
+    @property
+    def nonlinear(self) -> bool:
+        return self.model is None
 
 
 def select(problem: Problem, target: str | None = None, controller: str | None = None) -> Selection:
@@ -37,8 +43,10 @@ def select(problem: Problem, target: str | None = None, controller: str | None =
             raise EncodeError(f"unknown controller {controller!r}; the spec declares {sorted(problem.controllers)}")
         c = problem.controllers[controller]
         if c.model == "nonlinear":
-            raise EncodeError(f"controller {controller!r} uses the nonlinear model; compile and solve it with "
-                              "the nonlinear-model controllers (mmps.mpc), not the hybrid compiler")
+            if (target or c.target) != "nlp":
+                raise EncodeError(f"controller {controller!r} uses the nonlinear model, which compiles only to "
+                                  "--target nlp")
+            return Selection(None, [], "nlp", c.solver, controller)
         if c.model not in problem.hybrid_models:
             raise EncodeError(f"controller {controller!r} names model {c.model!r}, which is not among the hybrid "
                               f"models {sorted(problem.hybrid_models)}")
@@ -93,7 +101,7 @@ def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None
                 controller: str | None = None, x0=None) -> tuple[MpcModel, Selection]:
     """The MILP / MIQCP MPC problem of the spec at step 0 (``x0`` overrides the spec's initial state)."""
     sel = select(problem, target, controller)
-    if sel.target not in ("milp", "miqcp"):
+    if sel.nonlinear or sel.target not in ("milp", "miqcp"):
         raise EncodeError(f"compile_mpc builds milp or miqcp, got {sel.target!r}")
     Np = _horizon(problem, horizon)
     tx, tu = _weights(problem)
@@ -111,6 +119,12 @@ def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | 
 
     sel = select(problem, "nlp", controller)
     Np = _horizon(problem, horizon)
+    if sel.nonlinear:  # the spec's nonlinear model: the NL controllers build it (mmps.mpc.nonlinear)
+        from mmps.mpc.nonlinear import NonlinearController
+
+        ctrl = NonlinearController(problem, problem.controllers[controller], Np, time_limit=time_limit)
+        ctrl.nlp.info["controller"] = ctrl
+        return ctrl.nlp, sel
     full, nx = problem.space, len(problem.states)
     F = smooth_model(sel.model, full, nx, temperature)
     G, glo, ghi = smooth_constraints(sel.constraints, full, nx, temperature)
@@ -127,8 +141,9 @@ def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | 
 def summary(problem: Problem, target: str, horizon: int, sel: Selection, compiled, file: str | None = None) -> dict:
     """The ``mmps compile --json`` object."""
     out: dict = {"spec": problem.name, "target": target, "horizon": horizon, "controller": sel.controller,
-                 "model": sel.model.name, "hybrid_constraints": [c.name for c in sel.constraints]}
-    out["modes"] = {s: list(pm) for s, pm in sel.model.modes.items()}
+                 "model": "nonlinear" if sel.nonlinear else sel.model.name,
+                 "hybrid_constraints": [c.name for c in sel.constraints]}
+    out["modes"] = {} if sel.nonlinear else {s: list(pm) for s, pm in sel.model.modes.items()}
     mmps_c = [c for c in sel.constraints if isinstance(c, MmpsConstraint)]
     ell_c = [c for c in sel.constraints if isinstance(c, EllipsoidConstraint)]
     if target == "milp" or mmps_c:
