@@ -14,6 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
+from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
 
 from mmps.bench import paper  # noqa: E402
 from mmps.bench.store import Row  # noqa: E402
@@ -45,7 +46,10 @@ def _save(fig, path: Path) -> Path:
 
 
 def _logy(ax) -> None:
+    """Log scale with plain tick labels (2, 5, 10, 0.1), as the paper's axes."""
     ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
     ax.grid(True, which="both", ls=":", lw=0.5)
 
 
@@ -56,7 +60,8 @@ def ideal(rows: list[Row], maneuver: int, path: Path) -> Path | None:
         return None
     fam = {r.config.controller: target_of(r) for r in rs}
     panels = [p for p in ("milp", "miqcp") if p in fam.values()] or ["nlp"]
-    fig, axes = plt.subplots(3, len(panels), figsize=(5.2 * len(panels), 8), squeeze=False, sharex=True)
+    fig, axes = plt.subplots(3, len(panels), figsize=(5.2 * len(panels), 8), squeeze=False, sharex=True,
+                             layout="constrained")
     for j, panel in enumerate(panels):
         for i, (metric, label) in enumerate(METRICS):
             ax = axes[i][j]
@@ -77,12 +82,12 @@ def ideal(rows: list[Row], maneuver: int, path: Path) -> Path | None:
 
 
 def versus(rows: list[Row], maneuver: int, x: str, xlabel: str, path: Path, vline: float | None = None,
-           title: str = "") -> Path | None:
+           title: str = "", xticks: tuple[float, ...] = ()) -> Path | None:
     """Mean error, max error and step time vs ``x`` (``mu`` or ``peak_acceleration``), one line per controller."""
     rs = [r for r in ok_rows(rows) if r.config.maneuver == maneuver]
     if not rs:
         return None
-    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8), layout="constrained")
     names = _ordered({r.config.controller for r in rs})
     for ax, (metric, label) in zip(axes, METRICS, strict=True):
         data = curves(rs, x, metric)
@@ -92,6 +97,8 @@ def versus(rows: list[Row], maneuver: int, x: str, xlabel: str, path: Path, vlin
                 ax.plot(xs, ys, "o-", color=color(name), label=name, lw=1.5, ms=4)
         if vline is not None:
             ax.axvline(vline, color="k", ls="--", lw=1)
+        if xticks:
+            ax.set_xticks(list(xticks), [f"{v:g}" for v in xticks])
         _logy(ax)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(label)
@@ -105,7 +112,7 @@ def disturbance(rows: list[Row], maneuver: int, path: Path) -> Path | None:
     rs = [r for r in ok_rows(rows) if r.config.maneuver == maneuver and r.series.get("error")]
     if not rs:
         return None
-    fig, ax = plt.subplots(figsize=(7, 3.8))
+    fig, ax = plt.subplots(figsize=(7, 3.8), layout="constrained")
     for r in sorted(rs, key=lambda r: _ordered([x.config.controller for x in rs]).index(r.config.controller)):
         ax.plot(r.series["t"], r.series["error"], color=color(r.config.controller), label=r.config.controller, lw=1.5)
     shaded = _window(rs[0])
@@ -138,7 +145,7 @@ def disturbance_times(rows: list[Row], path: Path) -> Path | None:
         return None
     names = _ordered(ours)
     maneuvers = sorted({m for d in ours.values() for m in d})
-    fig, ax = plt.subplots(figsize=(8, 3.8))
+    fig, ax = plt.subplots(figsize=(8, 3.8), layout="constrained")
     w = 0.8 / len(names)
     for i, name in enumerate(names):
         xs = [maneuvers.index(m) + (i - (len(names) - 1) / 2) * w for m in ours[name]]
@@ -156,17 +163,23 @@ def disturbance_times(rows: list[Row], path: Path) -> Path | None:
     return _save(fig, path)
 
 
+def _visible(r: tuple[float, float], pad: float = 0.04) -> tuple[float, float]:
+    """A range widened to at least +-4 % on a log axis, so that a one-run box still shows."""
+    lo, hi = r
+    return min(lo, hi / (1 + pad)), max(hi, lo * (1 + pad))
+
+
 def summary(rows: list[Row], scenario: str, path: Path) -> Path | None:
     """Error vs time boxes per controller (ours filled, the paper's dashed outline), mean points as squares."""
     boxes = summary_boxes(rows)
     if not boxes:
         return None
     ref = paper.SUMMARY.get(scenario, {})
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = plt.subplots(figsize=(7, 5), layout="constrained")
     for name in _ordered(boxes):
         b = boxes[name]
-        (t0, t1), (e0, e1) = b["time_range"], b["err_range"]
-        ax.add_patch(Rectangle((t0, e0), max(t1 - t0, 1e-9), max(e1 - e0, 1e-9), color=color(name), alpha=0.25))
+        (t0, t1), (e0, e1) = _visible(b["time_range"]), _visible(b["err_range"])
+        ax.add_patch(Rectangle((t0, e0), t1 - t0, e1 - e0, color=color(name), alpha=0.25))
         ax.plot(b["time_mean"], b["err_mean"], "s", color=color(name), label=f"{name} (ours)")
         if name in ref:
             p = ref[name]
@@ -175,6 +188,7 @@ def summary(rows: list[Row], scenario: str, path: Path) -> Path | None:
             ax.plot(p["time_mean"], p["err_mean"], "s", mfc="none", mec=color(name))
     ax.plot([], [], "s", mfc="none", mec="k", label="paper (dashed boxes)")
     ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     _logy(ax)
     ax.autoscale_view()
     ax.set_xlabel("computation time per step (s)")

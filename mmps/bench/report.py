@@ -64,6 +64,7 @@ def build_report(folder: str | Path) -> list[Path]:
         md += [f"## {TITLES.get(scen, scen)}", "", f"Runs: [{scen}.csv]({scen}.csv).", ""]
         section = _SECTIONS.get(scen, _generic)
         md += section(rs, scen, folder, figdir, written)
+        md += _outcomes(rs)
     failed = [r for r in rows if r.status != "ok"]
     if failed:
         md += ["## Failed runs", "", markdown(["run", "error"], [[r.config.label(), (r.error or "").splitlines()[0]]
@@ -178,9 +179,30 @@ def _limits(rs, scen, folder, figdir, written) -> list[str]:
         md += [f"### Maneuver {m}", "", _grid(rs, m, "peak_acceleration", "{:.2f}"), ""]
         md += _fig(written, folder, figures.versus(rs, m, "peak_acceleration", "peak |a| of the reference (m/s^2)",
                                                    figdir / f"limits-maneuver-{m}.png", vline=mu_g,
+                                                   xticks=(0.5 * 9.81, *paper.LIMITS_TICKS),
                                                    title=f"handling limits, maneuver {m} (dashed: mu g)"),
                    f"handling limits, maneuver {m}")
     return md
+
+
+def _outcomes(rs: list[Row]) -> list[str]:
+    """Per controller: how often the plan was a fallback, true-constraint violations, solver statuses."""
+    acc: dict[str, dict[str, Any]] = defaultdict(lambda: {"runs": 0, "steps": 0, "fallbacks": 0, "violations": 0,
+                                                          "statuses": defaultdict(int)})
+    for r in ok_rows(rs):
+        a = acc[r.config.controller]
+        a["runs"] += 1
+        a["steps"] += int(r.metrics.get("steps") or 0)
+        a["fallbacks"] += int(r.metrics.get("fallbacks") or 0)
+        a["violations"] += int(r.metrics.get("violations") or 0)
+        for k, v in (r.metrics.get("statuses") or {}).items():
+            a["statuses"][k] += int(v)
+    body = [[c, a["runs"], a["steps"], f"{100 * a['fallbacks'] / max(a['steps'], 1):.0f} %", a["violations"],
+             ", ".join(f"{k} {v}" for k, v in sorted(a["statuses"].items()))] for c, a in
+            ((c, acc[c]) for c in figures._ordered(acc))]
+    return ["Solver outcomes (steps whose applied plan is the shifted previous one = fallback; steps violating a "
+            "true constraint of the plant):", "",
+            markdown(["controller", "runs", "steps", "fallback", "violations", "statuses"], body), ""]
 
 
 def _generic(rs, scen, folder, figdir, written) -> list[str]:
