@@ -162,19 +162,25 @@ def _prune_over_box(ms: ModeSet, lo: np.ndarray, hi: np.ndarray, tol: float) -> 
 
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         return ms
+    # The decision is invariant under scaling all modes by s > 0; scale the data to O(1) so the LP
+    # solver's absolute tolerances are relative to the function (tiny or huge coefficients alike).
+    s = max(np.abs(ms.b).max(), np.abs(ms.A).max() * max(np.abs(lo).max(), np.abs(hi).max()))
+    if s == 0:
+        return ms
+    A, b = ms.A / s, ms.b / s
     alive = list(range(ms.count))
     for i in range(ms.count):
         others = [j for j in alive if j != i]
         if not others:
             break
         # variables (z, t): maximize t  s.t.  (A_j - A_i) z + t <= b_i - b_j
-        A_ub = np.hstack([ms.A[others] - ms.A[i], np.ones((len(others), 1))])
-        b_ub = ms.b[i] - ms.b[others]
+        A_ub = np.hstack([A[others] - A[i], np.ones((len(others), 1))])
+        b_ub = b[i] - b[others]
         c = np.zeros(ms.space.n + 1)
         c[-1] = -1.0
         bounds = list(zip(lo, hi, strict=False)) + [(None, None)]
-        res = linprog(c, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method="highs")
-        scale_ = 1.0 + np.abs(ms.b).max() + np.abs(ms.A).max() * max(np.abs(lo).max(), np.abs(hi).max())
-        if res.status == 0 and -res.fun <= tol * scale_:
+        res = linprog(c, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method="highs",
+                      options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10})
+        if res.status == 0 and -res.fun <= tol:
             alive.remove(i)
     return ModeSet(ms.space, ms.A[alive], ms.b[alive])

@@ -212,7 +212,8 @@ _INFIX = {"add": "+", "sub": "-", "mul": "*", "div": "/", "pow": "**",
 def to_text(expr: Expr) -> str:
     """Canonical, fully parenthesized text of an expression (parses back to the same IR)."""
     if isinstance(expr, Num):
-        return repr(expr.value) if expr.value >= 0 else f"({expr.value!r})"
+        text = repr(expr.value)
+        return f"({text})" if text.startswith("-") else text  # -0.0 too: "-0.0 ** 2" is -(0.0 ** 2)
     if isinstance(expr, Sym):
         return expr.name
     if expr.name == "neg":

@@ -67,6 +67,8 @@ def from_sympy(expr: sp.Expr, space: Space) -> Node:
         if isinstance(e, sp.Mul):
             consts = [a for a in e.args if a.is_Number]
             rest = [a for a in e.args if not a.is_Number]
+            if not rest:
+                return affine(space, [0.0] * space.n, float(sp.Mul(*consts)))
             if len(rest) != 1:
                 raise ExprError(f"not MMPS: {e} is a product of non-constant factors")
             c = float(sp.Mul(*consts)) if consts else 1.0

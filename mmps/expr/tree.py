@@ -206,7 +206,8 @@ class Scale(Node):
         return (self.factor * a, self.factor * b) if self.factor >= 0 else (self.factor * b, self.factor * a)
 
     def __str__(self) -> str:
-        return f"{self.factor!r}*{self.child}"
+        child = f"({self.child})" if isinstance(self.child, Leaf) else str(self.child)
+        return f"{self.factor!r}*{child}"
 
 
 # --- smart constructors: fold affine parts so trees stay small ----------------------------------
