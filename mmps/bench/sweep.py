@@ -79,7 +79,7 @@ def open_executor(workers: int = 1, scheduler: str | None = None) -> Iterator[cf
                                    dashboard_address=None)
             client = Client(cluster)
         else:
-            client = Client(scheduler, timeout=30)
+            client = Client(scheduler, timeout=10)
     except OSError as exc:
         raise MmpsError(f"cannot reach the Dask scheduler '{scheduler}': {exc}; start one with "
                         "'dask scheduler' (and 'dask worker ADDRESS'), or omit --scheduler") from None
