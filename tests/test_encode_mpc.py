@@ -281,3 +281,37 @@ def test_shifted_start_moves_every_block_one_step():
     # the shifted plan is feasible except possibly at the last step, so a start is accepted
     h = highs.solve(mpc.model, start=(d, start[d]))
     assert h.status == "optimal"
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_mpc_with_inputs_fixed_has_the_mmps_trajectory_as_only_feasible_states(seed):
+    """Fix x(0) and every u(k) inside the box: min and max of each x(k) over the MILP equal the simulation."""
+    rng = np.random.default_rng(60 + seed)
+    S, I = variables(2, 2)
+    sp = _space(S, I)
+    hm = random_model(sp, 2, [(3, 2), (2, 3)], rng, spread=0.15)
+    Np = 3
+    x0, U = rng.uniform(-1, 1, 2), rng.uniform(-1, 1, (Np, 2))
+    X = [x0]
+    for k in range(Np):
+        z = np.concatenate([X[-1], U[k]])[None]
+        X.append(np.array([hm.outputs[s].evaluate(z)[0] for s in ("x1", "x2")]))
+    X = np.array(X)
+    if np.any(np.abs(X) > 5):
+        pytest.skip("the simulated trajectory leaves the box")
+    mpc = build_mpc(S, I, hm, [], Np, x0=x0)
+    m = mpc.model
+    for k in range(Np):
+        for i in range(2):
+            m.lb[mpc.u_cols[k, i]] = m.ub[mpc.u_cols[k, i]] = U[k, i]
+    for k in range(1, Np + 1):
+        for s in range(2):
+            col = mpc.x_cols[k, s]
+            values = []
+            for sign in (1.0, -1.0):
+                m.cost = [0.0] * m.num_cols
+                m.cost[col] = sign
+                sol = highs.solve(m)
+                assert sol.status == "optimal"
+                values.append(sol.x[col])
+            assert values == pytest.approx([X[k, s]] * 2, abs=1e-6)

@@ -244,16 +244,20 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
         for i, v in enumerate(inputs):
             u_cols[k, i] = m.add_var(f"t{k}.u[{v.name}]", v.lo, v.hi, source=("input", k, v.name))
             eu_cols[k, i] = m.add_var(f"t{k}.e_u[{v.name}]", 0.0, INF, cost=theta_u[i], source=("slack", k, v.name))
-            eu_pos[k, i] = m.add_row(f"t{k}.e_u[{v.name}].pos", {u_cols[k, i]: 1.0, eu_cols[k, i]: -1.0}, -INF, 0.0)
-            eu_neg[k, i] = m.add_row(f"t{k}.e_u[{v.name}].neg", {u_cols[k, i]: 1.0, eu_cols[k, i]: 1.0}, 0.0, INF)
+            src = ("objective", k, v.name)
+            eu_pos[k, i] = m.add_row(f"t{k}.e_u[{v.name}].pos", {u_cols[k, i]: 1.0, eu_cols[k, i]: -1.0}, -INF, 0.0,
+                                     source=src)
+            eu_neg[k, i] = m.add_row(f"t{k}.e_u[{v.name}].neg", {u_cols[k, i]: 1.0, eu_cols[k, i]: 1.0}, 0.0, INF,
+                                     source=src)
         for s, v in enumerate(states):
             x_cols[k + 1, s] = m.add_var(f"t{k + 1}.x[{v.name}]", v.lo, v.hi, source=("state", k + 1, v.name))
             ex_cols[k, s] = m.add_var(f"t{k + 1}.e_x[{v.name}]", 0.0, INF, cost=theta_x[s],
                                       source=("slack", k + 1, v.name))
+            src = ("objective", k + 1, v.name)
             ex_pos[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].pos", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: -1.0},
-                                     -INF, 0.0)
+                                     -INF, 0.0, source=src)
             ex_neg[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].neg", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: 1.0},
-                                     0.0, INF)
+                                     0.0, INF, source=src)
         z = np.concatenate([x_cols[k], u_cols[k]])
         step: dict[str, object] = {}
         for s, v in enumerate(states):
