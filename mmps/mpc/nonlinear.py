@@ -31,7 +31,7 @@ from mmps.spec.problem import ControllerSpec, Problem
 #: and ends in restoration failures even from the exact optimum; with these it converges from there
 #: in ~10-40 iterations. Overridden by ``ipopt_options``.
 IPOPT_WARM = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9,
-              "mu_init": 1e-6, "bound_push": 1e-9, "bound_frac": 1e-9}
+              "mu_init": 1e-6, "bound_push": 1e-9, "bound_frac": 1e-9, "max_iter": 1000}
 #: the order of NL-5's starts (the first is NL-1's)
 START_KINDS = ("shifted", "random", "lower", "upper", "center")
 

@@ -180,6 +180,8 @@ class RealtimeController(HybridController):
         for k in range(mpc.horizon):
             z = np.concatenate([x, U[k]])
             for enc in mpc.encodings[k].values():
+                if not hasattr(enc, "plus"):
+                    continue
                 zs = z[np.asarray(enc.z_index)][None]
                 for side in (enc.plus, enc.minus):
                     set_mode(side, v, int(side.modes.active(zs)[0]))
