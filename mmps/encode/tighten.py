@@ -1,0 +1,308 @@
+"""Per-step reachable boxes of the predicted states, and the big-M values and mode fixings they give.
+
+**Propagation.** From the measured state ``x(0) = x0`` (a point) and the input box ``U``, the box of
+``x(k+1)`` is the range of ``f_s`` over ``Z_k = X_k x U``, intersected with the declared state box
+(the MPC constrains ``x(k+1)`` to it anyway). The range of ``f = max_i p_i - max_j m_j`` over a box
+is bounded by interval arithmetic in two ways, both valid, and the intersection is used:
+
+- independent: ``[max_i lb(p_i) - max_j ub(m_j),  max_i ub(p_i) - max_j lb(m_j)]``;
+- pairwise: ``f <= max_i (p_i - m_j)`` for every ``j`` and ``f >= min_j (p_i - m_j)`` for every
+  ``i``, so ``ub(f) <= min_j max_i ub(p_i - m_j)``, ``lb(f) >= max_i min_j lb(p_i - m_j)``; the affine
+  differences cancel shared terms (a fitted model's ``+ x_s`` in every ``+`` mode), which the
+  independent bound counts twice.
+
+``method="lp"`` replaces both by the exact range over the box: ``max_z f = max_i max_z min_j (p_i -
+m_j)`` and ``min_z f = min_j min_z max_i (p_i - m_j)``, ``P+ + P-`` small LPs per state and step.
+
+**Big-M from a box.** For ``y = max_k phi_k(z)`` the row ``y <= phi_i(z) + M_i (1 - d_i)`` needs
+``M_i >= max_z (y - phi_i) = max_z max_k (phi_k - phi_i)``; the pairwise value
+``M_i = max_k ub(phi_k - phi_i)`` is valid and never larger than the paper's
+``ub(max_k phi_k) - lb(phi_i)`` (DESIGN section 2).
+
+**Mode fixing.** If ``lb(phi_k - phi_i) > 0`` over the box for some ``k``, mode ``i`` is never the
+maximum there and ``d_i = 0`` cuts off no feasible point (``d_i = 1`` would force ``y <= phi_i <
+phi_k <= y``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from mmps.errors import EncodeError
+from mmps.expr import Kripfganz, ModeSet
+
+#: a mode is fixed off only when another one beats it by more than this over the whole box
+DOMINANCE_TOL = 1e-9
+
+
+def box_range(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Exact ranges of the affine rows ``A z + b`` over the box(es) ``[lo, hi]``.
+
+    ``A`` has shape ``(..., n)``; ``lo``/``hi`` shape ``(n,)`` or ``(K, n)`` (then the result gets a
+    leading axis ``K``)."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    if lo.ndim == 2:
+        Ax = A[None]
+        lo_ = lo.reshape((lo.shape[0],) + (1,) * (A.ndim - 1) + (lo.shape[1],))
+        hi_ = hi.reshape(lo_.shape)
+    else:
+        Ax, lo_, hi_ = A, lo, hi
+    pos = np.maximum(Ax, 0.0)
+    neg = np.minimum(Ax, 0.0)
+    lb = b + (pos * lo_ + neg * hi_).sum(axis=-1)
+    ub = b + (pos * hi_ + neg * lo_).sum(axis=-1)
+    return lb, ub
+
+
+def pairwise(modes: ModeSet) -> tuple[np.ndarray, np.ndarray]:
+    """``D[i, k] = phi_k - phi_i`` as ``(A (P, P, n), b (P, P))``."""
+    return modes.A[None, :, :] - modes.A[:, None, :], modes.b[None, :] - modes.b[:, None]
+
+
+def big_m_pairwise(modes: ModeSet, lo, hi) -> np.ndarray:
+    """``M_i = max_k ub(phi_k - phi_i)`` over the box (``>= 0``; see the module docstring)."""
+    A, b = pairwise(modes)
+    _, ub = box_range(A, b, lo, hi)
+    return np.maximum(ub.max(axis=-1), 0.0)
+
+
+def dominated_modes(modes: ModeSet, lo, hi, tol: float = DOMINANCE_TOL) -> np.ndarray:
+    """Boolean mask of the modes that are never the maximum over the box (never all of them)."""
+    A, b = pairwise(modes)
+    lb, _ = box_range(A, b, lo, hi)
+    out = (lb > tol).any(axis=-1)
+    if out.all():  # cannot happen for exact arithmetic; keep every mode rather than none
+        out[:] = False
+    return out
+
+
+def function_range(f: Kripfganz, lo, hi, method: str = "interval") -> tuple[float, float]:
+    """A valid enclosure ``[lb, ub]`` of ``f`` over the box (exact with ``method="lp"``)."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    if method == "lp":
+        return _lp_range(f, lo, hi)
+    if method != "interval":
+        raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
+    lb0, ub0 = f.bounds(lo, hi)
+    A = f.plus.A[:, None, :] - f.minus.A[None, :, :]
+    b = f.plus.b[:, None] - f.minus.b[None, :]
+    dlb, dub = box_range(A, b, lo, hi)
+    return max(lb0, float(dlb.min(axis=1).max())), min(ub0, float(dub.max(axis=0).min()))
+
+
+def _lp_range(f: Kripfganz, lo: np.ndarray, hi: np.ndarray) -> tuple[float, float]:
+    """Exact range by LPs: ``max_i max_z min_j D_ij`` and ``min_j min_z max_i D_ij``, ``D = p_i - m_j``."""
+    from scipy.optimize import linprog
+
+    n = lo.size
+    bounds = list(zip(lo, hi, strict=True)) + [(None, None)]
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    best_hi = -np.inf
+    for i in range(f.plus.count):  # max t s.t. t <= p_i - m_j  <=>  (a_mj - a_pi) z + t <= b_pi - b_mj
+        A_ub = np.hstack([f.minus.A - f.plus.A[i], np.ones((f.minus.count, 1))])
+        res = linprog(c, A_ub=A_ub, b_ub=f.plus.b[i] - f.minus.b, bounds=bounds, method="highs")
+        best_hi = max(best_hi, -res.fun if res.status == 0 else np.inf)
+    best_lo = np.inf
+    c[-1] = 1.0
+    for j in range(f.minus.count):  # min t s.t. t >= p_i - m_j  <=>  (a_pi - a_mj) z - t <= b_mj - b_pi
+        A_ub = np.hstack([f.plus.A - f.minus.A[j], -np.ones((f.plus.count, 1))])
+        res = linprog(c, A_ub=A_ub, b_ub=f.minus.b[j] - f.plus.b, bounds=bounds, method="highs")
+        best_lo = min(best_lo, res.fun if res.status == 0 else -np.inf)
+    lb0, ub0 = function_range(f, lo, hi)  # LP tolerance: never report outside the interval enclosure
+    return max(best_lo - 1e-9 * (1 + abs(best_lo)), lb0), min(best_hi + 1e-9 * (1 + abs(best_hi)), ub0)
+
+
+def reachable_boxes(functions: Sequence[Kripfganz], index: Sequence[np.ndarray], x0, u_lo, u_hi, x_lo, x_hi,
+                    horizon: int, method: str = "interval") -> tuple[np.ndarray, np.ndarray]:
+    """Boxes ``[X_lo[k], X_hi[k]]`` containing every ``x(k)``, ``k = 0..Np``, reachable from ``x0`` with
+    inputs in ``[u_lo, u_hi]`` and states kept in ``[x_lo, x_hi]``.
+
+    ``functions[s]`` is the model of state ``s`` over the variables ``z[index[s]]``, ``z = (x, u)``.
+    Where the reachable set leaves the declared box entirely (the MPC is then infeasible), the box of
+    that step and all later ones is the declared box.
+    """
+    return Propagator(functions, index, len(np.asarray(x0).reshape(-1)) + len(np.asarray(u_lo).reshape(-1)),
+                      method).boxes(x0, u_lo, u_hi, x_lo, x_hi, horizon)
+
+
+class Propagator:
+    """:func:`reachable_boxes` with the per-state mode data stacked once (padded to the largest mode
+    counts), so one step of the interval propagation is a handful of array operations."""
+
+    def __init__(self, functions: Sequence[Kripfganz], index: Sequence[np.ndarray], n: int, method: str = "interval"):
+        if method not in ("interval", "lp"):
+            raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
+        self.functions, self.index, self.method = list(functions), [np.asarray(i) for i in index], method
+        nx = len(self.functions)
+        P = max(f.plus.count for f in functions)
+        Q = max(f.minus.count for f in functions)
+        self.Ap, self.bp = np.zeros((nx, P, n)), np.full((nx, P), -np.inf)
+        self.Am, self.bm = np.zeros((nx, Q, n)), np.full((nx, Q), -np.inf)
+        for s, (f, idx) in enumerate(zip(self.functions, self.index, strict=True)):
+            self.Ap[s, : f.plus.count][:, idx] = f.plus.A
+            self.bp[s, : f.plus.count] = f.plus.b
+            self.Am[s, : f.minus.count][:, idx] = f.minus.A
+            self.bm[s, : f.minus.count] = f.minus.b
+        self.Ad = self.Ap[:, :, None, :] - self.Am[:, None, :, :]  # (nx, P, Q, n): p_i - m_j
+        self.bd = self.bp[:, :, None] - np.where(np.isfinite(self.bm), self.bm, 0.0)[:, None, :]
+        vp = np.isfinite(self.bp)
+        vm = np.isfinite(self.bm)
+        self.valid_p, self.valid_m = vp, vm
+        self.bp0, self.bm0 = np.where(vp, self.bp, 0.0), np.where(vm, self.bm, 0.0)
+
+    def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Enclosures of every ``f_s`` over the box ``[zlo, zhi]`` (full ``z``), shape ``(nx,)`` each."""
+        if self.method == "lp":
+            out = [function_range(f, zlo[idx], zhi[idx], "lp") for f, idx in zip(self.functions, self.index,
+                                                                                 strict=True)]
+            return np.array([o[0] for o in out]), np.array([o[1] for o in out])
+        vp, vm = self.valid_p, self.valid_m
+        plb, pub = box_range(self.Ap, self.bp0, zlo, zhi)
+        mlb, mub = box_range(self.Am, self.bm0, zlo, zhi)
+        ninf = -np.inf
+        lb0 = np.where(vp, plb, ninf).max(1) - np.where(vm, mub, ninf).max(1)
+        ub0 = np.where(vp, pub, ninf).max(1) - np.where(vm, mlb, ninf).max(1)
+        dlb, dub = box_range(self.Ad, self.bd, zlo, zhi)  # (nx, P, Q)
+        both = vp[:, :, None] & vm[:, None, :]
+        lb1 = np.where(vp, np.where(both, dlb, np.inf).min(2), ninf).max(1)
+        ub1 = np.where(vm, np.where(both, dub, ninf).max(1), np.inf).min(1)
+        return np.maximum(lb0, lb1), np.minimum(ub0, ub1)
+
+    def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+        x0 = np.asarray(x0, float).reshape(-1)
+        u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
+        x_lo, x_hi = np.asarray(x_lo, float), np.asarray(x_hi, float)
+        nx = x0.size
+        Xlo, Xhi = np.empty((horizon + 1, nx)), np.empty((horizon + 1, nx))
+        Xlo[0] = Xhi[0] = x0
+        broken = False
+        for k in range(horizon):
+            if broken:
+                Xlo[k + 1], Xhi[k + 1] = x_lo, x_hi
+                continue
+            lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
+            Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo), np.minimum(ub, x_hi)
+            if np.any(Xlo[k + 1] > Xhi[k + 1]):
+                broken = True
+                Xlo[k + 1], Xhi[k + 1] = x_lo, x_hi
+        return Xlo, Xhi
+
+
+class MpcTightener:
+    """Per control step, the reachable boxes from the measured state and, from them, new big-M values
+    (pairwise, per mode and step), fixings ``d_i = 0`` of dominated modes and tighter state bounds,
+    written straight into an :class:`~mmps.encode.arrays.ArrayModel` of ``mpc.model``.
+
+    Every change is valid for the problem with ``x(0) = x0``: the boxes contain every feasible
+    ``z(k)``, so no feasible point is cut off (see the module docstring). Encodings other than the
+    max encodings of dynamics and MMPS constraints (e.g. ellipsoids) keep their M values.
+    ``state_bounds`` also sets the bounds of the ``x(k)`` columns to the boxes.
+    """
+
+    def __init__(self, mpc, arrays, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True):
+        if method not in ("interval", "lp"):
+            raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
+        self.mpc, self.arrays, self.method = mpc, arrays, method
+        self.fix_modes, self.state_bounds = fix_modes, state_bounds
+        nx = mpc.nx
+        names = [v.name for v in mpc.states]
+        full = mpc.space
+        self.functions = [mpc.hybrid_model.outputs[s] for s in names]
+        self.index = [np.array([full.names.index(v) for v in f.space.names]) for f in self.functions]
+        self.x_lo, self.x_hi = mpc.declared_lo[:nx], mpc.declared_hi[:nx]
+        self.u_lo, self.u_hi = mpc.declared_lo[nx:], mpc.declared_hi[nx:]
+        self.propagator = Propagator(self.functions, self.index, full.n, method)
+        self.groups = []
+        for key in mpc.encodings[0]:
+            encs = [step[key] for step in mpc.encodings]
+            if not hasattr(encs[0], "plus"):
+                continue
+            for side in ("plus", "minus"):
+                maxes = [getattr(e, side) for e in encs]
+                self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
+        self.declared_m = sum(float(g.M.sum()) for g in self.groups)
+        self.stats: dict[str, float] = {}
+
+    def boxes(self, x0) -> tuple[np.ndarray, np.ndarray]:
+        """``(Z_lo, Z_hi)`` of shape ``(Np, n)``: the boxes of ``z(k) = (x(k), u(k))``, ``k = 0..Np-1``,
+        and set ``self.X_lo, self.X_hi`` (``(Np + 1, nx)``)."""
+        Np = self.mpc.horizon
+        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, self.x_lo, self.x_hi, Np)
+        pad = 1e-9 * (1.0 + np.abs(Xlo) + np.abs(Xhi))  # float rounding of the interval sums
+        Xlo, Xhi = Xlo - pad, Xhi + pad
+        Xlo[0] = Xhi[0] = np.asarray(x0, float)
+        self.X_lo, self.X_hi = Xlo, Xhi
+        Zlo = np.hstack([Xlo[:Np], np.tile(self.u_lo, (Np, 1))])
+        Zhi = np.hstack([Xhi[:Np], np.tile(self.u_hi, (Np, 1))])
+        return Zlo, Zhi
+
+    def update(self, x0) -> dict[str, float]:
+        """Tighten for the measured state ``x0``; returns statistics (sum of M against the declared-box
+        sum, binaries fixed to 0, mean state-box width as a share of the declared width)."""
+        Zlo, Zhi = self.boxes(x0)
+        a = self.arrays
+        fixed = 0
+        total_m = 0.0
+        for g in self.groups:
+            fixed += g.tighten(a, Zlo[:, g.z_index], Zhi[:, g.z_index], self.fix_modes)
+            total_m += float(g.M.sum())
+        if self.state_bounds:
+            cols = self.mpc.x_cols[1:]
+            a.lb[cols] = np.maximum(self.X_lo[1:], self.x_lo)
+            a.ub[cols] = np.minimum(self.X_hi[1:], self.x_hi)
+        width = (self.X_hi[1:] - self.X_lo[1:]) / np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
+        self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0, "fixed": fixed,
+                      "box_share": float(np.clip(width, 0, 1).mean())}
+        return self.stats
+
+
+class _Group:
+    """One max (e.g. ``f[vx].max+``) at every step: its modes and where its M values live."""
+
+    def __init__(self, maxes, z_index: np.ndarray, arrays):
+        e0 = maxes[0]
+        self.modes: ModeSet = e0.modes
+        self.z_index = z_index
+        self.Ad, self.bd = pairwise(self.modes)
+        self.hi_rows = np.array([e.hi_rows for e in maxes], np.int64)
+        self.y = np.array([e.y for e in maxes], np.int64)
+        self.M = np.array([e.M for e in maxes], float)
+        self.log = hasattr(e0, "codes")
+        if self.log:  # hi row i: y - phi_i + sum_l sign_il M_i b_l <= b_i + n1_i M_i
+            self.bits = np.array([e.bits for e in maxes], np.int64)  # (Np, L)
+            self.sign = np.where(e0.codes == 1, 1.0, -1.0)  # (P, L)
+            self.n1 = e0.codes.sum(axis=1)
+            Np, P, L = len(maxes), self.modes.count, self.bits.shape[1]
+            rows = np.broadcast_to(self.hi_rows[:, :, None], (Np, P, L))
+            cols = np.broadcast_to(self.bits[:, None, :], (Np, P, L))
+            self.pos = arrays.position(rows, cols, True) if L else np.zeros((Np, P, 0), np.int64)
+        else:
+            self.d = np.array([e.d for e in maxes], np.int64)
+            self.pos = arrays.position(self.hi_rows, self.d, True)
+
+    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, fix: bool) -> int:
+        lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
+        M = np.maximum(ubD.max(axis=-1), 0.0)
+        self.M = M
+        b = self.modes.b
+        lbm, ubm = box_range(self.modes.A, b, lo, hi)  # (Np, P)
+        a.lb[self.y] = lbm.max(axis=-1)
+        a.ub[self.y] = ubm.max(axis=-1)
+        # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
+        if self.log:
+            ok = self.pos >= 0
+            a.data[self.pos[ok]] = (self.sign[None] * M[:, :, None])[ok]
+            a.row_hi[self.hi_rows] = b + self.n1 * M
+            return 0
+        ok = self.pos >= 0
+        a.data[self.pos[ok]] = M[ok]
+        a.row_hi[self.hi_rows] = b + M
+        if not fix:
+            return 0
+        dom = (lbD > DOMINANCE_TOL).any(axis=-1)
+        dom[dom.all(axis=-1)] = False
+        a.ub[self.d] = np.where(dom, 0.0, 1.0)
+        return int(dom.sum())
