@@ -30,6 +30,7 @@ _FILE_CHARS = str.maketrans({"[": "(", "]": ")", "+": "p", "-": "m"})
 def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
     """A ``pyscipopt.Model`` of ``model`` and its variables in column order (``names`` maps names)."""
     import pyscipopt as ps
+    from pyscipopt.scip import Expr, Term  # building Expr from terms is ~20x faster than operator chains
 
     opts = options or SolveOptions()
     s = ps.Model(model.name)
@@ -50,13 +51,18 @@ def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
     for r in range(model.num_rows):
         lo, hi = model.row_lo[r], model.row_hi[r]
         sl = slice(A.indptr[r], A.indptr[r + 1])
-        expr = ps.quicksum(float(a) * xs[j] for j, a in zip(A.indices[sl], A.data[sl], strict=True))
+        expr = Expr({Term(xs[j]): float(a) for j, a in zip(A.indices[sl], A.data[sl], strict=True)})
         cons = expr <= (hi if hi != INF else big)
         s.addCons(lo <= cons if lo != -INF else cons, name=names(model.row_names[r]))
     for q in model.quad_rows:
-        expr = ps.quicksum(float(c) * xs[i] * xs[j] for i, j, c in zip(q.q_row, q.q_col, q.q_val, strict=True))
-        expr += ps.quicksum(float(c) * xs[j] for j, c in zip(q.lin_idx, q.lin_val, strict=True))
-        s.addCons(expr <= q.rhs, name=names(q.name))
+        terms: dict = {}
+        for i, j, c in zip(q.q_row, q.q_col, q.q_val, strict=True):
+            key = Term(xs[i], xs[j])  # Term sorts its variables: (i, j) and (j, i) are one key
+            terms[key] = terms.get(key, 0.0) + float(c)
+        for j, c in zip(q.lin_idx, q.lin_val, strict=True):
+            key = Term(xs[j])
+            terms[key] = terms.get(key, 0.0) + float(c)
+        s.addCons(Expr(terms) <= q.rhs, name=names(q.name))
     if model.offset:
         s.addObjoffset(model.offset)
     return s, xs
