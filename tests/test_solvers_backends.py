@@ -136,3 +136,18 @@ def test_highs_thread_counts_can_change_within_a_process():
     """HiGHS fixes its global thread pool at the first run; a later different count must still solve."""
     for threads in (None, 1, 1, 2, None, 1):
         assert highs.solve(_knapsack(), SolveOptions(threads=threads)).status == "optimal"
+
+
+def test_pyomo_export_solves_to_the_same_optimum():
+    pyo = pytest.importorskip("pyomo.environ")
+    from mmps.solvers.pyomo_export import to_pyomo
+
+    model = _mpc_model()
+    ref = highs.solve(model)
+    pm = to_pyomo(model)
+    assert len(pm.v) == model.num_cols and len(pm.rows) == model.num_rows
+    solver = pyo.SolverFactory("appsi_highs")
+    if not solver.available(exception_flag=False):
+        pytest.skip("Pyomo's HiGHS interface is not available")
+    solver.solve(pm)
+    assert pyo.value(pm.obj) == pytest.approx(ref.objective, abs=1e-6)

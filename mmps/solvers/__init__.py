@@ -1,4 +1,5 @@
-"""Thin back ends: HiGHS and SCIP for MILP/MIQCP models, IPOPT (CasADi) for NLPs; export to MPS/LP.
+"""Thin back ends: HiGHS and SCIP for MILP/MIQCP models, IPOPT (CasADi) for NLPs; export to MPS/LP
+(:mod:`~mmps.solvers.export`) and to Pyomo (:mod:`~mmps.solvers.pyomo_export`).
 
 ``solve(model, solver, options)`` checks the back end's capabilities before solving; every back end
 returns a :class:`Solution` with one status vocabulary (:data:`STATUSES`).
