@@ -21,6 +21,18 @@ def scalar():
     return load(EXAMPLES / "scalar.yaml")
 
 
+#: (example, controller, its hybrid model)
+CASES = [("scalar", "exact-diamond", "exact"), ("scalar", "PWL-ellipses", "PWL"),
+         ("bemporad_morari", "MMPS-box", "MMPS"), ("bemporad_morari", "MMPS-disc", "MMPS")]
+_LOADED: dict = {}
+
+
+def example(name):
+    if name not in _LOADED:
+        _LOADED[name] = load(EXAMPLES / f"{name}.yaml")
+    return _LOADED[name]
+
+
 def no_input_weight(problem):
     """The same problem with Theta_u = 0, so exact tracking of a feasible reference is optimal."""
     mpc = dataclasses.replace(problem.mpc, theta_u=np.zeros_like(problem.mpc.theta_u))
@@ -47,36 +59,45 @@ def feasible_reference(problem, model: str, steps: int, seed: int = 0) -> Refere
     return Reference(times=np.arange(len(X), dtype=float), states=X)
 
 
-@pytest.mark.parametrize("name", ["exact-diamond", "PWL-ellipses"])
-def test_perfect_plant_tracks_feasible_reference(scalar, name):
-    problem = no_input_weight(scalar)
-    ref = feasible_reference(problem, "exact", 12)
+@pytest.mark.parametrize("spec, name, model", CASES)
+def test_perfect_plant_tracks_feasible_reference(spec, name, model):
+    problem = no_input_weight(example(spec))
+    ref = feasible_reference(problem, model, 12)
     ctrl = make_controller(problem, name, 3)
-    plant = HybridPlant(problem, problem.hybrid_models["exact"], [])
+    plant = HybridPlant(problem, problem.hybrid_models[model], [])
     res = closed_loop(problem, ctrl, plant, ref, 9, x0=ref.states[0])
     assert res.metrics["fallbacks"] == 0
     assert res.metrics["error_max"] < 1e-4, res.errors
     assert np.allclose(res.states, ref.states[:10], atol=1e-5)
 
 
-def test_milp_plan_replays_exactly_through_its_model(scalar):
-    ctrl = make_controller(scalar, "exact-diamond", 5)
-    plant = HybridPlant(scalar, scalar.hybrid_models["exact"], [])
-    for x0, target in ((2.5, 0.0), (-3.0, 1.0), (3.2, -2.0)):
-        res = ctrl.step(0, np.array([x0]), np.full((5, 1), target))
+@pytest.mark.parametrize("spec, name, model", CASES)
+def test_plan_replays_exactly_through_its_model(spec, name, model):
+    problem = example(spec)
+    hm = problem.hybrid_models[model]
+    Np = 5 if problem.controllers[name].target == "milp" else 3  # SCIP's MIQCP is slower: keep CI short
+    ctrl = make_controller(problem, name, Np)
+    plant = HybridPlant(problem, hm, [])
+    n = len(problem.states)
+    rng = np.random.default_rng(1)
+    for _ in range(3):
+        x0 = rng.uniform(0.5 * problem.lo[:n], 0.5 * problem.hi[:n])
+        target = rng.uniform(0.5 * problem.lo[:n], 0.5 * problem.hi[:n])
+        res = ctrl.step(0, x0, np.tile(target, (Np, 1)))
         assert res.status == "optimal" and not res.fallback
-        x, replay = np.array([x0]), []
+        x, replay = x0, []
         for u in res.u_plan:
             x = plant.step(0, x, u)
             replay.append(x)
         assert np.allclose(np.array(replay), res.x_plan, atol=1e-6, rtol=0)
-        # the reported active modes are the maximizing ones along the replay
-        z = np.column_stack([np.vstack([[x0], np.array(replay)[:-1]]), res.u_plan])
-        f = scalar.hybrid_models["exact"].outputs["x"]
-        plus, minus = f.plus.values(z), f.minus.values(z)
-        for k, (ip, im) in enumerate(res.modes["f[x]"]):
-            assert plus[k, ip] == pytest.approx(plus[k].max(), abs=1e-6)
-            assert minus[k, im] == pytest.approx(minus[k].max(), abs=1e-6)
+        # the reported active modes are maximizing ones along the replay
+        z = np.column_stack([np.vstack([x0, np.array(replay)[:-1]]), res.u_plan])
+        for s in problem.state_names:
+            f = hm.outputs[s]
+            plus, minus = f.plus.values(z), f.minus.values(z)
+            for k, (ip, im) in enumerate(res.modes[f"f[{s}]"]):
+                assert plus[k, ip] == pytest.approx(plus[k].max(), abs=1e-6)
+                assert minus[k, im] == pytest.approx(minus[k].max(), abs=1e-6)
 
 
 def test_one_build_per_controller_and_minimal_updates(scalar, monkeypatch):
