@@ -206,6 +206,18 @@ def _sub_index(space: Space, full: Space, what: str) -> np.ndarray:
     return np.array([full.names.index(s) for s in space.names], dtype=np.int64)
 
 
+def _tracked(m: LinearModel, k: int, kind: str, v: Variable, weight: float) -> tuple[int, int, int, int]:
+    """``t{k}.{kind}[name]`` in its bounds, its l1 slack ``e`` (cost ``weight``) and the rows
+    ``v - e <= ref`` (``.pos``) and ``v + e >= ref`` (``.neg``); the reference enters as row bounds."""
+    label = "state" if kind == "x" else "input"
+    col = m.add_var(f"t{k}.{kind}[{v.name}]", v.lo, v.hi, source=(label, k, v.name))
+    e = m.add_var(f"t{k}.e_{kind}[{v.name}]", 0.0, INF, cost=weight, source=("slack", k, v.name))
+    src = ("objective", k, v.name)
+    pos = m.add_row(f"t{k}.e_{kind}[{v.name}].pos", {col: 1.0, e: -1.0}, -INF, 0.0, source=src)
+    neg = m.add_row(f"t{k}.e_{kind}[{v.name}].neg", {col: 1.0, e: 1.0}, 0.0, INF, source=src)
+    return col, e, pos, neg
+
+
 def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_model: HybridModel,
               constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
               target: str = "milp", x0=None, xref=None, name: str = "mpc") -> MpcModel:
@@ -226,11 +238,12 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     theta_u = np.zeros(nu) if theta_u is None else _vector(theta_u, nu, "input weights Theta_u")
     lo = np.array([v.lo for v in states + inputs], float)
     hi = np.array([v.hi for v in states + inputs], float)
-    dyn_index = {s: _sub_index(hybrid_model.outputs[s].space, full, f"model {hybrid_model.name!r}[{s}]")
-                 for s in names}
-    con_index = [_sub_index(c.union.space if isinstance(c, EllipsoidConstraint) else c.function.space, full,
-                            f"constraint {c.name!r}") for c in constraints]
-    encs = [encoder(target, "dynamics")] + [encoder(target, c) for c in constraints]
+    # (what, its positions in z, its encoder, the encoding's name suffix)
+    parts = [(hybrid_model.outputs[s], _sub_index(hybrid_model.outputs[s].space, full,
+                                                  f"model {hybrid_model.name!r}[{s}]"), encoder(target, "dynamics"),
+              f"f[{s}]") for s in names]
+    parts += [(c, _sub_index(c.union.space if isinstance(c, EllipsoidConstraint) else c.function.space, full,
+                             f"constraint {c.name!r}"), encoder(target, c), f"g[{c.name}]") for c in constraints]
 
     m = LinearModel(name=name)
     x_cols = np.zeros((horizon + 1, nx), np.int32)
@@ -242,34 +255,19 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     for k in range(horizon):
         first = m.num_cols
         for i, v in enumerate(inputs):
-            u_cols[k, i] = m.add_var(f"t{k}.u[{v.name}]", v.lo, v.hi, source=("input", k, v.name))
-            eu_cols[k, i] = m.add_var(f"t{k}.e_u[{v.name}]", 0.0, INF, cost=theta_u[i], source=("slack", k, v.name))
-            src = ("objective", k, v.name)
-            eu_pos[k, i] = m.add_row(f"t{k}.e_u[{v.name}].pos", {u_cols[k, i]: 1.0, eu_cols[k, i]: -1.0}, -INF, 0.0,
-                                     source=src)
-            eu_neg[k, i] = m.add_row(f"t{k}.e_u[{v.name}].neg", {u_cols[k, i]: 1.0, eu_cols[k, i]: 1.0}, 0.0, INF,
-                                     source=src)
+            u_cols[k, i], eu_cols[k, i], eu_pos[k, i], eu_neg[k, i] = _tracked(m, k, "u", v, theta_u[i])
         for s, v in enumerate(states):
-            x_cols[k + 1, s] = m.add_var(f"t{k + 1}.x[{v.name}]", v.lo, v.hi, source=("state", k + 1, v.name))
-            ex_cols[k, s] = m.add_var(f"t{k + 1}.e_x[{v.name}]", 0.0, INF, cost=theta_x[s],
-                                      source=("slack", k + 1, v.name))
-            src = ("objective", k + 1, v.name)
-            ex_pos[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].pos", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: -1.0},
-                                     -INF, 0.0, source=src)
-            ex_neg[k, s] = m.add_row(f"t{k + 1}.e_x[{v.name}].neg", {x_cols[k + 1, s]: 1.0, ex_cols[k, s]: 1.0},
-                                     0.0, INF, source=src)
+            x_cols[k + 1, s], ex_cols[k, s], ex_pos[k, s], ex_neg[k, s] = _tracked(m, k + 1, "x", v, theta_x[s])
         z = np.concatenate([x_cols[k], u_cols[k]])
         step: dict[str, object] = {}
-        for s, v in enumerate(states):
-            idx = dyn_index[v.name]
-            enc = encs[0](m, hybrid_model.outputs[v.name], z[idx], lo[idx], hi[idx], int(x_cols[k + 1, s]),
-                          f"t{k}.f[{v.name}]", source=hybrid_model.name)
+        for j, (obj, idx, fn, label) in enumerate(parts):
+            if j < nx:  # x_s(k+1) = f_s(z(k))
+                enc = fn(m, obj, z[idx], lo[idx], hi[idx], int(x_cols[k + 1, j]), f"t{k}.{label}",
+                         source=hybrid_model.name)
+            else:
+                enc = fn(m, obj, z[idx], lo[idx], hi[idx], f"t{k}.{label}")
             enc.z_index = idx
-            step[f"f[{v.name}]"] = enc
-        for c, idx, fn in zip(constraints, con_index, encs[1:], strict=True):
-            enc = fn(m, c, z[idx], lo[idx], hi[idx], f"t{k}.g[{c.name}]")
-            enc.z_index = idx
-            step[f"g[{c.name}]"] = enc
+            step[label] = enc
         encodings.append(step)
         blocks.append(np.arange(first, m.num_cols, dtype=np.int32))
     boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
