@@ -101,6 +101,14 @@ def test_solve_json_is_clean_on_stdout_for_every_target(tiny):
         assert d["states"][0] == [2.5]
 
 
+def test_compile_json_is_clean_on_stdout_when_writing_a_file(tiny, tmp_path):
+    out = tmp_path / "fresh.mps"
+    res = subprocess.run([sys.executable, "-m", "mmps", "compile", str(tiny), "-o", str(out), "--json"],
+                         capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert json.loads(res.stdout)["file"] == str(out)
+
+
 def test_solve_milp_and_scip_agree_and_report_modes(tiny, capsys):
     a = _json(capsys, ["solve", str(tiny), "--json"])
     b = _json(capsys, ["solve", str(tiny), "--solver", "scip", "--json"])
