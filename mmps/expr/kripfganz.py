@@ -87,6 +87,19 @@ def _zero(space: Space) -> ModeSet:
     return ModeSet(space, np.zeros((1, space.n)), np.zeros(1))
 
 
+def _is_zero(ms: ModeSet) -> bool:
+    return ms.count == 1 and not ms.A.any() and ms.b[0] == 0.0
+
+
+def _sum_or(a: ModeSet | None, b: ModeSet | None) -> ModeSet | None:
+    """Minkowski sum where ``None`` and the zero mode ``{0}`` are the identity."""
+    if a is None or _is_zero(a):
+        return b if b is not None else a
+    if b is None or _is_zero(b):
+        return a
+    return _checked_sum(a, b)
+
+
 def _checked_sum(a: ModeSet, b: ModeSet) -> ModeSet:
     if a.count * b.count > MAX_MODES:
         raise ExprError(
@@ -113,17 +126,25 @@ def _convert(node: Node) -> tuple[ModeSet, ModeSet]:
         return p, m
     if isinstance(node, Max):
         parts = [_convert(c) for c in node.children]
-        total_minus = parts[0][1]
-        for _, n in parts[1:]:
-            total_minus = _checked_sum(total_minus, n)
-        plus = None
+        K = len(parts)
+        # sum_{l != k} M_l for every k from prefix and suffix sums: O(K) Minkowski sums, not O(K^2)
+        prefix: list[ModeSet | None] = [None]
+        for _, n in parts:
+            prefix.append(_sum_or(prefix[-1], n))
+        suffix: list[ModeSet | None] = [None] * (K + 1)
+        for k in range(K - 1, -1, -1):
+            suffix[k] = _sum_or(parts[k][1], suffix[k + 1])
+        terms = []
         for k, (p, _) in enumerate(parts):
-            term = p
-            for j, (_, n) in enumerate(parts):
-                if j != k:
-                    term = _checked_sum(term, n)
-            plus = term if plus is None else prune_modes(plus.stack(term))
-        return plus, total_minus
+            others = _sum_or(prefix[k], suffix[k + 1])
+            terms.append(p if others is None else _checked_sum(p, others))
+        if sum(t.count for t in terms) > 16 * MAX_MODES:
+            raise ExprError(f"the Kripfganz form would need more than {16 * MAX_MODES} modes in one max "
+                            f"(limit {MAX_MODES} after pruning); simplify the expression")
+        plus = terms[0]
+        for t in terms[1:]:
+            plus = plus.stack(t)
+        return prune_modes(plus), prefix[K]
     if isinstance(node, Min):
         neg = Max(tuple(scale(-1.0, c) for c in node.children))
         p, m = _convert(neg)
@@ -168,8 +189,11 @@ def _prune_over_box(ms: ModeSet, lo: np.ndarray, hi: np.ndarray, tol: float) -> 
     if s == 0:
         return ms
     A, b = ms.A / s, ms.b / s
+    winners = _sample_winners(A, b, lo, hi, tol)
     alive = list(range(ms.count))
     for i in range(ms.count):
+        if i in winners:  # strictly the max at a sample point: its LP margin is positive, keep it
+            continue
         others = [j for j in alive if j != i]
         if not others:
             break
@@ -184,3 +208,27 @@ def _prune_over_box(ms: ModeSet, lo: np.ndarray, hi: np.ndarray, tol: float) -> 
         if res.status == 0 and -res.fun <= tol:
             alive.remove(i)
     return ModeSet(ms.space, ms.A[alive], ms.b[alive])
+
+
+def _sample_winners(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray, tol: float) -> set[int]:
+    """Modes that are the strict maximum (by more than ``tol``) at some point of the box.
+
+    A cheap pre-filter for the pruning LPs (same result, fewer LPs): the box's vertices (up to 2^10)
+    and a fixed pseudo-random sample of its interior.
+    """
+    n, P = A.shape[1], A.shape[0]
+    if P < 2:
+        return set(range(P))
+    rng = np.random.default_rng(0)
+    Z = lo + (hi - lo) * rng.random((min(65536, max(1024, 32 * P)), n))
+    if n <= 10:
+        corners = (np.arange(2**n)[:, None] >> np.arange(n)[None, :]) & 1
+        Z = np.vstack([Z, np.where(corners == 1, hi, lo)])
+    won: set[int] = set()
+    chunk = max(1, 2_000_000 // P)
+    for start in range(0, len(Z), chunk):
+        V = Z[start:start + chunk] @ A.T + b
+        top2 = np.partition(V, -2, axis=1)[:, -2:]
+        strict = top2[:, 1] - top2[:, 0] > tol
+        won.update(np.argmax(V[strict], axis=1).tolist())
+    return won

@@ -18,6 +18,11 @@ from mmps.errors import ExprError
 from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
 from mmps.spec.check import Where, found
 
+#: Budget of modes over all MMPS *expressions* of one spec (before pruning over the box, which solves
+#: one small LP per mode that a sample does not already prove alive). Mode matrices are not pruned and
+#: do not count.
+MAX_SPEC_MODES = 2000
+
 KIND_TEXT = {"state": "a state", "input": "an input", "parameter": "a parameter",
              "definition": "a definition", "output": "an output"}
 
@@ -33,6 +38,7 @@ class Scope:
     space: Space | None = None
     lo: np.ndarray | None = None
     hi: np.ndarray | None = None
+    modes_used: int = 0
 
     def declare(self, where: Where, name: str, kind: str) -> None:
         where.identifier(name)
@@ -101,9 +107,14 @@ class Scope:
                                       f"(only max, min, +, - and scaling by constants): {exc}") from None
             raise where.error(str(exc)) from None
         try:
-            return to_kripfganz(tree, self.lo, self.hi)
+            k = to_kripfganz(tree)
         except ExprError as exc:
             raise where.error(str(exc)) from None
+        self.modes_used += k.plus.count + k.minus.count
+        if self.modes_used > MAX_SPEC_MODES:
+            raise where.error(f"the MMPS expressions of this spec need more than {MAX_SPEC_MODES} modes in total "
+                              "(a limit on the work of pruning them); write large functions as mode matrices")
+        return k.prune(self.lo, self.hi)
 
     def file(self, where: Where, value: Any) -> Path:
         name = where.text(value)
