@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mmps.encode.bigm import encode_max
 from mmps.encode.difference import encode_dynamics, encode_mmps_constraint
@@ -125,3 +127,32 @@ def test_update_box_recomputes_m_and_keeps_the_value_exact():
     lo_, hi_ = _min_max(m, enc.y)
     assert lo_ == pytest.approx(modes.max(z[None])[0], abs=1e-7)
     assert hi_ == pytest.approx(modes.max(z[None])[0], abs=1e-7)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 5), st.integers(1, 5))
+def test_fixed_input_law_holds_for_random_functions(seed, p, q):
+    """Property form of the first test: any Kripfganz function, any point of any box."""
+    rng = np.random.default_rng(seed)
+    space = Space.of(["a", "b"])
+    lo = -rng.uniform(0.1, 10, 2)
+    hi = lo + rng.uniform(0.1, 20, 2)
+    f = Kripfganz(_random_modes(rng, space, p), _random_modes(rng, space, q))
+    z = rng.uniform(lo, hi)
+    m = LinearModel()
+    x = m.add_var("x", -1e4, 1e4)
+    encode_dynamics(m, f, _fixed_z(m, z, space.names), lo, hi, x, "f")
+    value = float(f.evaluate(z[None])[0])
+    assert _min_max(m, x) == pytest.approx([value, value], abs=1e-6 * (1 + abs(value)))
+
+
+def test_ties_and_kinks_keep_the_value_unique():
+    """Duplicate modes and a point on a kink (two modes equal there) still give exactly one output."""
+    space = Space.of(["a"])
+    plus = ModeSet(space, [[1.0], [1.0], [-1.0]], [0.0, 0.0, 0.0])  # |a| with a duplicated mode
+    minus = ModeSet(space, [[0.0]], [0.0])
+    for z in (0.0, 1e-9, -2.0, 3.0):
+        m = LinearModel()
+        x = m.add_var("x", -10, 10)
+        encode_dynamics(m, Kripfganz(plus, minus), _fixed_z(m, [z], ["a"]), [-3], [3], x, "f")
+        assert _min_max(m, x) == pytest.approx([abs(z), abs(z)], abs=1e-7)
