@@ -41,7 +41,8 @@ def plot_time(result: LoopResult, path: str | Path) -> Path:
     tk = t[:-1]
     for j, name in enumerate(result.input_names):
         ax = axes[n + j]
-        ax.step(tk, result.inputs[:, j], "C1", where="post", lw=1.2)
+        u = result.inputs[:, j]
+        ax.step(t, np.append(u, u[-1:]), "C1", where="post", lw=1.2)  # u(k) held on [t_k, t_k+1)
         ax.set_ylabel(name)
     ax = axes[n + m]
     ax.plot(t[1:], result.errors, "C3", lw=1.2)
