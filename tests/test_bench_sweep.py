@@ -127,3 +127,13 @@ def test_killed_sweep_resumes_without_duplicates_or_losses(tmp_path):
     assert len(keys) == n == len(set(keys))
     assert set(keys) == {run_key(c, "v", "spec0") for c in slow_configs(n)}
     assert all({r.key: (r.finished_at, r.metrics) for r in rows}[k] == v for k, v in first.items())
+
+
+def test_worker_with_other_code_refuses_the_run(tmp_path):
+    from mmps.bench.sweep import execute
+
+    out = execute(configs(1)[0].to_dict(), toy_run, expect_code="0.0.0+000000000000")
+    assert out["status"] == "failed" and "install the same code on every worker" in out["error"]
+    from mmps.bench.versions import code_version
+
+    assert execute(configs(1)[0].to_dict(), toy_run, expect_code=code_version())["status"] == "ok"

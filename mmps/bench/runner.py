@@ -32,8 +32,16 @@ from mmps.system.maneuvers import STEPS as MANEUVER_STEPS
 STEERING, ACCEL_OUTPUTS = "delta", ("a_x", "a_y")
 
 
-@lru_cache(maxsize=4)
 def _problem_and_system(spec: str):
+    """The spec's problem and compiled system, cached per worker process and keyed by the spec's hash
+    (a long-lived cluster worker reloads a spec that changed between sweeps)."""
+    from mmps.bench.versions import spec_hash
+
+    return _load(spec, spec_hash(spec))
+
+
+@lru_cache(maxsize=4)
+def _load(spec: str, digest: str):
     from mmps.spec import load
     from mmps.system import System
 
@@ -45,9 +53,15 @@ def maneuver_path(spec: str | Path, maneuver: int) -> Path:
     return Path(spec).parent / "maneuvers" / f"maneuver-{maneuver}.csv"
 
 
-@lru_cache(maxsize=16)
 def maneuver_reference(spec: str, maneuver: int):
     """The maneuver's reference on the control grid (states, and the inputs that generated it)."""
+    from mmps.bench.versions import spec_hash
+
+    return _maneuver(spec, maneuver, spec_hash(spec))
+
+
+@lru_cache(maxsize=16)
+def _maneuver(spec: str, maneuver: int, digest: str):
     from mmps.spec.check import Where
     from mmps.spec.reference import read_csv_reference
 
@@ -70,10 +84,16 @@ def peak_acceleration(system, states: np.ndarray, inputs: np.ndarray) -> float:
     return float(np.max(np.hypot(ax, ay)))
 
 
-@lru_cache(maxsize=32)
 def scaled_reference(spec: str, maneuver: int, target: float):
     """The maneuver re-generated with its steering scaled so that its peak acceleration is ``target``;
     returns ``(reference, scale, achieved peak)``."""
+    from mmps.bench.versions import spec_hash
+
+    return _scaled(spec, maneuver, float(target), spec_hash(spec))
+
+
+@lru_cache(maxsize=32)
+def _scaled(spec: str, maneuver: int, target: float, digest: str):
     from mmps.spec.problem import Reference
     from mmps.system import simulate
 

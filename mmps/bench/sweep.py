@@ -28,11 +28,18 @@ from mmps.errors import MmpsError
 RunFn = Callable[[dict[str, Any]], dict[str, Any]]
 
 
-def execute(config: dict[str, Any], run_fn: RunFn) -> dict[str, Any]:
+def execute(config: dict[str, Any], run_fn: RunFn, expect_code: str | None = None) -> dict[str, Any]:
     """The task a worker runs: ``run_fn(config)`` -> ``{metrics, series}``; an exception becomes a
-    ``failed`` result carrying its message and traceback (a failing run never stops a sweep)."""
+    ``failed`` result carrying its message and traceback (a failing run never stops a sweep).
+    ``expect_code``: the driver's code version; a worker running other code refuses the run."""
     t0 = perf_counter()
     try:
+        if expect_code is not None:
+            from mmps.bench.versions import code_version
+
+            if code_version() != expect_code:
+                raise MmpsError(f"this worker runs mmps {code_version()}, the sweep expects {expect_code}: "
+                                "install the same code on every worker and restart them")
         out = run_fn(config)
         result: dict[str, Any] = {"status": "ok", "error": None, "metrics": out.get("metrics", {}),
                                   "series": out.get("series", {})}
@@ -106,12 +113,13 @@ class SweepSummary:
 
 def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_version: str,
               spec_hashes: dict[str, str], executor: cf.Executor, force: bool = False,
-              progress: bool = True) -> SweepSummary:
+              progress: bool = True, check_worker_code: bool = False) -> SweepSummary:
     """Run every config not yet in ``store`` (all of them with ``force``) on ``executor``.
 
     ``spec_hashes`` maps each config's ``spec`` to its hash (:func:`mmps.bench.versions.spec_hash`).
     Rows are written in the order runs finish; a task that dies without a result (a crashed worker)
-    is counted as ``lost`` and not stored, so the next sweep retries it.
+    is counted as ``lost`` and not stored, so the next sweep retries it. ``check_worker_code``: workers
+    refuse runs when their :func:`~mmps.bench.versions.code_version` differs from ``code_version``.
     """
     t0 = perf_counter()
     keyed = [(run_key(c, code_version, spec_hashes[c.spec]), c) for c in configs]
@@ -120,7 +128,8 @@ def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_ver
     todo = [(k, c) for k, c in unique if k not in stored]
     summary = SweepSummary(total=len(unique), skipped=len(unique) - len(todo))
     bar = _bar(len(unique), summary.skipped, progress)
-    futures = {executor.submit(execute, c.to_dict(), run_fn): (k, c) for k, c in todo}
+    expect = code_version if check_worker_code else None
+    futures = {executor.submit(execute, c.to_dict(), run_fn, expect): (k, c) for k, c in todo}
     try:
         for fut in cf.as_completed(futures):
             key, config = futures[fut]
