@@ -315,3 +315,25 @@ def test_mpc_with_inputs_fixed_has_the_mmps_trajectory_as_only_feasible_states(s
                 assert sol.status == "optimal"
                 values.append(sol.x[col])
             assert values == pytest.approx([X[k, s]] * 2, abs=1e-6)
+
+
+def test_step_box_updates_ellipsoid_rows_too():
+    rng = np.random.default_rng(8)
+    S, I = variables(2, 1)
+    sp = _space(S, I)
+    hm = random_model(sp, 2, (1, 1), rng, spread=0.1)
+    ell = random_ellipsoids(sp, 2, rng, radius=2.0)
+    x0 = np.array([0.5, -0.5])
+    mpc = build_mpc(S, I, hm, [ell], 2, target="miqcp", x0=x0, xref=np.ones((2, 2)))
+    before = scip.solve(mpc.model)
+    enc = mpc.encodings[0]["g[ellipses]"]
+    m_before = enc.M.copy()
+    lo, hi = mpc.declared_lo.copy(), mpc.declared_hi.copy()
+    lo[:2], hi[:2] = x0, x0
+    upd = mpc.set_step_box(0, lo, hi)
+    assert len(upd.quad) == 2 and np.all(m_before >= enc.M) and np.any(m_before > enc.M)
+    rows = [mpc.model.quad_rows[q] for q in enc.quad_rows]
+    np.testing.assert_allclose([r.lin_val[-1] for r in rows], enc.M)
+    after = scip.solve(mpc.model)
+    assert before.status == after.status == "optimal"
+    assert after.objective == pytest.approx(before.objective, abs=1e-6)
