@@ -100,7 +100,9 @@ def run(args: argparse.Namespace) -> int:
 
         system = System.from_problem(problem)
     dt = problem.model.sample_time if problem.model is not None and problem.model.sample_time else 1.0
-    plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=steps * dt, system=system)
+    # the disturbance window is a quarter of the whole maneuver (mpc.steps), whatever --steps says
+    duration = (problem.mpc.steps if problem.mpc is not None and problem.mpc.steps else steps) * dt
+    plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=duration, system=system)
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
                                  mip_gap=args.mip_gap, solver=args.solver, system=system)
     x0 = reference.states[0] if args.maneuver is not None else None
