@@ -63,3 +63,12 @@ def test_hybrid_vehicle_short_loop(vehicle, target):
     res = run(vehicle, name, horizon=2, steps=2, time_limit=20.0)
     assert res.builds == 1 and len(res.records) == 2
     assert all(np.all(np.isfinite(r.u)) for r in res.records)
+
+
+def test_disturbance_schedule_is_the_second_quarter(vehicle):
+    problem, system, _ = vehicle
+    plant = make_plant(problem, disturbance=True, duration=2.0, system=system)
+    imu = system.param_index("mu0")
+    mu = [plant.params_at(t)[imu] for t in (0.0, 0.49, 0.5, 0.99, 1.0, 1.9)]
+    nominal = system.p0[imu]
+    assert mu == [nominal, nominal, 0.4, 0.4, nominal, nominal]
