@@ -114,3 +114,13 @@ def test_mode_explosion_is_refused():
     text = MINIMAL + f"hybrid:\n  models:\n    H:\n      outputs:\n        x: {terms!r}\n"
     with pytest.raises(SpecError, match="modes in one max"):
         loads(text)
+
+
+def test_spec_wide_mode_budget(monkeypatch):
+    import mmps.spec.context as context
+
+    monkeypatch.setattr(context, "MAX_SPEC_MODES", 10)
+    cons = "".join(f"    c{i}: {{mmps: 'max(x, -x, u, -u)/2'}}\n" for i in range(3))
+    with pytest.raises(SpecError, match="more than 10 modes in total") as info:
+        loads(MINIMAL + "hybrid:\n  constraints:\n" + cons)
+    assert info.value.path == "hybrid.constraints.c2.mmps"
