@@ -1,0 +1,79 @@
+"""The fixed-mode LP incumbent is a feasible MILP point; the real-time controller with a budget
+returns usable plans; tightening, incumbent and back ends do not change the step's optimum."""
+
+import numpy as np
+import pytest
+
+from mmps.mpc import HybridPlant, closed_loop
+from mmps.mpc.hybrid import HybridController
+from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.synthetic import synthetic_problem
+from mmps.solvers.gurobi import available as gurobi_available
+
+
+def _problem(seed=0):
+    return synthetic_problem(modes=(2, 2), constraint_modes=(2, 2), seed=seed)
+
+
+@pytest.mark.parametrize("encoding", ["onehot", "log"])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_fixed_mode_lp_incumbent_is_feasible_for_the_milp(seed, encoding):
+    p = _problem(seed)
+    c = RealtimeController(p, p.controllers["SYN"], 4, time_limit=30.0, mip_gap=1e-9, encoding=encoding)
+    ref = p.mpc.reference
+    x = p.mpc.initial_state
+    plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
+    for k in range(3):
+        r = c.step(k, x, ref.window(k, 4))
+        assert r.status == "optimal"
+        # the model now holds this step's data: check the LP point against the MILP's rows and integrality
+        bins = c.rollout_binaries(x)
+        v, _ = c.solve_fixed_lp(bins)
+        if v is not None:
+            assert c.arrays.violation(v) <= 1e-6
+            assert np.allclose(v[c.int_cols], np.round(v[c.int_cols]))
+            assert c.arrays.objective(v) >= r.objective - 1e-6  # an incumbent, never below the optimum
+        if k == 0:
+            assert r.info["incumbent"] == "rollout modes", "the first step's incumbent comes from a rollout"
+        assert r.info["incumbent"] in ("shifted modes", "rollout modes")
+        assert r.info["first_incumbent"] >= r.objective - 1e-6
+        x = plant.step(k, x, r.u)
+
+
+def test_realtime_matches_the_base_controller_step_by_step():
+    p = _problem(1)
+    spec = p.controllers["SYN"]
+    plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
+    base = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
+    fast = closed_loop(p, RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
+    ob = [r.result.objective for r in base.records]
+    of = [r.result.objective for r in fast.records]
+    np.testing.assert_allclose(of, ob, rtol=1e-5, atol=1e-6)
+    assert fast.builds == 1
+
+
+def test_budget_mode_always_applies_a_plan():
+    p = _problem(2)
+    plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
+    c = RealtimeController(p, p.controllers["SYN"], 6, budget=0.01)
+    res = closed_loop(p, c, plant, steps=4)
+    assert res.metrics["fallbacks"] == 0
+    for rec in res.records:
+        assert rec.result.status in ("optimal", "time_limit_feasible")
+        assert rec.result.info["incumbent"] != "none"
+
+
+@pytest.mark.parametrize("solver", ["scip", "gurobi"])
+def test_other_back_ends_give_the_highs_optimum(solver):
+    if solver == "gurobi" and not gurobi_available():
+        pytest.skip("gurobipy not importable or not licensed")
+    p = _problem(0)
+    spec = p.controllers["SYN"]
+    x0, ref = p.mpc.initial_state, p.mpc.reference.window(0, 3)
+    objs = []
+    for s in ("highs", solver):
+        c = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, solver=s)
+        r = c.step(0, x0, ref)
+        assert r.status == "optimal"
+        objs.append(r.objective)
+    assert objs[1] == pytest.approx(objs[0], rel=1e-5, abs=1e-6)

@@ -1,0 +1,124 @@
+"""Per-step bound propagation (mmps.encode.tighten): every reachable state stays in its box, the
+pairwise M values are valid and never above the paper's, dominated modes are never active, and the
+tightened MILP has the same optimum as the declared-box one."""
+
+import numpy as np
+import pytest
+
+from mmps.encode.bigm import big_m
+from mmps.encode.tighten import Propagator, big_m_pairwise, dominated_modes, function_range, reachable_boxes
+from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.synthetic import synthetic_problem
+
+
+def _model(seed, modes=(3, 2)):
+    p = synthetic_problem(modes=modes, constraint_modes=(2, 2), seed=seed)
+    fs = [p.hybrid_models["SYN"].outputs[s] for s in p.state_names]
+    return p, fs, [np.arange(p.space.n)] * len(fs)
+
+
+@pytest.mark.parametrize("method", ["interval", "lp"])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_sampled_rollouts_stay_inside_the_propagated_boxes(seed, method):
+    p, fs, idx = _model(seed)
+    nx = len(p.states)
+    lo, hi = p.lo, p.hi
+    rng = np.random.default_rng(seed)
+    x0 = rng.uniform(lo[:nx], hi[:nx]) * 0.5
+    Np = 6
+    Xlo, Xhi = reachable_boxes(fs, idx, x0, lo[nx:], hi[nx:], lo[:nx], hi[:nx], Np, method)
+    assert np.all(Xlo <= Xhi)
+    N = 400
+    X = np.tile(x0, (N, 1))
+    alive = np.ones(N, bool)
+    inside = 0
+    for k in range(Np):
+        U = rng.uniform(lo[nx:], hi[nx:], (N, len(p.inputs)))
+        U[: N // 4] = np.where(rng.random((N // 4, len(p.inputs))) < 0.5, lo[nx:], hi[nx:])  # box corners too
+        Z = np.hstack([X, U])
+        X = np.column_stack([f.evaluate(Z) for f in fs])
+        alive &= np.all((lo[:nx] <= X) & (hi[:nx] >= X), axis=1)  # the MPC keeps x in its declared box
+        ok = np.all((Xlo[k + 1] - 1e-9 <= X) & (Xhi[k + 1] + 1e-9 >= X), axis=1)
+        assert ok[alive].all(), f"step {k + 1}: {np.sum(~ok & alive)} reachable states outside the box"
+        inside += alive.sum()
+    assert inside > N  # the check was not vacuous
+
+
+def test_interval_and_lp_ranges_enclose_samples_and_lp_is_tighter():
+    p, fs, _ = _model(3)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        lo = rng.uniform(-3, 0, p.space.n)
+        hi = lo + rng.uniform(0.1, 3, p.space.n)
+        Z = rng.uniform(lo, hi, (2000, p.space.n))
+        for f in fs:
+            v = f.evaluate(Z)
+            a, b = function_range(f, lo, hi)
+            c, d = function_range(f, lo, hi, "lp")
+            assert a - 1e-9 <= v.min() and v.max() <= b + 1e-9
+            assert c - 1e-7 <= v.min() and v.max() <= d + 1e-7
+            assert a - 1e-9 <= c and d <= b + 1e-9
+            plain = f.bounds(lo, hi)
+            assert plain[0] - 1e-9 <= a and b <= plain[1] + 1e-9
+
+
+def test_vectorized_propagator_matches_scalar_ranges():
+    p, fs, idx = _model(4)
+    prop = Propagator(fs, idx, p.space.n)
+    rng = np.random.default_rng(1)
+    lo = rng.uniform(-3, 0, p.space.n)
+    hi = lo + rng.uniform(0, 3, p.space.n)
+    lb, ub = prop.ranges(lo, hi)
+    ref = np.array([function_range(f, lo, hi) for f in fs])
+    np.testing.assert_allclose(lb, ref[:, 0], atol=1e-12)
+    np.testing.assert_allclose(ub, ref[:, 1], atol=1e-12)
+
+
+def test_pairwise_big_m_is_valid_and_never_above_the_paper_value():
+    p, fs, _ = _model(5, modes=(4, 3))
+    rng = np.random.default_rng(2)
+    lo = rng.uniform(-3, 0, p.space.n)
+    hi = lo + rng.uniform(0.1, 3, p.space.n)
+    Z = rng.uniform(lo, hi, (3000, p.space.n))
+    for f in fs:
+        for ms in (f.plus, f.minus):
+            M = big_m_pairwise(ms, lo, hi)
+            paper, _, _ = big_m(ms, lo, hi, "t")
+            assert np.all(paper + 1e-9 >= M)
+            gap = ms.max(Z)[:, None] - ms.values(Z)  # y - phi_i at the samples
+            assert np.all(gap <= M[None] + 1e-9)
+
+
+def test_dominated_modes_are_never_active():
+    p, fs, _ = _model(6, modes=(4, 3))
+    rng = np.random.default_rng(3)
+    found = 0
+    for _ in range(20):
+        c = rng.uniform(-3, 3, p.space.n)
+        lo, hi = c - 0.3, c + 0.3
+        Z = rng.uniform(lo, hi, (500, p.space.n))
+        for f in fs:
+            for ms in (f.plus, f.minus):
+                dom = dominated_modes(ms, lo, hi)
+                assert not dom.all()
+                active = np.unique(ms.active(Z))
+                assert not dom[active].any()
+                found += int(dom.sum())
+    assert found > 0  # small boxes do fix modes
+
+
+@pytest.mark.parametrize("seed", [0, 2])
+def test_tightened_milp_has_the_declared_box_optimum(seed):
+    p = synthetic_problem(modes=(3, 2), constraint_modes=(2, 2), seed=seed)
+    spec = p.controllers["SYN"]
+    ref = p.mpc.reference
+    x0 = p.mpc.initial_state
+    objs = []
+    for tighten in ("none", "interval"):
+        c = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, tighten=tighten, incumbent="none")
+        r = c.step(0, x0, ref.window(0, 3))
+        assert r.status == "optimal"
+        objs.append(r.objective)
+        if tighten == "interval":
+            assert c.tightener.stats["m_ratio"] < 1.0
+    assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7)
