@@ -156,7 +156,7 @@ class _Walker:
             return Num(CONSTANTS[node.id])
         if node.id in FUNCTIONS:
             raise self.fail(node, f"{node.id} is a function; call it as {node.id}(...)")
-        hint = difflib.get_close_matches(node.id, sorted(self.names | set(CONSTANTS)), n=1)
+        hint = difflib.get_close_matches(node.id, sorted(self.names | set(CONSTANTS)), n=1, cutoff=0.5)
         tip = f"; did you mean {hint[0]!r}?" if hint else ""
         raise ExprError(f"unknown name {node.id!r} in {self.text!r}{tip}")
 
@@ -175,7 +175,10 @@ class _Walker:
     def call(self, node: ast.Call, depth: int) -> Expr:
         if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS:
             allowed = ", ".join(sorted(FUNCTIONS))
-            raise self.fail(node, f"only these functions may be called: {allowed}")
+            hint = difflib.get_close_matches(node.func.id, sorted(FUNCTIONS), n=1) if isinstance(
+                node.func, ast.Name) else []
+            tip = f" (did you mean {hint[0]!r}?)" if hint else ""
+            raise self.fail(node, f"only these functions may be called: {allowed}{tip}")
         if node.keywords:
             raise self.fail(node, "keyword arguments not allowed")
         fn = node.func.id

@@ -43,7 +43,7 @@ def found(value: Any) -> str:
 
 def suggest(name: str, choices: Iterable[str]) -> str:
     """``"; did you mean 'x'?"`` or ``""``."""
-    hint = difflib.get_close_matches(str(name), sorted(choices), n=1, cutoff=0.6)
+    hint = difflib.get_close_matches(str(name), sorted(choices), n=1, cutoff=0.5)
     return f"; did you mean {hint[0]!r}?" if hint else ""
 
 
