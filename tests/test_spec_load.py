@@ -164,3 +164,12 @@ controllers:
   C: {{model: exact, constraints: {cons}}}
 """)
     assert p.controllers["C"].target == expected
+
+
+def test_dump_makes_numpy_fit_metadata_plain():
+    import dataclasses
+
+    p = load(EXAMPLES / "scalar.yaml")
+    model = dataclasses.replace(p.hybrid_models["exact"], fit={"rmse": np.float64(0.5), "w": np.arange(2)})
+    text = yaml.safe_dump(dump_hybrid_model(model))
+    assert yaml.safe_load(text)["fit"] == {"rmse": 0.5, "w": [0, 1]}

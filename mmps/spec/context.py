@@ -106,6 +106,10 @@ class Scope:
                     raise where.error(f"uses the definition {d!r}, which is not MMPS "
                                       f"(only max, min, +, - and scaling by constants): {exc}") from None
             raise where.error(str(exc)) from None
+        return self.kripfganz_of(where, tree)
+
+    def kripfganz_of(self, where: Where, tree) -> Kripfganz:
+        """Kripfganz form of an MMPS tree, counted against :data:`MAX_SPEC_MODES`, pruned over the box."""
         try:
             k = to_kripfganz(tree)
         except ExprError as exc:

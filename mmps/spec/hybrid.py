@@ -159,6 +159,19 @@ def _floats(a: np.ndarray) -> list:
     return np.asarray(a, dtype=float).tolist()
 
 
+def _plain(obj: Any) -> Any:
+    """Fit metadata as plain YAML-safe Python (numpy scalars and arrays converted)."""
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
 def dump_function(k: Kripfganz) -> dict[str, Any]:
     """``{variables, plus: {A, b}, minus: {A, b}}`` of a Kripfganz form (plain lists of floats)."""
     return {
@@ -172,7 +185,7 @@ def dump_hybrid_model(model: HybridModel) -> dict[str, Any]:
     """The mapping a fitted model file holds: ``{outputs: {state: modes}, fit: {...}}``."""
     out: dict[str, Any] = {"outputs": {s: dump_function(k) for s, k in model.outputs.items()}}
     if model.fit:
-        out["fit"] = model.fit
+        out["fit"] = _plain(model.fit)
     return out
 
 
@@ -187,5 +200,5 @@ def dump_hybrid_constraint(c: HybridConstraint) -> dict[str, Any]:
     else:
         out = {**dump_function(c.function), "lo": float(c.lo), "hi": float(c.hi)}
     if c.fit:
-        out["fit"] = c.fit
+        out["fit"] = _plain(c.fit)
     return out

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from mmps.errors import ExprError
-from mmps.expr import Expr, Space, evaluate, to_kripfganz, to_mmps
+from mmps.expr import Expr, Space, evaluate, to_mmps
 from mmps.expr import substitute as _substitute
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope
@@ -225,10 +225,7 @@ class _Loader:
                 tree = to_mmps(full, self.s.space, self.s.parameters)
             except ExprError:
                 return None
-            try:
-                outputs[s] = to_kripfganz(tree, self.s.lo, self.s.hi)
-            except ExprError as exc:
-                raise (self.w / "model" / "equations" / s).error(str(exc)) from None
+            outputs[s] = self.s.kripfganz_of(self.w / "model" / "equations" / s, tree)
         return HybridModel("exact", outputs, "model")
 
     # --- hybrid ------------------------------------------------------------------------------------
