@@ -30,6 +30,8 @@ def register(subparsers) -> None:
     p.add_argument("--time-limit", type=float, help="solver time limit per control step in seconds")
     p.add_argument("--mip-gap", type=float, help="relative MIP gap of the hybrid controllers")
     p.add_argument("--solver", help="back end of a hybrid controller (highs, scip), overriding the spec")
+    p.add_argument("--jit", action="store_true",
+                   help="NL controllers: compile the NLP's functions with the C compiler (faster steps, ~10 s build)")
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
     p.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
@@ -104,10 +106,10 @@ def run(args: argparse.Namespace) -> int:
     duration = (problem.mpc.steps if problem.mpc is not None and problem.mpc.steps else steps) * dt
     plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=duration, system=system)
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
-                                 mip_gap=args.mip_gap, solver=args.solver, system=system)
+                                 mip_gap=args.mip_gap, solver=args.solver, system=system, jit=args.jit)
     x0 = reference.states[0] if args.maneuver is not None else None
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
-                "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver}
+                "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     out = Path(args.out)

@@ -24,6 +24,9 @@ import numpy as np
 from mmps.errors import EncodeError
 from mmps.solvers.base import Solution
 
+#: options that go to ``nlpsol`` itself, not to IPOPT (e.g. ``jit=True, compiler="shell"`` to compile
+#: the derivative functions with the system's C compiler)
+_NLPSOL_KEYS = ("print_time", "jit", "compiler", "jit_options", "expand")
 #: IPOPT return statuses by our vocabulary
 _LOCAL = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 _INFEASIBLE = ("Infeasible_Problem_Detected",)
@@ -187,7 +190,7 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     if time_limit is not None:
         opts["ipopt.max_wall_time"] = float(time_limit)
     for k, v in (ipopt_options or {}).items():
-        opts[k if "." in k or k in ("print_time",) else f"ipopt.{k}"] = v
+        opts[k if "." in k or k in _NLPSOL_KEYS else f"ipopt.{k}"] = v
     from mmps.solvers._quiet import silence_stdout
 
     with silence_stdout():

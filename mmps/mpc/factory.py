@@ -33,7 +33,7 @@ def unknown(kind: str, got: Any, valid: list[str]) -> MmpsError:
 
 def make_controller(problem: Problem, name: str, horizon: int | None = None, *, time_limit: float | None = None,
                     mip_gap: float | None = None, solver: str | None = None, system=None, seed: int = 0,
-                    **options: Any) -> Controller:
+                    jit: bool = False, **options: Any) -> Controller:
     """The controller ``name`` of ``problem`` over horizon ``horizon`` (default: the spec's ``mpc.horizon``)."""
     if name not in problem.controllers:
         raise unknown("controller", name, controller_names(problem))
@@ -48,7 +48,9 @@ def make_controller(problem: Problem, name: str, horizon: int | None = None, *, 
         from mmps.mpc.nonlinear import NonlinearController
 
         return NonlinearController(problem, spec, int(horizon), time_limit=time_limit, system=system, seed=seed,
-                                   **options)
+                                   jit=jit, **options)
+    if jit:
+        raise MmpsError(f"jit compiles NLP functions; controller {name!r} is a {spec.target} controller")
     from mmps.mpc.hybrid import HybridController
 
     return HybridController(problem, spec, int(horizon), time_limit=time_limit, mip_gap=mip_gap, solver=solver,

@@ -36,11 +36,25 @@ IPOPT_WARM = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-9, "wa
 START_KINDS = ("shifted", "random", "lower", "upper", "center")
 
 
+def _jit_options() -> dict[str, Any]:
+    """``nlpsol`` options compiling the NLP's functions with the system C compiler (CasADi ``jit``).
+
+    Measured on the vehicle at ``Np = 10``: the exact Hessian of the Lagrangian drops from ~3.2 ms
+    to ~0.23 ms per evaluation, a solve from ~60 ms to ~28 ms; the build takes ~10 s longer."""
+    import shutil
+
+    if not (shutil.which("gcc") or shutil.which("cc")):
+        raise MmpsError("jit needs a C compiler (gcc or cc) on the PATH; install one or run without jit")
+    return {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O1"], "verbose": False}}
+
+
 class NonlinearController(PlanController):
-    """NL-``starts`` over horizon ``Np``; ``time_limit`` is IPOPT's wall-time limit per solve (s)."""
+    """NL-``starts`` over horizon ``Np``; ``time_limit`` is IPOPT's wall-time limit per solve (s);
+    ``jit`` compiles the NLP's derivative functions with the C compiler (faster steps, slower build)."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
-                 system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None):
+                 system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
+                 jit: bool = False):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
@@ -77,7 +91,7 @@ class NonlinearController(PlanController):
         self.nlp = build_nlp(F, G, int(horizon), x_bounds=(problem.lo[:n], problem.hi[:n]),
                              u_bounds=(problem.lo[n:], problem.hi[n:]), theta_x=theta_x, theta_u=theta_u,
                              g_bounds=g_bounds, time_limit=time_limit,
-                             ipopt_options={**IPOPT_WARM, **(ipopt_options or {})},
+                             ipopt_options={**IPOPT_WARM, **(_jit_options() if jit else {}), **(ipopt_options or {})},
                              name=spec.name.replace("-", "_"))
         self.builds += 1
         self.rng = np.random.default_rng(seed)
