@@ -17,7 +17,8 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
 (:mod:`mmps.encode.logenc`). Back ends: ``highs`` (a fresh ``Highs`` per step, DESIGN section 5),
 ``gurobi`` (persistent model, if importable and licensed), ``scip`` (rebuilt per step).
 ``info`` of each step has ``milp_time``, ``lp_time``, ``model_time``, ``nodes``, ``incumbent``
-(where the start came from), ``first_incumbent`` (LP objective) and the tightening statistics.
+(where the start came from), ``first_incumbent`` (LP objective), ``t_first`` (seconds from the step's
+start to that incumbent) and the tightening statistics.
 """
 
 from __future__ import annotations
@@ -101,6 +102,7 @@ class RealtimeController(HybridController):
             start_vec, lp_time, info["incumbent"] = self._lp_incumbent(x0)
             if start_vec is not None:
                 info["first_incumbent"] = self.arrays.objective(start_vec)
+        info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
         start = None
         if start_vec is not None:
             start = (np.arange(start_vec.size, dtype=np.int32), start_vec)

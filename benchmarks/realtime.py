@@ -1,0 +1,225 @@
+"""Real-time hybrid MPC benchmark (issue 8): step times of mmps's MILP path against its peers.
+
+Closed loops over maneuver 2's 40 control steps on the nonlinear vehicle plant (nominal friction),
+one per (controller, Np, path), measured in one run on this machine, one thread per solver::
+
+    python benchmarks/realtime.py                                 # T-BMP, T-RMP, R-BMP at Np 5, 10, 15
+    python benchmarks/realtime.py --controllers T-BMP --horizons 10 --steps 10
+    python benchmarks/realtime.py --synthetic --modes 2,2         # no fitted models needed
+
+Paths (``--paths``; default all but ``a-lp``):
+
+- ``base``     mmps.mpc.hybrid.HybridController as it is (model built once; sparse matrix rebuilt per step);
+- ``a0``       RealtimeController, array model only (shifted binaries as MIP start, declared-box M);
+- ``a1``       + reachable boxes from the measured state: per-step pairwise M, dominated modes fixed off;
+- ``a``        + the fixed-mode LP incumbent as a full MIP start: mmps's own path;
+- ``a-lp``     ``a`` with LP-exact (instead of interval) reachable boxes;
+- ``a-log``    ``a`` with the logarithmic mode encoding;
+- ``a-scip``, ``a-gurobi``  ``a`` on SCIP (rebuilt per step) or Gurobi (persistent; if licensed);
+- ``rt``       ``a`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the budget;
+- ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
+- ``cvxpy``    cvxpy with hand-written big-M, x0/reference as parameters, HiGHS (``cvxpy-rebuild``: rebuilt);
+- ``NL-1``, ``NL-5``  the nonlinear-model controllers (CasADi + IPOPT).
+
+Columns: median / p95 step time (ms), ratio of the median to path ``a``'s, modelling share
+(everything but the solvers' own time, over the solvers' time), median B&B nodes, mean gap, steps
+with the LP incumbent and its median time from the step's start, mean M against the declared-box M,
+binaries fixed per step, mean / max tracking error (%), fallbacks and statuses.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+PATHS = ("base", "a0", "a1", "a", "a-lp", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "cvxpy-rebuild",
+         "NL-1", "NL-5")
+DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
+
+
+def make(path: str, problem, name: str, Np: int, args, system=None):
+    """The controller of ``path`` for controller ``name`` of ``problem`` at horizon ``Np``."""
+    from mmps.mpc.hybrid import HybridController
+    from mmps.mpc.peers import PeerController
+    from mmps.mpc.realtime import RealtimeController
+
+    spec = problem.controllers[name]
+    tl, gap = args.time_limit, args.mip_gap
+    if path == "base":
+        return HybridController(problem, spec, Np, time_limit=tl, mip_gap=gap)
+    common = dict(time_limit=tl, mip_gap=gap)
+    if path == "a0":
+        return RealtimeController(problem, spec, Np, tighten="none", incumbent="none", **common)
+    if path == "a1":
+        return RealtimeController(problem, spec, Np, incumbent="none", **common)
+    if path == "a":
+        return RealtimeController(problem, spec, Np, **common)
+    if path == "a-lp":
+        return RealtimeController(problem, spec, Np, tighten="lp", **common)
+    if path == "a-log":
+        return RealtimeController(problem, spec, Np, encoding="log", **common)
+    if path == "a-scip":
+        return RealtimeController(problem, spec, Np, solver="scip", **common)
+    if path == "a-gurobi":
+        return RealtimeController(problem, spec, Np, solver="gurobi", **common)
+    if path == "rt":
+        return RealtimeController(problem, spec, Np, budget=args.budget, **common)
+    if path in ("pyomo", "cvxpy", "cvxpy-rebuild"):
+        return PeerController(problem, spec, Np, path, **common)
+    if path in ("NL-1", "NL-5"):
+        from mmps.mpc.factory import make_controller
+
+        return make_controller(problem, path, Np, time_limit=tl, system=system)
+    raise SystemExit(f"unknown path {path!r}; expected one of {', '.join(PATHS)}")
+
+
+def case(args):
+    """``(problem, reference, plant factory, system, controller names)`` for the vehicle or synthetic case."""
+    if args.synthetic:
+        from mmps.mpc import HybridPlant
+        from mmps.mpc.synthetic import synthetic_problem
+
+        modes = tuple(int(v) for v in args.modes.split(","))
+        cmodes = tuple(int(v) for v in args.constraint_modes.split(",")) if args.constraint_modes else None
+        p = synthetic_problem(modes=modes, constraint_modes=cmodes, steps=args.steps, seed=args.seed)
+        return p, p.mpc.reference, lambda: HybridPlant(p, p.hybrid_models["SYN"],
+                                                       list(p.hybrid_constraints.values())), None, ["SYN"]
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.mpc import SystemPlant
+
+    spec = str(Path(args.spec).resolve())
+    problem, system = _problem_and_system(spec)
+    names = [c for c in args.controllers.split(",") if c]
+    missing = [c for c in names if c not in problem.controllers]
+    if missing:
+        raise SystemExit(f"{args.spec} declares no controller(s) {missing} (declared: {sorted(problem.controllers)});"
+                         " fit the hybrid models first (mmps fit) or run with --synthetic")
+    ref = maneuver_reference(spec, args.maneuver)
+    return problem, ref, lambda: SystemPlant(system), system, names
+
+
+def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
+    from mmps.mpc import closed_loop
+
+    t0 = time.perf_counter()
+    try:
+        ctrl = make(path, problem, name, Np, args, system)
+    except Exception as exc:  # noqa: BLE001 (report and continue: a missing licence, an unsupported model)
+        return {"path": path, "controller": name, "Np": Np, "error": f"{type(exc).__name__}: {exc}"}
+    build = time.perf_counter() - t0
+    nl = path.startswith("NL")
+    res = closed_loop(problem, ctrl, plant_factory(), ref, args.steps, x0=ref.states[0])
+    recs = res.records
+    info = [r.result.info for r in recs]
+    t = np.array([r.step_time for r in recs])
+    solver = np.array([r.result.solve_time for r in recs])
+    row = {"path": path, "controller": name, "Np": Np, "build_s": build,
+           "median_ms": 1e3 * float(np.median(t)), "p95_ms": 1e3 * float(np.percentile(t, 95)),
+           "max_ms": 1e3 * float(t.max()), "solver_ms": 1e3 * float(np.median(solver)),
+           "model_share": float((t.sum() - solver.sum()) / max(solver.sum(), 1e-12)),
+           "nodes": float(np.median([i.get("nodes", 0) for i in info])),
+           "gap": float(np.nanmean([r.result.gap if np.isfinite(r.result.gap) else np.nan for r in recs]))
+           if not nl else float("nan"),
+           "objective": float(np.nanmean([r.result.objective for r in recs])),
+           "error_mean": res.metrics["error_mean"], "error_max": res.metrics["error_max"],
+           "fallbacks": res.metrics["fallbacks"], "statuses": res.metrics["statuses"],
+           "step_ms": (1e3 * t).round(2).tolist()}
+    inc = [i for i in info if i.get("incumbent", "none") in ("shifted modes", "rollout modes")]
+    row["lp_incumbent"] = f"{len(inc)}/{len(info)}" if "incumbent" in (info[0] if info else {}) else ""
+    row["t_first_ms"] = 1e3 * float(np.median([i["t_first"] for i in inc])) if inc else float("nan")
+    row["m_ratio"] = float(np.mean([i["m_ratio"] for i in info])) if info and "m_ratio" in info[0] else float("nan")
+    row["fixed"] = float(np.mean([i["fixed"] for i in info])) if info and "fixed" in info[0] else float("nan")
+    mpc = getattr(ctrl, "mpc", None)
+    row["binaries"] = int(mpc.model.num_integers) if mpc is not None else None
+    return row
+
+
+def fmt(v, spec=".1f") -> str:
+    if v is None or (isinstance(v, float) and not np.isfinite(v)):
+        return "-"
+    return format(v, spec)
+
+
+def table(rows: list[dict]) -> str:
+    head = ("| controller | Np | path | median ms | p95 ms | x (a) | model/solver | nodes | gap | LP inc. | t_inc ms "
+            "| M/M0 | fixed/bin | err mean % | err max % | fallbacks | statuses |")
+    out = [head, "|" + "---|" * (head.count("|") - 1)]
+    ref = {(r["controller"], r["Np"]): r["median_ms"] for r in rows if r.get("path") == "a" and "error" not in r}
+    for r in rows:
+        if "error" in r:
+            out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 13)
+            continue
+        a = ref.get((r["controller"], r["Np"]))
+        ratio = r["median_ms"] / a if a else float("nan")
+        st = ", ".join(f"{k}: {v}" for k, v in r["statuses"].items())
+        fixed = f"{fmt(r['fixed'], '.0f')}/{r['binaries']}" if r.get("binaries") else "-"
+        out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {fmt(r['median_ms'])} | {fmt(r['p95_ms'])} | "
+                   f"{fmt(ratio, '.2f')} | {fmt(r['model_share'], '.1%')} | {fmt(r['nodes'], '.0f')} | "
+                   f"{fmt(r['gap'], '.2%')} | {r['lp_incumbent'] or '-'} | {fmt(r['t_first_ms'], '.2f')} | "
+                   f"{fmt(r['m_ratio'], '.2f')} | {fixed} | {fmt(r['error_mean'], '.2f')} | "
+                   f"{fmt(r['error_max'], '.2f')} | {r['fallbacks']} | {st} |")
+    return "\n".join(out)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
+    ap.add_argument("--controllers", default="T-BMP,T-RMP,R-BMP")
+    ap.add_argument("--horizons", default="5,10,15")
+    ap.add_argument("--paths", default=",".join(DEFAULT_PATHS))
+    ap.add_argument("--steps", type=int, default=40)
+    ap.add_argument("--maneuver", type=int, default=2)
+    ap.add_argument("--time-limit", type=float, default=10.0, help="per step and solver (s) for every path")
+    ap.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap (default: each solver's)")
+    ap.add_argument("--budget", type=float, default=0.05, help="per-step budget of path rt (s)")
+    ap.add_argument("--synthetic", action="store_true", help="a random MMPS model instead of the vehicle")
+    ap.add_argument("--modes", default="2,2", help="synthetic: (P+, P-) per state")
+    ap.add_argument("--constraint-modes", default="2,2", help="synthetic: (R+, R-) of the constraint ('' for none)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--json", help="write the rows (with per-step times) to this file")
+    args = ap.parse_args(argv)
+    problem, ref, plant_factory, system, names = case(args)
+    paths = [p for p in args.paths.split(",") if p]
+    if any(p.startswith("NL") for p in paths) and "NL-1" not in problem.controllers:
+        paths = [p for p in paths if not p.startswith("NL")]
+        print("(no NL controllers in this problem: NL-1 / NL-5 skipped)", file=sys.stderr)
+    rows = []
+    horizons = [int(h) for h in args.horizons.split(",")]
+    for Np in horizons:
+        for name in names:
+            for path in paths:
+                if path.startswith("NL") and name != names[0]:
+                    continue  # NL controllers do not depend on the hybrid controller
+                row = run(path, problem, ref, plant_factory, system, name, Np, args)
+                rows.append(row)
+                print(f"{row['controller']:>6} Np={Np:<3} {path:>8}: "
+                      + (row["error"] if "error" in row else
+                         f"median {row['median_ms']:8.1f} ms  p95 {row['p95_ms']:8.1f} ms  "
+                         f"err {row['error_mean']:.2f}/{row['error_max']:.2f} %  {row['statuses']}"),
+                      file=sys.stderr, flush=True)
+    from mmps.solvers.highs import new_highs
+
+    h = new_highs()
+    version = f"{h.versionMajor()}.{h.versionMinor()}.{h.versionPatch()}"
+    print(f"# real-time benchmark: {problem.name}, maneuver {args.maneuver}, {args.steps} steps, time limit "
+          f"{args.time_limit:g} s, budget {1e3 * args.budget:g} ms (path rt), OMP_NUM_THREADS="
+          f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}\n")
+    print(table(rows))
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1, default=float))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
