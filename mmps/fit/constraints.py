@@ -1,28 +1,36 @@
-"""Hybrid approximations of the feasible region ``{z in box : 0 <= G(z) <= 1}``.
+"""Hybrid approximations of the feasible region ``{z : 0 <= G(z) <= 1}`` (``G >= 0`` by construction).
 
-Four constructions (ours; the paper's Part I is not available), all fitted in the unit box
-``s = (z - c)/h`` and mapped back exactly, then *calibrated* against a false-feasible budget:
+Four constructions (ours; the paper's Part I is not available), each *calibrated* afterwards
+against a false-feasible budget on fresh samples:
 
-- **RMP** (region-based MMPS): least-squares fit of ``g = max(gamma+) - max(gamma-)`` to
-  ``min(G, clip)`` on uniform box samples (clipping: far outside, only "infeasible" matters).
+- **RMP** (region-based MMPS): least-squares fit of ``h = max(gamma+) - max(gamma-)`` to the clipped
+  margin label ``t(z) = clip((G(z) - 1)/delta, -1, 1)`` on samples of the region (domain). Fitting
+  ``G`` itself was measured to fail: on the vehicle ``G`` is flat (median 0.96, 99 % below 1.1), so
+  the regression error swamps the margin; the label concentrates the modes on the sign of
+  ``G - 1``. The constraint written is ``g = 1 + delta (h - tau) <= 1`` (``g ~ G`` near the boundary).
 - **BMP** (boundary-based MMPS): the same fit on points on the boundary ``G = 1`` (bisection) and near
-  it, with misclassified points re-weighted up over a few rounds (emphasizes the sign of ``g - 1``).
-- **REL** (region-based ellipsoids): k-means of the feasible samples into ``n_e`` clusters, the
-  minimum-volume enclosing ellipsoid of each (``max log det A  s.t. ||A s_i + b|| <= 1``, cvxpy), then
-  each ellipsoid is shrunk until its false-feasible share meets the budget.
-- **BEL** (boundary-based ellipsoids): k-means of boundary points into ``n_e`` groups; per group a
-  convex ellipsoidal classifier ``f(s) = s'Qs + q's + r`` (``Q >= eps I``) with hinge losses
-  ``f <= -1`` on the group's nearby feasible points and ``f >= 1`` on all nearby infeasible points
-  (weighted up), so ``{f <= 0} = {(s - c)'Q(s - c) <= c'Qc - r}``; then the same shrinking.
+  it, with misclassified points re-weighted up over a few rounds (emphasizes the classification).
+- **REL** (region-based ellipsoids): a sequential cover of the feasible region samples by ``n_e``
+  convex ellipsoidal classifiers ``f(s) = s'Qs + q's + r`` (``Q >= eps I``, unit-box coordinates
+  ``s``), each with hinge losses ``f <= -1`` on the feasible points no earlier ellipsoid contains and
+  ``f >= 1`` on all infeasible points, so ``{f <= 0} = {(s - c)'Q(s - c) <= c'Qc - r}``. (Clustering
+  the feasible points by k-means first and fitting one classifier per cluster was measured worse:
+  each cluster's ellipsoid alone covers little.)
+  Minimum-volume enclosing ellipsoids (cvxpy ``log_det``) of the clusters were tried first and fail
+  here: the feasible set fills ~75 % of the box, so its enclosing ellipsoid contains the whole box,
+  and shrinking it to the budget left 4 % coverage. Ellipsoids may extend beyond the box (only their
+  intersection with the box matters).
+- **BEL** (boundary-based ellipsoids): the same classifier on the boundary and near-boundary points.
 
-Calibration (exact, changes no shape): an MMPS ``g`` is shifted by a constant so that accepting
-``g <= 1`` meets the false-feasible budget on fresh calibration samples (random and near-boundary);
-an ellipsoid ``(z-c)'Q(z-c) <= 1`` is shrunk by scaling ``Q``. The lower bound ``lo`` of an MMPS
-constraint is the interval lower bound of ``g`` over the box (so it never cuts: ``G >= 0`` always).
+Calibration (exact, changes no shape): the MMPS threshold ``tau`` is the largest whose accepted set
+meets the false-feasible budget on calibration samples of the region; an ellipsoid is shrunk by
+scaling ``Q``. The lower bound ``lo`` of an MMPS constraint is the interval lower bound of ``g`` over
+the box (so it never cuts, as ``G >= 0`` everywhere).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,8 +38,10 @@ import numpy as np
 from mmps.errors import MmpsError
 from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space
 from mmps.fit.regress import MmpsRegressor
-from mmps.fit.sampling import BoxScaler, Constraint, boundary_points, feasible, kmeans, sample_box
+from mmps.fit.sampling import BoxScaler, Constraint, boundary_points, feasible, sample_box
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, MmpsConstraint
+
+Sampler = Callable[[int, np.random.Generator], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -43,12 +53,16 @@ class RegionData:
     near: np.ndarray
 
     @staticmethod
-    def draw(G: Constraint, lo, hi, n: int, rng: np.random.Generator, noise=(0.01, 0.03, 0.1)) -> RegionData:
+    def draw(G: Constraint, sampler: Sampler, lo, hi, n: int, rng: np.random.Generator,
+             noise=(0.01, 0.03, 0.1)) -> RegionData:
+        """``n`` region samples ``sampler(n, rng)``, ``n`` boundary points on segments between feasible and
+        infeasible samples, and ``n`` near-boundary points (Gaussian noise of a share ``noise`` of the
+        half-range, clipped to the box)."""
         lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-        box = sample_box(lo, hi, n, rng)
+        box = sampler(n, rng)
         ok = feasible(G, box)
         if ok.sum() < 10 or (~ok).sum() < 10:
-            raise MmpsError(f"only {ok.sum()} of {n} box samples are feasible; cannot locate the boundary")
+            raise MmpsError(f"only {ok.sum()} of {n} region samples are feasible; cannot locate the boundary")
         a = box[ok][rng.integers(ok.sum(), size=n)]
         b = box[~ok][rng.integers((~ok).sum(), size=n)]
         P = boundary_points(G, a, b)
@@ -56,6 +70,12 @@ class RegionData:
         sig = np.asarray(noise)[rng.integers(len(noise), size=n)]
         near = np.clip(P + rng.normal(size=P.shape) * sig[:, None] * half, lo, hi)
         return RegionData(box, P, near)
+
+
+def box_sampler(lo, hi) -> Sampler:
+    """Uniform samples of the box."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    return lambda n, rng: sample_box(lo, hi, n, rng)
 
 
 def accepts(c: HybridConstraint, Z: np.ndarray) -> np.ndarray:
@@ -87,125 +107,101 @@ def threshold(score: np.ndarray, truth: np.ndarray, ff_target: float) -> float:
 
 
 # ----------------------------------------------------------------------------- MMPS
+def margin_label(G: Constraint, Z: np.ndarray, delta: float) -> np.ndarray:
+    """``clip((G - 1)/delta, -1, 1)``; NaN counts as infeasible (+1)."""
+    return np.nan_to_num((G(Z) - 1.0) / delta, nan=1.0, posinf=1.0, neginf=-1.0).clip(-1.0, 1.0)
+
+
 def fit_mmps_constraint(name: str, G: Constraint, space: Space, lo, hi, data: RegionData, calib: RegionData,
-                        counts: tuple[int, int], boundary: bool, ff_target: float = 0.04, clip: float = 2.0,
-                        rounds: int = 3, seed: int = 0, n_restarts: int = 10) -> MmpsConstraint:
+                        counts: tuple[int, int], boundary: bool, ff_target: float = 0.05, delta: float = 0.1,
+                        rounds: int = 3, seed: int = 0, n_restarts: int = 5) -> MmpsConstraint:
     """RMP (``boundary=False``) or BMP (``boundary=True``), calibrated; see the module docstring."""
     Z = np.vstack([data.boundary, data.near]) if boundary else data.box
-    t = np.nan_to_num(G(Z), nan=clip, posinf=clip).clip(0, clip)
+    t = margin_label(G, Z, delta)
+    truth = feasible(G, Z)
     w = np.ones(len(Z))
     reg = MmpsRegressor(*counts, n_restarts=n_restarts, random_state=seed, space=space)
     for _ in range(rounds if boundary else 1):
         reg.fit(Z, t, sample_weight=w)
-        wrong = (reg.predict(Z) <= 1) != (t <= 1)
+        wrong = (reg.predict(Z) <= 0) != truth
         w = np.where(wrong, 2 * w, w)
-    k = reg.kripfganz_
-    tau = _calibrated(lambda X: k.evaluate(X), G, calib, ff_target)
-    shifted = Kripfganz(ModeSet(space, k.plus.A, k.plus.b + (1.0 - tau)), k.minus)
-    lower = min(0.0, float(np.floor(shifted.bounds(lo, hi)[0])))
-    return MmpsConstraint(name, shifted, lo=lower, hi=1.0, source="fit")
-
-
-def _calibrated(score, G: Constraint, calib: RegionData, ff_target: float) -> float:
-    """Threshold meeting the budget on both the random and the near-boundary calibration points."""
-    taus = []
-    for Z in (calib.box, calib.near):
-        taus.append(threshold(score(Z), feasible(G, Z), ff_target))
-    return min(taus)
+    h = reg.kripfganz_
+    tau = threshold(h.evaluate(calib.box), feasible(G, calib.box), ff_target)
+    # g = 1 + delta (h - tau): scale both maxes by delta, shift the + modes
+    g = Kripfganz(ModeSet(space, delta * h.plus.A, delta * (h.plus.b - tau) + 1.0),
+                  ModeSet(space, delta * h.minus.A, delta * h.minus.b))
+    lower = min(0.0, float(np.floor(g.bounds(lo, hi)[0])))
+    return MmpsConstraint(name, g, lo=lower, hi=1.0, source="fit")
 
 
 # ----------------------------------------------------------------------------- ellipsoids
 def fit_ellipsoid_constraint(name: str, G: Constraint, space: Space, lo, hi, data: RegionData, calib: RegionData,
-                             n_e: int, boundary: bool, ff_target: float = 0.04, seed: int = 0,
-                             neg_weight: float = 3.0) -> EllipsoidConstraint:
+                             n_e: int, boundary: bool, ff_target: float = 0.05, seed: int = 0,
+                             neg_weight: float = 1.0, max_points: int = 3000) -> EllipsoidConstraint:
     """REL (``boundary=False``) or BEL (``boundary=True``), shrunk to the budget."""
     sc = BoxScaler(np.asarray(lo, float), np.asarray(hi, float))
     rng = np.random.default_rng(seed)
-    if boundary:
-        C, Q = _bel(G, sc, data, n_e, rng, neg_weight)
-    else:
-        C, Q = _rel(G, sc, data, n_e, rng)
+    Z = np.vstack([data.boundary, data.near]) if boundary else data.box
+    if len(Z) > max_points:
+        Z = Z[rng.choice(len(Z), max_points, replace=False)]
+    ok = feasible(G, Z) | (_on_boundary(G, Z) if boundary else False)
+    S = sc.to_unit(Z)
+    C, Q = _classifier_union(S[ok], S[~ok], n_e, rng, neg_weight)
     # back to original units: (s - c)'Q(s - c) with s = (z - m)/h  ->  (z - z_c)' D Q D (z - z_c)
     D = 1.0 / sc.half
     centres = sc.from_unit(C)
     Qz = Q * D[None, :, None] * D[None, None, :]
-    Qz = _shrink(centres, Qz, G, calib, ff_target)
+    centres, Qz = _shrink(space, centres, Qz, G, calib, ff_target)
     return EllipsoidConstraint(name, EllipsoidUnion(space, centres, Qz), source="fit")
 
 
-def _rel(G, sc: BoxScaler, data: RegionData, n_e: int, rng, max_points: int = 400):
-    Z = np.vstack([data.box, data.boundary])
-    S = sc.to_unit(Z[feasible(G, Z) | _is_boundary(len(data.box), len(Z))])
-    labels = kmeans(S, n_e, rng)
-    C, Q = [], []
-    for e in range(n_e):
-        P = S[labels == e]
-        if len(P) <= S.shape[1]:
-            continue
-        if len(P) > max_points:
-            P = P[rng.choice(len(P), max_points, replace=False)]
-        c, q = _mvee(P)
-        C.append(c)
-        Q.append(q)
-    return np.array(C), np.array(Q)
+def _on_boundary(G, Z, tol: float = 1e-6) -> np.ndarray:
+    g = G(Z)
+    return np.isfinite(g) & (np.abs(g - 1.0) <= tol)
 
 
-def _is_boundary(n_box: int, n: int) -> np.ndarray:
-    m = np.zeros(n, dtype=bool)
-    m[n_box:] = True
-    return m
+def _classifier_union(pos, neg, n_e: int, rng, neg_weight: float):
+    """Sequential cover by ``n_e`` ellipsoidal classifiers: ellipsoid ``e`` must contain the feasible
+    samples no earlier ellipsoid contains (``f <= -1``) and exclude all infeasible ones (``f >= 1``)."""
+    if len(pos) <= pos.shape[1] or len(neg) == 0:
+        raise MmpsError(f"ellipsoid fit needs feasible and infeasible samples; got {len(pos)} and {len(neg)}")
+    n = pos.shape[1]
+    C_out, Q_out = [], []
+    todo = pos
+    for _ in range(n_e):
+        if len(todo) <= n:
+            break
+        fitted = _ellipsoid_classifier(todo, neg, neg_weight)
+        if fitted is None:
+            break
+        c, Q = fitted
+        C_out.append(c)
+        Q_out.append(Q)
+        d = np.einsum("ni,ij,nj->n", todo - c, Q, todo - c)
+        todo = todo[d > 1.0]
+    if not C_out:
+        raise MmpsError("ellipsoid fit: no ellipsoid separates the feasible from the infeasible samples")
+    return np.array(C_out), np.array(Q_out)
 
 
-def _mvee(P: np.ndarray):
-    """Minimum-volume ellipsoid ``{s : ||A s + b|| <= 1}`` containing the rows of ``P`` (cvxpy log_det)."""
+def _ellipsoid_classifier(P, N, neg_weight: float):
+    """Hinge-loss quadric ``f(s) = s'Qs + q's + r`` (``Q >= 1e-4 I``); ``(c, Q/rho)`` of ``{f <= 0}``."""
     import cvxpy as cp
 
     n = P.shape[1]
-    A = cp.Variable((n, n), PSD=True)
-    b = cp.Variable(n)
-    cons = [cp.norm(P @ A + np.ones((len(P), 1)) @ cp.reshape(b, (1, n), order="C"), axis=1) <= 1]
-    prob = cp.Problem(cp.Maximize(cp.log_det(A)), cons)
-    _solve(prob)
-    Av = 0.5 * (A.value + A.value.T)
-    return -np.linalg.solve(Av, b.value), Av @ Av
-
-
-def _bel(G, sc: BoxScaler, data: RegionData, n_e: int, rng, neg_weight: float):
-    import cvxpy as cp
-
-    B = sc.to_unit(data.boundary)
-    N = sc.to_unit(data.near)
-    okN = feasible(G, data.near)
-    pos_all, neg = N[okN], N[~okN]
-    labels = kmeans(B, n_e, rng)
-    C = np.array([B[labels == e].mean(axis=0) for e in range(n_e)])
-    pos_lab = ((pos_all[:, None, :] - C[None]) ** 2).sum(axis=2).argmin(axis=1)
-    n = B.shape[1]
-    C_out, Q_out = [], []
-    for e in range(n_e):
-        pos = np.vstack([pos_all[pos_lab == e], B[labels == e]])
-        if len(pos) <= n:
-            continue
-        Q = cp.Variable((n, n), symmetric=True)
-        q, r = cp.Variable(n), cp.Variable()
-
-        def f(X, Q=Q, q=q, r=r):
-            K = np.einsum("ni,nj->nij", X, X).reshape(len(X), -1)
-            return K @ cp.vec(Q, order="C") + X @ q + r
-
-        loss = cp.sum(cp.pos(1 + f(pos))) / len(pos) + neg_weight * cp.sum(cp.pos(1 - f(neg))) / len(neg)
-        prob = cp.Problem(cp.Minimize(loss + 1e-4 * cp.sum_squares(cp.vec(Q, order="C"))),
-                          [Q >> 1e-3 * np.eye(n)])
-        _solve(prob)
-        Qv, qv, rv = 0.5 * (Q.value + Q.value.T), q.value, float(r.value)
-        c = -0.5 * np.linalg.solve(Qv, qv)
-        rho = float(c @ Qv @ c - rv)
-        if rho > 1e-9:
-            C_out.append(c)
-            Q_out.append(Qv / rho)
-    if not C_out:
-        raise MmpsError("BEL: no ellipsoid separates the feasible from the infeasible boundary samples")
-    return np.array(C_out), np.array(Q_out)
+    Q = cp.Variable((n, n), symmetric=True)
+    q, r = cp.Variable(n), cp.Variable()
+    Kp = np.einsum("ni,nj->nij", P, P).reshape(len(P), -1)
+    Kn = np.einsum("ni,nj->nij", N, N).reshape(len(N), -1)
+    fp = Kp @ cp.vec(Q, order="C") + P @ q + r
+    fn = Kn @ cp.vec(Q, order="C") + N @ q + r
+    loss = cp.sum(cp.pos(1 + fp)) / len(P) + neg_weight * cp.sum(cp.pos(1 - fn)) / len(N)
+    _solve(cp.Problem(cp.Minimize(loss), [Q >> 1e-4 * np.eye(n)]))
+    Qv, qv, rv = 0.5 * (Q.value + Q.value.T), q.value, float(r.value)
+    Qv = Qv + max(0.0, 1e-4 - np.linalg.eigvalsh(Qv).min()) * np.eye(n)  # solver tolerance
+    c = -0.5 * np.linalg.solve(Qv, qv)
+    rho = float(c @ Qv @ c - rv)
+    return (c, Qv / rho) if rho > 1e-9 else None
 
 
 def _solve(prob) -> None:
@@ -225,22 +221,29 @@ def _solve(prob) -> None:
     raise MmpsError(f"ellipsoid fit: the convex program was not solved (status {prob.status})")
 
 
-def _shrink(centres, Q, G, calib: RegionData, ff_target: float):
-    """Scale each ``Q_e`` (shrink the ellipsoid) to meet the budget inside it, then the union jointly."""
-    Z = np.vstack([calib.box, calib.near])
+def _shrink(space, centres, Q, G, calib: RegionData, ff_target: float):
+    """Shrink the union to the budget: accept ``min_e (z - c_e)'Q_e(z - c_e) <= tau`` with the largest
+    ``tau`` meeting it (``Q_e <- Q_e / tau``); drop ellipsoids whose removal raises the coverage."""
+    Z = calib.box
     truth = feasible(G, Z)
-    Q = Q.copy()
-    for e in range(len(Q)):
-        D = Z - centres[e]
-        d = np.einsum("ni,ij,nj->n", D, Q[e], D)
-        tau = min(1.0, threshold(d, truth, ff_target))
-        Q[e] = Q[e] / max(tau, 1e-6)
-    for _ in range(50):
-        u = EllipsoidUnion(Space.of([f"z{i}" for i in range(Z.shape[1])]), centres, Q)
-        worst = 0.0
-        for X in (calib.box, calib.near):
-            worst = max(worst, rates(u.contains(X), feasible(G, X))["false_feasible"])
-        if worst <= ff_target:
-            break
-        Q = Q * 1.05
-    return Q
+    D = np.stack([np.einsum("ni,ij,nj->n", Z - centres[e], Q[e], Z - centres[e]) for e in range(len(Q))], axis=1)
+
+    def calibrate(keep):
+        score = D[:, keep].min(axis=1)
+        tau = threshold(score, truth, ff_target)
+        return tau, float((score[truth] <= tau).mean())
+
+    keep = list(range(len(Q)))
+    tau, cov = calibrate(keep)
+    improved = True
+    while improved and len(keep) > 1:
+        improved = False
+        for e in list(keep):
+            rest = [k for k in keep if k != e]
+            t2, c2 = calibrate(rest)
+            if c2 > cov:
+                keep, tau, cov, improved = rest, t2, c2, True
+                break
+    if tau <= 0:
+        raise MmpsError("ellipsoid fit: no ellipsoid meets the false-feasible budget")
+    return centres[keep], Q[keep] / tau

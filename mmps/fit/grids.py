@@ -6,7 +6,7 @@
 - **T** (trajectory-based, randomly initiated): trajectories from random initial states in the box.
 
 Random input sequences are piecewise constant: every ``hold`` control steps a new input is drawn,
-uniform in the input box scaled by ``input_scale`` (around the box centre of each input). A
+uniform in the input box (or a sub-box ``input_box = (ulo, uhi)``). A
 trajectory stops when its state leaves the state box (the model is only needed where the MPC may
 go); only the samples ``(x(k), u(k)) -> x(k+1)`` with ``x(k+1)`` still inside the box are kept.
 All grids are seeded and reproducible.
@@ -44,7 +44,7 @@ def grid_r(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed:
 
 
 def trajectories(step: StepMap, X0: np.ndarray, lo: np.ndarray, hi: np.ndarray, length: int,
-                 rng: np.random.Generator, hold: int = 4, input_scale: float = 1.0,
+                 rng: np.random.Generator, hold: int = 4, input_box: tuple[np.ndarray, np.ndarray] | None = None,
                  accept: Callable[[np.ndarray], np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Simulate ``len(X0)`` trajectories of ``length`` steps with random piecewise-constant inputs.
 
@@ -53,7 +53,9 @@ def trajectories(step: StepMap, X0: np.ndarray, lo: np.ndarray, hi: np.ndarray, 
     """
     nx = X0.shape[1]
     ulo, uhi = lo[nx:], hi[nx:]
-    mid, half = 0.5 * (ulo + uhi), 0.5 * (uhi - ulo) * input_scale
+    if input_box is not None:
+        ulo, uhi = np.asarray(input_box[0], float), np.asarray(input_box[1], float)
+    mid, half = 0.5 * (ulo + uhi), 0.5 * (uhi - ulo)
     X = X0.copy()
     alive = np.ones(len(X0), dtype=bool)
     Zs, Ns = [], []
@@ -76,15 +78,16 @@ def trajectories(step: StepMap, X0: np.ndarray, lo: np.ndarray, hi: np.ndarray, 
 
 def grid_s(step: StepMap, steady: Callable[[np.ndarray], np.ndarray], speed_range: tuple[float, float],
            lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0, length: int = 40, hold: int = 4,
-           input_scale: float = 1.0, domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
+           input_box: tuple[np.ndarray, np.ndarray] | None = None,
+           domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
     """S: trajectories from steady-state driving ``steady(v)`` (shape ``(N, nx)``) at random speeds."""
     def init(rng, m):
         return steady(rng.uniform(*speed_range, size=m))
-    return _collect(init, step, lo, hi, n, seed, 1, length, hold, input_scale, domain, "S")
+    return _collect(init, step, lo, hi, n, seed, 1, length, hold, input_box, domain, "S")
 
 
 def grid_t(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0, length: int = 40,
-           hold: int = 4, input_scale: float = 1.0,
+           hold: int = 4, input_box: tuple[np.ndarray, np.ndarray] | None = None,
            domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
     """T: trajectories from random initial states, uniform in the state box (within ``domain``)."""
     def init(rng, m):
@@ -92,10 +95,10 @@ def grid_t(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed:
         if domain is not None:
             X0 = X0[domain(X0)]
         return X0[:m]
-    return _collect(init, step, lo, hi, n, seed, 2, length, hold, input_scale, domain, "T")
+    return _collect(init, step, lo, hi, n, seed, 2, length, hold, input_box, domain, "T")
 
 
-def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_scale, domain, name) -> Samples:
+def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_box, domain, name) -> Samples:
     rng = np.random.default_rng([seed, stream])
     Zs, Ns, total = [], [], 0
     batch = max(8, n // max(1, length // 4))
@@ -103,7 +106,7 @@ def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_scale, dom
         X0 = init(rng, batch)
         if len(X0) == 0:
             continue
-        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, input_scale, domain)
+        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, input_box, domain)
         Zs.append(Z)
         Ns.append(Xn)
         total += len(Z)

@@ -19,9 +19,11 @@ Algorithm (ours; Part I of the paper is not available):
 3. **Restarts.** Initial partitions come from k-means++-style seeding (centres drawn with probability
    proportional to the squared distance to the nearest chosen centre; samples go to the nearest
    centre), independently for the two maxes; the best of ``n_restarts`` runs is kept.
-4. **Refinement** (optional): L-BFGS (scipy) on the exact weighted squared error, whose gradient is
-   piecewise linear in the coefficients (only the active modes move). It is accepted only if it lowers
-   the error. Whether it pays off is measured in ``docs/hybridization.md``.
+4. **Refinement** (optional, per restart): L-BFGS (scipy) on the exact weighted squared error, whose
+   gradient is piecewise linear in the coefficients (only the active modes move), started from the
+   alternation's result and accepted only if it lowers the error. The restart with the lowest final
+   error is kept. Measured in ``docs/hybridization.md``: the alternation alone often stalls in a poor
+   partition; the polish lowers the error by up to 5x on the vehicle data.
 
 Deterministic for a given ``random_state``.
 """
@@ -83,13 +85,14 @@ class MmpsRegressor:
         best = None
         for _ in range(max(1, self.n_restarts)):
             theta, err, it = self._alternate(X, t, w, rng)
+            if self.refine and err > 1e-20:
+                theta2 = self._refine(X, t, w, theta)
+                err2 = self._loss(X, t, w, theta2)
+                if err2 < err:
+                    theta, err = theta2, err2
             if best is None or err < best[1] - 1e-15:
                 best = (theta, err, it)
         theta, err, it = best
-        if self.refine:
-            theta2 = self._refine(X, t, w, theta)
-            if self._loss(X, t, w, theta2) < err:
-                theta = theta2
         self.theta_scaled_ = theta
         self.n_iter_ = it
         self.kripfganz_ = self._unscale(theta, mu, sigma, ym, yc, Z.shape[1])
