@@ -45,7 +45,8 @@ class RealtimeController(HybridController):
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
-                 threads: int | None = 1, highs_options: dict[str, Any] | None = None):
+                 threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
+                 budget_margin: float = 0.3):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
@@ -72,6 +73,8 @@ class RealtimeController(HybridController):
                              start=start, threads=threads)
         self.solver = solver
         self.budget = budget
+        self.local_search = int(local_search)
+        self.budget_margin = float(budget_margin)
         self.encoding = encoding
         self.incumbent = incumbent
         self.arrays = ArrayModel(self.mpc.model)
@@ -82,6 +85,7 @@ class RealtimeController(HybridController):
         full = self.mpc.space
         self.f_index = [np.array([full.names.index(n) for n in f.space.names]) for f in self.functions]
         self._gurobi = None
+        self._lp, self._lp_step, self._step_count = None, -1, 0
         if solver == "gurobi":
             from mmps.solvers.gurobi import GurobiPersistent
 
@@ -90,6 +94,7 @@ class RealtimeController(HybridController):
     # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm) -> StepResult:
         t0 = time.perf_counter()
+        self._step_count += 1
         upd = self.mpc.set_initial_state(x0)
         upd.extend(self.mpc.set_reference(ref_window))
         self.arrays.apply(upd)
@@ -102,6 +107,9 @@ class RealtimeController(HybridController):
             start_vec, lp_time, info["incumbent"] = self._lp_incumbent(x0)
             if start_vec is not None:
                 info["first_incumbent"] = self.arrays.objective(start_vec)
+                start_vec, t, info["mode_switches"] = self.improve(start_vec)
+                lp_time += t
+                info["improved_incumbent"] = self.arrays.objective(start_vec)
         info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
         start = None
         if start_vec is not None:
@@ -112,8 +120,8 @@ class RealtimeController(HybridController):
             start = (idx, np.round(v[idx]) if self.start == "binaries" else v[idx])
             info["incumbent"] = "shifted " + self.start
         limit = self.options.time_limit
-        if self.budget is not None:
-            limit = max(self.budget - (time.perf_counter() - t0), MIN_SOLVER_TIME)
+        if self.budget is not None:  # HiGHS overshoots its limit (setup, root LP): keep a margin
+            limit = max((1.0 - self.budget_margin) * (self.budget - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
         sol = self._solve_milp(limit, start)
         if not sol.has_solution and start_vec is not None:  # budget ran out before the solver kept the start
             sol = Solution("time_limit_feasible", x=start_vec, objective=self.arrays.objective(start_vec),
@@ -146,25 +154,56 @@ class RealtimeController(HybridController):
                 return x, spent, what
         return None, spent, "none"
 
+    def improve(self, v: np.ndarray) -> tuple[np.ndarray, float, int]:
+        """Mode-switching local search from the feasible point ``v``: where the LP's ``z(k)`` lies on
+        the boundary between the chosen mode and another one (values within a tolerance), switch to
+        the other mode and re-solve the LP with the modes fixed; keep it while the objective drops
+        (at most ``local_search`` rounds). Returns ``(point, LP seconds, switches kept)``."""
+        spent, kept = 0.0, 0
+        best = self.arrays.objective(v)
+        for _ in range(self.local_search):
+            bins, flips = self.switched_binaries(v)
+            if not flips:
+                break
+            x, t = self.solve_fixed_lp(bins)
+            spent += t
+            if x is None or self.arrays.objective(x) >= best - 1e-9 * (1 + abs(best)):
+                break
+            v, best, kept = x, self.arrays.objective(x), kept + flips
+        return v, spent, kept
+
+    def switched_binaries(self, v: np.ndarray, tol: float = 1e-7) -> tuple[np.ndarray, int]:
+        """The binaries of ``v`` with every max whose point ties another mode switched to that mode."""
+        mpc = self.mpc
+        w = np.array(v, float)
+        flips = 0
+        for k in range(mpc.horizon):
+            z = np.concatenate([w[mpc.x_cols[k]], w[mpc.u_cols[k]]])
+            for enc in mpc.encodings[k].values():
+                if not hasattr(enc, "plus"):
+                    continue
+                zs = z[np.asarray(enc.z_index)][None]
+                for side in (enc.plus, enc.minus):
+                    vals = side.modes.values(zs)[0]
+                    cur = side.active(w)
+                    ties = np.flatnonzero(vals >= vals.max() - tol * (1 + abs(vals.max())))
+                    others = [int(i) for i in ties if i != cur and self.arrays.ub[_mode_col(side, i)] > 0.5]
+                    if others:
+                        set_mode(side, w, others[0])
+                        flips += 1
+        return np.round(w[self.int_cols]), flips
+
     def solve_fixed_lp(self, binaries) -> tuple[np.ndarray | None, float]:
         """Solve the LP with ``v[integer_cols] = binaries``; ``(solution or None, solver seconds)``."""
-        from mmps.solvers.highs import new_highs
-
         lo, hi = self.arrays.lb[self.int_cols], self.arrays.ub[self.int_cols]
         if np.any(binaries < lo - 0.5) or np.any(binaries > hi + 0.5):
             return None, 0.0  # a mode fixed off by the tightening
-        h = new_highs(SolveOptions(threads=self.options.threads))
-        h.passModel(self.arrays.highs_lp(integer=False, fixed=(self.int_cols, binaries)))
-        t0 = time.perf_counter()
-        h.run()
-        t = time.perf_counter() - t0
-        import highspy
-
-        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-            return None, t
-        x = np.array(h.getSolution().col_value, float)
-        x[self.int_cols] = binaries
-        return x, t
+        if self._lp is None:
+            self._lp = PersistentLp(self.arrays, self.options.threads)
+        if self._lp_step != self._step_count:
+            self._lp.sync()
+            self._lp_step = self._step_count
+        return self._lp.solve(self.int_cols, binaries)
 
     def rollout_binaries(self, x0) -> np.ndarray:
         """The binaries of the modes active along ``x(k+1) = f(x(k), u(k))`` from ``x0`` with the
@@ -211,6 +250,11 @@ class RealtimeController(HybridController):
         return solve_loaded(h, True)
 
 
+def _mode_col(enc, i: int) -> int:
+    """A column whose upper bound 0 means mode ``i`` is fixed off (one-hot), else the first binary."""
+    return int(enc.d[i]) if not hasattr(enc, "codes") and enc.d.size else (int(enc.d[0]) if enc.d.size else 0)
+
+
 def set_mode(enc, v: np.ndarray, i: int) -> None:
     """Write the binaries of mode ``i`` of a max encoding (one-hot or logarithmic) into ``v``."""
     if hasattr(enc, "codes"):
@@ -218,3 +262,44 @@ def set_mode(enc, v: np.ndarray, i: int) -> None:
     else:
         v[enc.d] = 0.0
         v[enc.d[i]] = 1.0
+
+
+class PersistentLp:
+    """One ``Highs`` object holding the LP relaxation of an :class:`ArrayModel`, kept in step with it
+    (:meth:`sync`: all bounds, changed coefficients) and solved with some columns fixed; HiGHS then
+    warm-starts the dual simplex from the previous basis. It has no time limit, which avoids the
+    cumulative-clock pitfall of reused objects (DESIGN section 5)."""
+
+    def __init__(self, arrays, threads: int | None = 1):
+        from mmps.solvers.highs import new_highs
+
+        self.a = arrays
+        self.h = new_highs(SolveOptions(threads=threads))
+        self.h.passModel(arrays.highs_lp(integer=False))
+        self.data = arrays.data.copy()
+        self.cols = np.arange(arrays.num_cols, dtype=np.int32)
+        self.rows = np.arange(arrays.num_rows, dtype=np.int32)
+        self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
+
+    def sync(self) -> None:
+        a, h = self.a, self.h
+        h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
+        h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
+        for p in np.flatnonzero(a.data != self.data):
+            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
+        self.data[:] = a.data
+
+    def solve(self, cols: np.ndarray, values: np.ndarray) -> tuple[np.ndarray | None, float]:
+        import highspy
+
+        h = self.h
+        cols = np.asarray(cols, np.int32)
+        h.changeColsBounds(cols.size, cols, np.asarray(values, float), np.asarray(values, float))
+        t0 = time.perf_counter()
+        h.run()
+        t = time.perf_counter() - t0
+        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+            return None, t
+        x = np.array(h.getSolution().col_value, float)
+        x[cols] = values
+        return x, t
