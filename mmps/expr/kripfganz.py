@@ -163,8 +163,11 @@ def prune_modes(ms: ModeSet, lo=None, hi=None, tol: float = 1e-12) -> ModeSet:
     keep: list[int] = []
     # same slope: keep the largest offset (first on ties), in first-appearance order
     best: dict[bytes, int] = {}
+    with np.errstate(over="ignore", invalid="ignore"):
+        R = np.round(A, 12)
+    R = np.where(np.isfinite(R), R, A)  # |a| > ~1e296 overflows when rounded: compare those exactly
     for i in range(ms.count):
-        key = np.round(A[i], 12).tobytes()
+        key = R[i].tobytes()
         j = best.get(key)
         if j is None:
             best[key] = i
@@ -185,8 +188,9 @@ def _prune_over_box(ms: ModeSet, lo: np.ndarray, hi: np.ndarray, tol: float) -> 
         return ms
     # The decision is invariant under scaling all modes by s > 0; scale the data to O(1) so the LP
     # solver's absolute tolerances are relative to the function (tiny or huge coefficients alike).
-    s = max(np.abs(ms.b).max(), np.abs(ms.A).max() * max(np.abs(lo).max(), np.abs(hi).max()))
-    if s == 0:
+    with np.errstate(over="ignore"):
+        s = max(np.abs(ms.b).max(), np.abs(ms.A).max() * max(np.abs(lo).max(), np.abs(hi).max()))
+    if s == 0 or not np.isfinite(s):  # nothing to prune, or too large to scale: keep all (exact)
         return ms
     A, b = ms.A / s, ms.b / s
     winners = _sample_winners(A, b, lo, hi, tol)

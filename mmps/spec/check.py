@@ -23,6 +23,11 @@ RESERVED = {"pi", "max", "min", "abs", "sqrt", "exp", "log", "sin", "cos", "tan"
             "where", "t"}
 
 
+#: largest magnitude of a number written in a spec's data (bounds, weights, mode matrices, ellipsoids):
+#: keeps big-M arithmetic and pruning far from overflow
+MAX_MAGNITUDE = 1e12
+
+
 def found(value: Any) -> str:
     """Short description of a raw YAML value for error messages."""
     if value is None:
@@ -122,12 +127,14 @@ class Where:
             raise self.error(f"{name!r} is reserved (a function, a constant or the CSV time column)")
         return name
 
-    def number(self, value: Any) -> float:
+    def number(self, value: Any, limit: float = MAX_MAGNITUDE) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.expected("a number", value)
         v = float(value)
         if not math.isfinite(v):
             raise self.error(f"expected a finite number, found {value!r}")
+        if abs(v) > limit:
+            raise self.error(f"expected a number of magnitude at most {limit:g}, found {value!r}")
         return v
 
     def integer(self, value: Any, lo: int, hi: int) -> int:

@@ -16,7 +16,7 @@ import numpy as np
 
 from mmps.errors import ExprError
 from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
-from mmps.spec.check import Where, found
+from mmps.spec.check import MAX_MAGNITUDE, Where, found
 
 #: Budget of modes over all MMPS *expressions* of one spec (before pruning over the box, which solves
 #: one small LP per mode that a sample does not already prove alive). Mode matrices are not pruned and
@@ -71,7 +71,10 @@ class Scope:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             return where.number(value)
         expr = self.expression(where, value, self.parameters, "numbers and parameters (a constant is expected)")
-        return self.value(where, expr, self.parameters)
+        v = self.value(where, expr, self.parameters)
+        if abs(v) > MAX_MAGNITUDE:
+            raise where.error(f"expected a number of magnitude at most {MAX_MAGNITUDE:g}, found {v:g}")
+        return v
 
     @staticmethod
     def value(where: Where, expr: Expr, env: dict[str, float]) -> float:
@@ -114,6 +117,10 @@ class Scope:
             k = to_kripfganz(tree)
         except ExprError as exc:
             raise where.error(str(exc)) from None
+        big = max(np.abs(m).max() for m in (k.plus.A, k.plus.b, k.minus.A, k.minus.b))
+        if big > MAX_MAGNITUDE:
+            raise where.error(f"the MMPS function has a coefficient of magnitude {big:.3g} "
+                              f"(limit {MAX_MAGNITUDE:g}); rescale the variables")
         self.modes_used += k.plus.count + k.minus.count
         if self.modes_used > MAX_SPEC_MODES:
             raise where.error(f"the MMPS expressions of this spec need more than {MAX_SPEC_MODES} modes in total "
