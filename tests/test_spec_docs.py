@@ -34,3 +34,17 @@ def test_complete_example_loads_and_summary_matches_the_doc():
     pwl = p.hybrid_models["PWL"].outputs["omega"].evaluate(Z)
     sat = np.clip(theta, -1, 1)
     assert np.allclose(pwl, omega + 0.05 * (-9.81 * sat - 0.2 * omega + torque))
+
+
+def test_every_accepted_key_is_documented():
+    import importlib
+
+    from mmps.spec import hybrid
+
+    load = importlib.import_module("mmps.spec.load")  # the module (mmps.spec.load is also the function)
+    keys = set(load.TOP_KEYS) | set(hybrid.MODEL_KEYS) | set(hybrid.MMPS_CONSTRAINT_KEYS) | set(hybrid.ELLIPSOID_KEYS)
+    keys |= {"bounds", "unit", "value", "expr", "kind", "equations", "sample_time", "substeps", "lo", "hi",
+             "models", "target", "solver", "starts", "options", "horizon", "weights", "reference",
+             "initial_state", "steps", "csv", "file", "center", "Q", "A", "b"}
+    missing = sorted(k for k in keys if f"`{k}`" not in DOC and f"{k}:" not in DOC)
+    assert not missing
