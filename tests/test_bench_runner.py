@@ -110,3 +110,10 @@ def test_run_one_milp_controller_on_the_vehicle(tmp_path):
     m, s = out["metrics"], out["series"]
     assert m["target"] == "milp" and m["steps"] == 4 and m["builds"] == 1
     assert s["mu"] == [0.8] * 4 and len(s["status"]) == 4 and m["error_mean"] < 5
+
+
+def test_unreachable_peak_acceleration_is_a_clear_error():
+    from mmps.errors import MmpsError
+
+    with pytest.raises(MmpsError, match="no steering scale reaches a peak acceleration of 30"):
+        scaled_reference(SPEC, 1, 30.0)

@@ -117,12 +117,12 @@ def _scaled(spec: str, maneuver: int, target: float, digest: str):
 
     a, b = 0.0, 1.0
     _, peak_b = run(b)
-    while peak_b < target:
-        if b > 64 or np.all(np.abs(b * U0[:, j]) >= max(abs(lo), abs(hi))):
-            raise MmpsError(f"maneuver {maneuver}: no steering scale reaches a peak acceleration of {target:g} "
-                            f"m/s^2 (the largest reached is {peak_b:.3g})")
-        a, b = b, 2 * b
+    while peak_b < target:  # double the scale until the peak passes the target (or stops growing)
+        a, b, before = b, 2 * b, peak_b
         _, peak_b = run(b)
+        if b > 64 or peak_b <= before * (1 + 1e-6):
+            raise MmpsError(f"maneuver {maneuver}: no steering scale reaches a peak acceleration of {target:g} "
+                            f"m/s^2 (the largest reached is {max(peak_b, before):.3g})")
     for _ in range(60):
         s = 0.5 * (a + b)
         tr, peak = run(s)
