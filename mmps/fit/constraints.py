@@ -9,7 +9,8 @@ against a false-feasible budget on fresh samples:
   the regression error swamps the margin; the label concentrates the modes on the sign of
   ``G - 1``. The constraint written is ``g = 1 + delta (h - tau) <= 1`` (``g ~ G`` near the boundary).
 - **BMP** (boundary-based MMPS): the same fit on points on the boundary ``G = 1`` (bisection) and near
-  it, with misclassified points re-weighted up over a few rounds (emphasizes the classification).
+  it, with misclassified points re-weighted up over a few rounds (emphasizes the classification), and
+  the region samples kept as low-weight anchors of the interior.
 - **REL** (region-based ellipsoids): a sequential cover of the feasible region samples by ``n_e``
   convex ellipsoidal classifiers ``f(s) = s'Qs + q's + r`` (``Q >= eps I``, unit-box coordinates
   ``s``), each with hinge losses ``f <= -1`` on the feasible points no earlier ellipsoid contains and
@@ -20,7 +21,8 @@ against a false-feasible budget on fresh samples:
   here: the feasible set fills ~75 % of the box, so its enclosing ellipsoid contains the whole box,
   and shrinking it to the budget left 4 % coverage. Ellipsoids may extend beyond the box (only their
   intersection with the box matters).
-- **BEL** (boundary-based ellipsoids): the same classifier on the boundary and near-boundary points.
+- **BEL** (boundary-based ellipsoids): the same classifier on the boundary and near-boundary points
+  (plus a few region anchors).
 
 Calibration (exact, changes no shape): the MMPS threshold ``tau`` is the largest whose accepted set
 meets the false-feasible budget on calibration samples of the region; an ellipsoid is shrunk by
@@ -114,12 +116,16 @@ def margin_label(G: Constraint, Z: np.ndarray, delta: float) -> np.ndarray:
 
 def fit_mmps_constraint(name: str, G: Constraint, space: Space, lo, hi, data: RegionData, calib: RegionData,
                         counts: tuple[int, int], boundary: bool, ff_target: float = 0.05, delta: float = 0.1,
-                        rounds: int = 3, seed: int = 0, n_restarts: int = 5) -> MmpsConstraint:
-    """RMP (``boundary=False``) or BMP (``boundary=True``), calibrated; see the module docstring."""
-    Z = np.vstack([data.boundary, data.near]) if boundary else data.box
+                        rounds: int = 3, seed: int = 0, n_restarts: int = 5,
+                        anchor_weight: float = 0.25) -> MmpsConstraint:
+    """RMP (``boundary=False``) or BMP (``boundary=True``), calibrated; see the module docstring.
+
+    BMP also keeps the region samples as *anchors* with weight ``anchor_weight`` (the boundary points
+    alone leave the interior unconstrained: measured, a pure boundary fit rejected a whole maneuver).
+    """
+    Z, w = _training_set(data, boundary, anchor_weight)
     t = margin_label(G, Z, delta)
     truth = feasible(G, Z)
-    w = np.ones(len(Z))
     reg = MmpsRegressor(*counts, n_restarts=n_restarts, random_state=seed, space=space)
     for _ in range(rounds if boundary else 1):
         reg.fit(Z, t, sample_weight=w)
@@ -134,6 +140,16 @@ def fit_mmps_constraint(name: str, G: Constraint, space: Space, lo, hi, data: Re
     return MmpsConstraint(name, g, lo=lower, hi=1.0, source="fit")
 
 
+def _training_set(data: RegionData, boundary: bool, anchor_weight: float) -> tuple[np.ndarray, np.ndarray]:
+    """Region samples (weight 1), or boundary and near points (weight 1) plus region anchors."""
+    if not boundary:
+        return data.box, np.ones(len(data.box))
+    Z = np.vstack([data.boundary, data.near, data.box])
+    w = np.concatenate([np.ones(2 * len(data.boundary)), np.full(len(data.box), anchor_weight)])
+    keep = w > 0
+    return Z[keep], w[keep]
+
+
 # ----------------------------------------------------------------------------- ellipsoids
 def fit_ellipsoid_constraint(name: str, G: Constraint, space: Space, lo, hi, data: RegionData, calib: RegionData,
                              n_e: int, boundary: bool, ff_target: float = 0.05, seed: int = 0,
@@ -141,7 +157,10 @@ def fit_ellipsoid_constraint(name: str, G: Constraint, space: Space, lo, hi, dat
     """REL (``boundary=False``) or BEL (``boundary=True``), shrunk to the budget."""
     sc = BoxScaler(np.asarray(lo, float), np.asarray(hi, float))
     rng = np.random.default_rng(seed)
-    Z = np.vstack([data.boundary, data.near]) if boundary else data.box
+    Z = data.box
+    if boundary:  # boundary and near points, plus a quarter as many region anchors
+        anchors = data.box[rng.choice(len(data.box), len(data.box) // 4, replace=False)]
+        Z = np.vstack([data.boundary, data.near, anchors])
     if len(Z) > max_points:
         Z = Z[rng.choice(len(Z), max_points, replace=False)]
     ok = feasible(G, Z) | (_on_boundary(G, Z) if boundary else False)

@@ -1,0 +1,216 @@
+"""``mmps fit SPEC``: hybridize a spec's nonlinear problem.
+
+``--model R|S|T`` fits the MMPS prediction model on that sampling grid (one Kripfganz form per state,
+fitted on the increment ``F_s(z) - x_s``); ``--constraints RMP|BMP|REL|BEL`` fits the constraint
+approximation. Each is written as YAML (``model-<grid>.yaml`` / ``constraint-<kind>.yaml`` in
+``--out``, default ``fitted/`` next to the spec) that the spec references with ``file:``, and a report
+is printed: one-step errors per state normalized by the state's range (held-out T grid and the
+maneuvers), or coverage / false feasible (region, box and near-boundary points, maneuvers).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from mmps.errors import MmpsError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("fit", help="fit hybrid models (R, S, T) and constraint approximations (RMP, BMP, "
+                              "REL, BEL)", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("spec", help="the spec (e.g. specs/vehicle.yaml)")
+    p.add_argument("--model", action="append", default=[], metavar="GRID",
+                   help="R, S or T (repeatable, or comma-separated, or 'all')")
+    p.add_argument("--constraints", action="append", default=[], metavar="KIND",
+                   help="RMP, BMP, REL or BEL (repeatable, or comma-separated, or 'all')")
+    p.add_argument("--out", default=None, help="output directory (default: fitted/ next to the spec)")
+    p.add_argument("--samples", type=int, default=8000, help="training samples per fit (default 8000)")
+    p.add_argument("--test-samples", type=int, default=4000, help="held-out samples for the report (default 4000)")
+    p.add_argument("--seed", type=int, default=0, help="seed of every grid and fit (default 0)")
+    p.add_argument("--restarts", type=int, default=10, help="restarts of the MMPS regression (default 10)")
+    p.add_argument("--modes", default=None, metavar="S=P+M,...",
+                   help="mode counts per state, e.g. 'vx=1+1,vy=2+1,r=2+2' (default: ours, see docs/hybridization.md)")
+    p.add_argument("--constraint-modes", default=None, metavar="K=..,...",
+                   help="e.g. 'RMP=2+1,BMP=4+2,REL=2,BEL=2' (MMPS: P+ + P-; ellipsoids: n_e)")
+    p.add_argument("--domain", default="beta_r<=1.5",
+                   help="operating domain of the trajectory grids and constraint samples, 'OUTPUT<=LIMIT' with a "
+                   "state-only output of the spec, or 'none' (default beta_r<=1.5)")
+    p.add_argument("--constraint-function", default="G", help="the spec constraint to approximate (default G)")
+    p.add_argument("--ff-target", type=float, default=0.05, help="false-feasible budget of the calibration")
+    p.add_argument("--sweep", action="store_true", help="with --model: report accuracy against mode count instead")
+    p.add_argument("--plot", metavar="DIR", default=None, help="write figures into DIR")
+    p.add_argument("--json", action="store_true", help="print the reports as JSON")
+    p.set_defaults(run=run)
+
+
+def _names(values: list[str], allowed: tuple[str, ...], what: str) -> list[str]:
+    out: list[str] = []
+    for v in values:
+        for name in v.split(","):
+            name = name.strip()
+            if not name:
+                continue
+            if name.lower() == "all":
+                out.extend(allowed)
+            elif name.upper() in allowed:
+                out.append(name.upper())
+            else:
+                raise MmpsError(f"--{what}: unknown {name!r}; choose from {', '.join(allowed)} or 'all'")
+    return list(dict.fromkeys(out))
+
+
+def _pairs(text: str | None, option: str) -> dict:
+    out: dict = {}
+    if not text:
+        return out
+    for item in text.split(","):
+        key, sep, value = item.partition("=")
+        try:
+            if not sep:
+                raise ValueError
+            parts = [int(x) for x in value.split("+")]
+            if len(parts) > 2 or min(parts) < 1:
+                raise ValueError
+        except ValueError:
+            raise MmpsError(f"{option}: expected NAME=P+M (or NAME=N for ellipsoids) with counts >= 1, "
+                            f"got {item!r}") from None
+        out[key.strip()] = tuple(parts) if len(parts) == 2 else parts[0]
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from mmps.fit.pipeline import CONSTRAINTS, GRIDS, FitSettings
+
+    grids = _names(args.model, GRIDS, "model")
+    kinds = _names(args.constraints, CONSTRAINTS, "constraints")
+    if not grids and not kinds:
+        raise MmpsError("nothing to fit: give --model R|S|T and/or --constraints RMP|BMP|REL|BEL")
+    if args.samples < 50 or args.test_samples < 50:
+        raise MmpsError(f"--samples and --test-samples must be at least 50, got {args.samples}, {args.test_samples}")
+    modes = _pairs(args.modes, "--modes")
+    if any(not isinstance(v, tuple) for v in modes.values()):
+        raise MmpsError("--modes: give each state as NAME=P+M, e.g. vx=1+1")
+    settings = FitSettings(samples=args.samples, test_samples=args.test_samples, seed=args.seed,
+                           restarts=args.restarts, modes=modes, ff_target=args.ff_target,
+                           domain=None if args.domain.lower() == "none" else args.domain,
+                           constraint=args.constraint_function)
+    settings.constraint_modes.update(_pairs(args.constraint_modes, "--constraint-modes"))
+    for k in settings.constraint_modes:
+        if k not in CONSTRAINTS:
+            raise MmpsError(f"--constraint-modes: unknown {k!r}; choose from {', '.join(CONSTRAINTS)}")
+    from mmps.fit.pipeline import FitContext, load_for_fit
+
+    problem = load_for_fit(args.spec)
+    unknown = [s for s in modes if s not in problem.state_names]
+    if unknown:
+        raise MmpsError(f"--modes: {unknown} are not states of {args.spec}; states are {problem.state_names}")
+    ctx = FitContext(problem, settings)
+    out = Path(args.out) if args.out else Path(args.spec).parent / "fitted"
+    if args.sweep:
+        return _sweep(ctx, grids or ["T"], args)
+    reports = {}
+    for g in grids:
+        reports[f"model-{g}"] = _fit_model(ctx, g, out, args)
+    for k in kinds:
+        reports[f"constraint-{k}"] = _fit_constraint(ctx, k, out, args)
+    if args.json:
+        print(json.dumps(reports, indent=2))
+    return 0
+
+
+def _progress(total: int, desc: str):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, file=sys.stderr, leave=False, disable=not sys.stderr.isatty())
+
+
+def _write(path: Path, data: dict, header: str) -> None:
+    import yaml
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=1000)
+    path.write_text(f"# {header}\n{text}")
+
+
+def _fit_model(ctx, grid: str, out: Path, args) -> dict:
+    from mmps.fit.pipeline import fit_hybrid_model
+    from mmps.spec import dump_hybrid_model
+
+    bar = _progress(len(ctx.states), f"model {grid}")
+    model, report = fit_hybrid_model(ctx, grid, progress=lambda s: bar.update(1))
+    bar.close()
+    path = out / f"model-{grid}.yaml"
+    _write(path, dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid} by `{_command(args)}`")
+    if not args.json:
+        _print_model(report, path)
+    if args.plot:
+        from mmps.fit.plots import plot_model
+
+        plot_model(ctx, model, Path(args.plot) / f"model-{grid}.png")
+    return report
+
+
+def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:
+    from mmps.fit.pipeline import fit_hybrid_constraint
+    from mmps.spec import dump_hybrid_constraint
+
+    bar = _progress(1, f"constraint {kind}")
+    c, report = fit_hybrid_constraint(ctx, kind)
+    bar.update(1)
+    bar.close()
+    path = out / f"constraint-{kind}.yaml"
+    _write(path, dump_hybrid_constraint(c), f"{kind} constraint approximation fitted by `{_command(args)}`")
+    if not args.json:
+        _print_constraint(report, path)
+    if args.plot:
+        from mmps.fit.plots import plot_constraint
+
+        plot_constraint(ctx, c, Path(args.plot) / f"constraint-{kind}.png")
+    return report
+
+
+def _command(args) -> str:
+    return "mmps fit " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "mmps fit"
+
+
+def _print_model(r: dict, path: Path) -> None:
+    print(f"model {r['grid']}: {r['samples']} samples, {r['seconds']} s, modes "
+          + ", ".join(f"{s} {p}+{m}" for s, (p, m) in r["modes"].items())
+          + f" ({r['binaries_per_step']} binaries per step) -> {path}")
+    print(f"  {'one-step error, % of range':<34}" + "".join(f"{s:>16}" for s in r["modes"]))
+    rows = [("held-out T grid", r["held_out_T"])]
+    if "maneuvers_all" in r:
+        rows.append(("all maneuvers", r["maneuvers_all"]))
+        rows += [(f"maneuver {n}", e) for n, e in r["maneuvers"].items()]
+    for label, e in rows:
+        cells = "".join(f"{e[s]['rmse_pct']:>8.3f} /{e[s]['max_pct']:>6.2f}" for s in r["modes"])
+        print(f"  {label + ' (RMSE / max)':<34}{cells}")
+
+
+def _print_constraint(r: dict, path: Path) -> None:
+    size = f"{r['modes'][0]}+{r['modes'][1]} modes" if "modes" in r else f"{r['ellipsoids']} ellipsoids"
+    print(f"constraint {r['kind']}: {size} ({r['binaries_per_step']} binaries per step), {r['seconds']} s -> {path}")
+    for name in ("domain", "box", "trajectories", "near_boundary", "maneuvers"):
+        if name in r:
+            x = r[name]
+            print(f"  {name:<15} coverage {100 * x['coverage']:6.2f} %   false feasible "
+                  f"{100 * x['false_feasible']:6.2f} %   "
+                  f"(feasible share {100 * x['feasible_share']:.1f} %, n={x['n']})")
+
+
+def _sweep(ctx, grids: list[str], args) -> int:
+    from mmps.fit.sweep import sweep_modes
+
+    table = {g: sweep_modes(ctx, g) for g in grids}
+    if args.json:
+        print(json.dumps(table, indent=2))
+        return 0
+    for g, rows in table.items():
+        print(f"grid {g}: one-step RMSE / max, % of range (held-out T grid | maneuvers), fit seconds")
+        for row in rows:
+            print(f"  {row['state']:<4} {row['modes']:<5} T {row['T_rmse_pct']:7.3f} /{row['T_max_pct']:6.2f}   "
+                  f"man {row['man_rmse_pct']:7.3f} /{row['man_max_pct']:6.2f}   {row['seconds']:6.1f} s")
+    return 0

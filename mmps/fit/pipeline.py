@@ -1,0 +1,295 @@
+"""Hybridization of a spec's nonlinear problem: fit the R/S/T models and RMP/BMP/REL/BEL constraints.
+
+:class:`FitContext` binds a :class:`~mmps.spec.Problem` to its compiled system: the one-control-step
+map ``F``, the normalized constraint function ``G``, the operating domain of the trajectory grids,
+and the maneuver samples used for evaluation. :func:`fit_hybrid_model` and
+:func:`fit_hybrid_constraint` return the spec objects (with their settings and measured errors in
+``fit``) ready for :func:`mmps.spec.dump_hybrid_model` / :func:`mmps.spec.dump_hybrid_constraint`.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from mmps.errors import MmpsError
+from mmps.fit.constraints import (
+    RegionData,
+    accepts,
+    box_sampler,
+    fit_ellipsoid_constraint,
+    fit_mmps_constraint,
+    rates,
+)
+from mmps.fit.grids import Samples, grid_r, grid_s, grid_t
+from mmps.fit.model import fit_model, model_errors
+from mmps.fit.sampling import feasible
+from mmps.spec.problem import HybridConstraint, HybridModel, Problem
+
+GRIDS = ("R", "S", "T")
+CONSTRAINTS = ("RMP", "BMP", "REL", "BEL")
+
+#: Our chosen mode counts (docs/hybridization.md explains them); states not listed get (2, 2).
+DEFAULT_MODES = {"vx": (1, 1), "vy": (2, 1), "r": (2, 2)}
+DEFAULT_CONSTRAINT_MODES = {"RMP": (2, 1), "BMP": (4, 2), "REL": 2, "BEL": 2}
+
+
+@dataclass
+class FitSettings:
+    """Everything a fit depends on (recorded in the written file's ``fit:`` block)."""
+
+    samples: int = 8000
+    test_samples: int = 4000
+    seed: int = 0
+    restarts: int = 10
+    modes: dict[str, tuple[int, int]] = field(default_factory=dict)
+    constraint_modes: dict[str, object] = field(default_factory=lambda: dict(DEFAULT_CONSTRAINT_MODES))
+    domain: str | None = "beta_r<=1.5"
+    constraint: str = "G"
+    ff_target: float = 0.05
+    trajectory_share: float = 0.5
+    length: int = 40
+    hold: int = 4
+
+    def record(self) -> dict:
+        d = asdict(self)
+        d["modes"] = {k: list(v) for k, v in self.modes.items()}
+        d["constraint_modes"] = {k: list(v) if isinstance(v, tuple) else v for k, v in self.constraint_modes.items()}
+        return d
+
+
+class FitContext:
+    """A problem with its compiled system, ready for sampling."""
+
+    def __init__(self, problem: Problem, settings: FitSettings, maneuver_dir: Path | None = None):
+        from mmps.system import System
+
+        if problem.model is None:
+            raise MmpsError(f"{problem.file}: hybridization needs a nonlinear 'model:' to sample")
+        self.problem = problem
+        self.settings = settings
+        self.system = System.from_problem(problem)
+        self.lo, self.hi = problem.lo, problem.hi
+        self.nx = len(problem.states)
+        self.states = problem.state_names
+        self.span = self.hi[: self.nx] - self.lo[: self.nx]
+        if settings.constraint not in self.system.constraint_names:
+            raise MmpsError(f"{problem.file}: no constraint {settings.constraint!r} to approximate; the spec has "
+                            f"{list(self.system.constraint_names)} (choose one with --constraint-function)")
+        self._gi = list(self.system.constraint_names).index(settings.constraint)
+        self.domain = self._domain(settings.domain)
+        modes = {s: tuple(settings.modes.get(s, DEFAULT_MODES.get(s, (2, 2)))) for s in self.states}
+        self.modes = modes
+        self.maneuvers = self._maneuvers(maneuver_dir)
+
+    # --- the problem's functions ------------------------------------------------------------------
+    def step(self, X: np.ndarray, U: np.ndarray) -> np.ndarray:
+        return self.system.step_np(X, U)
+
+    def G(self, Z: np.ndarray) -> np.ndarray:  # noqa: N802 (the paper's G)
+        return self.system.constraints_np(Z[:, : self.nx], Z[:, self.nx:])[:, self._gi]
+
+    def _domain(self, text: str | None) -> Callable[[np.ndarray], np.ndarray] | None:
+        """``"<state-only output> <= <limit>"``: the operating domain of the trajectory grids."""
+        if not text:
+            return None
+        m = re.fullmatch(r"\s*([A-Za-z_]\w*)\s*<=\s*([0-9.eE+-]+)\s*", text)
+        if not m:
+            raise MmpsError(f"--domain must look like 'NAME<=LIMIT' (an output of the states), got {text!r}")
+        name, limit = m.group(1), float(m.group(2))
+        if name not in self.system.output_names:
+            raise MmpsError(f"--domain: {name!r} is not an output of {self.problem.file}; outputs are "
+                            f"{list(self.system.output_names)}")
+        k = list(self.system.output_names).index(name)
+        nu = len(self.problem.inputs)
+        rng = np.random.default_rng(0)
+        X = rng.uniform(self.lo[: self.nx], self.hi[: self.nx], size=(64, self.nx))
+        U1, U2 = (rng.uniform(self.lo[self.nx:], self.hi[self.nx:], size=(64, nu)) for _ in range(2))
+        if not np.allclose(self.system.outputs_np(X, U1)[:, k], self.system.outputs_np(X, U2)[:, k], equal_nan=True):
+            raise MmpsError(f"--domain: the output {name!r} depends on the inputs; it must be a function of the states")
+
+        def inside(X: np.ndarray) -> np.ndarray:
+            y = self.system.outputs_np(X, np.zeros((len(X), nu)))[:, k]
+            return np.isfinite(y) & (y <= limit)
+        return inside
+
+    def _maneuvers(self, directory: Path | None) -> dict[int, np.ndarray]:
+        from mmps.system.maneuvers import MANEUVERS, maneuver_path, read_csv
+
+        if directory is None:
+            if self.problem.file is None:
+                return {}
+            directory = Path(self.problem.file).parent / "maneuvers"
+        out = {}
+        for n in MANEUVERS:
+            path = maneuver_path(directory, n)
+            if path.is_file() and self.states == ["vx", "vy", "r"]:
+                _, X, U = read_csv(path)
+                out[n] = np.hstack([X, U])
+        return out
+
+    # --- sampling --------------------------------------------------------------------------------
+    def grid(self, name: str, n: int, seed: int) -> Samples:
+        s = self.settings
+        if name == "R":
+            return grid_r(self.step, self.lo, self.hi, self.nx, n, seed)
+        if name == "S":
+            return grid_s(self.step, self._steady, (self.lo[0], self.hi[0]), self.lo, self.hi, self.nx, n, seed,
+                          s.length, s.hold, domain=self.domain)
+        if name == "T":
+            return grid_t(self.step, self.lo, self.hi, self.nx, n, seed, s.length, s.hold, domain=self.domain)
+        raise MmpsError(f"unknown grid {name!r}; choose one of {', '.join(GRIDS)}")
+
+    def _steady(self, v: np.ndarray) -> np.ndarray:
+        """Steady straight driving: the first state (speed) at ``v``, the others at 0 (or the box point nearest)."""
+        X = np.zeros((len(v), self.nx))
+        X[:, 0] = v
+        return np.clip(X, self.lo[: self.nx], self.hi[: self.nx])
+
+    def region_sampler(self):
+        """Uniform samples of the box whose states lie in the operating domain."""
+        box = box_sampler(self.lo, self.hi)
+        if self.domain is None:
+            return box
+
+        def sample(n: int, rng: np.random.Generator) -> np.ndarray:
+            parts, k = [], 0
+            for _ in range(1000):
+                Z = box(4 * n, rng)
+                Z = Z[self.domain(Z[:, : self.nx])]
+                parts.append(Z)
+                k += len(Z)
+                if k >= n:
+                    return np.vstack(parts)[:n]
+            raise MmpsError("the operating domain holds almost none of the box; widen --domain")
+        return sample
+
+    def mixed_sampler(self, share: float = 0.5):
+        """A share ``share`` of T-grid points (where the model drives), the rest :meth:`region_sampler`."""
+        region = self.region_sampler()
+
+        def sample(n: int, rng: np.random.Generator) -> np.ndarray:
+            k = int(round(share * n))
+            parts = [region(n - k, rng)]
+            if k:
+                parts.append(self.grid("T", k, int(rng.integers(2**31))).Z)
+            return np.vstack(parts)
+        return sample
+
+    def maneuver_samples(self) -> tuple[np.ndarray, np.ndarray]:
+        if not self.maneuvers:
+            return np.zeros((0, len(self.lo))), np.zeros((0, self.nx))
+        Z = np.vstack(list(self.maneuvers.values()))
+        return Z, self.step(Z[:, : self.nx], Z[:, self.nx:])
+
+
+def load_for_fit(path: str | Path) -> Problem:
+    """The spec without its ``hybrid:`` section and hybrid controllers (fitting must work before the
+    fitted files it will write exist)."""
+    import yaml
+
+    from mmps.spec import loads
+    from mmps.spec.safeyaml import load_yaml
+
+    raw = load_yaml(Path(path), str(path))
+    if isinstance(raw, dict):
+        raw = dict(raw)
+        raw.pop("hybrid", None)
+        ctrl = raw.get("controllers")
+        if isinstance(ctrl, dict):
+            raw["controllers"] = {k: v for k, v in ctrl.items()
+                                  if not (isinstance(v, dict) and v.get("model") not in (None, "nonlinear"))}
+    return loads(yaml.safe_dump(raw, sort_keys=False), file=path)
+
+
+# ------------------------------------------------------------------------------------------ models
+def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = None) -> tuple[HybridModel, dict]:
+    """Fit the prediction model on grid ``R``, ``S`` or ``T``; report errors on held-out T and maneuvers."""
+    s = ctx.settings
+    t0 = time.perf_counter()
+    train = ctx.grid(grid, s.samples, s.seed)
+    outputs = fit_model(train.Z, train.Xn, ctx.problem.space, ctx.states, ctx.modes, n_restarts=s.restarts,
+                        seed=s.seed, progress=progress)
+    seconds = time.perf_counter() - t0
+    report = model_report(ctx, outputs)
+    report.update(grid=grid, seconds=round(seconds, 2), samples=len(train),
+                  modes={k: list(v) for k, v in ctx.modes.items()},
+                  binaries_per_step=int(sum(p + m for p, m in ctx.modes.values())))
+    fit = {"method": "MmpsRegressor on increments (mmps.fit)", "grid": grid, "settings": s.record(),
+           "report": report}
+    return HybridModel(grid, outputs, source="fit", fit=fit), report
+
+
+def model_report(ctx: FitContext, outputs) -> dict:
+    """One-step errors on held-out T-grid samples (seed + 1000) and along every maneuver."""
+    s = ctx.settings
+    test = ctx.grid("T", s.test_samples, s.seed + 1000)
+    report = {"held_out_T": model_errors(outputs, test.Z, test.Xn, ctx.states, ctx.span).as_dict()}
+    man = {}
+    for n, Z in ctx.maneuvers.items():
+        Xn = ctx.step(Z[:, : ctx.nx], Z[:, ctx.nx:])
+        man[n] = model_errors(outputs, Z, Xn, ctx.states, ctx.span).as_dict()
+    if man:
+        Z, Xn = ctx.maneuver_samples()
+        report["maneuvers_all"] = model_errors(outputs, Z, Xn, ctx.states, ctx.span).as_dict()
+        report["maneuvers"] = man
+    return _rounded(report)
+
+
+# ------------------------------------------------------------------------------------------ constraints
+def fit_hybrid_constraint(ctx: FitContext, kind: str) -> tuple[HybridConstraint, dict]:
+    """Fit RMP, BMP, REL or BEL; report coverage / false feasible on fresh region, box and near points."""
+    if kind not in CONSTRAINTS:
+        raise MmpsError(f"unknown constraint approximation {kind!r}; choose one of {', '.join(CONSTRAINTS)}")
+    s = ctx.settings
+    rng = np.random.default_rng([s.seed, 10 + CONSTRAINTS.index(kind)])
+    sampler = ctx.mixed_sampler(s.trajectory_share)
+    t0 = time.perf_counter()
+    data = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
+    calib = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
+    counts = s.constraint_modes.get(kind, DEFAULT_CONSTRAINT_MODES[kind])
+    boundary = kind.startswith("B")
+    space = ctx.problem.space
+    if kind in ("RMP", "BMP"):
+        c = fit_mmps_constraint(kind, ctx.G, space, ctx.lo, ctx.hi, data, calib, tuple(counts), boundary,
+                                ff_target=s.ff_target, seed=s.seed, n_restarts=max(1, s.restarts // 2))
+        size = {"modes": list(c.modes), "binaries_per_step": int(sum(c.modes))}
+    else:
+        c = fit_ellipsoid_constraint(kind, ctx.G, space, ctx.lo, ctx.hi, data, calib, int(counts), boundary,
+                                     ff_target=s.ff_target, seed=s.seed)
+        size = {"ellipsoids": int(c.union.count), "binaries_per_step": int(c.union.count)}
+    seconds = time.perf_counter() - t0
+    report = constraint_report(ctx, c)
+    report.update(kind=kind, seconds=round(seconds, 2), **size)
+    fit = {"method": f"{kind} (mmps.fit.constraints)", "settings": s.record(), "report": report}
+    return replace(c, fit=fit), report
+
+
+def constraint_report(ctx: FitContext, c: HybridConstraint) -> dict:
+    """Coverage and false feasible on fresh samples: uniform in the domain, uniform in the box, held-out
+    T-grid points, near the boundary, and the maneuvers."""
+    s = ctx.settings
+    rng = np.random.default_rng([s.seed, 99])
+    test = RegionData.draw(ctx.G, ctx.region_sampler(), ctx.lo, ctx.hi, s.test_samples, rng)
+    box = box_sampler(ctx.lo, ctx.hi)(s.test_samples, rng)
+    traj = ctx.grid("T", s.test_samples, s.seed + 1000).Z
+    out = {}
+    for name, Z in (("domain", test.box), ("box", box), ("trajectories", traj), ("near_boundary", test.near)):
+        out[name] = rates(accepts(c, Z), feasible(ctx.G, Z))
+    if ctx.maneuvers:
+        Z, _ = ctx.maneuver_samples()
+        out["maneuvers"] = rates(accepts(c, Z), feasible(ctx.G, Z))
+    return _rounded(out)
+
+
+def _rounded(d):
+    if isinstance(d, dict):
+        return {str(k): _rounded(v) for k, v in d.items()}
+    if isinstance(d, float):
+        return round(d, 6)
+    return d
