@@ -55,8 +55,13 @@ def summary(result: LoopResult) -> dict[str, Any]:
         "metrics": result.metrics,
         "fallback_steps": [r.k for r in result.records if r.result.fallback],
         "violation_steps": [r.k for r in result.records if r.violated],
-        "messages": {str(r.k): r.result.message for r in result.records if r.result.message},
+        # solver messages of the steps that did not end at an optimum (or fell back)
+        "messages": {str(r.k): r.result.message for r in result.records if r.result.message and _notable(r)},
     })
+
+
+def _notable(r) -> bool:
+    return r.result.fallback or r.result.status not in ("optimal", "locally_optimal")
 
 
 def write_json(result: LoopResult, path: str | Path) -> Path:
