@@ -7,6 +7,7 @@ import pytest
 import yaml
 from conftest import EXAMPLES, MINIMAL
 
+from mmps.errors import SpecError
 from mmps.expr import parse
 from mmps.spec import (
     EllipsoidConstraint,
@@ -173,3 +174,13 @@ def test_dump_makes_numpy_fit_metadata_plain():
     model = dataclasses.replace(p.hybrid_models["exact"], fit={"rmse": np.float64(0.5), "w": np.arange(2)})
     text = yaml.safe_dump(dump_hybrid_model(model))
     assert yaml.safe_load(text)["fit"] == {"rmse": 0.5, "w": [0, 1]}
+
+
+def test_errors_name_the_line_also_in_referenced_files(write):
+    write("fitted/m.yaml", "outputs:\n  x:\n    plus: {A: [[1, 0]], b: [0]}\n    minus: {A: [[1]], b: [0]}\n")
+    spec = write("s.yaml", MINIMAL + "hybrid:\n  models:\n    M: {file: fitted/m.yaml}\n")
+    with pytest.raises(SpecError) as info:
+        load(spec)
+    assert info.value.file == str(spec.parent / "fitted" / "m.yaml")
+    assert info.value.path == "outputs.x.minus.A[0]"
+    assert str(info.value).endswith("expected a list of 2 numbers, found a list of 1 (line 4)")

@@ -21,7 +21,7 @@ def test_validate_error_exit_2(write, capsys):
     assert main(["validate", str(spec)]) == 2
     err = capsys.readouterr().err.strip()
     assert err == (f"mmps validate: error: {spec}: model.equations.x: unknown name 'uu' in 'x + uu'; "
-                   "did you mean 'u'?")
+                   "did you mean 'u'? (line 7)")
     assert "Traceback" not in err
 
 

@@ -39,6 +39,8 @@ class Scope:
     lo: np.ndarray | None = None
     hi: np.ndarray | None = None
     modes_used: int = 0
+    #: ``file -> {key path -> line}`` of the spec and every file it references (for error messages)
+    lines: dict[str | None, dict[str, int]] = field(default_factory=dict)
 
     def declare(self, where: Where, name: str, kind: str) -> None:
         where.identifier(name)

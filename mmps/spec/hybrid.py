@@ -32,7 +32,7 @@ def _external(scope: Scope, where: Where, raw: dict) -> tuple[Any, Where, str]:
     """Follow ``{file: path}``: the file's mapping, a :class:`Where` in it, and the source text."""
     where.mapping(raw, required=("file",))
     path = scope.file(where / "file", raw["file"])
-    data = load_yaml(path, str(path))
+    data = load_yaml(path, str(path), scope.lines.setdefault(str(path), {}))
     if isinstance(data, dict) and "file" in data:
         raise Where(str(path), "file").error("a referenced file cannot itself refer to another file")
     return data, Where(str(path)), str(path)

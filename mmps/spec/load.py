@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from mmps.errors import ExprError
+from mmps.errors import ExprError, SpecError
 from mmps.expr import Expr, Space, evaluate, to_mmps
 from mmps.expr import substitute as _substitute
 from mmps.spec.check import Where, suggest
@@ -30,7 +30,7 @@ from mmps.spec.problem import (
     Variable,
 )
 from mmps.spec.reference import read_csv_reference
-from mmps.spec.safeyaml import loads_yaml, read_text
+from mmps.spec.safeyaml import line_of, loads_yaml, read_text
 
 FORMAT_VERSION = 1
 TOP_KEYS = ("mmps", "name", "description", "states", "inputs", "parameters", "definitions", "model",
@@ -50,9 +50,16 @@ def load(path: str | Path) -> Problem:
 def loads(text: str, file: str | Path | None = None) -> Problem:
     """Check a spec given as text; ``file`` names it in errors and anchors relative paths."""
     name = str(file) if file is not None else None
-    raw = loads_yaml(text, name)
     base = Path(file).resolve().parent if file is not None else Path.cwd()
-    return _Loader(Where(name), Scope(base)).problem(raw, Path(file) if file is not None else None)
+    scope = Scope(base)
+    raw = loads_yaml(text, name, scope.lines.setdefault(name, {}))
+    try:
+        return _Loader(Where(name), scope).problem(raw, Path(file) if file is not None else None)
+    except SpecError as exc:
+        line = line_of(scope.lines.get(exc.file, {}), exc.path)
+        if line is None:
+            raise
+        raise SpecError(f"{exc.detail} (line {line})", file=exc.file, path=exc.path) from None
 
 
 class _Loader:
@@ -352,8 +359,6 @@ def evaluate_parameters(problem: Problem, overrides: dict[str, float] | None = N
     overrides = dict(overrides or {})
     unknown = [k for k in overrides if k not in problem.parameter_exprs]
     if unknown:
-        from mmps.errors import SpecError
-
         raise SpecError(f"unknown parameter {unknown[0]!r}{suggest(unknown[0], problem.parameter_exprs)}")
     values: dict[str, float] = {}
     for key, expr in problem.parameter_exprs.items():

@@ -97,8 +97,42 @@ def _check_graph(root: yaml.Node, file: str | None) -> None:
     size(root)
 
 
-def loads_yaml(text: str, file: str | None = None) -> Any:
-    """Parse one YAML document safely (see the module docstring); ``None`` for an empty document."""
+def _line_map(root: yaml.Node) -> dict[str, int]:
+    """``key path -> line`` (1-based) of every node, in the loader's path syntax (``a.b[2].c``)."""
+    lines: dict[str, int] = {}
+    seen: set[int] = set()
+    todo: list[tuple[str, yaml.Node]] = [("", root)]
+    while todo:
+        path, node = todo.pop()
+        lines.setdefault(path, node.start_mark.line + 1)
+        if id(node) in seen:  # an alias: its children were mapped under their first path
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                if isinstance(k, yaml.ScalarNode):
+                    child = f"{path}.{k.value}" if path else str(k.value)
+                    lines.setdefault(child, k.start_mark.line + 1)
+                    todo.append((child, v))
+        elif isinstance(node, yaml.SequenceNode):
+            todo.extend((f"{path}[{i}]", v) for i, v in enumerate(node.value))
+    return lines
+
+
+def line_of(lines: dict[str, int], path: str | None) -> int | None:
+    """The line of ``path`` or of its nearest ancestor in ``lines``."""
+    while path:
+        if path in lines:
+            return lines[path]
+        cut = max(path.rfind("."), path.rfind("["))
+        path = path[:cut] if cut > 0 else ""
+    return None
+
+
+def loads_yaml(text: str, file: str | None = None, lines: dict[str, int] | None = None) -> Any:
+    """Parse one YAML document safely (see the module docstring); ``None`` for an empty document.
+
+    When ``lines`` is given it is filled with the line of every key path (for error messages)."""
     if len(text) > MAX_FILE_BYTES:
         raise SpecError(f"the text is {len(text)} characters long (limit {MAX_FILE_BYTES})", file=file)
     loader = None
@@ -109,6 +143,8 @@ def loads_yaml(text: str, file: str | None = None) -> Any:
         if root is None:
             return None
         _check_graph(root, file)
+        if lines is not None:
+            lines.update(_line_map(root))
         return loader.construct_document(root)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -132,6 +168,8 @@ def read_text(path: Path, file: str | None = None) -> str:
         raise SpecError("file not found", file=name) from None
     except OSError as exc:
         raise SpecError(f"cannot read the file: {exc.strerror}", file=name) from None
+    if path.is_dir():
+        raise SpecError("is a folder, expected a file", file=name)
     if not path.is_file():
         raise SpecError("not a regular file", file=name)
     if size > MAX_FILE_BYTES:
@@ -149,6 +187,6 @@ def read_text(path: Path, file: str | None = None) -> str:
         raise SpecError(f"file is not UTF-8 text (byte {exc.start})", file=name) from None
 
 
-def load_yaml(path: Path, file: str | None = None) -> Any:
+def load_yaml(path: Path, file: str | None = None, lines: dict[str, int] | None = None) -> Any:
     """:func:`read_text` then :func:`loads_yaml`."""
-    return loads_yaml(read_text(path, file), file or str(path))
+    return loads_yaml(read_text(path, file), file or str(path), lines)
