@@ -62,6 +62,12 @@ def loads(text: str, file: str | Path | None = None) -> Problem:
         raise SpecError(f"{exc.detail} (line {line})", file=exc.file, path=exc.path) from None
 
 
+def _opt(mapping: dict, key: str) -> Any:
+    """An optional section: ``{}`` when absent or null (anything else is checked by its reader)."""
+    value = mapping.get(key)
+    return {} if value is None else value
+
+
 class _Loader:
     def __init__(self, where: Where, scope: Scope):
         self.w, self.s = where, scope
@@ -76,9 +82,9 @@ class _Loader:
             raise (w / "mmps").error(f"expected the format version {FORMAT_VERSION}, found {version!r}")
         name = (w / "name").text(top["name"])
         description = (w / "description").text(top["description"]) if "description" in top else ""
-        params, param_exprs = self.parameters(top.get("parameters") or {})
+        params, param_exprs = self.parameters(_opt(top, "parameters"))
         states = self.variables("states", top["states"], "state", minimum=1)
-        inputs = self.variables("inputs", top["inputs"] if top["inputs"] is not None else {}, "input", minimum=0)
+        inputs = self.variables("inputs", _opt(top, "inputs"), "input", minimum=0)
         variables = states + inputs
         s.space = Space.of([v.name for v in variables])
         s.lo = np.array([v.lo for v in variables])
@@ -86,25 +92,25 @@ class _Loader:
         state_names = [v.name for v in states]
         p = Problem(name=name, file=file, states=states, inputs=inputs, parameters=params,
                     description=description, parameter_exprs=param_exprs)
-        p.definitions = self.definitions(top.get("definitions") or {})
+        p.definitions = self.definitions(_opt(top, "definitions"))
         s.definitions = p.definitions
         # outputs are declared before the model and constraints are read so that constraints may use them
-        out_raw = w.named(top.get("outputs") or {}, "a mapping of output names to expressions")
+        out_raw = w.named(_opt(top, "outputs"), "a mapping of output names to expressions")
         for key in out_raw:
             s.declare(w / "outputs" / key, key, "output")
         if "model" in top:
             p.model = self.model(top["model"], state_names)
         p.outputs = self.outputs(out_raw)
-        p.constraints = self.constraints(top.get("constraints") or {})
+        p.constraints = self.constraints(_opt(top, "constraints"))
         if p.model is not None and p.model.kind == "discrete":
             exact = self.exact(p.model, state_names)
             if exact is not None:
                 p.hybrid_models["exact"] = exact
-        self.hybrid(top.get("hybrid") or {}, p, state_names)
-        p.controllers = self.controllers(top.get("controllers") or {}, p)
+        self.hybrid(_opt(top, "hybrid"), p, state_names)
+        p.controllers = self.controllers(_opt(top, "controllers"), p)
         if "mpc" in top:
             p.mpc = self.mpc(top["mpc"], p)
-        p.scenarios = self.scenarios(top.get("scenarios") or {})
+        p.scenarios = self.scenarios(_opt(top, "scenarios"))
         return p
 
     # --- declarations ------------------------------------------------------------------------------
@@ -240,12 +246,12 @@ class _Loader:
         w = self.w / "hybrid"
         h = w.mapping(raw, optional=("models", "constraints"))
         mw = w / "models"
-        for key, value in mw.named(h.get("models") or {}, "a mapping of model names to models").items():
+        for key, value in mw.named(_opt(h, "models"), "a mapping of model names to models").items():
             if key in RESERVED_MODELS:
                 raise (mw / key).error(f"the model name {key!r} is reserved")
             p.hybrid_models[key] = hybrid_model(self.s, mw / key, key, value, states)
         cw = w / "constraints"
-        for key, value in cw.named(h.get("constraints") or {}, "a mapping of constraint names").items():
+        for key, value in cw.named(_opt(h, "constraints"), "a mapping of constraint names").items():
             if key == "nonlinear":
                 raise (cw / key).error("the constraint name 'nonlinear' is reserved")
             p.hybrid_constraints[key] = hybrid_constraint(self.s, cw / key, key, value)
@@ -299,8 +305,8 @@ class _Loader:
         horizon = (w / "horizon").integer(m["horizon"], 1, MAX_HORIZON)
         ww = w / "weights"
         wm = ww.mapping(m["weights"], optional=("states", "inputs"))
-        theta_x = self.weights(ww / "states", wm.get("states") or {}, p.state_names)
-        theta_u = self.weights(ww / "inputs", wm.get("inputs") or {}, p.input_names)
+        theta_x = self.weights(ww / "states", _opt(wm, "states"), p.state_names)
+        theta_u = self.weights(ww / "inputs", _opt(wm, "inputs"), p.input_names)
         ref = self.reference(w / "reference", m["reference"], p)
         if "initial_state" in m:
             iw = w / "initial_state"
