@@ -73,6 +73,8 @@ CASES = [
      "spec.yaml: controllers.C.model: unknown model 'exat' (known: nonlinear) (line 7)"),
     ('ctrl_milp_ell', M + "hybrid: {models: {H: {outputs: {x: x}}}, constraints: {E: {ellipsoids: [{center: [0, 0], Q: [[1, 0], [0, 1]]}]}}}\ncontrollers: {C: {model: H, constraints: [E], target: milp}}\n",
      'spec.yaml: controllers.C.target: ellipsoid constraints need target miqcp (or nlp), found milp (line 8)'),
+    ('ctrl_dup_constraint', M + "hybrid: {constraints: {B: {mmps: 'abs(x)/2'}}}\ncontrollers: {C: {model: nonlinear, constraints: [B, B], target: nlp}}\n",
+     "spec.yaml: controllers.C.constraints[1]: 'B' is listed twice (line 8)"),
     ('ctrl_nl_milp', M + "controllers: {C: {model: nonlinear, target: milp}}\n",
      "spec.yaml: controllers.C.target: target milp needs a hybrid model, found model 'nonlinear' (line 7)"),
     ('mpc_weight', M + "mpc: {horizon: 2, weights: {states: {y: 1}}, reference: {x: 0}, steps: 3}\n",

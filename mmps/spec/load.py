@@ -278,6 +278,8 @@ class _Loader:
                 c = cwi.text(c)
                 if c not in cons:
                     raise cwi.error(f"unknown constraint {c!r}{suggest(c, cons)} (known: {', '.join(cons)})")
+                if c in names:
+                    raise cwi.error(f"{c!r} is listed twice")
                 names.append(c)
             ellipsoids = any(isinstance(p.hybrid_constraints.get(c), EllipsoidConstraint) for c in names)
             if "target" in m:
