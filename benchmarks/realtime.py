@@ -140,9 +140,30 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
     row["t_first_ms"] = 1e3 * float(np.median([i["t_first"] for i in inc])) if inc else float("nan")
     row["m_ratio"] = float(np.mean([i["m_ratio"] for i in info])) if info and "m_ratio" in info[0] else float("nan")
     row["fixed"] = float(np.mean([i["fixed"] for i in info])) if info and "fixed" in info[0] else float("nan")
+    if path == "rt" and args.check_rt:
+        row.update(rt_suboptimality(problem, name, Np, args, recs))
     mpc = getattr(ctrl, "mpc", None)
     row["binaries"] = int(mpc.model.num_integers) if mpc is not None else None
     return row
+
+
+def rt_suboptimality(problem, name, Np, args, recs) -> dict:
+    """Re-solve every step of the budgeted loop at the state it met, to optimality (path ``a``, untimed),
+    and compare the objective of the plan the budget applied: ``(J_rt - J*) / max(J*, 1e-9)``."""
+    ctrl = make("a", problem, name, Np, args)
+    sub, proven = [], 0
+    for r in recs:
+        opt = ctrl.step(r.k, r.x, problem_reference_window(args, r, Np))
+        if opt.status == "optimal" and np.isfinite(r.result.objective):
+            proven += 1
+            sub.append((r.result.objective - opt.objective) / max(abs(opt.objective), 1e-9))
+    sub = np.array(sub) if sub else np.array([np.nan])
+    return {"rt_subopt_mean": float(np.mean(sub)), "rt_subopt_max": float(np.max(sub)),
+            "rt_exact": int(np.sum(sub <= 1e-4)), "rt_checked": proven}
+
+
+def problem_reference_window(args, record, Np):
+    return args.reference.window(record.k, Np)
 
 
 def fmt(v, spec=".1f") -> str:
@@ -187,9 +208,12 @@ def main(argv=None) -> int:
     ap.add_argument("--modes", default="2,2", help="synthetic: (P+, P-) per state")
     ap.add_argument("--constraint-modes", default="2,2", help="synthetic: (R+, R-) of the constraint ('' for none)")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--check-rt", action="store_true",
+                    help="re-solve every step of path rt to optimality (untimed) and report its suboptimality")
     ap.add_argument("--json", help="write the rows (with per-step times) to this file")
     args = ap.parse_args(argv)
     problem, ref, plant_factory, system, names = case(args)
+    args.reference = ref
     paths = [p for p in args.paths.split(",") if p]
     if any(p.startswith("NL") for p in paths) and "NL-1" not in problem.controllers:
         paths = [p for p in paths if not p.startswith("NL")]
@@ -216,6 +240,14 @@ def main(argv=None) -> int:
           f"{args.time_limit:g} s, budget {1e3 * args.budget:g} ms (path rt), OMP_NUM_THREADS="
           f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}\n")
     print(table(rows))
+    checked = [r for r in rows if "rt_checked" in r]
+    if checked:
+        print("\nbudgeted steps against the proven optimum at the same state (path rt, re-solved untimed):\n")
+        print("| controller | Np | steps proven | steps within 0.01 % | mean suboptimality | max suboptimality |")
+        print("|---|---|---|---|---|---|")
+        for r in checked:
+            print(f"| {r['controller']} | {r['Np']} | {r['rt_checked']} | {r['rt_exact']} | "
+                  f"{fmt(r['rt_subopt_mean'], '.2%')} | {fmt(r['rt_subopt_max'], '.2%')} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1, default=float))
     return 0
