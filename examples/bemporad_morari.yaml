@@ -15,8 +15,8 @@ description: >
   two pieces (a convex combination of h- and h+). eps = 0.01.
 
 states:
-  x1: {bounds: [-10, 10]}
-  x2: {bounds: [-10, 10]}
+  x1: {bounds: [-xmax, xmax]}
+  x2: {bounds: [-xmax, xmax]}
 inputs:
   u: {bounds: [-1, 1]}
 
@@ -25,9 +25,9 @@ parameters:
   alpha: "pi/3"
   c: "rho*cos(alpha)"          # 0.4
   s: "rho*sin(alpha)"          # 0.69282...
-  x2max: 10                    # the bound of |x2| (keep equal to the state bounds)
+  xmax: 10                     # the state bounds |x1|, |x2| <= xmax
   eps: 0.01                    # width of the interpolation band -eps < x1 < 0
-  D: "2*s*x2max"               # the largest jump |h+ - h-| over the box
+  D: "2*s*xmax"                # the largest jump |h+ - h-| = 2 s |x2| over the box
 
 definitions:
   w: "D*min(1, max(0, (x1 + eps)/eps))"
@@ -49,7 +49,7 @@ hybrid:
         x2: "s*abs(x1) + c*x2 + u"
   constraints:
     box:                       # the state box as a union-of-polytopes function: max(|x1|, |x2|)/10 in [0, 1]
-      mmps: "max(abs(x1), abs(x2))/x2max"
+      mmps: "max(abs(x1), abs(x2))/xmax"
       lo: 0
       hi: 1
     disc:                      # a disc of radius 10 around the origin in (x1, x2)

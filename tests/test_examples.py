@@ -53,7 +53,8 @@ def test_bemporad_morari_parameters():
     p = load(EXAMPLES / "bemporad_morari.yaml")
     assert p.parameters["c"] == pytest.approx(0.4)
     assert p.parameters["s"] == pytest.approx(0.8 * np.sqrt(3) / 2)
-    assert p.parameters["x2max"] == p.states[1].hi == -p.states[1].lo
+    assert p.parameters["xmax"] == p.states[1].hi == -p.states[1].lo == 10
+    assert p.parameters["D"] == pytest.approx(2 * p.parameters["s"] * 10)
 
 
 def test_bemporad_morari_mmps_form_is_exact_outside_the_band():
