@@ -63,6 +63,21 @@ def test_hybrid_vehicle_short_loop(vehicle, target):
     res = run(vehicle, name, horizon=2, steps=2, time_limit=20.0)
     assert res.builds == 1 and len(res.records) == 2
     assert all(np.all(np.isfinite(r.u)) for r in res.records)
+    # the plan of a solved step replays exactly through the controller's own hybrid model
+    from mmps.mpc import HybridPlant
+
+    problem = vehicle[0]
+    model = problem.hybrid_models[problem.controllers[name].model]
+    plant = HybridPlant(problem, model, [])
+    for r in res.records:
+        if r.result.fallback:
+            continue
+        x, replay = r.x, []
+        for u in r.result.u_plan:
+            x = plant.step(0, x, u)
+            replay.append(x)
+        scale = np.maximum(np.abs(problem.lo[:3]), np.abs(problem.hi[:3]))
+        assert np.allclose(np.array(replay) / scale, r.result.x_plan / scale, atol=1e-6)
 
 
 def test_disturbance_schedule_is_the_second_quarter(vehicle):
