@@ -37,10 +37,17 @@ from mmps.solvers.base import Solution, SolveOptions
 DEFAULT_BUDGET = 0.05
 #: the smallest time limit handed to a solver (s)
 MIN_SOLVER_TIME = 1e-3
+#: HiGHS settings when the LP incumbent is given, chosen by measurement (benchmarks/realtime.py,
+#: docs/realtime.md): with a good incumbent the primal heuristics, above all the RINS/RENS sub-MIPs,
+#: only delay the proof (stand-in vehicle model, Np = 10, 8 steps: median 4.4 s -> 0.4-0.7 s, same nodes)
+REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False}
 
 
 class RealtimeController(HybridController):
-    """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim."""
+    """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim
+    (default: :data:`REALTIME_HIGHS` with the LP incumbent, HiGHS's own defaults without);
+    ``local_search`` bounds the rounds of :meth:`improve`; the MILP gets ``(1 - budget_margin)`` of
+    what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
@@ -79,7 +86,9 @@ class RealtimeController(HybridController):
         self.incumbent = incumbent
         self.arrays = ArrayModel(self.mpc.model)
         self.tightener = None if tighten == "none" else MpcTightener(self.mpc, self.arrays, tighten, fix_modes)
-        self.highs_options = dict(highs_options or {})
+        if highs_options is None:
+            highs_options = REALTIME_HIGHS if incumbent == "lp" else {}
+        self.highs_options = dict(highs_options)
         self.int_cols = self.mpc.integer_cols
         self.functions = [self.mpc.hybrid_model.outputs[v.name] for v in self.mpc.states]
         full = self.mpc.space
