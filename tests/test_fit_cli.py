@@ -79,6 +79,8 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
     (["--model", "T", "--modes", "speed=1+1"], "not states"),
     (["--model", "T", "--domain", "beta_r>1"], "NAME<=LIMIT"),
     (["--model", "T", "--domain", "nope<=1"], "not an output"),
+    (["--model", "T", "--mirror", "vx"], "not symmetric"),
+    (["--model", "T", "--mirror", "speed"], "not a state or input"),
 ])
 def test_cli_errors(argv, message, capsys):
     assert main(["fit", str(SPEC), *argv]) == 2

@@ -29,8 +29,13 @@ def test_recovers_exact_mmps(seed, counts):
     assert np.max(np.abs(reg.predict(Zt) - yt)) < 1e-5 * (1 + np.abs(yt).max())
 
 
-def test_unscaled_modes_equal_scaled_fit():
-    """The returned Kripfganz form (original units) reproduces the internal standardized fit."""
+@pytest.mark.parametrize("clean", [0.0, 1e-4])
+def test_unscaled_modes_equal_scaled_fit(monkeypatch, clean):
+    """The returned Kripfganz form (original units) reproduces the internal standardized fit exactly,
+    up to the dropped tiny coefficients (each moves f by at most CLEAN * std(y) per feature std)."""
+    import mmps.fit.regress as regress
+
+    monkeypatch.setattr(regress, "CLEAN", clean)
     rng = np.random.default_rng(5)
     Z = rng.uniform(-1, 1, size=(400, 3)) * SCALE + np.array([3.0, -200.0, 0.5])
     y = np.sin(Z[:, 0]) + 1e-3 * Z[:, 1] + 50 * np.abs(Z[:, 2] - 0.5)
@@ -40,7 +45,11 @@ def test_unscaled_modes_equal_scaled_fit():
     X = np.hstack([(Z - mu) / sigma, np.ones((len(Z), 1))])
     P, M = reg._split(reg.theta_scaled_, 4)
     internal = yc * ((X @ P.T).max(axis=1) - (X @ M.T).max(axis=1)) + ym
-    np.testing.assert_allclose(reg.predict(Z), internal, rtol=1e-9, atol=1e-9 * np.abs(internal).max())
+    if clean == 0.0:
+        np.testing.assert_allclose(reg.predict(Z), internal, rtol=1e-9, atol=1e-9 * np.abs(internal).max())
+    else:
+        S = np.abs((Z - mu) / sigma).max(axis=0)
+        assert np.abs(reg.predict(Z) - internal).max() <= 2 * clean * yc * S.sum() + 1e-9 * np.abs(internal).max()
     assert reg.rmse_ < y.std()
 
 

@@ -32,12 +32,17 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of every grid and fit (default 0)")
     p.add_argument("--restarts", type=int, default=10, help="restarts of the MMPS regression (default 10)")
     p.add_argument("--modes", default=None, metavar="S=P+M,...",
-                   help="mode counts per state, e.g. 'vx=1+1,vy=2+1,r=2+2' (default: ours, see docs/hybridization.md)")
+                   help="mode counts per state P+ + P-, e.g. 'vx=1+1,vy=2+1' (default vx=1+1,vy=2+2,r=2+2; "
+                   "docs/hybridization.md says why)")
     p.add_argument("--constraint-modes", default=None, metavar="K=..,...",
-                   help="e.g. 'RMP=2+1,BMP=4+2,REL=2,BEL=2' (MMPS: P+ + P-; ellipsoids: n_e)")
+                   help="e.g. 'RMP=2+1,BMP=4+2,REL=2,BEL=2' (MMPS: R+ + R-; ellipsoids: n_e; default "
+                   "RMP=2+1,BMP=2+1,REL=2,BEL=2)")
     p.add_argument("--domain", default="beta_r<=1.5",
                    help="operating domain of the trajectory grids and constraint samples, 'OUTPUT<=LIMIT' with a "
                    "state-only output of the spec, or 'none' (default beta_r<=1.5)")
+    p.add_argument("--mirror", default=None, metavar="VARS",
+                   help="variables negated by a symmetry of the model, used to mirror the samples (default: vy,r,delta "
+                   "when the spec has them), or 'none'")
     p.add_argument("--constraint-function", default="G", help="the spec constraint to approximate (default G)")
     p.add_argument("--ff-target", type=float, default=0.05, help="false-feasible budget of the calibration")
     p.add_argument("--sweep", action="store_true", help="with --model: report accuracy against mode count instead")
@@ -81,6 +86,14 @@ def _pairs(text: str | None, option: str) -> dict:
     return out
 
 
+def _mirror(text: str | None) -> tuple[str, ...] | None:
+    if text is None:
+        return None
+    if text.strip().lower() == "none":
+        return ()
+    return tuple(n.strip() for n in text.split(",") if n.strip())
+
+
 def run(args: argparse.Namespace) -> int:
     from mmps.fit.pipeline import CONSTRAINTS, GRIDS, FitSettings
 
@@ -96,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
     settings = FitSettings(samples=args.samples, test_samples=args.test_samples, seed=args.seed,
                            restarts=args.restarts, modes=modes, ff_target=args.ff_target,
                            domain=None if args.domain.lower() == "none" else args.domain,
-                           constraint=args.constraint_function)
+                           constraint=args.constraint_function, mirror=_mirror(args.mirror))
     settings.constraint_modes.update(_pairs(args.constraint_modes, "--constraint-modes"))
     for k in settings.constraint_modes:
         if k not in CONSTRAINTS:
@@ -173,7 +186,16 @@ def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:
 
 
 def _command(args) -> str:
-    return "mmps fit " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else "mmps fit"
+    """The command line that regenerates the file (``--plot`` and ``--json`` do not change it)."""
+    argv, out, skip = sys.argv[2:], [], False
+    for a in argv:
+        if skip:
+            skip = False
+        elif a == "--plot":
+            skip = True
+        elif not a.startswith("--plot=") and a != "--json":
+            out.append(a)
+    return " ".join(["mmps fit", *out])
 
 
 def _print_model(r: dict, path: Path) -> None:

@@ -2,7 +2,10 @@
 
 :class:`FitContext` binds a :class:`~mmps.spec.Problem` to its compiled system: the one-control-step
 map ``F``, the normalized constraint function ``G``, the operating domain of the trajectory grids,
-and the maneuver samples used for evaluation. :func:`fit_hybrid_model` and
+and the maneuver samples used for evaluation. A *mirror* symmetry ``F(M z) = M_x F(z)``,
+``G(M z) = G(z)`` (the vehicle is left-right symmetric: negate ``vy, r, delta``), checked numerically,
+doubles every training set with the mirror images, so the fits are nearly symmetric (no spurious
+lateral drift in straight driving). :func:`fit_hybrid_model` and
 :func:`fit_hybrid_constraint` return the spec objects (with their settings and measured errors in
 ``fit``) ready for :func:`mmps.spec.dump_hybrid_model` / :func:`mmps.spec.dump_hybrid_constraint`.
 """
@@ -35,8 +38,8 @@ GRIDS = ("R", "S", "T")
 CONSTRAINTS = ("RMP", "BMP", "REL", "BEL")
 
 #: Our chosen mode counts (docs/hybridization.md explains them); states not listed get (2, 2).
-DEFAULT_MODES = {"vx": (1, 1), "vy": (2, 1), "r": (2, 2)}
-DEFAULT_CONSTRAINT_MODES = {"RMP": (2, 1), "BMP": (4, 2), "REL": 2, "BEL": 2}
+DEFAULT_MODES = {"vx": (1, 1), "vy": (2, 2), "r": (2, 2)}
+DEFAULT_CONSTRAINT_MODES = {"RMP": (2, 1), "BMP": (2, 1), "REL": 2, "BEL": 2}
 
 
 @dataclass
@@ -50,6 +53,7 @@ class FitSettings:
     modes: dict[str, tuple[int, int]] = field(default_factory=dict)
     constraint_modes: dict[str, object] = field(default_factory=lambda: dict(DEFAULT_CONSTRAINT_MODES))
     domain: str | None = "beta_r<=1.5"
+    mirror: tuple[str, ...] | None = None  # None: ("vy", "r", "delta") when the problem has them
     constraint: str = "G"
     ff_target: float = 0.05
     trajectory_share: float = 0.5
@@ -86,6 +90,7 @@ class FitContext:
         modes = {s: tuple(settings.modes.get(s, DEFAULT_MODES.get(s, (2, 2)))) for s in self.states}
         self.modes = modes
         self.maneuvers = self._maneuvers(maneuver_dir)
+        self.mirror = self._mirror(settings.mirror)
 
     # --- the problem's functions ------------------------------------------------------------------
     def step(self, X: np.ndarray, U: np.ndarray) -> np.ndarray:
@@ -132,6 +137,38 @@ class FitContext:
                 _, X, U = read_csv(path)
                 out[n] = np.hstack([X, U])
         return out
+
+    def _mirror(self, names: tuple[str, ...] | None) -> np.ndarray | None:
+        """Sign vector ``M`` of a symmetry ``F(M z) = M_x F(z)``, ``G(M z) = G(z)``, checked numerically."""
+        space = self.problem.space
+        if names is None:
+            names = tuple(n for n in ("vy", "r", "delta") if n in space.names)
+            if len(names) < 3:
+                return None
+        if not names:
+            return None
+        M = np.ones(space.n)
+        for n in names:
+            if n not in space.names:
+                raise MmpsError(f"--mirror: {n!r} is not a state or input; variables are {list(space.names)}")
+            M[space.index(n)] = -1.0
+        rng = np.random.default_rng(1)
+        Z = rng.uniform(self.lo, self.hi, size=(256, space.n))
+        A, B = self.step(Z[:, : self.nx], Z[:, self.nx:]), self.step((Z * M)[:, : self.nx], (Z * M)[:, self.nx:])
+        ok = np.allclose(A * M[: self.nx], B, rtol=1e-9, atol=1e-9) and np.allclose(self.G(Z), self.G(Z * M))
+        if not ok or np.any((M < 0) & (self.lo != -self.hi)):
+            raise MmpsError(f"--mirror {','.join(names)}: the model is not symmetric under negating these variables "
+                            "(or their boxes are not symmetric); pass --mirror none")
+        return M
+
+    def mirrored(self, Z: np.ndarray, X: np.ndarray | None = None):
+        """The samples and their mirror images (exact by the symmetry), or the samples unchanged."""
+        if self.mirror is None:
+            return (Z, X) if X is not None else Z
+        Zm = np.vstack([Z, Z * self.mirror])
+        if X is None:
+            return Zm
+        return Zm, np.vstack([X, X * self.mirror[: self.nx]])
 
     # --- sampling --------------------------------------------------------------------------------
     def grid(self, name: str, n: int, seed: int) -> Samples:
@@ -213,7 +250,8 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
     s = ctx.settings
     t0 = time.perf_counter()
     train = ctx.grid(grid, s.samples, s.seed)
-    outputs = fit_model(train.Z, train.Xn, ctx.problem.space, ctx.states, ctx.modes, n_restarts=s.restarts,
+    Z, Xn = ctx.mirrored(train.Z, train.Xn)
+    outputs = fit_model(Z, Xn, ctx.problem.space, ctx.states, ctx.modes, n_restarts=s.restarts,
                         seed=s.seed, progress=progress)
     seconds = time.perf_counter() - t0
     report = model_report(ctx, outputs)
@@ -251,6 +289,7 @@ def fit_hybrid_constraint(ctx: FitContext, kind: str) -> tuple[HybridConstraint,
     sampler = ctx.mixed_sampler(s.trajectory_share)
     t0 = time.perf_counter()
     data = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
+    data = RegionData(*(ctx.mirrored(a) for a in (data.box, data.boundary, data.near)))
     calib = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
     counts = s.constraint_modes.get(kind, DEFAULT_CONSTRAINT_MODES[kind])
     boundary = kind.startswith("B")

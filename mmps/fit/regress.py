@@ -38,6 +38,9 @@ from mmps.expr import Kripfganz, ModeSet, Space
 
 #: Ridge weight (in standardized units) that keeps modes with few samples well posed.
 RIDGE = 1e-10
+#: Standardized coefficients at most this large (effect below 1e-4 of the target spread per standard
+#: deviation of the feature, far below any fit error) are set to zero: they only widen the MILP coefficient range.
+CLEAN = 1e-4
 
 
 class MmpsRegressor:
@@ -213,6 +216,9 @@ class MmpsRegressor:
 
         def back(T: np.ndarray, offset: float) -> ModeSet:
             a, b = T[:, :-1], T[:, -1]
+            # coefficients whose effect over one standard deviation is below CLEAN * yc are round-off
+            # (they only ruin the solver's coefficient range): drop them, keeping the value at the mean
+            a = np.where(np.abs(a) <= CLEAN, 0.0, a)
             return ModeSet(space, yc * a / sigma, yc * (b - (a * mu / sigma).sum(axis=1)) + offset)
 
         return Kripfganz(back(P, ym), back(M, 0.0))
