@@ -92,9 +92,33 @@ outputs:
   mu_front: "mu_f"
   mu_rear: "mu_r"
 
+hybrid:
+  # fitted by `mmps fit specs/vehicle.yaml --model all --constraints all` (docs/hybridization.md)
+  models:
+    R: {file: fitted/model-R.yaml}
+    S: {file: fitted/model-S.yaml}
+    T: {file: fitted/model-T.yaml}
+  constraints:
+    RMP: {file: fitted/constraint-RMP.yaml}
+    BMP: {file: fitted/constraint-BMP.yaml}
+    REL: {file: fitted/constraint-REL.yaml}
+    BEL: {file: fitted/constraint-BEL.yaml}
+
 controllers:
   NL-1: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 1}
   NL-5: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 5}
+  R-RMP: {model: R, constraints: [RMP], target: milp, solver: highs}
+  R-BMP: {model: R, constraints: [BMP], target: milp, solver: highs}
+  R-REL: {model: R, constraints: [REL], target: miqcp, solver: scip}
+  R-BEL: {model: R, constraints: [BEL], target: miqcp, solver: scip}
+  S-RMP: {model: S, constraints: [RMP], target: milp, solver: highs}
+  S-BMP: {model: S, constraints: [BMP], target: milp, solver: highs}
+  S-REL: {model: S, constraints: [REL], target: miqcp, solver: scip}
+  S-BEL: {model: S, constraints: [BEL], target: miqcp, solver: scip}
+  T-RMP: {model: T, constraints: [RMP], target: milp, solver: highs}
+  T-BMP: {model: T, constraints: [BMP], target: milp, solver: highs}
+  T-REL: {model: T, constraints: [REL], target: miqcp, solver: scip}
+  T-BEL: {model: T, constraints: [BEL], target: miqcp, solver: scip}
 
 mpc:
   horizon: 10
