@@ -95,12 +95,20 @@ def _linearized_spec(tmp_path: Path) -> Path:
     names = ["vx", "vy", "r", "Fxf", "Fxr", "delta"]
     outs = "".join(f'        {s}: "{" + ".join(f"({J[k, i]:.12g})*{names[i]}" for i in range(6))} + ({c[k]:.12g})"\n'
                    for k, s in enumerate(names[:3]))
-    hybrid = ("hybrid:\n  models:\n    L:\n      outputs:\n" + outs + "  constraints:\n"
-              '    box: {mmps: "max(2*delta, -2*delta)", lo: 0, hi: 1}\n\ncontrollers:\n'
-              "  L-BOX: {model: L, constraints: [box], target: milp}\n")
+    box = '    box: {mmps: "max(2*delta, -2*delta)", lo: 0, hi: 1}\n'
+    ctrl = "  L-BOX: {model: L, constraints: [box], target: milp}\n"
     shutil.copytree(ROOT / "specs" / "maneuvers", tmp_path / "maneuvers")
+    text = (ROOT / "specs" / "vehicle.yaml").read_text()
+    if "\nhybrid:\n" in text:  # the spec's own fitted section: keep it (and its files), add L and box to it
+        shutil.copytree(ROOT / "specs" / "fitted", tmp_path / "fitted")
+        text = text.replace("\n  models:\n", "\n  models:\n    L:\n      outputs:\n" + outs, 1)
+        text = text.replace("\n  constraints:\n", "\n  constraints:\n" + box, 1)
+        text = text.replace("\ncontrollers:\n", "\ncontrollers:\n" + ctrl, 1)
+    else:
+        hybrid = "hybrid:\n  models:\n    L:\n      outputs:\n" + outs + "  constraints:\n" + box
+        text = text.replace("controllers:\n", hybrid + "\ncontrollers:\n" + ctrl, 1)
     spec = tmp_path / "vehicle.yaml"
-    spec.write_text((ROOT / "specs" / "vehicle.yaml").read_text().replace("controllers:\n", hybrid, 1))
+    spec.write_text(text)
     return spec
 
 
