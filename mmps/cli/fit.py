@@ -32,7 +32,7 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of every grid and fit (default 0)")
     p.add_argument("--restarts", type=int, default=10, help="restarts of the MMPS regression (default 10)")
     p.add_argument("--modes", default=None, metavar="S=P+M,...",
-                   help="mode counts per state P+ + P-, e.g. 'vx=1+1,vy=2+1' (default vx=1+1,vy=2+2,r=2+2; "
+                   help="mode counts per state P+ + P-, e.g. 'vx=1+1,vy=2+1' (default vx=1+1,vy=1+1,r=2+2; "
                    "docs/hybridization.md says why)")
     p.add_argument("--constraint-modes", default=None, metavar="K=..,...",
                    help="e.g. 'RMP=2+1,BMP=4+2,REL=2,BEL=2' (MMPS: R+ + R-; ellipsoids: n_e; default "

@@ -38,7 +38,7 @@ GRIDS = ("R", "S", "T")
 CONSTRAINTS = ("RMP", "BMP", "REL", "BEL")
 
 #: Our chosen mode counts (docs/hybridization.md explains them); states not listed get (2, 2).
-DEFAULT_MODES = {"vx": (1, 1), "vy": (2, 2), "r": (2, 2)}
+DEFAULT_MODES = {"vx": (1, 1), "vy": (1, 1), "r": (2, 2)}
 DEFAULT_CONSTRAINT_MODES = {"RMP": (2, 1), "BMP": (2, 1), "REL": 2, "BEL": 2}
 
 

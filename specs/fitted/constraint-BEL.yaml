@@ -36,6 +36,6 @@ fit:
     near_boundary: {coverage: 0.9155, false_feasible: 0.461364, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 0.630986, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: BEL
-    seconds: 1.65
+    seconds: 1.15
     ellipsoids: 1
     binaries_per_step: 1

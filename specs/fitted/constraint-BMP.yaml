@@ -38,6 +38,6 @@ fit:
     near_boundary: {coverage: 0.899565, false_feasible: 0.446524, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 1.0, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: BMP
-    seconds: 7.41
+    seconds: 7.42
     modes: [2, 1]
     binaries_per_step: 3

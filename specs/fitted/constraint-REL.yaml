@@ -44,6 +44,6 @@ fit:
     near_boundary: {coverage: 0.909705, false_feasible: 0.456747, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 0.828169, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: REL
-    seconds: 2.4
+    seconds: 2.53
     ellipsoids: 2
     binaries_per_step: 2
