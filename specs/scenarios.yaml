@@ -35,9 +35,12 @@ scenarios:
     peak_acceleration: [4.905, 5.33, 6.19, 7.14, 8.21]   # m/s^2: 0.5 g, then the paper's ticks (mu g = 8.34)
 
 # `mmps bench --quick`: a reduced but representative sweep, applied to every selected scenario
+# (6 controllers x 2 maneuvers for ideal and disturbance, 6 runs each for offset and limits: 36 runs)
 quick:
   horizons: [10]
   maneuvers: [1, 2]    # intersected with the scenario's; the first of the scenario's if none is left
   controllers: *selected
-  time_limit: 0.2
-  thin: true           # keep only the first and last friction value / acceleration level
+  time_limit: 0.3      # most NLP solves fit (median ~0.2 s here); the MILPs stop at it with their incumbent
+  scenarios:           # per-scenario replacements
+    offset: {mu: [0.70]}                # the largest offset
+    limits: {peak_acceleration: [8.21]} # the level closest to mu g

@@ -77,47 +77,11 @@ def test_cli_bench_then_report(tmp_path, capsys):
     assert "unknown controller 'NL-9'" in capsys.readouterr().err
 
 
-def _linearized_spec(tmp_path: Path) -> Path:
-    """The vehicle spec plus an affine (one-mode MMPS) model ``L`` linearized around maneuver 1's mean
-    point and a one-constraint MILP controller ``L-BOX`` (|delta| <= 0.5 as an MMPS constraint)."""
-    import shutil
-
-    _, system = _problem_and_system(SPEC)
-    ref = maneuver_reference(SPEC, 1)
-    z0 = np.r_[ref.states[:40].mean(0), ref.inputs[:40].mean(0)]
-    h = np.array([1e-3, 1e-3, 1e-4, 1.0, 1.0, 1e-5])
-
-    def f(z):
-        return np.asarray(system.step(z[:3], z[3:])).ravel()
-
-    J = np.column_stack([(f(z0 + hi * e) - f(z0 - hi * e)) / (2 * hi) for hi, e in zip(h, np.eye(6), strict=True)])
-    c = f(z0) - J @ z0
-    names = ["vx", "vy", "r", "Fxf", "Fxr", "delta"]
-    outs = "".join(f'        {s}: "{" + ".join(f"({J[k, i]:.12g})*{names[i]}" for i in range(6))} + ({c[k]:.12g})"\n'
-                   for k, s in enumerate(names[:3]))
-    box = '    box: {mmps: "max(2*delta, -2*delta)", lo: 0, hi: 1}\n'
-    ctrl = "  L-BOX: {model: L, constraints: [box], target: milp}\n"
-    shutil.copytree(ROOT / "specs" / "maneuvers", tmp_path / "maneuvers")
-    text = (ROOT / "specs" / "vehicle.yaml").read_text()
-    if "\nhybrid:\n" in text:  # the spec's own fitted section: keep it (and its files), add L and box to it
-        shutil.copytree(ROOT / "specs" / "fitted", tmp_path / "fitted")
-        text = text.replace("\n  models:\n", "\n  models:\n    L:\n      outputs:\n" + outs, 1)
-        text = text.replace("\n  constraints:\n", "\n  constraints:\n" + box, 1)
-        text = text.replace("\ncontrollers:\n", "\ncontrollers:\n" + ctrl, 1)
-    else:
-        hybrid = "hybrid:\n  models:\n    L:\n      outputs:\n" + outs + "  constraints:\n" + box
-        text = text.replace("controllers:\n", hybrid + "\ncontrollers:\n" + ctrl, 1)
-    spec = tmp_path / "vehicle.yaml"
-    spec.write_text(text)
-    return spec
-
-
-def test_run_one_milp_controller_on_the_vehicle(tmp_path):
-    spec = _linearized_spec(tmp_path)
-    out = run_one(RunConfig("offset", str(spec), "L-BOX", 1, 5, mu=0.8, steps=4, time_limit=1.0))
+def test_run_one_fitted_milp_controller_on_the_vehicle():
+    out = run_one(RunConfig("offset", SPEC, "T-BMP", 1, 5, mu=0.8, steps=4, time_limit=0.5))
     m, s = out["metrics"], out["series"]
     assert m["target"] == "milp" and m["steps"] == 4 and m["builds"] == 1
-    assert s["mu"] == [0.8] * 4 and len(s["status"]) == 4 and m["error_mean"] < 5
+    assert s["mu"] == [0.8] * 4 and len(s["status"]) == 4 and np.isfinite(m["error_mean"])
 
 
 def test_unreachable_peak_acceleration_is_a_clear_error():

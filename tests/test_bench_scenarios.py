@@ -59,10 +59,11 @@ def test_controller_override_and_unknown(sf):
 def test_quick_variant(sf):
     q = {s.name: quick_variant(s, sf.quick) for s in select(sf, "all")}
     assert q["ideal"].maneuvers == (1, 2) and q["ideal"].horizons == (10,) and list(q["ideal"].controllers) == SIX
-    assert q["offset"].maneuvers == (2,) and q["offset"].mu == pytest.approx((0.70, 1.00))
-    assert q["limits"].maneuvers == (1,) and len(q["limits"].peak_acceleration) == 2
+    assert q["offset"].maneuvers == (2,) and q["offset"].mu == (0.70,)
+    assert q["limits"].maneuvers == (1,) and q["limits"].peak_acceleration == (8.21,) and q["limits"].mu == (0.85,)
+    assert q["disturbance"].disturbance == (0.25, 0.5, 0.4)
     assert all(s.time_limit == sf.quick["time_limit"] for s in q.values())
-    assert sum(len(expand(s, sf.spec, available=ALL14)) for s in q.values()) == 12 * 4
+    assert [len(expand(s, sf.spec, available=ALL14)) for s in q.values()] == [12, 6, 12, 6]
 
 
 def test_runconfig_roundtrip():
@@ -79,9 +80,21 @@ def test_runconfig_roundtrip():
      "scenarios: {a: {}}", r"horizons\[0\]: expected a positive integer"),
     ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
      "scenarios: {a: {disturbance: {mu: 0.4, window: [0.5, 0.25]}}}", "window"),
+    ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
+     "scenarios: {a: {}}\nquick: {scenarios: {b: {mu: [1]}}}", "no scenario 'b'"),
+    ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
+     "scenarios: {a: {}}\nquick: {scenarios: {a: {mus: [1]}}}", "did you mean 'mu'"),
 ])
 def test_bad_scenario_files(tmp_path, text, match):
     p = tmp_path / "s.yaml"
     p.write_text(text)
     with pytest.raises(SpecError, match=match):
         load_scenarios(p)
+
+
+def test_the_vehicle_spec_declares_the_14_controllers(sf):
+    from mmps.spec import load
+
+    available = list(load(sf.spec).controllers)
+    assert sorted(available) == sorted(ALL14)
+    assert len(expand(sf.scenarios["ideal"], sf.spec, available=available)) == 420

@@ -25,7 +25,9 @@ SCENARIO_KEYS = (
     "description", "controllers", "maneuvers", "horizons", "mu", "disturbance", "peak_acceleration",
     "steps", "time_limit",
 )
-QUICK_KEYS = ("horizons", "maneuvers", "controllers", "time_limit", "steps", "thin")
+QUICK_KEYS = ("horizons", "maneuvers", "controllers", "time_limit", "steps", "scenarios")
+#: what ``quick.scenarios.<name>`` may replace
+QUICK_SCENARIO_KEYS = ("horizons", "maneuvers", "controllers", "mu", "peak_acceleration", "time_limit", "steps")
 #: ``--scenario all`` runs these, in this order
 SCENARIO_ORDER = ("ideal", "offset", "disturbance", "limits")
 
@@ -202,12 +204,17 @@ def load_scenarios(path: str | Path) -> ScenarioFile:
         scenarios[str(name)] = _scenario(str(name), merged, file)
     quick = data.get("quick") or {}
     _check_keys(quick, QUICK_KEYS, file, "quick")
+    for name, body in (quick.get("scenarios") or {}).items():
+        if name not in scenarios:
+            raise _err(file, f"quick.scenarios.{name}", f"no scenario '{name}' (declared: {', '.join(scenarios)})")
+        _check_keys(body or {}, QUICK_SCENARIO_KEYS, file, f"quick.scenarios.{name}")
     return ScenarioFile(file=file, spec=(file.parent / data["spec"]).resolve(), scenarios=scenarios, quick=quick)
 
 
 def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
-    """The ``--quick`` form of a scenario: the quick lists replace its own (maneuvers are intersected;
-    if none is left, its first maneuver is kept); ``thin`` keeps the first and last ``mu`` and level."""
+    """The ``--quick`` form of a scenario: the quick lists replace its own (maneuvers are intersected
+    with its own; if none is left, its first maneuver is kept), then ``quick.scenarios.<name>``
+    replaces any of its lists (e.g. a single friction value)."""
     changes: dict[str, Any] = {}
     if "horizons" in quick:
         changes["horizons"] = tuple(quick["horizons"])
@@ -219,10 +226,14 @@ def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
     for key in ("time_limit", "steps"):
         if key in quick:
             changes[key] = quick[key]
-    if quick.get("thin"):
-        for key in ("mu", "peak_acceleration"):
-            values = getattr(scenario, key)
-            changes[key] = values if len(values) <= 2 else (values[0], values[-1])
+    own = (quick.get("scenarios") or {}).get(scenario.name) or {}
+    for key, value in own.items():
+        if key in ("time_limit", "steps"):
+            changes[key] = value
+        else:
+            items = value if isinstance(value, list) else [value]
+            changes[key] = tuple(float(v) if key in ("mu", "peak_acceleration") and v is not None else v
+                                 for v in items)
     return replace(scenario, **changes)
 
 
