@@ -74,7 +74,7 @@ def make(path: str, problem, name: str, Np: int, args, system=None):
     if path == "a-gurobi":
         return RealtimeController(problem, spec, Np, solver="gurobi", **common)
     if path == "rt":
-        return RealtimeController(problem, spec, Np, budget=args.budget, **common)
+        return RealtimeController(problem, spec, Np, budget=args.budget, search_share=args.search_share, **common)
     if path in ("pyomo", "cvxpy", "cvxpy-rebuild"):
         return PeerController(problem, spec, Np, path, **common)
     if path in ("NL-1", "NL-5"):
@@ -204,6 +204,8 @@ def main(argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=10.0, help="per step and solver (s) for every path")
     ap.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap (default: each solver's)")
     ap.add_argument("--budget", type=float, default=0.05, help="per-step budget of path rt (s)")
+    ap.add_argument("--search-share", type=float, default=0.5,
+                    help="path rt: share of the budget for the mode local search (the MILP gets the rest)")
     ap.add_argument("--synthetic", action="store_true", help="a random MMPS model instead of the vehicle")
     ap.add_argument("--modes", default="2,2", help="synthetic: (P+, P-) per state")
     ap.add_argument("--constraint-modes", default="2,2", help="synthetic: (R+, R-) of the constraint ('' for none)")
@@ -236,9 +238,11 @@ def main(argv=None) -> int:
 
     h = new_highs()
     version = f"{h.versionMajor()}.{h.versionMinor()}.{h.versionPatch()}"
+    load = os.getloadavg()
     print(f"# real-time benchmark: {problem.name}, maneuver {args.maneuver}, {args.steps} steps, time limit "
           f"{args.time_limit:g} s, budget {1e3 * args.budget:g} ms (path rt), OMP_NUM_THREADS="
-          f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}\n")
+          f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}, load average "
+          f"{load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end\n")
     print(table(rows))
     checked = [r for r in rows if "rt_checked" in r]
     if checked:

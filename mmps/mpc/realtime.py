@@ -40,20 +40,24 @@ MIN_SOLVER_TIME = 1e-3
 #: HiGHS settings when the LP incumbent is given, chosen by measurement (benchmarks/realtime.py,
 #: docs/realtime.md): with a good incumbent the primal heuristics, above all the RINS/RENS sub-MIPs,
 #: only delay the proof (stand-in vehicle model, Np = 10, 8 steps: median 4.4 s -> 0.4-0.7 s, same nodes)
+#: the fixed-mode LPs: dual simplex from the last basis, no presolve (chosen by measurement)
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
 REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False}
 
 
 class RealtimeController(HybridController):
     """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim
     (default: :data:`REALTIME_HIGHS` with the LP incumbent, HiGHS's own defaults without);
-    ``local_search`` bounds the rounds of :meth:`improve`; the MILP gets ``(1 - budget_margin)`` of
+    ``local_search`` bounds the rounds of :meth:`improve` (``candidates`` single switches per round,
+    at most half the budget); the MILP gets ``(1 - budget_margin)`` of
     what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
                  threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
-                 budget_margin: float = 0.3):
+                 budget_margin: float = 0.3, candidates: int = 16,
+                 search_share: float = 0.5, enumerate_steps: int = 1):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
@@ -81,7 +85,10 @@ class RealtimeController(HybridController):
         self.solver = solver
         self.budget = budget
         self.local_search = int(local_search)
+        self.candidates = int(candidates)
         self.budget_margin = float(budget_margin)
+        self.search_share = float(search_share)  # of the budget, at most, for the local search
+        self.enumerate_steps = int(enumerate_steps)
         self.encoding = encoding
         self.incumbent = incumbent
         self.arrays = ArrayModel(self.mpc.model)
@@ -116,7 +123,8 @@ class RealtimeController(HybridController):
             start_vec, lp_time, info["incumbent"] = self._lp_incumbent(x0)
             if start_vec is not None:
                 info["first_incumbent"] = self.arrays.objective(start_vec)
-                start_vec, t, info["mode_switches"] = self.improve(start_vec)
+                deadline = None if self.budget is None else t0 + self.search_share * self.budget
+                start_vec, t, info["mode_switches"] = self.improve(start_vec, deadline)
                 lp_time += t
                 info["improved_incumbent"] = self.arrays.objective(start_vec)
         info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
@@ -163,23 +171,120 @@ class RealtimeController(HybridController):
                 return x, spent, what
         return None, spent, "none"
 
-    def improve(self, v: np.ndarray) -> tuple[np.ndarray, float, int]:
-        """Mode-switching local search from the feasible point ``v``: where the LP's ``z(k)`` lies on
-        the boundary between the chosen mode and another one (values within a tolerance), switch to
-        the other mode and re-solve the LP with the modes fixed; keep it while the objective drops
-        (at most ``local_search`` rounds). Returns ``(point, LP seconds, switches kept)``."""
+    def improve(self, v: np.ndarray, deadline: float | None = None) -> tuple[np.ndarray, float, int]:
+        """Mode-switching local search from the feasible point ``v`` (each move re-solves the LP with
+        the modes fixed and is kept only if the objective drops):
+
+        1. where the LP's ``z(k)`` lies on the boundary between the chosen mode and others (values
+           within a tolerance), switch all those maxes at once, while it improves;
+        2. every combination of the modes of the first ``enumerate_steps`` steps (step 0's input is
+           the one applied), the other steps kept;
+        3. switches of one max, or two of the same step, the modes closest to the active ones at
+           ``z(k)`` first (at most ``candidates`` per round), the first improvement kept;
+        4. in budget mode, 2. for the later steps too, until the deadline.
+
+        At most ``local_search`` rounds, and none after ``deadline`` (a ``perf_counter`` time).
+        Returns ``(point, LP seconds, switches kept)``."""
         spent, kept = 0.0, 0
         best = self.arrays.objective(v)
-        for _ in range(self.local_search):
+
+        def late() -> bool:
+            return deadline is not None and time.perf_counter() > deadline
+
+        def better(x) -> bool:
+            return x is not None and self.arrays.objective(x) < best - 1e-9 * (1 + abs(best))
+
+        if self.local_search <= 0:
+            return v, spent, kept
+        for _ in range(self.local_search):  # 1. boundary switches, all at once (cheap, large gains)
             bins, flips = self.switched_binaries(v)
-            if not flips:
+            if not flips or late():
                 break
             x, t = self.solve_fixed_lp(bins)
             spent += t
-            if x is None or self.arrays.objective(x) >= best - 1e-9 * (1 + abs(best)):
+            if not better(x):
                 break
             v, best, kept = x, self.arrays.objective(x), kept + flips
+        steps = self.mpc.horizon if deadline is not None else self.enumerate_steps
+        stages = [("enumerate", k) for k in range(min(steps, self.enumerate_steps))] + [("moves", None)]
+        stages += [("enumerate", k) for k in range(self.enumerate_steps, steps)]
+        for kind, k in stages:  # 2. the modes of the first step(s), 3. one or two switches, 4. later steps
+            if late():
+                break
+            rounds = 1 if kind == "enumerate" else self.local_search
+            for _ in range(rounds):
+                moved = False
+                choices = self.step_choices(v, k) if kind == "enumerate" else self.single_switches(v, self.candidates)
+                for bins in choices:
+                    if late():
+                        break
+                    x, t = self.solve_fixed_lp(bins)
+                    spent += t
+                    if better(x):
+                        v, best, kept, moved = x, self.arrays.objective(x), kept + 1, True
+                        if kind == "moves":
+                            break
+                if not moved or late():
+                    break
         return v, spent, kept
+
+    def step_choices(self, v: np.ndarray, k: int, limit: int = 64):
+        """Binaries of ``v`` with the modes of step ``k`` replaced by every other combination (modes
+        fixed off by the tightening skipped), at most ``limit``; the other steps keep ``v``'s modes."""
+        import itertools
+
+        sides, options = [], []
+        for enc in self.mpc.encodings[k].values():
+            if not hasattr(enc, "plus"):
+                continue
+            for side in (enc.plus, enc.minus):
+                allowed = [j for j in range(side.modes.count) if self.arrays.ub[_mode_col(side, j)] > 0.5]
+                if len(allowed) > 1:
+                    sides.append(side)
+                    options.append(allowed)
+        current = tuple(side.active(v) for side in sides)
+        base = np.array(v, float)
+        for n, combo in enumerate(itertools.product(*options)):
+            if n >= limit:
+                break
+            if combo == current:
+                continue
+            w = base.copy()
+            for side, j in zip(sides, combo, strict=True):
+                set_mode(side, w, j)
+            yield np.round(w[self.int_cols])
+
+    def single_switches(self, v: np.ndarray, limit: int):
+        """Binaries of ``v`` with one max, or two maxes of the same step, switched to other modes;
+        scored by how far the new modes are below the active ones at ``z(k)`` (closest first)."""
+        mpc = self.mpc
+        by_step: list[list] = [[] for _ in range(mpc.horizon)]
+        for k in range(mpc.horizon):
+            z = np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])
+            for enc in mpc.encodings[k].values():
+                if not hasattr(enc, "plus"):
+                    continue
+                zs = z[np.asarray(enc.z_index)][None]
+                for side in (enc.plus, enc.minus):
+                    if side.modes.count < 2:
+                        continue
+                    vals = side.modes.values(zs)[0]
+                    cur = side.active(v)
+                    for j in range(side.modes.count):
+                        if j != cur and self.arrays.ub[_mode_col(side, j)] > 0.5:
+                            by_step[k].append((float(vals[cur] - vals[j]), side, j))
+        moves = []
+        for cands in by_step:
+            for a, (g1, s1, j1) in enumerate(cands):
+                moves.append((g1, ((s1, j1),)))
+                moves.extend((g1 + g2, ((s1, j1), (s2, j2))) for g2, s2, j2 in cands[a + 1:] if s2 is not s1)
+        moves.sort(key=lambda m: m[0])
+        base = np.array(v, float)
+        for _, switch in moves[:limit]:
+            w = base.copy()
+            for side, j in switch:
+                set_mode(side, w, j)
+            yield np.round(w[self.int_cols])
 
     def switched_binaries(self, v: np.ndarray, tol: float = 1e-7) -> tuple[np.ndarray, int]:
         """The binaries of ``v`` with every max whose point ties another mode switched to that mode."""
@@ -284,11 +389,14 @@ class PersistentLp:
 
         self.a = arrays
         self.h = new_highs(SolveOptions(threads=threads))
+        for key, value in LP_OPTIONS.items():
+            self.h.setOptionValue(key, value)
         self.h.passModel(arrays.highs_lp(integer=False))
         self.data = arrays.data.copy()
         self.cols = np.arange(arrays.num_cols, dtype=np.int32)
         self.rows = np.arange(arrays.num_rows, dtype=np.int32)
         self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
+        self.basis = None
 
     def sync(self) -> None:
         a, h = self.a, self.h
@@ -304,11 +412,14 @@ class PersistentLp:
         h = self.h
         cols = np.asarray(cols, np.int32)
         h.changeColsBounds(cols.size, cols, np.asarray(values, float), np.asarray(values, float))
+        if self.basis is not None:  # restart from the last optimal basis, not from an infeasible LP's
+            h.setBasis(self.basis)
         t0 = time.perf_counter()
         h.run()
         t = time.perf_counter() - t0
         if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
             return None, t
+        self.basis = h.getBasis()
         x = np.array(h.getSolution().col_value, float)
         x[cols] = values
         return x, t
