@@ -129,11 +129,14 @@ def test_killed_sweep_resumes_without_duplicates_or_losses(tmp_path):
     assert all({r.key: (r.finished_at, r.metrics) for r in rows}[k] == v for k, v in first.items())
 
 
-def test_worker_with_other_code_refuses_the_run(tmp_path):
+def test_worker_with_other_code_or_spec_refuses_the_run(tmp_path):
     from mmps.bench.sweep import execute
+    from mmps.bench.versions import code_version, spec_hash
 
-    out = execute(configs(1)[0].to_dict(), toy_run, expect_code="0.0.0+000000000000")
+    cfg = configs(1)[0].to_dict()
+    here = (code_version(), spec_hash(SPEC))
+    out = execute(cfg, toy_run, expect=("0.0.0+000000000000", here[1]))
     assert out["status"] == "failed" and "install the same code on every worker" in out["error"]
-    from mmps.bench.versions import code_version
-
-    assert execute(configs(1)[0].to_dict(), toy_run, expect_code=code_version())["status"] == "ok"
+    out = execute(cfg, toy_run, expect=(here[0], "0000000000000000"))
+    assert out["status"] == "failed" and "changed since the sweep started" in out["error"]
+    assert execute(cfg, toy_run, expect=here)["status"] == "ok"

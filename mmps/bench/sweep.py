@@ -28,18 +28,23 @@ from mmps.errors import MmpsError
 RunFn = Callable[[dict[str, Any]], dict[str, Any]]
 
 
-def execute(config: dict[str, Any], run_fn: RunFn, expect_code: str | None = None) -> dict[str, Any]:
+def execute(config: dict[str, Any], run_fn: RunFn, expect: tuple[str, str] | None = None) -> dict[str, Any]:
     """The task a worker runs: ``run_fn(config)`` -> ``{metrics, series}``; an exception becomes a
     ``failed`` result carrying its message and traceback (a failing run never stops a sweep).
-    ``expect_code``: the driver's code version; a worker running other code refuses the run."""
+    ``expect``: the driver's ``(code version, spec hash)``; a worker that runs other code or sees
+    another spec (e.g. refitted models since the sweep started) refuses the run, so no row is stored
+    under versions it was not computed with."""
     t0 = perf_counter()
     try:
-        if expect_code is not None:
-            from mmps.bench.versions import code_version
+        if expect is not None:
+            from mmps.bench.versions import code_version, spec_hash
 
-            if code_version() != expect_code:
-                raise MmpsError(f"this worker runs mmps {code_version()}, the sweep expects {expect_code}: "
+            if code_version() != expect[0]:
+                raise MmpsError(f"this worker runs mmps {code_version()}, the sweep expects {expect[0]}: "
                                 "install the same code on every worker and restart them")
+            if spec_hash(config["spec"]) != expect[1]:
+                raise MmpsError(f"the spec {config['spec']} (or a file it references) changed since the sweep "
+                                "started; rerun the sweep")
         out = run_fn(config)
         result: dict[str, Any] = {"status": "ok", "error": None, "metrics": out.get("metrics", {}),
                                   "series": out.get("series", {})}
@@ -113,13 +118,13 @@ class SweepSummary:
 
 def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_version: str,
               spec_hashes: dict[str, str], executor: cf.Executor, force: bool = False,
-              progress: bool = True, check_worker_code: bool = False) -> SweepSummary:
+              progress: bool = True, check_versions: bool = False) -> SweepSummary:
     """Run every config not yet in ``store`` (all of them with ``force``) on ``executor``.
 
     ``spec_hashes`` maps each config's ``spec`` to its hash (:func:`mmps.bench.versions.spec_hash`).
     Rows are written in the order runs finish; a task that dies without a result (a crashed worker)
-    is counted as ``lost`` and not stored, so the next sweep retries it. ``check_worker_code``: workers
-    refuse runs when their :func:`~mmps.bench.versions.code_version` differs from ``code_version``.
+    is counted as ``lost`` and not stored, so the next sweep retries it. ``check_versions``: workers
+    refuse runs when their code version or the spec's current hash differ from the sweep's.
     """
     t0 = perf_counter()
     keyed = [(run_key(c, code_version, spec_hashes[c.spec]), c) for c in configs]
@@ -128,8 +133,9 @@ def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_ver
     todo = [(k, c) for k, c in unique if k not in stored]
     summary = SweepSummary(total=len(unique), skipped=len(unique) - len(todo))
     bar = _bar(len(unique), summary.skipped, progress)
-    expect = code_version if check_worker_code else None
-    futures = {executor.submit(execute, c.to_dict(), run_fn, expect): (k, c) for k, c in todo}
+    futures = {executor.submit(execute, c.to_dict(), run_fn,
+                               (code_version, spec_hashes[c.spec]) if check_versions else None): (k, c)
+               for k, c in todo}
     try:
         for fut in cf.as_completed(futures):
             key, config = futures[fut]

@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
         started = datetime.now(timezone.utc).isoformat(timespec="seconds")
         with open_executor(args.workers, args.scheduler) as ex:
             s = run_sweep(runs, store, run_one, code_version=cv, spec_hashes=hashes, executor=ex, force=args.force,
-                          progress=not args.no_progress, check_worker_code=True)
+                          progress=not args.no_progress, check_versions=True)
         store.set_meta("last_sweep", {
             "started": started, "wall_time": s.wall_time, "engine": engine, "workers": args.workers,
             "runs": s.total, "skipped": s.skipped, "ok": s.ok, "failed": s.failed, "lost": s.lost,
