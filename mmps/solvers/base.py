@@ -12,6 +12,7 @@ Statuses (one vocabulary for all solvers):
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -51,12 +52,18 @@ class Solution:
 
 @dataclass(frozen=True)
 class SolveOptions:
-    """``time_limit`` (s), relative ``mip_gap``, ``threads`` (``None``: the solver's default)."""
+    """``time_limit`` (s), relative ``mip_gap``, ``threads`` (``None``: the solver's default);
+    ``highs_options``: HiGHS option name -> value, set verbatim and winning over mmps's model-dependent
+    choices (e.g. ``{"mip_feasibility_tolerance": 1e-6}`` keeps HiGHS's default integrality tolerance on a
+    big-M model, ``{"presolve": "off"}``); ``scip_options``: SCIP parameter name -> value
+    (``Model.setParam``), the same for SCIP. Each back end ignores the other's."""
 
     time_limit: float | None = None
     mip_gap: float | None = None
     threads: int | None = None
     verbose: bool = False
+    highs_options: Mapping[str, Any] | None = None
+    scip_options: Mapping[str, Any] | None = None
 
     def __post_init__(self) -> None:
         if self.time_limit is not None and not self.time_limit > 0:
@@ -65,6 +72,9 @@ class SolveOptions:
             raise SolverError(f"mip gap must be in [0, 1), got {self.mip_gap}")
         if self.threads is not None and not (isinstance(self.threads, int) and self.threads >= 1):
             raise SolverError(f"threads must be a positive integer, got {self.threads}")
+        for what, opts in (("highs_options", self.highs_options), ("scip_options", self.scip_options)):
+            if opts is not None and not (isinstance(opts, Mapping) and all(isinstance(k, str) for k in opts)):
+                raise SolverError(f"{what} must map option names (str) to values, got {opts!r}")
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,25 @@ DESIGN section 5 pitfalls handled here: the banner HiGHS prints to stdout once p
 a new ``Highs`` object per one-shot solve, ``int32`` index arrays, the run time measured per call
 (``getRunTime`` is cumulative per object). For a persistent object in a control loop use
 :func:`new_highs`, :func:`pass_model`, :func:`apply_update` and :func:`solve_loaded`.
+
+**Options (decided by measurement, ``benchmarks/solver_agreement.py``).** HiGHS's own defaults (presolve
+on), except ``mip_feasibility_tolerance = 1e-8`` (:func:`apply_model_options`) when a binary has a
+coefficient above ``1e4`` in a row with continuous columns (:func:`mmps.encode.scaling.integrality_tolerance`,
+the big-M warning threshold). ``SolveOptions.highs_options`` overrides anything, verbatim.
+
+Why: on ``examples/bemporad_morari.yaml`` (``MMPS-box``, M up to 5.5e4) SCIP's 0.566120 and HiGHS's
+0.566120 with presolve off are not optima: their binaries sit 7.6e-7 off 0/1, inside the 1e-6 integrality
+tolerance, which relaxes each big-M row by up to ``7.6e-7 * 5.5e4 = 0.042``; with the binaries rounded,
+that point costs 0.582431 (:func:`fixed_integer_lp`). HiGHS's 0.581306 (integral binaries) is the optimum,
+confirmed by HiGHS and SCIP at tolerances 1e-7..1e-9. It is not a presolve bug: the presolve rule whose
+removal reproduces 0.566120 on that instance is the enumeration presolve (``presolve_rule_off`` bit 16),
+which fixes those binaries exactly. Over 247 instances (the two examples' MILP controllers at ``Np`` 2..6
+from random initial states, random vehicle-size problems with 2+2 / 4+4 modes at ``Np`` 3..10, 3 s limits),
+against the best exactly integral point any configuration found, claimed optima that were wrong (all of
+them below any integral point, all on the Bemporad-Morari model): HiGHS defaults 4 of 150, presolve off 9,
+enumeration presolve off 9, SCIP defaults 14; with the integrality tolerance 1e-8 (HiGHS or SCIP) 0.
+Time relative to HiGHS defaults (geometric mean over instances both proved): tolerance 1e-8 0.93x,
+presolve off 1.33x, SCIP 0.62x. So presolve stays on, and big-M models past the threshold get 1e-8.
 """
 
 from __future__ import annotations
@@ -14,6 +33,8 @@ import time
 import numpy as np
 
 from mmps.encode.model import LinearModel, ModelUpdate
+from mmps.encode.scaling import integrality_tolerance
+from mmps.errors import SolverError
 from mmps.solvers._quiet import silence_stdout
 from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities
 
@@ -46,7 +67,28 @@ def new_highs(options: SolveOptions | None = None):
             highspy.Highs.resetGlobalScheduler(True)
             _scheduler_threads = None
         h.setOptionValue("threads", int(opts.threads))
+    for key, value in (opts.highs_options or {}).items():
+        set_option(h, key, value)
     return h
+
+
+def set_option(h, key: str, value) -> None:
+    """``h.setOptionValue(key, value)``, refusing an unknown option or a bad value with a clear message."""
+    import highspy
+
+    if h.setOptionValue(key, value) == highspy.HighsStatus.kError:
+        raise SolverError(f"HiGHS refused option {key}={value!r} (unknown name, wrong type or out of range); "
+                          "see https://ergo-code.github.io/HiGHS/stable/options/definitions")
+
+
+def apply_model_options(h, model: LinearModel, options: SolveOptions | None = None) -> None:
+    """The options that depend on ``model``: ``mip_feasibility_tolerance`` from
+    :func:`mmps.encode.scaling.integrality_tolerance` (a big-M model past the warning threshold), unless
+    ``options.highs_options`` sets it."""
+    user = dict((options.highs_options if options else None) or {})
+    tol = integrality_tolerance(model) if model.num_integers else None
+    if tol is not None and "mip_feasibility_tolerance" not in user:
+        set_option(h, "mip_feasibility_tolerance", float(tol))
 
 
 def pass_model(h, model: LinearModel, names: bool = False) -> None:
@@ -129,10 +171,36 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
     check_capabilities(NAME, CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
                        nonlinear=False, target=model.name)
     h = new_highs(options)
+    apply_model_options(h, model, options)
     pass_model(h, model)
     if start is not None:
         set_start(h, *start)
     return solve_loaded(h, model.num_integers > 0)
+
+
+def integrality_violation(model: LinearModel, x) -> float:
+    """``max |x_j - round(x_j)|`` over the integer columns (0 without any)."""
+    idx = model.arrays()["integer"]
+    if not idx.size:
+        return 0.0
+    v = np.asarray(x, float)[idx]
+    return float(np.max(np.abs(v - np.round(v))))
+
+
+def fixed_integer_lp(model: LinearModel, x, options: SolveOptions | None = None) -> Solution:
+    """The LP of ``model`` with every integer column fixed at ``round(x_j)``: the best point with exactly
+    those integer values (``status`` ``infeasible`` if the rounded values admit none). Its objective is
+    what the integer assignment of ``x`` really costs, free of the integrality tolerance."""
+    import highspy
+
+    a = model.arrays()
+    idx = a["integer"]
+    vals = np.round(np.asarray(x, float)[idx])
+    h = new_highs(options)
+    pass_model(h, model)
+    h.changeColsIntegrality(int(idx.size), idx, np.full(idx.size, highspy.HighsVarType.kContinuous))
+    h.changeColsBounds(int(idx.size), idx, vals, vals)
+    return solve_loaded(h, is_mip=False)
 
 
 def write(model: LinearModel, path: str) -> None:

@@ -2,7 +2,9 @@
 
 SCIP solves on one thread (``threads`` is accepted and ignored: SCIP's concurrent mode is not used);
 ``time_limit`` is ``limits/time``, ``mip_gap`` is ``limits/gap``. A gap-limit stop is ``optimal``
-(within the requested gap), as HiGHS reports it.
+(within the requested gap), as HiGHS reports it. A big-M model past the warning threshold gets
+``numerics/feastol = 1e-8`` (:func:`mmps.encode.scaling.integrality_tolerance`; the reason and the numbers
+are in :mod:`mmps.solvers.highs`); ``SolveOptions.scip_options`` sets any parameter, winning over that.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ import time
 import numpy as np
 
 from mmps.encode.model import INF, LinearModel
+from mmps.encode.scaling import integrality_tolerance
+from mmps.errors import SolverError
 from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities
 
 NAME = "scip"
@@ -40,6 +44,14 @@ def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
         s.setParam("limits/time", float(opts.time_limit))
     if opts.mip_gap is not None:
         s.setParam("limits/gap", float(opts.mip_gap))
+    tol = integrality_tolerance(model) if model.num_integers else None  # big-M past the threshold
+    if tol is not None and "numerics/feastol" not in (opts.scip_options or {}):
+        s.setParam("numerics/feastol", float(tol))
+    for key, value in (opts.scip_options or {}).items():
+        try:
+            s.setParam(key, value)
+        except Exception as exc:  # pyscipopt raises KeyError / ValueError / its own errors
+            raise SolverError(f"SCIP refused parameter {key}={value!r}: {exc}") from None
     big = s.infinity()
 
     def fin(v: float) -> float | None:
