@@ -16,7 +16,8 @@ Paths (``--paths``; default all but ``a-lp``):
 - ``a-lp``     ``a`` with LP-exact (instead of interval) reachable boxes;
 - ``a-log``    ``a`` with the logarithmic mode encoding;
 - ``a-scip``, ``a-gurobi``  ``a`` on SCIP (rebuilt per step) or Gurobi (persistent; if licensed);
-- ``rt``       ``a`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the budget;
+- ``rt``       ``a`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the budget
+  (``rt-gurobi``: the same on Gurobi);
 - ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
 - ``cvxpy``    cvxpy with hand-written big-M, x0/reference as parameters, HiGHS (``cvxpy-rebuild``: rebuilt);
 - ``NL-1``, ``NL-5``  the nonlinear-model controllers (CasADi + IPOPT).
@@ -43,8 +44,8 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-PATHS = ("base", "a0", "a1", "a", "a-lp", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "cvxpy-rebuild",
-         "NL-1", "NL-5")
+PATHS = ("base", "a0", "a1", "a", "a-lp", "a-log", "a-scip", "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy",
+         "cvxpy-rebuild", "NL-1", "NL-5")
 DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
 
@@ -73,8 +74,9 @@ def make(path: str, problem, name: str, Np: int, args, system=None):
         return RealtimeController(problem, spec, Np, solver="scip", **common)
     if path == "a-gurobi":
         return RealtimeController(problem, spec, Np, solver="gurobi", **common)
-    if path == "rt":
-        return RealtimeController(problem, spec, Np, budget=args.budget, search_share=args.search_share, **common)
+    if path in ("rt", "rt-gurobi"):
+        return RealtimeController(problem, spec, Np, budget=args.budget, search_share=args.search_share,
+                                  solver="gurobi" if path == "rt-gurobi" else "highs", **common)
     if path in ("pyomo", "cvxpy", "cvxpy-rebuild"):
         return PeerController(problem, spec, Np, path, **common)
     if path in ("NL-1", "NL-5"):
@@ -140,7 +142,7 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
     row["t_first_ms"] = 1e3 * float(np.median([i["t_first"] for i in inc])) if inc else float("nan")
     row["m_ratio"] = float(np.mean([i["m_ratio"] for i in info])) if info and "m_ratio" in info[0] else float("nan")
     row["fixed"] = float(np.mean([i["fixed"] for i in info])) if info and "fixed" in info[0] else float("nan")
-    if path == "rt" and args.check_rt:
+    if path.startswith("rt") and args.check_rt:
         row.update(rt_suboptimality(problem, name, Np, args, recs))
     mpc = getattr(ctrl, "mpc", None)
     row["binaries"] = int(mpc.model.num_integers) if mpc is not None else None
