@@ -40,7 +40,8 @@ quick:
   horizons: [10]
   maneuvers: [1, 2]    # intersected with the scenario's; the first of the scenario's if none is left
   controllers: *selected
-  time_limit: 0.3      # most NLP solves fit (median ~0.2 s here); the MILPs stop at it with their incumbent
+  time_limit: 0.3      # the MILP/MIQCP solvers stop at it with their incumbent
+  time_limits: {NL-1: 0.6, NL-5: 0.6}   # per start; shorter ones make the NLPs fall back at most steps
   scenarios:           # per-scenario replacements
     offset: {mu: [0.70]}                # the largest offset
     limits: {peak_acceleration: [8.21]} # the level closest to mu g

@@ -64,6 +64,9 @@ def test_quick_variant(sf):
     assert q["disturbance"].disturbance == (0.25, 0.5, 0.4)
     assert all(s.time_limit == sf.quick["time_limit"] for s in q.values())
     assert [len(expand(s, sf.spec, available=ALL14)) for s in q.values()] == [12, 6, 12, 6]
+    limits = {(r.controller, r.time_limit) for r in expand(q["ideal"], sf.spec, available=ALL14)}
+    nl = dict(sf.quick["time_limits"])
+    assert limits == {(c, nl.get(c, sf.quick["time_limit"])) for c in SIX} and nl["NL-5"] > sf.quick["time_limit"]
 
 
 def test_runconfig_roundtrip():
@@ -82,6 +85,8 @@ def test_runconfig_roundtrip():
      "scenarios: {a: {disturbance: {mu: 0.4, window: [0.5, 0.25]}}}", "window"),
     ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
      "scenarios: {a: {}}\nquick: {scenarios: {b: {mu: [1]}}}", "no scenario 'b'"),
+    ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
+     "scenarios: {a: {time_limits: {x: -1}}}", "a.time_limits: expected a mapping of controller names"),
     ("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
      "scenarios: {a: {}}\nquick: {scenarios: {a: {mus: [1]}}}", "did you mean 'mu'"),
 ])

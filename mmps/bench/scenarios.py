@@ -23,9 +23,9 @@ from mmps.errors import SpecError
 #: the keys a scenario (and ``defaults``) may set
 SCENARIO_KEYS = (
     "description", "controllers", "maneuvers", "horizons", "mu", "disturbance", "peak_acceleration",
-    "steps", "time_limit",
+    "steps", "time_limit", "time_limits",
 )
-QUICK_KEYS = ("horizons", "maneuvers", "controllers", "time_limit", "steps", "scenarios")
+QUICK_KEYS = ("horizons", "maneuvers", "controllers", "time_limit", "time_limits", "steps", "scenarios")
 #: what ``quick.scenarios.<name>`` may replace
 QUICK_SCENARIO_KEYS = ("horizons", "maneuvers", "controllers", "mu", "peak_acceleration", "time_limit", "steps")
 #: ``--scenario all`` runs these, in this order
@@ -78,6 +78,8 @@ class RunConfig:
             parts.append("mu={2:g}@[{0:g},{1:g})".format(*self.disturbance))
         if self.peak_acceleration is not None:
             parts.append(f"a={self.peak_acceleration:g}")
+        if self.time_limit is not None:
+            parts.append(f"limit={self.time_limit:g}s")
         return " ".join(parts)
 
 
@@ -95,6 +97,11 @@ class Scenario:
     peak_acceleration: tuple[float | None, ...] = (None,)
     steps: int | None = None
     time_limit: float | None = None
+    time_limits: tuple[tuple[str, float], ...] = ()
+
+    def limit_for(self, controller: str) -> float | None:
+        """``time_limits[controller]`` if given, else ``time_limit``."""
+        return dict(self.time_limits).get(controller, self.time_limit)
 
 
 @dataclass(frozen=True)
@@ -169,7 +176,19 @@ def _scenario(name: str, d: dict, file: Path) -> Scenario:
                                 allow_none=True),
         steps=steps,
         time_limit=None if tl is None else float(tl),
+        time_limits=_limits(d.get("time_limits"), file, f"{path}.time_limits"),
     )
+
+
+def _limits(raw: Any, file: Path, path: str) -> tuple[tuple[str, float], ...]:
+    """``{controller: seconds}`` overriding ``time_limit`` per controller (e.g. a longer one for NLPs)."""
+    if raw is None:
+        return ()
+    ok = isinstance(raw, dict) and all(isinstance(k, str) and isinstance(v, (int, float)) and not isinstance(v, bool)
+                                       and v > 0 for k, v in raw.items())
+    if not ok:
+        raise _err(file, path, f"expected a mapping of controller names to positive seconds, got {raw!r}")
+    return tuple(sorted((k, float(v)) for k, v in raw.items()))
 
 
 def load_scenarios(path: str | Path) -> ScenarioFile:
@@ -226,6 +245,8 @@ def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
     for key in ("time_limit", "steps"):
         if key in quick:
             changes[key] = quick[key]
+    if "time_limits" in quick:
+        changes["time_limits"] = _limits(quick["time_limits"], Path("quick"), "quick.time_limits")
     own = (quick.get("scenarios") or {}).get(scenario.name) or {}
     for key, value in own.items():
         if key in ("time_limit", "steps"):
@@ -258,7 +279,7 @@ def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | Non
     return [
         RunConfig(scenario=scenario.name, spec=str(spec), controller=c, maneuver=m, horizon=h, mu=mu,
                   disturbance=scenario.disturbance, peak_acceleration=a, steps=scenario.steps,
-                  time_limit=scenario.time_limit)
+                  time_limit=scenario.limit_for(c))
         for c, m, h, mu, a in product(names, scenario.maneuvers, scenario.horizons, scenario.mu,
                                       scenario.peak_acceleration)
     ]

@@ -39,7 +39,8 @@ def register(subparsers) -> None:
     p.add_argument("--maneuvers", nargs="+", type=int, metavar="K", help="restrict to these maneuvers")
     p.add_argument("--horizons", nargs="+", type=int, metavar="NP", help="replace the scenario's horizons")
     p.add_argument("--steps", type=int, metavar="K", help="closed-loop steps per run (default: the whole maneuver)")
-    p.add_argument("--time-limit", type=float, metavar="S", help="solver seconds per control step")
+    p.add_argument("--time-limit", type=float, metavar="S",
+                   help="solver seconds per control step, for every controller (replaces the file's limits)")
     p.add_argument("--dry-run", action="store_true", help="list the runs (and which are stored) and exit")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=run)
@@ -79,7 +80,7 @@ def plan(args: argparse.Namespace):
         if args.steps is not None:
             scen = replace(scen, steps=args.steps)
         if args.time_limit is not None:
-            scen = replace(scen, time_limit=args.time_limit)
+            scen = replace(scen, time_limit=args.time_limit, time_limits=())
         runs += expand(scen, sf.spec, controllers=args.controllers, available=available)
     for name, value in (("--workers", args.workers), ("--steps", args.steps), ("--time-limit", args.time_limit)):
         if value is not None and value <= 0:
