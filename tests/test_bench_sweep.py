@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import concurrent.futures as cf
 import os
 import signal
 import subprocess
@@ -136,7 +137,15 @@ def test_worker_with_other_code_or_spec_refuses_the_run(tmp_path):
     cfg = configs(1)[0].to_dict()
     here = (code_version(), spec_hash(SPEC))
     out = execute(cfg, toy_run, expect=("0.0.0+000000000000", here[1]))
-    assert out["status"] == "failed" and "install the same code on every worker" in out["error"]
+    assert out["status"] == "refused" and "install the same code on every worker" in out["error"]
     out = execute(cfg, toy_run, expect=(here[0], "0000000000000000"))
-    assert out["status"] == "failed" and "changed since the sweep started" in out["error"]
+    assert out["status"] == "refused" and "changed since the sweep started" in out["error"]
     assert execute(cfg, toy_run, expect=here)["status"] == "ok"
+    # a refused run is not stored (it was not computed): the sweep counts it lost and a rerun retries it
+    with Store(tmp_path) as st, cf.ThreadPoolExecutor(1) as ex:
+        s = run_sweep(configs(2), st, toy_run, code_version=here[0], spec_hashes={SPEC: "stale"}, executor=ex,
+                      progress=False, check_versions=True)
+        assert (s.ok, s.lost, st.count()) == (0, 2, 0) and "refused" in s.failures[0]
+        s = run_sweep(configs(2), st, toy_run, code_version=here[0], spec_hashes={SPEC: here[1]}, executor=ex,
+                      progress=False, check_versions=True)
+        assert (s.ok, s.lost, st.count()) == (2, 0, 2)

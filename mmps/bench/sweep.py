@@ -35,16 +35,11 @@ def execute(config: dict[str, Any], run_fn: RunFn, expect: tuple[str, str] | Non
     another spec (e.g. refitted models since the sweep started) refuses the run, so no row is stored
     under versions it was not computed with."""
     t0 = perf_counter()
+    refusal = _refusal(config, expect) if expect is not None else None
+    if refusal is not None:
+        return {"status": "refused", "error": refusal, "metrics": {}, "series": {}, "wall_time": 0.0,
+                "worker": f"{socket.gethostname()}:{os.getpid()}", "finished_at": _now()}
     try:
-        if expect is not None:
-            from mmps.bench.versions import code_version, spec_hash
-
-            if code_version() != expect[0]:
-                raise MmpsError(f"this worker runs mmps {code_version()}, the sweep expects {expect[0]}: "
-                                "install the same code on every worker and restart them")
-            if spec_hash(config["spec"]) != expect[1]:
-                raise MmpsError(f"the spec {config['spec']} (or a file it references) changed since the sweep "
-                                "started; rerun the sweep")
         out = run_fn(config)
         result: dict[str, Any] = {"status": "ok", "error": None, "metrics": out.get("metrics", {}),
                                   "series": out.get("series", {})}
@@ -53,8 +48,23 @@ def execute(config: dict[str, Any], run_fn: RunFn, expect: tuple[str, str] | Non
         result = {"status": "failed", "error": f"{type(exc).__name__}: {exc}\n{tb}", "metrics": {}, "series": {}}
     result["wall_time"] = perf_counter() - t0
     result["worker"] = f"{socket.gethostname()}:{os.getpid()}"
-    result["finished_at"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    result["finished_at"] = _now()
     return result
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+
+
+def _refusal(config: dict[str, Any], expect: tuple[str, str]) -> str | None:
+    from mmps.bench.versions import code_version, spec_hash
+
+    if code_version() != expect[0]:
+        return (f"this worker runs mmps {code_version()}, the sweep expects {expect[0]}: install the same code on "
+                "every worker and restart them")
+    if spec_hash(config["spec"]) != expect[1]:
+        return f"the spec {config['spec']} (or a file it references) changed since the sweep started; rerun it"
+    return None
 
 
 def _worker_init() -> None:
@@ -123,7 +133,8 @@ def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_ver
 
     ``spec_hashes`` maps each config's ``spec`` to its hash (:func:`mmps.bench.versions.spec_hash`).
     Rows are written in the order runs finish; a task that dies without a result (a crashed worker)
-    is counted as ``lost`` and not stored, so the next sweep retries it. ``check_versions``: workers
+    or is refused by its worker (other versions) is counted as ``lost`` and not stored, so the next
+    sweep retries it. ``check_versions``: workers
     refuse runs when their code version or the spec's current hash differ from the sweep's.
     """
     t0 = perf_counter()
@@ -139,12 +150,17 @@ def run_sweep(configs: list[RunConfig], store: Store, run_fn: RunFn, *, code_ver
     try:
         for fut in cf.as_completed(futures):
             key, config = futures[fut]
+            result = None
             try:
                 result = fut.result()
             except Exception as exc:  # noqa: BLE001 - the worker died or the task was cancelled
                 summary.lost += 1
                 summary.failures.append(f"{config.label()}: lost ({type(exc).__name__}: {exc})")
-            else:
+            if result is not None and result["status"] == "refused":  # other versions: no row, a rerun retries
+                summary.lost += 1
+                summary.failures.append(f"{config.label()}: refused ({result['error']})")
+                result = None
+            if result is not None:
                 store.put(key, config, code_version, spec_hashes[config.spec], result)
                 if result["status"] == "ok":
                     summary.ok += 1
