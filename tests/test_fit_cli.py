@@ -13,7 +13,7 @@ from mmps.fit.pipeline import FitContext, FitSettings, fit_hybrid_constraint, fi
 from mmps.spec import dump_hybrid_constraint, dump_hybrid_model, loads
 
 SPEC = Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml"
-SMALL = FitSettings(samples=300, test_samples=200, restarts=2)
+SMALL = FitSettings(samples=300, constraint_samples=300, test_samples=200, restarts=2, constraint_restarts=2)
 
 
 @pytest.fixture(scope="module")
@@ -62,6 +62,7 @@ def test_fit_is_deterministic_for_a_seed(ctx):
 
 def test_cli_writes_files_and_report(tmp_path, capsys):
     rc = main(["fit", str(SPEC), "--model", "R", "--constraints", "BMP,BEL", "--samples", "300",
+               "--constraint-samples", "300",
                "--test-samples", "200", "--restarts", "1", "--out", str(tmp_path), "--modes", "vx=1+1,vy=1+1,r=2+1"])
     assert rc == 0
     out = capsys.readouterr().out
@@ -76,6 +77,8 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
     (["--model", "Q"], "unknown 'Q'"),
     ([], "nothing to fit"),
     (["--model", "T", "--modes", "vx=0+1"], "counts >= 1"),
+    (["--model", "T", "--restarts", "0"], "at least 1"),
+    (["--model", "T", "--samples", "10"], "at least 50"),
     (["--model", "T", "--modes", "speed=1+1"], "not states"),
     (["--model", "T", "--domain", "beta_r>1"], "NAME<=LIMIT"),
     (["--model", "T", "--domain", "nope<=1"], "not an output"),

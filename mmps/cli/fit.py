@@ -27,10 +27,12 @@ def register(subparsers) -> None:
     p.add_argument("--constraints", action="append", default=[], metavar="KIND",
                    help="RMP, BMP, REL or BEL (repeatable, or comma-separated, or 'all')")
     p.add_argument("--out", default=None, help="output directory (default: fitted/ next to the spec)")
-    p.add_argument("--samples", type=int, default=8000, help="training samples per fit (default 8000)")
+    p.add_argument("--samples", type=int, default=20000, help="training samples per model fit (default 20000)")
+    p.add_argument("--constraint-samples", type=int, default=8000,
+                   help="region (and as many boundary and near-boundary) samples per constraint fit (default 8000)")
     p.add_argument("--test-samples", type=int, default=4000, help="held-out samples for the report (default 4000)")
     p.add_argument("--seed", type=int, default=0, help="seed of every grid and fit (default 0)")
-    p.add_argument("--restarts", type=int, default=10, help="restarts of the MMPS regression (default 10)")
+    p.add_argument("--restarts", type=int, default=20, help="restarts of the models' MMPS regression (default 20)")
     p.add_argument("--modes", default=None, metavar="S=P+M,...",
                    help="mode counts per state P+ + P-, e.g. 'vx=1+1,vy=2+1' (default vx=1+1,vy=1+1,r=2+2; "
                    "docs/hybridization.md says why)")
@@ -101,12 +103,16 @@ def run(args: argparse.Namespace) -> int:
     kinds = _names(args.constraints, CONSTRAINTS, "constraints")
     if not grids and not kinds:
         raise MmpsError("nothing to fit: give --model R|S|T and/or --constraints RMP|BMP|REL|BEL")
-    if args.samples < 50 or args.test_samples < 50:
-        raise MmpsError(f"--samples and --test-samples must be at least 50, got {args.samples}, {args.test_samples}")
+    if min(args.samples, args.constraint_samples, args.test_samples) < 50:
+        raise MmpsError("--samples, --constraint-samples and --test-samples must be at least 50, got "
+                        f"{args.samples}, {args.constraint_samples}, {args.test_samples}")
+    if args.restarts < 1:
+        raise MmpsError(f"--restarts must be at least 1, got {args.restarts}")
     modes = _pairs(args.modes, "--modes")
     if any(not isinstance(v, tuple) for v in modes.values()):
         raise MmpsError("--modes: give each state as NAME=P+M, e.g. vx=1+1")
-    settings = FitSettings(samples=args.samples, test_samples=args.test_samples, seed=args.seed,
+    settings = FitSettings(samples=args.samples, constraint_samples=args.constraint_samples,
+                           test_samples=args.test_samples, seed=args.seed,
                            restarts=args.restarts, modes=modes, ff_target=args.ff_target,
                            domain=None if args.domain.lower() == "none" else args.domain,
                            constraint=args.constraint_function, mirror=_mirror(args.mirror))

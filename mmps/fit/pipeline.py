@@ -46,10 +46,12 @@ DEFAULT_CONSTRAINT_MODES = {"RMP": (2, 1), "BMP": (2, 1), "REL": 2, "BEL": 2}
 class FitSettings:
     """Everything a fit depends on (recorded in the written file's ``fit:`` block)."""
 
-    samples: int = 8000
+    samples: int = 20000
+    constraint_samples: int = 8000
     test_samples: int = 4000
     seed: int = 0
-    restarts: int = 10
+    restarts: int = 20
+    constraint_restarts: int = 5
     modes: dict[str, tuple[int, int]] = field(default_factory=dict)
     constraint_modes: dict[str, object] = field(default_factory=lambda: dict(DEFAULT_CONSTRAINT_MODES))
     domain: str | None = "beta_r<=1.5"
@@ -288,15 +290,15 @@ def fit_hybrid_constraint(ctx: FitContext, kind: str) -> tuple[HybridConstraint,
     rng = np.random.default_rng([s.seed, 10 + CONSTRAINTS.index(kind)])
     sampler = ctx.mixed_sampler(s.trajectory_share)
     t0 = time.perf_counter()
-    data = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
+    data = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.constraint_samples, rng)
     data = RegionData(*(ctx.mirrored(a) for a in (data.box, data.boundary, data.near)))
-    calib = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.samples, rng)
+    calib = RegionData.draw(ctx.G, sampler, ctx.lo, ctx.hi, s.constraint_samples, rng)
     counts = s.constraint_modes.get(kind, DEFAULT_CONSTRAINT_MODES[kind])
     boundary = kind.startswith("B")
     space = ctx.problem.space
     if kind in ("RMP", "BMP"):
         c = fit_mmps_constraint(kind, ctx.G, space, ctx.lo, ctx.hi, data, calib, tuple(counts), boundary,
-                                ff_target=s.ff_target, seed=s.seed, n_restarts=max(1, s.restarts // 2))
+                                ff_target=s.ff_target, seed=s.seed, n_restarts=s.constraint_restarts)
         size = {"modes": list(c.modes), "binaries_per_step": int(sum(c.modes))}
     else:
         c = fit_ellipsoid_constraint(kind, ctx.G, space, ctx.lo, ctx.hi, data, calib, int(counts), boundary,
@@ -304,7 +306,7 @@ def fit_hybrid_constraint(ctx: FitContext, kind: str) -> tuple[HybridConstraint,
         size = {"ellipsoids": int(c.union.count), "binaries_per_step": int(c.union.count)}
     seconds = time.perf_counter() - t0
     report = constraint_report(ctx, c)
-    report.update(kind=kind, seconds=round(seconds, 2), **size)
+    report.update(kind=kind, seconds=round(seconds, 2), samples=s.constraint_samples, **size)
     fit = {"method": f"{kind} (mmps.fit.constraints)", "settings": s.record(), "report": report}
     return replace(c, fit=fit), report
 

@@ -12,10 +12,12 @@ ellipsoids:
 fit:
   method: BEL (mmps.fit.constraints)
   settings:
-    samples: 8000
+    samples: 20000
+    constraint_samples: 8000
     test_samples: 4000
     seed: 0
-    restarts: 10
+    restarts: 20
+    constraint_restarts: 5
     modes: {}
     constraint_modes:
       RMP: [2, 1]
@@ -36,6 +38,7 @@ fit:
     near_boundary: {coverage: 0.9155, false_feasible: 0.461364, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 0.630986, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: BEL
-    seconds: 1.15
+    seconds: 1.62
+    samples: 8000
     ellipsoids: 1
     binaries_per_step: 1

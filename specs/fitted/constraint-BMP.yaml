@@ -14,10 +14,12 @@ hi: 1.0
 fit:
   method: BMP (mmps.fit.constraints)
   settings:
-    samples: 8000
+    samples: 20000
+    constraint_samples: 8000
     test_samples: 4000
     seed: 0
-    restarts: 10
+    restarts: 20
+    constraint_restarts: 5
     modes: {}
     constraint_modes:
       RMP: [2, 1]
@@ -38,6 +40,7 @@ fit:
     near_boundary: {coverage: 0.899565, false_feasible: 0.446524, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 1.0, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: BMP
-    seconds: 7.42
+    seconds: 7.1
+    samples: 8000
     modes: [2, 1]
     binaries_per_step: 3

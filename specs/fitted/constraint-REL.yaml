@@ -20,10 +20,12 @@ ellipsoids:
 fit:
   method: REL (mmps.fit.constraints)
   settings:
-    samples: 8000
+    samples: 20000
+    constraint_samples: 8000
     test_samples: 4000
     seed: 0
-    restarts: 10
+    restarts: 20
+    constraint_restarts: 5
     modes: {}
     constraint_modes:
       RMP: [2, 1]
@@ -44,6 +46,7 @@ fit:
     near_boundary: {coverage: 0.909705, false_feasible: 0.456747, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 0.828169, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: REL
-    seconds: 2.53
+    seconds: 2.74
+    samples: 8000
     ellipsoids: 2
     binaries_per_step: 2

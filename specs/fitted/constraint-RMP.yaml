@@ -14,10 +14,12 @@ hi: 1.0
 fit:
   method: RMP (mmps.fit.constraints)
   settings:
-    samples: 8000
+    samples: 20000
+    constraint_samples: 8000
     test_samples: 4000
     seed: 0
-    restarts: 10
+    restarts: 20
+    constraint_restarts: 5
     modes: {}
     constraint_modes:
       RMP: [2, 1]
@@ -38,6 +40,7 @@ fit:
     near_boundary: {coverage: 0.819894, false_feasible: 0.436255, n: 4000, feasible_share: 0.51775}
     maneuvers: {coverage: 1.0, false_feasible: 0.0, n: 355, feasible_share: 1.0}
     kind: RMP
-    seconds: 1.49
+    seconds: 1.44
+    samples: 8000
     modes: [2, 1]
     binaries_per_step: 3
