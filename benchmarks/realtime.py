@@ -249,10 +249,10 @@ def main(argv=None) -> int:
     checked = [r for r in rows if "rt_checked" in r]
     if checked:
         print("\nbudgeted steps against the proven optimum at the same state (path rt, re-solved untimed):\n")
-        print("| controller | Np | steps proven | steps within 0.01 % | mean suboptimality | max suboptimality |")
-        print("|---|---|---|---|---|---|")
+        print("| controller | Np | path | steps proven | steps within 0.01 % | mean suboptimality | max suboptimality |")
+        print("|---|---|---|---|---|---|---|")
         for r in checked:
-            print(f"| {r['controller']} | {r['Np']} | {r['rt_checked']} | {r['rt_exact']} | "
+            print(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['rt_checked']} | {r['rt_exact']} | "
                   f"{fmt(r['rt_subopt_mean'], '.2%')} | {fmt(r['rt_subopt_max'], '.2%')} |")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1, default=float))
