@@ -249,7 +249,7 @@ def main(argv=None) -> int:
     checked = [r for r in rows if "rt_checked" in r]
     if checked:
         print("\nbudgeted steps against the proven optimum at the same state (path rt, re-solved untimed):\n")
-        print("| controller | Np | path | steps proven | steps within 0.01 % | mean suboptimality | max suboptimality |")
+        print("| controller | Np | path | steps proven | within 0.01 % | mean suboptimality | max suboptimality |")
         print("|---|---|---|---|---|---|---|")
         for r in checked:
             print(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['rt_checked']} | {r['rt_exact']} | "
