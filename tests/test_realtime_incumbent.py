@@ -77,3 +77,15 @@ def test_other_back_ends_give_the_highs_optimum(solver):
         assert r.status == "optimal"
         objs.append(r.objective)
     assert objs[1] == pytest.approx(objs[0], rel=1e-5, abs=1e-6)
+
+
+def test_miqcp_controllers_are_refused_with_the_fix():
+    from mmps.encode.synthetic import random_ellipsoids
+    from mmps.errors import MmpsError
+    from mmps.spec.problem import ControllerSpec
+
+    p = _problem(0)
+    p.hybrid_constraints["ell"] = random_ellipsoids(p.space, 2, np.random.default_rng(0), name="ell")
+    p.controllers["SYN-EL"] = ControllerSpec("SYN-EL", "SYN", ("ell",), "miqcp", "scip")
+    with pytest.raises(MmpsError, match="MILP targets only"):
+        RealtimeController(p, p.controllers["SYN-EL"], 2)

@@ -69,6 +69,9 @@ class RealtimeController(HybridController):
             raise MmpsError(f"encoding must be 'onehot' or 'log', got {encoding!r}")
         if budget is not None and not budget > 0:
             raise MmpsError(f"the time budget must be positive seconds, got {budget}")
+        if spec.target != "milp":
+            raise MmpsError(f"controller {spec.name!r} has target {spec.target!r}; the real-time controller handles "
+                            "MILP targets only: use mmps.mpc.hybrid.HybridController (SCIP) for MIQCP")
         solver = solver or "highs"
         if solver not in ("highs", "scip", "gurobi"):
             raise MmpsError(f"unknown solver {solver!r} for the real-time controller; expected highs, scip or gurobi")
