@@ -9,16 +9,19 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
    state bounds; every change valid, so the optimum is unchanged;
 3. ``incumbent="lp"``: a first incumbent from the LP with the modes fixed, first the shifted
    previous plan's modes, else the modes of a rollout of the MMPS model from ``x(0)`` with the
-   shifted inputs; the LP's solution is a feasible MILP point and goes in as a full MIP start;
-4. ``budget``: a per-step wall-time budget (s; default off, 0.05 in real-time mode) for the whole
+   shifted inputs; the LP's solution is a feasible MILP point;
+4. a mode-switching local search on it (:meth:`RealtimeController.improve`), each move an LP with
+   the modes fixed; the result goes in as a full MIP start;
+5. ``budget``: a per-step wall-time budget (s; default off, 0.05 in real-time mode) for the whole
    step; the solver gets what is left, and when it runs out the best incumbent is applied.
 
 ``encoding="log"`` builds the model with the logarithmic mode encoding
 (:mod:`mmps.encode.logenc`). Back ends: ``highs`` (a fresh ``Highs`` per step, DESIGN section 5),
 ``gurobi`` (persistent model, if importable and licensed), ``scip`` (rebuilt per step).
 ``info`` of each step has ``milp_time``, ``lp_time``, ``model_time``, ``nodes``, ``incumbent``
-(where the start came from), ``first_incumbent`` (LP objective), ``t_first`` (seconds from the step's
-start to that incumbent) and the tightening statistics.
+(where the start came from), ``first_incumbent`` and ``improved_incumbent`` (objectives before and
+after the local search), ``mode_switches``, ``t_first`` (seconds from the step's start to the
+improved incumbent) and the tightening statistics (``m_ratio``, ``fixed``, ``box_share``).
 """
 
 from __future__ import annotations
@@ -37,20 +40,20 @@ from mmps.solvers.base import Solution, SolveOptions
 DEFAULT_BUDGET = 0.05
 #: the smallest time limit handed to a solver (s)
 MIN_SOLVER_TIME = 1e-3
+#: the fixed-mode LPs: dual simplex from the last basis, no presolve
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
 #: HiGHS settings when the LP incumbent is given, chosen by measurement (benchmarks/realtime.py,
 #: docs/realtime.md): with a good incumbent the primal heuristics, above all the RINS/RENS sub-MIPs,
 #: only delay the proof (stand-in vehicle model, Np = 10, 8 steps: median 4.4 s -> 0.4-0.7 s, same nodes)
-#: the fixed-mode LPs: dual simplex from the last basis, no presolve (chosen by measurement)
-LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
 REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False}
 
 
 class RealtimeController(HybridController):
     """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim
     (default: :data:`REALTIME_HIGHS` with the LP incumbent, HiGHS's own defaults without);
-    ``local_search`` bounds the rounds of :meth:`improve` (``candidates`` single switches per round,
-    at most half the budget); the MILP gets ``(1 - budget_margin)`` of
-    what is left of the budget."""
+    ``local_search`` bounds the rounds of :meth:`improve` (``candidates`` moves per round, the first
+    ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget); the MILP gets
+    ``(1 - budget_margin)`` of what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
@@ -81,7 +84,7 @@ class RealtimeController(HybridController):
 
             with log_encoding():
                 super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
-                                 start=start if start != "none" else "none", threads=threads)
+                                 start=start, threads=threads)
         else:
             super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
                              start=start, threads=threads)
