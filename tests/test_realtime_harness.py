@@ -1,0 +1,41 @@
+"""The real-time benchmark script runs end to end on a small synthetic case (no timing checked)."""
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+SCRIPT = Path(__file__).resolve().parents[1] / "benchmarks" / "realtime.py"
+
+
+def _load():
+    spec = importlib.util.spec_from_file_location("realtime_benchmark", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_harness_prints_one_row_per_path_and_the_budget_check(capsys, tmp_path):
+    mod = _load()
+    out_json = tmp_path / "rows.json"
+    assert mod.main(["--synthetic", "--modes", "2,1", "--constraint-modes", "2,1", "--horizons", "2",
+                     "--steps", "3", "--paths", "base,a,rt,pyomo,cvxpy", "--check-rt", "--json", str(out_json)]) == 0
+    out = capsys.readouterr().out
+    rows = [line for line in out.splitlines() if line.startswith("| SYN |")]
+    assert [r.split("|")[3].strip() for r in rows[:5]] == ["base", "a", "rt", "pyomo", "cvxpy"]
+    assert len(rows) == 6  # and the suboptimality row of path rt
+    import json
+
+    data = json.loads(out_json.read_text())
+    for r in data:  # every exact path proves its optimum; the budgeted one is never below the optimum
+        assert r["fallbacks"] == 0
+        if r["path"] != "rt":
+            assert set(r["statuses"]) == {"optimal"}, r["path"]
+        else:
+            assert r["rt_checked"] == 3 and r["rt_subopt_mean"] >= -1e-6
+
+
+def test_harness_refuses_missing_controllers_with_the_fix(tmp_path):
+    mod = _load()
+    with pytest.raises(SystemExit, match="--synthetic"):
+        mod.main(["--controllers", "NOPE", "--horizons", "2", "--steps", "1"])
