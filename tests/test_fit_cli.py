@@ -88,3 +88,12 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
 def test_cli_errors(argv, message, capsys):
     assert main(["fit", str(SPEC), *argv]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_sweep_rows(ctx):
+    from mmps.fit.sweep import sweep_modes
+
+    rows = sweep_modes(ctx, "T", counts=((1, 1), (2, 2)))
+    assert [(r["state"], r["modes"]) for r in rows] == [(s, m) for s in ctx.states for m in ("1+1", "2+2")]
+    for r in rows:
+        assert 0 <= r["T_rmse_pct"] <= r["T_max_pct"] and 0 <= r["man_rmse_pct"] <= r["man_max_pct"]

@@ -1,4 +1,5 @@
-"""Accuracy against mode count: fit each state with several ``(P+, P-)`` and measure one-step errors."""
+"""Accuracy against mode count: fit each state with several ``(P+, P-)`` (on the same mirrored
+training set as :func:`mmps.fit.pipeline.fit_hybrid_model`) and measure one-step errors."""
 
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ def sweep_modes(ctx, grid: str, counts=COUNTS) -> list[dict]:
     """Rows ``{state, modes, T_rmse_pct, T_max_pct, man_rmse_pct, man_max_pct, seconds}``."""
     s = ctx.settings
     train = ctx.grid(grid, s.samples, s.seed)
+    Z, Xn = ctx.mirrored(train.Z, train.Xn)
     test = ctx.grid("T", s.test_samples, s.seed + 1000)
     MZ, MXn = ctx.maneuver_samples()
     rows = []
@@ -23,7 +25,7 @@ def sweep_modes(ctx, grid: str, counts=COUNTS) -> list[dict]:
         for p, m in counts:
             t0 = time.perf_counter()
             reg = MmpsRegressor(p, m, n_restarts=s.restarts, random_state=s.seed + i, space=ctx.problem.space)
-            reg.fit(train.Z, train.Xn[:, i] - train.Z[:, i])
+            reg.fit(Z, Xn[:, i] - Z[:, i])
             k = add_identity(reg.kripfganz_, i)
             sec = time.perf_counter() - t0
             eT = k.evaluate(test.Z) - test.Xn[:, i]
