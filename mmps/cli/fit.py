@@ -39,9 +39,9 @@ def register(subparsers) -> None:
     p.add_argument("--constraint-modes", default=None, metavar="K=..,...",
                    help="e.g. 'RMP=2+1,BMP=4+2,REL=2,BEL=2' (MMPS: R+ + R-; ellipsoids: n_e; default "
                    "RMP=2+1,BMP=2+1,REL=2,BEL=2)")
-    p.add_argument("--domain", default="beta_r<=1.5",
+    p.add_argument("--domain", default="auto",
                    help="operating domain of the trajectory grids and constraint samples, 'OUTPUT<=LIMIT' with a "
-                   "state-only output of the spec, or 'none' (default beta_r<=1.5)")
+                   "state-only output of the spec, or 'none' (default auto: beta_r<=1.5 if the spec has beta_r)")
     p.add_argument("--mirror", default=None, metavar="VARS",
                    help="variables negated by a symmetry of the model, used to mirror the samples (default: vy,r,delta "
                    "when the spec has them), or 'none'")

@@ -54,7 +54,7 @@ class FitSettings:
     constraint_restarts: int = 5
     modes: dict[str, tuple[int, int]] = field(default_factory=dict)
     constraint_modes: dict[str, object] = field(default_factory=lambda: dict(DEFAULT_CONSTRAINT_MODES))
-    domain: str | None = "beta_r<=1.5"
+    domain: str | None = "auto"
     mirror: tuple[str, ...] | None = None  # None: ("vy", "r", "delta") when the problem has them
     constraint: str = "G"
     ff_target: float = 0.05
@@ -84,10 +84,10 @@ class FitContext:
         self.nx = len(problem.states)
         self.states = problem.state_names
         self.span = self.hi[: self.nx] - self.lo[: self.nx]
-        if settings.constraint not in self.system.constraint_names:
-            raise MmpsError(f"{problem.file}: no constraint {settings.constraint!r} to approximate; the spec has "
-                            f"{list(self.system.constraint_names)} (choose one with --constraint-function)")
-        self._gi = list(self.system.constraint_names).index(settings.constraint)
+        names = list(self.system.constraint_names)
+        self._gi = names.index(settings.constraint) if settings.constraint in names else None
+        if settings.domain == "auto":  # record what "auto" resolved to
+            settings.domain = "beta_r<=1.5" if "beta_r" in self.system.output_names else None
         self.domain = self._domain(settings.domain)
         modes = {s: tuple(settings.modes.get(s, DEFAULT_MODES.get(s, (2, 2)))) for s in self.states}
         self.modes = modes
@@ -99,10 +99,15 @@ class FitContext:
         return self.system.step_np(X, U)
 
     def G(self, Z: np.ndarray) -> np.ndarray:  # noqa: N802 (the paper's G)
+        """The normalized constraint function (feasible iff ``G <= 1``)."""
+        if self._gi is None:
+            raise MmpsError(f"{self.problem.file}: no constraint {self.settings.constraint!r} to approximate; the "
+                            f"spec has {list(self.system.constraint_names)} (choose one with --constraint-function)")
         return self.system.constraints_np(Z[:, : self.nx], Z[:, self.nx:])[:, self._gi]
 
     def _domain(self, text: str | None) -> Callable[[np.ndarray], np.ndarray] | None:
-        """``"<state-only output> <= <limit>"``: the operating domain of the trajectory grids."""
+        """``"<state-only output> <= <limit>"``: the operating domain of the trajectory grids (the setting
+        ``"auto"`` is ``beta_r<=1.5`` when the spec has the output ``beta_r``, the vehicle, else none)."""
         if not text:
             return None
         m = re.fullmatch(r"\s*([A-Za-z_]\w*)\s*<=\s*([0-9.eE+-]+)\s*", text)
@@ -157,7 +162,9 @@ class FitContext:
         rng = np.random.default_rng(1)
         Z = rng.uniform(self.lo, self.hi, size=(256, space.n))
         A, B = self.step(Z[:, : self.nx], Z[:, self.nx:]), self.step((Z * M)[:, : self.nx], (Z * M)[:, self.nx:])
-        ok = np.allclose(A * M[: self.nx], B, rtol=1e-9, atol=1e-9) and np.allclose(self.G(Z), self.G(Z * M))
+        ok = np.allclose(A * M[: self.nx], B, rtol=1e-9, atol=1e-9)
+        if self._gi is not None:
+            ok = ok and np.allclose(self.G(Z), self.G(Z * M))
         if not ok or np.any((M < 0) & (self.lo != -self.hi)):
             raise MmpsError(f"--mirror {','.join(names)}: the model is not symmetric under negating these variables "
                             "(or their boxes are not symmetric); pass --mirror none")
