@@ -67,7 +67,8 @@ def plan(args: argparse.Namespace):
     sf = load_scenarios(scenarios_file(args.scenarios_file))
     if not sf.spec.is_file():
         raise MmpsError(f"{sf.file}: its spec {sf.spec} does not exist")
-    available = list(load(sf.spec).controllers)
+    problem = load(sf.spec)
+    available = list(problem.controllers)
     names = args.scenario if args.scenario != ["all"] else "all"
     runs = []
     for scen in select(sf, names):
@@ -87,7 +88,18 @@ def plan(args: argparse.Namespace):
             raise MmpsError(f"{name} must be positive, got {value}")
     if not runs:
         raise MmpsError("the selection holds no runs (check --maneuvers against the scenarios' maneuvers)")
-    return sf, runs, {str(sf.spec): spec_hash(sf.spec)}
+    return sf, longest_first(runs, problem), {str(sf.spec): spec_hash(sf.spec)}
+
+
+def longest_first(runs: list, problem) -> list:
+    """Runs ordered by a bound on their solver time, largest first (the LPT rule: the sweep's tail is
+    then a short run): ``steps x time limit x starts`` (NL-5 makes five solves per step)."""
+
+    def bound(c) -> float:
+        starts = problem.controllers[c.controller].starts
+        return (c.steps or 40) * (c.time_limit or 60.0) * starts * (1 + c.horizon / 100)
+
+    return sorted(runs, key=bound, reverse=True)
 
 
 def run(args: argparse.Namespace) -> int:
