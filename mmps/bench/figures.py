@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
-from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
 from mmps.bench import paper  # noqa: E402
 from mmps.bench.store import Row  # noqa: E402
@@ -26,6 +26,8 @@ _BY_PRIORITY = ["NL-1", "NL-5", "R-RMP", "R-BMP", "T-RMP", "T-BMP", "S-RMP", "S-
                 "R-BEL", "T-REL", "S-REL", "S-BEL"]
 COLORS = {name: (plt.get_cmap("tab10")(i) if i < 10 else plt.get_cmap("Dark2")(i - 10))
           for i, name in enumerate(_BY_PRIORITY)}
+#: errors below this (percent) are drawn at the axis floor: numerically exact tracking
+ERROR_FLOOR = 1e-2
 METRICS = (("error_mean", "mean rel. error (%)"), ("error_max", "max rel. error (%)"),
            ("time_mean", "mean step time (s)"))
 
@@ -48,6 +50,7 @@ def _save(fig, path: Path) -> Path:
 def _logy(ax) -> None:
     """Log scale with plain tick labels (2, 5, 10, 0.1), as the paper's axes."""
     ax.set_yscale("log")
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     ax.yaxis.set_minor_formatter(NullFormatter())
     ax.grid(True, which="both", ls=":", lw=0.5)
@@ -77,6 +80,7 @@ def ideal(rows: list[Row], maneuver: int, path: Path) -> Path | None:
                 ax.set_title(f"maneuver {maneuver}, {panel.upper()} controllers")
             if i == 2:
                 ax.set_xlabel("prediction horizon Np")
+                ax.set_xticks(sorted({r.config.horizon for r in rs}))
         axes[0][j].legend(fontsize=7, ncol=2)
     return _save(fig, path)
 
@@ -119,6 +123,7 @@ def disturbance(rows: list[Row], maneuver: int, path: Path) -> Path | None:
     if shaded is not None:
         ax.axvspan(*shaded[:2], color="0.85", zorder=0, label=f"mu = {shaded[2]:g}")
     _logy(ax)
+    ax.set_ylim(bottom=max(ax.get_ylim()[0], ERROR_FLOOR))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("rel. error (%)")
     ax.set_title(f"friction disturbance, maneuver {maneuver}")
