@@ -31,3 +31,18 @@ def write(tmp_path):
         return path
 
     return _write
+
+
+def output_range(model, col: int) -> list[float]:
+    """``[min, max]`` of column ``col`` over the feasible set of ``model`` (two HiGHS solves): the oracle
+    that an encoding with its inputs fixed leaves exactly one feasible output value."""
+    from mmps.solvers import highs
+
+    out = []
+    for sign in (1.0, -1.0):
+        model.cost = [0.0] * model.num_cols
+        model.cost[col] = sign
+        sol = highs.solve(model)
+        assert sol.status == "optimal"
+        out.append(sol.x[col])
+    return out

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import output_range
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -23,15 +24,6 @@ def _fixed_z(model, z, names):
     return [model.add_var(f"z[{n}]", v, v) for n, v in zip(names, z, strict=True)]
 
 
-def _min_max(model, col):
-    out = []
-    for sign in (1.0, -1.0):
-        model.cost = [0.0] * model.num_cols
-        model.cost[col] = sign
-        sol = highs.solve(model)
-        assert sol.status == "optimal"
-        out.append(sol.x[col])
-    return out
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -46,7 +38,7 @@ def test_max_with_fixed_inputs_has_the_mmps_value_as_only_output(seed):
     x = m.add_var("x", -1e3, 1e3)
     encode_dynamics(m, f, zc, lo, hi, x, "f")
     value = float(f.evaluate(z[None])[0])
-    xmin, xmax = _min_max(m, x)
+    xmin, xmax = output_range(m, x)
     assert xmin == pytest.approx(value, abs=1e-6)
     assert xmax == pytest.approx(value, abs=1e-6)
 
@@ -124,7 +116,7 @@ def test_update_box_recomputes_m_and_keeps_the_value_exact():
 
     apply_update(m, enc.update_box(m, [0, -0.5], [0.5, 0]))
     assert np.all(big > enc.M)
-    lo_, hi_ = _min_max(m, enc.y)
+    lo_, hi_ = output_range(m, enc.y)
     assert lo_ == pytest.approx(modes.max(z[None])[0], abs=1e-7)
     assert hi_ == pytest.approx(modes.max(z[None])[0], abs=1e-7)
 
@@ -143,7 +135,7 @@ def test_fixed_input_law_holds_for_random_functions(seed, p, q):
     x = m.add_var("x", -1e4, 1e4)
     encode_dynamics(m, f, _fixed_z(m, z, space.names), lo, hi, x, "f")
     value = float(f.evaluate(z[None])[0])
-    assert _min_max(m, x) == pytest.approx([value, value], abs=1e-6 * (1 + abs(value)))
+    assert output_range(m, x) == pytest.approx([value, value], abs=1e-6 * (1 + abs(value)))
 
 
 def test_ties_and_kinks_keep_the_value_unique():
@@ -155,4 +147,4 @@ def test_ties_and_kinks_keep_the_value_unique():
         m = LinearModel()
         x = m.add_var("x", -10, 10)
         encode_dynamics(m, Kripfganz(plus, minus), _fixed_z(m, [z], ["a"]), [-3], [3], x, "f")
-        assert _min_max(m, x) == pytest.approx([abs(z), abs(z)], abs=1e-7)
+        assert output_range(m, x) == pytest.approx([abs(z), abs(z)], abs=1e-7)

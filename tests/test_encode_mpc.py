@@ -6,6 +6,7 @@ import itertools
 
 import numpy as np
 import pytest
+from conftest import output_range
 from scipy.optimize import linprog
 
 from mmps.encode.mpc import build_mpc, expected_binaries
@@ -306,14 +307,7 @@ def test_mpc_with_inputs_fixed_has_the_mmps_trajectory_as_only_feasible_states(s
             m.lb[mpc.u_cols[k, i]] = m.ub[mpc.u_cols[k, i]] = U[k, i]
     for k in range(1, Np + 1):
         for s in range(2):
-            col = mpc.x_cols[k, s]
-            values = []
-            for sign in (1.0, -1.0):
-                m.cost = [0.0] * m.num_cols
-                m.cost[col] = sign
-                sol = highs.solve(m)
-                assert sol.status == "optimal"
-                values.append(sol.x[col])
+            values = output_range(m, mpc.x_cols[k, s])
             assert values == pytest.approx([X[k, s]] * 2, abs=1e-6)
 
 
