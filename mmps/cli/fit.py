@@ -156,39 +156,39 @@ def _write(path: Path, data: dict, header: str) -> None:
 
 def _fit_model(ctx, grid: str, out: Path, args) -> dict:
     from mmps.fit.pipeline import fit_hybrid_model
+    from mmps.fit.plots import plot_model
     from mmps.spec import dump_hybrid_model
 
     bar = _progress(len(ctx.states), f"model {grid}")
     model, report = fit_hybrid_model(ctx, grid, progress=lambda s: bar.update(1))
     bar.close()
-    path = out / f"model-{grid}.yaml"
-    _write(path, dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid} by `{_command(args)}`")
-    if not args.json:
-        _print_model(report, path)
-    if args.plot:
-        from mmps.fit.plots import plot_model
-
-        plot_model(ctx, model, Path(args.plot) / f"model-{grid}.png")
+    _save(f"model-{grid}", dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid}",
+          report, _print_model, lambda path: plot_model(ctx, model, path), out, args)
     return report
 
 
 def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:
     from mmps.fit.pipeline import fit_hybrid_constraint
+    from mmps.fit.plots import plot_constraint
     from mmps.spec import dump_hybrid_constraint
 
     bar = _progress(1, f"constraint {kind}")
     c, report = fit_hybrid_constraint(ctx, kind)
     bar.update(1)
     bar.close()
-    path = out / f"constraint-{kind}.yaml"
-    _write(path, dump_hybrid_constraint(c), f"{kind} constraint approximation fitted by `{_command(args)}`")
-    if not args.json:
-        _print_constraint(report, path)
-    if args.plot:
-        from mmps.fit.plots import plot_constraint
-
-        plot_constraint(ctx, c, Path(args.plot) / f"constraint-{kind}.png")
+    _save(f"constraint-{kind}", dump_hybrid_constraint(c), f"{kind} constraint approximation fitted",
+          report, _print_constraint, lambda path: plot_constraint(ctx, c, path), out, args)
     return report
+
+
+def _save(stem: str, data: dict, what: str, report: dict, printer, plot, out: Path, args) -> None:
+    """Write ``OUT/stem.yaml`` (with the command that regenerates it), print the report, plot on request."""
+    path = out / f"{stem}.yaml"
+    _write(path, data, f"{what} by `{_command(args)}`")
+    if not args.json:
+        printer(report, path)
+    if args.plot:
+        plot(Path(args.plot) / f"{stem}.png")
 
 
 def _command(args) -> str:
