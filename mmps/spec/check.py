@@ -114,6 +114,19 @@ class Where:
             raise self.expected(what, value)
         return value
 
+    def unique_names(self, value: Any, known: Sequence[str], what: str, unknown) -> list[str]:
+        """A list of names from ``known``, none twice; ``unknown(name)`` words the error for a stranger."""
+        out: list[str] = []
+        for i, item in enumerate(self.sequence(value, what)):
+            w = self.at(i)
+            name = w.text(item)
+            if name not in known:
+                raise w.error(unknown(name))
+            if name in out:
+                raise w.error(f"{name!r} is listed twice")
+            out.append(name)
+        return out
+
     # --- scalars ---------------------------------------------------------------------------------
     def text(self, value: Any) -> str:
         if not isinstance(value, str):

@@ -16,7 +16,7 @@ import numpy as np
 
 from mmps.errors import ExprError
 from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space, check_positive_definite
-from mmps.spec.check import Where
+from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint
 from mmps.spec.safeyaml import load_yaml
@@ -42,18 +42,8 @@ def _variables(scope: Scope, where: Where, value: Any) -> list[str]:
     names = list(scope.space.names)
     if value is None:
         return names
-    items = where.sequence(value, "a list of variable names")
-    out: list[str] = []
-    for i, v in enumerate(items):
-        w = where.at(i)
-        name = w.text(v)
-        if name not in names:
-            from mmps.spec.check import suggest
-
-            raise w.error(f"{name!r} is not a state or input{suggest(name, names)}")
-        if name in out:
-            raise w.error(f"{name!r} is listed twice")
-        out.append(name)
+    out = where.unique_names(value, names, "a list of variable names",
+                             lambda name: f"{name!r} is not a state or input{suggest(name, names)}")
     if not out:
         raise where.error("expected at least one variable, found an empty list")
     return out

@@ -271,16 +271,9 @@ class _Loader:
                 raise (kw / "model").error(f"unknown model {model!r}{suggest(model, models)} "
                                            f"(known: {', '.join(models)})")
             cl = m.get("constraints", [])
-            cl = [cl] if isinstance(cl, str) else (kw / "constraints").sequence(cl, "a list of constraint names")
-            names = []
-            for i, c in enumerate(cl):
-                cwi = (kw / "constraints").at(i)
-                c = cwi.text(c)
-                if c not in cons:
-                    raise cwi.error(f"unknown constraint {c!r}{suggest(c, cons)} (known: {', '.join(cons)})")
-                if c in names:
-                    raise cwi.error(f"{c!r} is listed twice")
-                names.append(c)
+            names = (kw / "constraints").unique_names(
+                [cl] if isinstance(cl, str) else cl, cons, "a list of constraint names",
+                lambda c: f"unknown constraint {c!r}{suggest(c, cons)} (known: {', '.join(cons)})")
             ellipsoids = any(isinstance(p.hybrid_constraints.get(c), EllipsoidConstraint) for c in names)
             if "target" in m:
                 target = (kw / "target").choice(m["target"], TARGETS)
