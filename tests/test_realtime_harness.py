@@ -28,11 +28,12 @@ def test_harness_prints_one_row_per_path_and_the_budget_check(capsys, tmp_path):
 
     data = json.loads(out_json.read_text())
     for r in data:  # every exact path proves its optimum; the budgeted one is never below the optimum
+        # by more than the solvers' relative MIP gap (1e-4: "optimal" means within it)
         assert r["fallbacks"] == 0
         if r["path"] != "rt":
             assert set(r["statuses"]) == {"optimal"}, r["path"]
         else:
-            assert r["rt_checked"] == 3 and r["rt_subopt_mean"] >= -1e-6
+            assert r["rt_checked"] == 3 and r["rt_subopt_mean"] >= -1e-4
 
 
 def test_harness_refuses_missing_controllers_with_the_fix(tmp_path):

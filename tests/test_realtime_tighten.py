@@ -122,3 +122,57 @@ def test_tightened_milp_has_the_declared_box_optimum(seed):
         if tighten == "interval":
             assert c.tightener.stats["m_ratio"] < 1.0
     assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7)
+
+
+def _vehicle(controller="T-BMP"):
+    from pathlib import Path
+
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+
+    spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
+    problem, _ = _problem_and_system(spec)
+    return problem, problem.controllers[controller], maneuver_reference(spec, 2)
+
+
+def test_constraint_range_encloses_sampled_values():
+    from mmps.encode.tighten import _ConstraintSides
+
+    p = synthetic_problem(modes=(2, 2), constraint_modes=(3, 2), seed=4)
+    c = RealtimeController(p, p.controllers["SYN"], 3, incumbent="none")
+    sides = c.tightener.sides[0]
+    assert isinstance(sides, _ConstraintSides)
+    g = p.hybrid_constraints["region"].function
+    rng = np.random.default_rng(1)
+    n = sides.z_index.size
+    for _ in range(20):
+        lo = rng.uniform(-2, 0, (3, n))
+        hi = lo + rng.uniform(0.01, 2, (3, n))
+        lb, ub = sides.ranges(lo, hi)
+        for k in range(3):
+            v = g.evaluate(rng.uniform(lo[k], hi[k], (500, n)))
+            assert lb[k] - 1e-9 <= v.min() and v.max() <= ub[k] + 1e-9
+
+
+def test_implied_sides_are_dropped_without_changing_the_optimum():
+    """The vehicle's BMP constraint 0 <= max(P+) <= 1: its lower side holds over every reachable box,
+    so its P+ binaries select nothing; the optimum with and without the relaxation is the same (to
+    HiGHS's absolute gap, 1e-6), and the relaxed plan satisfies the true constraint."""
+    problem, spec, ref = _vehicle()
+    g = problem.hybrid_constraints["BMP"]
+    Np = 5
+    on = RealtimeController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
+    off = RealtimeController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
+    off.tightener.sides = []
+    for k in (0, 12, 25):
+        x0 = ref.states[k]
+        a, b = on.step(k, x0, ref.window(k, Np)), off.step(k, x0, ref.window(k, Np))
+        assert a.status == b.status == "optimal"
+        assert a.objective == pytest.approx(b.objective, rel=1e-6, abs=2e-6)
+        assert a.info["relaxed_sides"] == Np and b.info["relaxed_sides"] == 0
+        v, mpc = on.last_vector, on.mpc
+        for j in range(Np):
+            enc = mpc.encodings[j]["g[BMP]"]
+            z = np.concatenate([v[mpc.x_cols[j]], v[mpc.u_cols[j]]])[np.asarray(enc.z_index)][None]
+            assert g.lo - 1e-7 <= g.function.evaluate(z)[0] <= g.hi + 1e-7
+            # the mode reported for the freed side is the true maximum at the plan's z(k)
+            assert enc.plus.active(v) == int(g.function.plus.active(z)[0])

@@ -19,6 +19,15 @@ m_j)`` and ``min_z f = min_j min_z max_i (p_i - m_j)``, ``P+ + P-`` small LPs pe
 ``M_i = max_k ub(phi_k - phi_i)`` is valid and never larger than the paper's
 ``ub(max_k phi_k) - lb(phi_i)`` (DESIGN section 2).
 
+**Implied constraint sides.** An MMPS constraint ``lo <= y+ - y- <= hi`` with ``y+ = max(P+)``,
+``y- = max(P-)`` needs ``y+ <= max(P+)`` and ``y- >= max(P-)`` only for its lower side, and
+``y+ >= max(P+)``, ``y- <= max(P-)`` only for its upper side. Where the range of ``g`` over the
+step's box already satisfies a side (``lb(g) >= lo``, or ``ub(g) <= hi``), the rows only that side
+needs are dropped for the step (bound set to infinity): the relaxed rows still give
+``g(z) <= y+ - y- <= hi`` (or ``>= lo``), and the other side holds for every ``z`` in the box, so
+the feasible set in ``(x, u)`` is unchanged. With the lower side implied, the binaries of ``P+``
+then select nothing and the solver's presolve removes them: fewer binaries, same optimum.
+
 **Mode fixing.** If ``lb(phi_k - phi_i) > 0`` over the box for some ``k``, mode ``i`` is never the
 maximum there and ``d_i = 0`` cuts off no feasible point (``d_i = 1`` would force ``y <= phi_i <
 phi_k <= y``).
@@ -199,10 +208,12 @@ class MpcTightener:
     Every change is valid for the problem with ``x(0) = x0``: the boxes contain every feasible
     ``z(k)``, so no feasible point is cut off (see the module docstring). Encodings other than the
     max encodings of dynamics and MMPS constraints (e.g. ellipsoids) keep their M values.
-    ``state_bounds`` also sets the bounds of the ``x(k)`` columns to the boxes.
+    ``state_bounds`` also sets the bounds of the ``x(k)`` columns to the boxes; ``relax_sides`` drops
+    the rows of MMPS-constraint sides that the box implies (see the module docstring).
     """
 
-    def __init__(self, mpc, arrays, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True):
+    def __init__(self, mpc, arrays, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True,
+                 relax_sides: bool = True):
         if method not in ("interval", "lp"):
             raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
         self.mpc, self.arrays, self.method = mpc, arrays, method
@@ -223,6 +234,9 @@ class MpcTightener:
             for side in ("plus", "minus"):
                 maxes = [getattr(e, side) for e in encs]
                 self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
+        self.sides = [_ConstraintSides([step[key] for step in mpc.encodings], arrays)
+                      for key in mpc.encodings[0] if key.startswith("g[") and hasattr(mpc.encodings[0][key], "plus")
+                      and not hasattr(mpc.encodings[0][key].plus, "codes")] if relax_sides else []
         self.declared_m = sum(float(g.M.sum()) for g in self.groups)
         self.stats: dict[str, float] = {}
 
@@ -249,14 +263,69 @@ class MpcTightener:
         for g in self.groups:
             fixed += g.tighten(a, Zlo[:, g.z_index], Zhi[:, g.z_index], self.fix_modes)
             total_m += float(g.M.sum())
+        relaxed = 0
+        for c in self.sides:
+            relaxed += c.relax(a, Zlo[:, c.z_index], Zhi[:, c.z_index])
         if self.state_bounds:
             cols = self.mpc.x_cols[1:]
             a.lb[cols] = np.maximum(self.X_lo[1:], self.x_lo)
             a.ub[cols] = np.minimum(self.X_hi[1:], self.x_hi)
         width = (self.X_hi[1:] - self.X_lo[1:]) / np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
         self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0, "fixed": fixed,
-                      "box_share": float(np.clip(width, 0, 1).mean())}
+                      "relaxed_sides": relaxed, "box_share": float(np.clip(width, 0, 1).mean())}
         return self.stats
+
+
+class _ConstraintSides:
+    """One MMPS constraint at every step: which of its sides the step's box implies, and the rows that
+    only the other side needs (see "Implied constraint sides" in the module docstring)."""
+
+    def __init__(self, encs, arrays):
+        e0 = encs[0]
+        self.encs = encs
+        self.z_index = np.asarray(e0.z_index)
+        self.plus, self.minus = e0.plus.modes, e0.minus.modes
+        self.g_lo = np.array([arrays.row_lo[e.row] for e in encs])
+        self.g_hi = np.array([arrays.row_hi[e.row] for e in encs])
+        self.p_lo_rows = np.array([e.plus.lo_rows for e in encs], np.int64)
+        self.p_hi_rows = np.array([e.plus.hi_rows for e in encs], np.int64)
+        self.m_lo_rows = np.array([e.minus.lo_rows for e in encs], np.int64)
+        self.m_hi_rows = np.array([e.minus.hi_rows for e in encs], np.int64)
+        self.p_lo_b = arrays.row_lo[self.p_lo_rows].copy()
+        self.m_lo_b = arrays.row_lo[self.m_lo_rows].copy()
+        self.lower_implied = np.zeros(len(encs), bool)
+        self.upper_implied = np.zeros(len(encs), bool)
+
+    def ranges(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (independent and
+        pairwise, as :meth:`Propagator.ranges`)."""
+        p, m = self.plus, self.minus
+        plb, pub = box_range(p.A, p.b, lo, hi)
+        mlb, mub = box_range(m.A, m.b, lo, hi)
+        A = p.A[:, None, :] - m.A[None, :, :]
+        dlb, dub = box_range(A, p.b[:, None] - m.b[None, :], lo, hi)  # (Np, P, Q)
+        lb = np.maximum(plb.max(-1) - mub.max(-1), dlb.min(-1).max(-1))
+        ub = np.minimum(pub.max(-1) - mlb.max(-1), dub.max(-2).min(-1))
+        return lb, ub
+
+    def relax(self, a, lo: np.ndarray, hi: np.ndarray) -> int:
+        """Write this step's rows: the rows of an implied side get an infinite bound (the plus side's
+        hi rows keep the M that :class:`_Group` wrote otherwise). Returns the number of sides dropped."""
+        lb, ub = self.ranges(lo, hi)
+        tol = 1e-9
+        low = lb >= self.g_lo + tol * (1 + np.abs(self.g_lo))
+        up = ub <= self.g_hi - tol * (1 + np.abs(self.g_hi))
+        a.row_hi[self.p_hi_rows[low]] = np.inf
+        a.row_hi[self.m_hi_rows[up]] = np.inf
+        a.row_lo[self.m_lo_rows] = np.where(low[:, None], -np.inf, self.m_lo_b)
+        a.row_lo[self.p_lo_rows] = np.where(up[:, None], -np.inf, self.p_lo_b)
+        self.lower_implied, self.upper_implied = low, up
+        return int(low.sum() + up.sum())
+
+    def free_sides(self, k: int) -> list:
+        """The max encodings of step ``k`` whose binaries select nothing (their only rows dropped)."""
+        e = self.encs[k]
+        return ([e.plus] if self.lower_implied[k] else []) + ([e.minus] if self.upper_implied[k] else [])
 
 
 class _Group:

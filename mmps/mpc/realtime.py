@@ -44,8 +44,12 @@ MIN_SOLVER_TIME = 1e-3
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
 #: HiGHS settings when the LP incumbent is given, chosen by measurement (benchmarks/realtime.py,
 #: docs/realtime.md): with a good incumbent the primal heuristics, above all the RINS/RENS sub-MIPs,
-#: only delay the proof (stand-in vehicle model, Np = 10, 8 steps: median 4.4 s -> 0.4-0.7 s, same nodes)
-REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False}
+#: only delay the proof (stand-in vehicle model, Np = 10, 8 steps: median 4.4 s -> 0.4-0.7 s, same nodes);
+#: so do the feasibility-jump and root-reduced-cost heuristics and the root restarts (T-BMP, Np = 10,
+#: the 40 MILPs of maneuver 2 replayed: median 118 -> 69 ms, p95 319 -> 96 ms)
+REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False,
+                  "mip_heuristic_run_feasibility_jump": False, "mip_heuristic_run_root_reduced_cost": False,
+                  "mip_allow_restart": False}
 
 
 class RealtimeController(HybridController):
@@ -155,12 +159,36 @@ class RealtimeController(HybridController):
         if not sol.has_solution:
             return StepResult(np.empty((0, 0)), np.empty((0, 0)), sol.status, gap=sol.gap,
                               solve_time=sol.time + lp_time, message=sol.message, info=info)
-        v = np.asarray(sol.x, float)
+        v = self.true_free_modes(np.asarray(sol.x, float))
         self.last_vector = v
         modes = self.mpc.active_modes(v)
         return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
                           gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
                           solve_time=sol.time + lp_time, message=sol.message, info=info)
+
+    def free_sides(self, k: int) -> set[int]:
+        """``id`` of the max encodings of step ``k`` whose binaries select nothing this step (the
+        tightener dropped the rows of an implied constraint side)."""
+        if self.tightener is None:
+            return set()
+        return {id(side) for c in self.tightener.sides for side in c.free_sides(k)}
+
+    def true_free_modes(self, v: np.ndarray) -> np.ndarray:
+        """``v`` with the binaries of the free sides set to the mode that is the maximum at ``z(k)``:
+        still feasible (those binaries are in no active row), and the reported modes are true."""
+        if self.tightener is None or not self.tightener.sides:
+            return v
+        mpc = self.mpc
+        for k in range(mpc.horizon):
+            free = self.free_sides(k)
+            if not free:
+                continue
+            z = np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])
+            for enc in mpc.encodings[k].values():
+                for side in (getattr(enc, "plus", None), getattr(enc, "minus", None)):
+                    if side is not None and id(side) in free:
+                        set_mode(side, v, int(side.modes.active(z[np.asarray(enc.z_index)][None])[0]))
+        return v
 
     # --- first incumbent -------------------------------------------------------------------------
     def _lp_incumbent(self, x0) -> tuple[np.ndarray | None, float, str]:
@@ -240,10 +268,13 @@ class RealtimeController(HybridController):
         import itertools
 
         sides, options = [], []
+        free = self.free_sides(k)
         for enc in self.mpc.encodings[k].values():
             if not hasattr(enc, "plus"):
                 continue
             for side in (enc.plus, enc.minus):
+                if id(side) in free:
+                    continue
                 allowed = [j for j in range(side.modes.count) if self.arrays.ub[_mode_col(side, j)] > 0.5]
                 if len(allowed) > 1:
                     sides.append(side)
@@ -267,12 +298,13 @@ class RealtimeController(HybridController):
         by_step: list[list] = [[] for _ in range(mpc.horizon)]
         for k in range(mpc.horizon):
             z = np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])
+            free = self.free_sides(k)
             for enc in mpc.encodings[k].values():
                 if not hasattr(enc, "plus"):
                     continue
                 zs = z[np.asarray(enc.z_index)][None]
                 for side in (enc.plus, enc.minus):
-                    if side.modes.count < 2:
+                    if side.modes.count < 2 or id(side) in free:
                         continue
                     vals = side.modes.values(zs)[0]
                     cur = side.active(v)
@@ -299,11 +331,14 @@ class RealtimeController(HybridController):
         flips = 0
         for k in range(mpc.horizon):
             z = np.concatenate([w[mpc.x_cols[k]], w[mpc.u_cols[k]]])
+            free = self.free_sides(k)
             for enc in mpc.encodings[k].values():
                 if not hasattr(enc, "plus"):
                     continue
                 zs = z[np.asarray(enc.z_index)][None]
                 for side in (enc.plus, enc.minus):
+                    if id(side) in free:
+                        continue
                     vals = side.modes.values(zs)[0]
                     cur = side.active(w)
                     ties = np.flatnonzero(vals >= vals.max() - tol * (1 + abs(vals.max())))
@@ -402,7 +437,7 @@ class PersistentLp:
         self.cols = np.arange(arrays.num_cols, dtype=np.int32)
         self.rows = np.arange(arrays.num_rows, dtype=np.int32)
         self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
-        self.basis = None
+        self.basis, self.last_ok = None, True
 
     def sync(self) -> None:
         a, h = self.a, self.h
@@ -418,12 +453,13 @@ class PersistentLp:
         h = self.h
         cols = np.asarray(cols, np.int32)
         h.changeColsBounds(cols.size, cols, np.asarray(values, float), np.asarray(values, float))
-        if self.basis is not None:  # restart from the last optimal basis, not from an infeasible LP's
-            h.setBasis(self.basis)
+        if self.basis is not None and not self.last_ok:  # restart from the last optimal basis, not from an
+            h.setBasis(self.basis)                          # infeasible LP's (HiGHS keeps an optimal one)
         t0 = time.perf_counter()
         h.run()
         t = time.perf_counter() - t0
-        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        self.last_ok = h.getModelStatus() == highspy.HighsModelStatus.kOptimal
+        if not self.last_ok:
             return None, t
         self.basis = h.getBasis()
         x = np.array(h.getSolution().col_value, float)
