@@ -176,3 +176,39 @@ def test_implied_sides_are_dropped_without_changing_the_optimum():
             assert g.lo - 1e-7 <= g.function.evaluate(z)[0] <= g.hi + 1e-7
             # the mode reported for the freed side is the true maximum at the plan's z(k)
             assert enc.plus.active(v) == int(g.function.plus.active(z)[0])
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
+    """Plans from fixed-mode LPs (the optimum's modes with one or two switched): every one with
+    objective <= the cutoff lies in the cutoff-tightened boxes, and the optimum with the cutoff
+    tightening is the optimum without."""
+    p = synthetic_problem(modes=(2, 2), constraint_modes=(2, 2), seed=seed)
+    spec, ref, x0 = p.controllers["SYN"], p.mpc.reference, p.mpc.initial_state
+    Np = 4
+    c = RealtimeController(p, spec, Np, time_limit=30.0, mip_gap=1e-9, cutoff_boxes=False)
+    r = c.step(0, x0, ref.window(0, Np))
+    assert r.status == "optimal"
+    c.tightener.update(x0)
+    c._lp_step = -1
+    v_opt = c.last_vector
+    candidates = list(c.single_switches(v_opt, 200))
+    for k in range(Np):
+        candidates += list(c.step_choices(v_opt, k))
+    plans = [v for v in (c.solve_fixed_lp(b)[0] for b in candidates) if v is not None]
+    assert len(plans) >= 10
+    J = np.array([c.arrays.objective(v) for v in plans])
+    cutoff = float(np.median(J))
+    c.tightener.boxes(x0, cutoff)
+    lo, hi = c.tightener.X_lo, c.tightener.X_hi
+    inside = 0
+    for v, j in zip(plans, J, strict=True):
+        if j <= cutoff:
+            X = c.mpc.states_of(v)
+            assert np.all(lo - 1e-7 <= X) and np.all(hi + 1e-7 >= X)
+            inside += 1
+    assert inside >= 5
+    on = RealtimeController(p, spec, Np, time_limit=30.0, mip_gap=1e-9)
+    r2 = on.step(0, x0, ref.window(0, Np))
+    assert r2.status == "optimal" and r2.objective == pytest.approx(r.objective, rel=1e-6, abs=1e-7)
+    assert on.tightener.objective_boxes(r2.objective) is not None

@@ -29,6 +29,7 @@ class ArrayModel:
         self.num_cols, self.num_rows = model.num_cols, model.num_rows
         self.is_int = np.zeros(self.num_cols, bool)
         self.is_int[self.integer] = True
+        self._integrality = None  # the HiGHS integrality list, built at the first highs_lp()
 
     def position(self, rows, cols, missing_ok: bool = False) -> np.ndarray:
         """Positions in ``data`` of the entries ``(rows[i], cols[i])`` (shape of ``rows``); with
@@ -92,5 +93,7 @@ class ArrayModel:
         lp.a_matrix_.value_ = self.data
         if integer and self.integer.size:
             kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
-            lp.integrality_ = [kint if i else kcont for i in self.is_int]
+            if self._integrality is None:  # the pattern never changes: build it once
+                self._integrality = [kint if i else kcont for i in self.is_int]
+            lp.integrality_ = self._integrality
         return lp

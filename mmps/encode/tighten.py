@@ -161,6 +161,17 @@ class Propagator:
         vm = np.isfinite(self.bm)
         self.valid_p, self.valid_m = vp, vm
         self.bp0, self.bm0 = np.where(vp, self.bp, 0.0), np.where(vm, self.bm, 0.0)
+        self._stacked()
+
+    def _stacked(self) -> None:
+        """Every affine row of :meth:`ranges` (modes ``p``, ``m`` and differences ``p - m``) stacked,
+        split into positive and negative parts: one pair of matrix products per box."""
+        nx, P, n = self.Ap.shape
+        Q = self.Am.shape[1]
+        W = np.concatenate([self.Ap.reshape(-1, n), self.Am.reshape(-1, n), self.Ad.reshape(-1, n)])
+        self._b = np.concatenate([self.bp0.ravel(), self.bm0.ravel(), self.bd.ravel()])
+        self._pos, self._neg = np.maximum(W, 0.0), np.minimum(W, 0.0)
+        self._cuts = (nx * P, nx * P + nx * Q)
 
     def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Enclosures of every ``f_s`` over the box ``[zlo, zhi]`` (full ``z``), shape ``(nx,)`` each."""
@@ -169,34 +180,40 @@ class Propagator:
                                                                                  strict=True)]
             return np.array([o[0] for o in out]), np.array([o[1] for o in out])
         vp, vm = self.valid_p, self.valid_m
-        plb, pub = box_range(self.Ap, self.bp0, zlo, zhi)
-        mlb, mub = box_range(self.Am, self.bm0, zlo, zhi)
+        lo_all = self._b + self._pos @ zlo + self._neg @ zhi
+        hi_all = self._b + self._pos @ zhi + self._neg @ zlo
+        nx, P, Q = vp.shape[0], vp.shape[1], vm.shape[1]
+        c1, c2 = self._cuts
+        plb, pub = lo_all[:c1].reshape(nx, P), hi_all[:c1].reshape(nx, P)
+        mlb, mub = lo_all[c1:c2].reshape(nx, Q), hi_all[c1:c2].reshape(nx, Q)
+        dlb, dub = lo_all[c2:].reshape(nx, P, Q), hi_all[c2:].reshape(nx, P, Q)
         ninf = -np.inf
         lb0 = np.where(vp, plb, ninf).max(1) - np.where(vm, mub, ninf).max(1)
         ub0 = np.where(vp, pub, ninf).max(1) - np.where(vm, mlb, ninf).max(1)
-        dlb, dub = box_range(self.Ad, self.bd, zlo, zhi)  # (nx, P, Q)
         both = vp[:, :, None] & vm[:, None, :]
         lb1 = np.where(vp, np.where(both, dlb, np.inf).min(2), ninf).max(1)
         ub1 = np.where(vm, np.where(both, dub, ninf).max(1), np.inf).min(1)
         return np.maximum(lb0, lb1), np.minimum(ub0, ub1)
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+        """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``."""
         x0 = np.asarray(x0, float).reshape(-1)
         u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
-        x_lo, x_hi = np.asarray(x_lo, float), np.asarray(x_hi, float)
         nx = x0.size
+        x_lo = np.broadcast_to(np.asarray(x_lo, float), (horizon + 1, nx))
+        x_hi = np.broadcast_to(np.asarray(x_hi, float), (horizon + 1, nx))
         Xlo, Xhi = np.empty((horizon + 1, nx)), np.empty((horizon + 1, nx))
         Xlo[0] = Xhi[0] = x0
         broken = False
         for k in range(horizon):
             if broken:
-                Xlo[k + 1], Xhi[k + 1] = x_lo, x_hi
+                Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
                 continue
             lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
-            Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo), np.minimum(ub, x_hi)
+            Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
             if np.any(Xlo[k + 1] > Xhi[k + 1]):
                 broken = True
-                Xlo[k + 1], Xhi[k + 1] = x_lo, x_hi
+                Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
         return Xlo, Xhi
 
 
@@ -233,18 +250,45 @@ class MpcTightener:
                 continue
             for side in ("plus", "minus"):
                 maxes = [getattr(e, side) for e in encs]
-                self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
+                if maxes[0].modes.count > 1:  # a single mode has M = 0 and no choice: nothing to tighten
+                    self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
         self.sides = [_ConstraintSides([step[key] for step in mpc.encodings], arrays)
                       for key in mpc.encodings[0] if key.startswith("g[") and hasattr(mpc.encodings[0][key], "plus")
                       and not hasattr(mpc.encodings[0][key].plus, "codes")] if relax_sides else []
         self.declared_m = sum(float(g.M.sum()) for g in self.groups)
         self.stats: dict[str, float] = {}
 
-    def boxes(self, x0) -> tuple[np.ndarray, np.ndarray]:
+    def objective_boxes(self, cutoff: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """Per-step state boxes that every plan with objective ``<= cutoff`` lies in, ``(Np + 1, nx)``
+        each (step 0 unbounded), or ``None`` where the objective is not a sum of nonnegative terms.
+
+        The objective is ``offset + sum cost_j v_j`` with ``cost >= 0`` and ``v_j >= 0`` for every
+        costed column, and ``e_x(k, s) >= |x_s(k) - x_ref,s(k)|``; so each term is at most
+        ``cutoff - offset``, and ``|x_s(k) - x_ref,s(k)| <= (cutoff - offset) / Theta_s(k)``."""
+        a, mpc = self.arrays, self.mpc
+        costed = a.cost != 0
+        if np.any(a.cost < 0) or np.any(a.lb[costed] < 0) or not np.isfinite(cutoff):
+            return None
+        slack = max(cutoff - a.offset, 0.0)
+        slack += 1e-7 * (1.0 + abs(slack))  # the solvers' feasibility tolerance on the incumbent's rows
+        theta = a.cost[mpc.ex_cols]  # (Np, nx)
+        with np.errstate(divide="ignore"):
+            half = np.where(theta > 0, slack / np.where(theta > 0, theta, 1.0), np.inf)
+        lo = np.full((mpc.horizon + 1, mpc.nx), -np.inf)
+        hi = np.full((mpc.horizon + 1, mpc.nx), np.inf)
+        lo[1:], hi[1:] = mpc.xref - half, mpc.xref + half
+        return lo, hi
+
+    def boxes(self, x0, cutoff: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``(Z_lo, Z_hi)`` of shape ``(Np, n)``: the boxes of ``z(k) = (x(k), u(k))``, ``k = 0..Np-1``,
-        and set ``self.X_lo, self.X_hi`` (``(Np + 1, nx)``)."""
+        and set ``self.X_lo, self.X_hi`` (``(Np + 1, nx)``). With ``cutoff`` (the objective of a known
+        feasible plan) the boxes contain every plan at least as good (:meth:`objective_boxes`)."""
         Np = self.mpc.horizon
-        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, self.x_lo, self.x_hi, Np)
+        x_lo, x_hi = self.x_lo, self.x_hi
+        ob = None if cutoff is None else self.objective_boxes(cutoff)
+        if ob is not None:
+            x_lo, x_hi = np.maximum(x_lo, ob[0]), np.minimum(x_hi, ob[1])
+        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np)
         pad = 1e-9 * (1.0 + np.abs(Xlo) + np.abs(Xhi))  # float rounding of the interval sums
         Xlo, Xhi = Xlo - pad, Xhi + pad
         Xlo[0] = Xhi[0] = np.asarray(x0, float)
@@ -253,10 +297,12 @@ class MpcTightener:
         Zhi = np.hstack([Xhi[:Np], np.tile(self.u_hi, (Np, 1))])
         return Zlo, Zhi
 
-    def update(self, x0) -> dict[str, float]:
-        """Tighten for the measured state ``x0``; returns statistics (sum of M against the declared-box
-        sum, binaries fixed to 0, mean state-box width as a share of the declared width)."""
-        Zlo, Zhi = self.boxes(x0)
+    def update(self, x0, cutoff: float | None = None) -> dict[str, float]:
+        """Tighten for the measured state ``x0`` (and, with ``cutoff``, for the plans at least as good
+        as a known one: the optimum is kept, worse plans may be cut off); returns statistics (sum of
+        M against the declared-box sum, binaries fixed to 0, mean state-box width as a share of the
+        declared width)."""
+        Zlo, Zhi = self.boxes(x0, cutoff)
         a = self.arrays
         fixed = 0
         total_m = 0.0

@@ -6,13 +6,17 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
    (:class:`~mmps.encode.arrays.ArrayModel`) instead of rebuilding the sparse matrix;
 2. ``tighten``: reachable boxes of ``x(1..Np)`` propagated from the measured state
    (:class:`~mmps.encode.tighten.MpcTightener`): per-step pairwise big-M, dominated modes fixed off,
-   state bounds; every change valid, so the optimum is unchanged;
+   state bounds, the rows of MMPS-constraint sides the box implies dropped; every change valid, so
+   the optimum is unchanged;
 3. ``incumbent="lp"``: a first incumbent from the LP with the modes fixed, first the shifted
    previous plan's modes, else the modes of a rollout of the MMPS model from ``x(0)`` with the
    shifted inputs; the LP's solution is a feasible MILP point;
 4. a mode-switching local search on it (:meth:`RealtimeController.improve`), each move an LP with
-   the modes fixed; the result goes in as a full MIP start;
-5. ``budget``: a per-step wall-time budget (s; default off, 0.05 in real-time mode) for the whole
+   the modes fixed (by default in budget mode only); the result goes in as a full MIP start;
+5. ``cutoff_boxes``: the boxes tightened again with the incumbent's objective ``J``: a plan at
+   least as good has ``|x_s(k) - x_ref,s(k)| <= J / Theta_s`` (every objective term is
+   nonnegative), so the optimum is kept and the M values shrink;
+6. ``budget``: a per-step wall-time budget (s; default off, 0.05 in real-time mode) for the whole
    step; the solver gets what is left, and when it runs out the best incumbent is applied.
 
 ``encoding="log"`` builds the model with the logarithmic mode encoding
@@ -21,7 +25,8 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
 ``info`` of each step has ``milp_time``, ``lp_time``, ``model_time``, ``nodes``, ``incumbent``
 (where the start came from), ``first_incumbent`` and ``improved_incumbent`` (objectives before and
 after the local search), ``mode_switches``, ``t_first`` (seconds from the step's start to the
-improved incumbent) and the tightening statistics (``m_ratio``, ``fixed``, ``box_share``).
+improved incumbent) and the tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``,
+``box_share``; ``m_ratio_cutoff``, ``fixed_cutoff`` after the cutoff tightening).
 """
 
 from __future__ import annotations
@@ -55,16 +60,19 @@ REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, 
 class RealtimeController(HybridController):
     """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim
     (default: :data:`REALTIME_HIGHS` with the LP incumbent, HiGHS's own defaults without);
-    ``local_search`` bounds the rounds of :meth:`improve` (``candidates`` moves per round, the first
+    ``local_search`` bounds the rounds of :meth:`improve` (default: 5 with a budget, where the
+    incumbent is what gets applied, and 0 without, where the solver proves the optimum anyway and
+    the search did not make that faster: T-BMP, Np = 10, the 40 states of maneuver 2, step median
+    51 -> 36 ms, MILP time unchanged; ``candidates`` moves per round, the first
     ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget); the MILP gets
     ``(1 - budget_margin)`` of what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
-                 threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
+                 threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int | None = None,
                  budget_margin: float = 0.3, candidates: int = 16,
-                 search_share: float = 0.5, enumerate_steps: int = 1):
+                 search_share: float = 0.5, enumerate_steps: int = 1, cutoff_boxes: bool = True):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
@@ -94,11 +102,12 @@ class RealtimeController(HybridController):
                              start=start, threads=threads)
         self.solver = solver
         self.budget = budget
-        self.local_search = int(local_search)
+        self.local_search = int((5 if budget is not None else 0) if local_search is None else local_search)
         self.candidates = int(candidates)
         self.budget_margin = float(budget_margin)
         self.search_share = float(search_share)  # of the budget, at most, for the local search
         self.enumerate_steps = int(enumerate_steps)
+        self.cutoff_boxes = bool(cutoff_boxes)
         self.encoding = encoding
         self.incumbent = incumbent
         self.arrays = ArrayModel(self.mpc.model)
@@ -137,6 +146,10 @@ class RealtimeController(HybridController):
                 start_vec, t, info["mode_switches"] = self.improve(start_vec, deadline)
                 lp_time += t
                 info["improved_incumbent"] = self.arrays.objective(start_vec)
+                if self.cutoff_boxes and self.tightener is not None:
+                    stats = self.tightener.update(x0, cutoff=info["improved_incumbent"])
+                    self._lp_step = -1  # the arrays changed: the fixed-mode LP syncs before its next use
+                    info.update(m_ratio_cutoff=stats["m_ratio"], fixed_cutoff=stats["fixed"])
         info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
         start = None
         if start_vec is not None:
@@ -196,10 +209,11 @@ class RealtimeController(HybridController):
         spent = 0.0
         tries = []
         if self.last_vector is not None:
-            tries.append(("shifted modes", np.round(self.mpc.shifted_start(self.last_vector, x0)[self.int_cols])))
-        tries.append(("rollout modes", self.rollout_binaries(x0)))
-        for what, bins in tries:
-            x, t = self.solve_fixed_lp(bins)
+            prev = self.last_vector
+            tries.append(("shifted modes", lambda: np.round(self.mpc.shifted_start(prev, x0)[self.int_cols])))
+        tries.append(("rollout modes", lambda: self.rollout_binaries(x0)))
+        for what, binaries in tries:
+            x, t = self.solve_fixed_lp(binaries())
             spent += t
             if x is not None:
                 return x, spent, what
