@@ -11,8 +11,12 @@ Paths (``--paths``; default all but ``a-lp``):
 
 - ``base``     mmps.mpc.hybrid.HybridController as it is (model built once; sparse matrix rebuilt per step);
 - ``a0``       RealtimeController, array model only (shifted binaries as MIP start, declared-box M);
-- ``a1``       + reachable boxes from the measured state: per-step pairwise M, dominated modes fixed off;
-- ``a``        + the fixed-mode LP incumbent as a full MIP start: mmps's own path;
+- ``a1``       + reachable boxes from the measured state: per-step pairwise M, dominated modes fixed off,
+  implied constraint sides dropped (no incumbent, HiGHS defaults);
+- ``a``        + implied constraint sides dropped, the fixed-mode LP incumbent as a full MIP start, the
+  cutoff boxes and the HiGHS settings of ``REALTIME_HIGHS``: mmps's own path;
+- ``a-nosides``, ``a-nocut``, ``a-search``, ``a-highs``  ``a`` without the implied-side relaxation, without
+  the cutoff boxes, with the mode local search, with HiGHS's default settings (one lever each);
 - ``a-lp``     ``a`` with LP-exact (instead of interval) reachable boxes;
 - ``a-log``    ``a`` with the logarithmic mode encoding;
 - ``a-scip``, ``a-gurobi``  ``a`` on SCIP (rebuilt per step) or Gurobi (persistent; if licensed);
@@ -25,7 +29,9 @@ Paths (``--paths``; default all but ``a-lp``):
 Columns: median / p95 step time (ms), ratio of the median to path ``a``'s, modelling share
 (everything but the solvers' own time, over the solvers' time), median B&B nodes, mean gap, steps
 with the LP incumbent and its median time from the step's start, mean M against the declared-box M,
-binaries fixed per step, mean / max tracking error (%), fallbacks and statuses.
+binaries fixed per step, constraint sides dropped per step (implied by the box), mean / max
+tracking error (%), fallbacks and statuses, and the machine-speed probe taken just before the row
+(:func:`probe_ms`; compare rows only at similar probe values).
 """
 
 from __future__ import annotations
@@ -44,8 +50,8 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-PATHS = ("base", "a0", "a1", "a", "a-lp", "a-log", "a-scip", "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy",
-         "cvxpy-rebuild", "NL-1", "NL-5")
+PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-search", "a-highs", "a-lp", "a-log", "a-scip",
+         "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
 DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
 
@@ -66,6 +72,16 @@ def make(path: str, problem, name: str, Np: int, args, system=None):
         return RealtimeController(problem, spec, Np, incumbent="none", **common)
     if path == "a":
         return RealtimeController(problem, spec, Np, **common)
+    if path == "a-nosides":
+        ctrl = RealtimeController(problem, spec, Np, **common)
+        ctrl.tightener.sides = []
+        return ctrl
+    if path == "a-nocut":
+        return RealtimeController(problem, spec, Np, cutoff_boxes=False, **common)
+    if path == "a-search":
+        return RealtimeController(problem, spec, Np, local_search=5, **common)
+    if path == "a-highs":
+        return RealtimeController(problem, spec, Np, highs_options={}, **common)
     if path == "a-lp":
         return RealtimeController(problem, spec, Np, tighten="lp", **common)
     if path == "a-log":
@@ -111,9 +127,28 @@ def case(args):
     return problem, ref, lambda: SystemPlant(system), system, names
 
 
+def probe_ms(repeats: int = 5) -> float:
+    """Median time (ms) of a fixed CPU workload (a Python loop and a small dense solve): the machine's
+    speed at the time of a run. A shared virtual machine's speed drifts by up to ~1.7x within
+    minutes here, so every row carries the probe taken just before it."""
+    times = []
+    rng = np.random.default_rng(0)
+    A = rng.standard_normal((120, 120)) + 120 * np.eye(120)
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        acc = 0
+        for i in range(60000):
+            acc += i * i
+        for _ in range(20):
+            np.linalg.solve(A, A[:, 0])
+        times.append(time.perf_counter() - t0)
+    return 1e3 * float(np.median(times))
+
+
 def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
     from mmps.mpc import closed_loop
 
+    probe = probe_ms()
     t0 = time.perf_counter()
     try:
         ctrl = make(path, problem, name, Np, args, system)
@@ -126,7 +161,7 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
     info = [r.result.info for r in recs]
     t = np.array([r.step_time for r in recs])
     solver = np.array([r.result.solve_time for r in recs])
-    row = {"path": path, "controller": name, "Np": Np, "build_s": build,
+    row = {"path": path, "controller": name, "Np": Np, "build_s": build, "probe_ms": probe,
            "median_ms": 1e3 * float(np.median(t)), "p95_ms": 1e3 * float(np.percentile(t, 95)),
            "max_ms": 1e3 * float(t.max()), "solver_ms": 1e3 * float(np.median(solver)),
            "model_share": float((t.sum() - solver.sum()) / max(solver.sum(), 1e-12)),
@@ -142,6 +177,8 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
     row["t_first_ms"] = 1e3 * float(np.median([i["t_first"] for i in inc])) if inc else float("nan")
     row["m_ratio"] = float(np.mean([i["m_ratio"] for i in info])) if info and "m_ratio" in info[0] else float("nan")
     row["fixed"] = float(np.mean([i["fixed"] for i in info])) if info and "fixed" in info[0] else float("nan")
+    row["relaxed"] = (float(np.mean([i["relaxed_sides"] for i in info])) if info and "relaxed_sides" in info[0]
+                      else float("nan"))
     if path.startswith("rt") and args.check_rt:
         row.update(rt_suboptimality(problem, name, Np, args, recs))
     mpc = getattr(ctrl, "mpc", None)
@@ -176,12 +213,12 @@ def fmt(v, spec=".1f") -> str:
 
 def table(rows: list[dict]) -> str:
     head = ("| controller | Np | path | median ms | p95 ms | x (a) | model/solver | nodes | gap | LP inc. | t_inc ms "
-            "| M/M0 | fixed/bin | err mean % | err max % | fallbacks | statuses |")
+            "| M/M0 | fixed/bin | sides off | err mean % | err max % | fallbacks | statuses | probe ms |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     ref = {(r["controller"], r["Np"]): r["median_ms"] for r in rows if r.get("path") == "a" and "error" not in r}
     for r in rows:
         if "error" in r:
-            out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 13)
+            out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 15)
             continue
         a = ref.get((r["controller"], r["Np"]))
         ratio = r["median_ms"] / a if a else float("nan")
@@ -190,8 +227,9 @@ def table(rows: list[dict]) -> str:
         out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {fmt(r['median_ms'])} | {fmt(r['p95_ms'])} | "
                    f"{fmt(ratio, '.2f')} | {fmt(r['model_share'], '.1%')} | {fmt(r['nodes'], '.0f')} | "
                    f"{fmt(r['gap'], '.2%')} | {r['lp_incumbent'] or '-'} | {fmt(r['t_first_ms'], '.2f')} | "
-                   f"{fmt(r['m_ratio'], '.2f')} | {fixed} | {fmt(r['error_mean'], '.2f')} | "
-                   f"{fmt(r['error_max'], '.2f')} | {r['fallbacks']} | {st} |")
+                   f"{fmt(r['m_ratio'], '.2f')} | {fixed} | {fmt(r.get('relaxed'), '.0f')} | "
+                   f"{fmt(r['error_mean'], '.2f')} | {fmt(r['error_max'], '.2f')} | {r['fallbacks']} | {st} | "
+                   f"{fmt(r.get('probe_ms'))} |")
     return "\n".join(out)
 
 
