@@ -165,13 +165,17 @@ class Propagator:
 
     def _stacked(self) -> None:
         """Every affine row of :meth:`ranges` (modes ``p``, ``m`` and differences ``p - m``) stacked,
-        split into positive and negative parts: one pair of matrix products per box."""
+        split into positive and negative parts: one pair of matrix products per box. Padding rows get
+        an infinite constant that the reductions of :meth:`ranges` ignore: ``-inf`` for a missing
+        mode, and for a difference ``-inf`` where ``p_i`` is missing, else ``+inf`` where ``m_j`` is."""
         nx, P, n = self.Ap.shape
-        Q = self.Am.shape[1]
+        vp, vm = self.valid_p, self.valid_m
+        bd = np.where(vm[:, None, :], self.bd, np.inf)
+        bd = np.where(vp[:, :, None], bd, -np.inf)
         W = np.concatenate([self.Ap.reshape(-1, n), self.Am.reshape(-1, n), self.Ad.reshape(-1, n)])
-        self._b = np.concatenate([self.bp0.ravel(), self.bm0.ravel(), self.bd.ravel()])
+        self._b = np.concatenate([self.bp.ravel(), self.bm.ravel(), bd.ravel()])
         self._pos, self._neg = np.maximum(W, 0.0), np.minimum(W, 0.0)
-        self._cuts = (nx * P, nx * P + nx * Q)
+        self._shape = (nx, P, self.Am.shape[1])
 
     def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Enclosures of every ``f_s`` over the box ``[zlo, zhi]`` (full ``z``), shape ``(nx,)`` each."""
@@ -179,21 +183,16 @@ class Propagator:
             out = [function_range(f, zlo[idx], zhi[idx], "lp") for f, idx in zip(self.functions, self.index,
                                                                                  strict=True)]
             return np.array([o[0] for o in out]), np.array([o[1] for o in out])
-        vp, vm = self.valid_p, self.valid_m
         lo_all = self._b + self._pos @ zlo + self._neg @ zhi
         hi_all = self._b + self._pos @ zhi + self._neg @ zlo
-        nx, P, Q = vp.shape[0], vp.shape[1], vm.shape[1]
-        c1, c2 = self._cuts
+        nx, P, Q = self._shape
+        c1, c2 = nx * P, nx * (P + Q)
         plb, pub = lo_all[:c1].reshape(nx, P), hi_all[:c1].reshape(nx, P)
         mlb, mub = lo_all[c1:c2].reshape(nx, Q), hi_all[c1:c2].reshape(nx, Q)
         dlb, dub = lo_all[c2:].reshape(nx, P, Q), hi_all[c2:].reshape(nx, P, Q)
-        ninf = -np.inf
-        lb0 = np.where(vp, plb, ninf).max(1) - np.where(vm, mub, ninf).max(1)
-        ub0 = np.where(vp, pub, ninf).max(1) - np.where(vm, mlb, ninf).max(1)
-        both = vp[:, :, None] & vm[:, None, :]
-        lb1 = np.where(vp, np.where(both, dlb, np.inf).min(2), ninf).max(1)
-        ub1 = np.where(vm, np.where(both, dub, ninf).max(1), np.inf).min(1)
-        return np.maximum(lb0, lb1), np.minimum(ub0, ub1)
+        lb = np.maximum(plb.max(1) - mub.max(1), dlb.min(2).max(1))  # independent and pairwise
+        ub = np.minimum(pub.max(1) - mlb.max(1), dub.max(1).min(1))
+        return lb, ub
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int) -> tuple[np.ndarray, np.ndarray]:
         """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``."""
