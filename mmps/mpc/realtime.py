@@ -64,7 +64,9 @@ class RealtimeController(HybridController):
     incumbent is what gets applied, and 0 without, where the solver proves the optimum anyway and
     the search did not make that faster: T-BMP, Np = 10, the 40 states of maneuver 2, step median
     51 -> 36 ms, MILP time unchanged; ``candidates`` moves per round, the first
-    ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget); the MILP gets
+    ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.2, measured
+    against 0.5 and 0.05 with ``--check-rt``, T-BMP Np = 10: 39 of 40 steps within 0.01 % of the
+    optimum, mean 0.07 %, against 39 / 0.12 % and 34 / 0.84 %); the MILP gets
     ``(1 - budget_margin)`` of what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
@@ -72,7 +74,7 @@ class RealtimeController(HybridController):
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
                  threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int | None = None,
                  budget_margin: float = 0.3, candidates: int = 16,
-                 search_share: float = 0.5, enumerate_steps: int = 1, cutoff_boxes: bool = True):
+                 search_share: float = 0.2, enumerate_steps: int = 1, cutoff_boxes: bool = True):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
