@@ -255,6 +255,7 @@ class MpcTightener:
                       for key in mpc.encodings[0] if key.startswith("g[") and hasattr(mpc.encodings[0][key], "plus")
                       and not hasattr(mpc.encodings[0][key].plus, "codes")] if relax_sides else []
         self.declared_m = sum(float(g.M.sum()) for g in self.groups)
+        self.X_lo = self.X_hi = None
         self.stats: dict[str, float] = {}
 
     def objective_boxes(self, cutoff: float) -> tuple[np.ndarray, np.ndarray] | None:
@@ -277,6 +278,13 @@ class MpcTightener:
         hi = np.full((mpc.horizon + 1, mpc.nx), np.inf)
         lo[1:], hi[1:] = mpc.xref - half, mpc.xref + half
         return lo, hi
+
+    def cutoff_tightens(self, cutoff: float) -> bool:
+        """Whether the objective boxes of ``cutoff`` cut the current state boxes (from :meth:`update`)."""
+        ob = self.objective_boxes(cutoff)
+        if ob is None or self.X_lo is None:
+            return False
+        return bool(np.any(ob[0][1:] > self.X_lo[1:]) or np.any(ob[1][1:] < self.X_hi[1:]))
 
     def boxes(self, x0, cutoff: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``(Z_lo, Z_hi)`` of shape ``(Np, n)``: the boxes of ``z(k) = (x(k), u(k))``, ``k = 0..Np-1``,

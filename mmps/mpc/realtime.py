@@ -148,7 +148,8 @@ class RealtimeController(HybridController):
                 start_vec, t, info["mode_switches"] = self.improve(start_vec, deadline)
                 lp_time += t
                 info["improved_incumbent"] = self.arrays.objective(start_vec)
-                if self.cutoff_boxes and self.tightener is not None:
+                if self.cutoff_boxes and self.tightener is not None and \
+                        self.tightener.cutoff_tightens(info["improved_incumbent"]):
                     stats = self.tightener.update(x0, cutoff=info["improved_incumbent"])
                     self._lp_step = -1  # the arrays changed: the fixed-mode LP syncs before its next use
                     info.update(m_ratio_cutoff=stats["m_ratio"], fixed_cutoff=stats["fixed"])
@@ -194,15 +195,16 @@ class RealtimeController(HybridController):
         if self.tightener is None or not self.tightener.sides:
             return v
         mpc = self.mpc
-        for k in range(mpc.horizon):
-            free = self.free_sides(k)
-            if not free:
-                continue
-            z = np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])
-            for enc in mpc.encodings[k].values():
-                for side in (getattr(enc, "plus", None), getattr(enc, "minus", None)):
-                    if side is not None and id(side) in free:
-                        set_mode(side, v, int(side.modes.active(z[np.asarray(enc.z_index)][None])[0]))
+        Z = np.hstack([v[mpc.x_cols[:-1]], v[mpc.u_cols]])  # z(k), k = 0..Np-1
+        for c in self.tightener.sides:
+            for free, side in ((c.lower_implied, "plus"), (c.upper_implied, "minus")):
+                ks = np.flatnonzero(free)
+                if ks.size == 0:
+                    continue
+                active = getattr(c.encs[0], side).modes.active(Z[ks][:, c.z_index])
+                d = np.array([getattr(c.encs[k], side).d for k in ks])  # (steps, modes)
+                v[d.ravel()] = 0.0
+                v[d[np.arange(ks.size), active]] = 1.0
         return v
 
     # --- first incumbent -------------------------------------------------------------------------
