@@ -75,6 +75,18 @@ def test_compile_json_reports_sizes_and_the_paper_count(tiny, capsys, target, ho
     assert d["file"] is None
 
 
+def test_compile_log_encoding_reports_its_own_count_and_solves_to_the_same_optimum(tiny, capsys):
+    d = _json(capsys, ["compile", str(tiny), "--target", "milp", "--encoding", "log", "--json"])
+    # ceil(log2 P) per max: box 4 + 1 -> 2 + 0, x 3 + 2 -> 2 + 1
+    assert d["encoding"] == "log" and d["binaries"] == d["binaries_expected"] == 4 * (2 + 0 + 2 + 1)
+    obj = {}
+    for enc in ("onehot", "log"):
+        out = _json(capsys, ["solve", str(tiny), "--target", "milp", "--encoding", enc, "--json"])
+        assert out["status"] == "optimal"
+        obj[enc] = out["objective"]
+    assert obj["log"] == pytest.approx(obj["onehot"], rel=1e-6, abs=1e-7)
+
+
 def test_compile_writes_mps_and_lp(tiny, capsys, tmp_path):
     for suffix in (".mps", ".lp"):
         out = tmp_path / f"m{suffix}"

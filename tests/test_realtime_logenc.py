@@ -6,9 +6,10 @@ import math
 import numpy as np
 import pytest
 
-from mmps.encode.logenc import codes, encode_max_log, log_binaries, log_encoding
+from mmps.encode.logenc import codes, encode_max_log, log_binaries
 from mmps.encode.model import LinearModel
 from mmps.encode.mpc import build_mpc
+from mmps.errors import EncodeError
 from mmps.expr import ModeSet, Space
 from mmps.mpc.realtime import RealtimeController
 from mmps.mpc.synthetic import synthetic_problem
@@ -47,12 +48,13 @@ def test_mpc_binary_count_is_the_log_formula():
     p = synthetic_problem(modes=(3, 2), constraint_modes=(5, 2), seed=0)
     Np = 4
     hm, cons = p.hybrid_models["SYN"], list(p.hybrid_constraints.values())
-    with log_encoding():
-        mpc = build_mpc(p.states, p.inputs, hm, cons, Np)
+    mpc = build_mpc(p.states, p.inputs, hm, cons, Np, encoding="log")
     per_step = sum(log_binaries(f) for f in hm.outputs.values()) + sum(log_binaries(c.function) for c in cons)
     assert mpc.model.num_integers == Np * per_step == Np * (3 * (2 + 1) + (3 + 1))
-    default = build_mpc(p.states, p.inputs, hm, cons, Np)  # the context restored the paper's encoding
+    default = build_mpc(p.states, p.inputs, hm, cons, Np)  # the paper's encoding stays the default
     assert default.model.num_integers == default.binaries_expected
+    with pytest.raises(EncodeError, match="unknown mode encoding 'binary'"):
+        build_mpc(p.states, p.inputs, hm, cons, Np, encoding="binary")
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3])

@@ -1,7 +1,8 @@
 """``mmps compile SPEC --target milp|miqcp|nlp``: build the MPC problem once and print its size.
 
-With ``--json`` one JSON object: ``target, horizon, variables, binaries, binaries_expected`` (the
-paper's formula from the mode counts), ``constraints, modes`` (per state ``[P+, P-]``),
+With ``--json`` one JSON object: ``target, horizon, variables, binaries, encoding, binaries_expected``
+(the paper's formula from the mode counts; with ``--encoding log`` the logarithmic encoding's),
+``constraints, modes`` (per state ``[P+, P-]``),
 ``constraint_modes`` (``[R+, R-]``) or ``ellipsoids`` (``n_e``), ``big_m {min, max}``, ``file``.
 """
 
@@ -22,6 +23,9 @@ def add_selection_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--controller", default=None, help="use this controller's hybrid model and constraints")
     p.add_argument("--temperature", type=float, default=None, help="log-sum-exp temperature T of the nlp target "
                    "(error at most T log P per max; default 0.01)")
+    p.add_argument("--encoding", choices=["onehot", "log"], default="onehot",
+                   help="mode choice of every max: one binary per mode (the paper's, default) or ceil(log2 P) "
+                        "binaries (milp / miqcp)")
     p.add_argument("--json", action="store_true", help="print one JSON object (and nothing else) on stdout")
 
 
@@ -50,7 +54,8 @@ def build(args: argparse.Namespace, x0=None):
         T = DEFAULT_TEMPERATURE if args.temperature is None else args.temperature
         compiled, sel = compile_nlp(problem, args.horizon, args.controller, temperature=T)
         return problem, compiled, sel, compiled.horizon
-    compiled, sel = compile_mpc(problem, target, args.horizon, args.controller, x0=x0)
+    compiled, sel = compile_mpc(problem, target, args.horizon, args.controller, x0=x0,
+                                encoding=getattr(args, "encoding", "onehot"))
     return problem, compiled, sel, compiled.horizon
 
 

@@ -98,8 +98,9 @@ def reference_window(problem: Problem, horizon: int, k: int = 0) -> np.ndarray |
 
 
 def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None = None,
-                controller: str | None = None, x0=None) -> tuple[MpcModel, Selection]:
-    """The MILP / MIQCP MPC problem of the spec at step 0 (``x0`` overrides the spec's initial state)."""
+                controller: str | None = None, x0=None, encoding: str = "onehot") -> tuple[MpcModel, Selection]:
+    """The MILP / MIQCP MPC problem of the spec at step 0 (``x0`` overrides the spec's initial state;
+    ``encoding`` of the mode choices, see :func:`mmps.encode.mpc.build_mpc`)."""
     sel = select(problem, target, controller)
     if sel.nonlinear or sel.target not in ("milp", "miqcp"):
         raise EncodeError(f"compile_mpc builds milp or miqcp, got {sel.target!r}")
@@ -107,7 +108,8 @@ def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None
     tx, tu = _weights(problem)
     x0 = initial_state(problem) if x0 is None else x0
     mpc = build_mpc(problem.states, problem.inputs, sel.model, sel.constraints, Np, theta_x=tx, theta_u=tu,
-                    target=sel.target, x0=x0, xref=reference_window(problem, Np), name=problem.name)
+                    target=sel.target, x0=x0, xref=reference_window(problem, Np), name=problem.name,
+                    encoding=encoding)
     return mpc, sel
 
 
@@ -153,8 +155,8 @@ def summary(problem: Problem, target: str, horizon: int, sel: Selection, compile
     if isinstance(compiled, MpcModel):
         m = compiled.model
         rep = scaling_report(m, compiled.big_m_values())
-        out.update(variables=m.num_cols, binaries=m.num_integers,
-                   binaries_expected=expected_binaries(sel.model, sel.constraints, horizon),
+        out.update(variables=m.num_cols, binaries=m.num_integers, encoding=compiled.encoding,
+                   binaries_expected=expected_binaries(sel.model, sel.constraints, horizon, compiled.encoding),
                    constraints=m.num_rows + len(m.quad_rows), quadratic_constraints=len(m.quad_rows),
                    big_m={"min": rep["big_m"]["min"], "max": rep["big_m"]["max"]},
                    coefficients={"min": rep["coefficients"]["min"], "max": rep["coefficients"]["max"]},

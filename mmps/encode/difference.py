@@ -3,7 +3,9 @@
 - dynamics (paper eqs. hmpcm, hmpcphi): ``x_s(k+1) = y+ - y-``, row ``<name>.dyn``;
 - MMPS constraint (paper eq. milp): ``lo <= y+ - y- <= hi``, row ``<name>.range``.
 
-Each adds ``P+ + P-`` binaries (``R+ + R-`` for a constraint), as the paper counts them.
+Each adds ``P+ + P-`` binaries (``R+ + R-`` for a constraint), as the paper counts them, with the
+default one-binary-per-mode max encoder (:func:`mmps.encode.bigm.encode_max`); ``max_encoder``
+swaps it (e.g. :func:`mmps.encode.logenc.encode_max_log`).
 """
 
 from __future__ import annotations
@@ -45,26 +47,27 @@ class DifferenceEncoding:
         return self.plus.m_sources() + self.minus.m_sources()
 
 
-def encode_difference(model: LinearModel, f: Kripfganz, z_cols, lo, hi, name: str, source=None):
+def encode_difference(model: LinearModel, f: Kripfganz, z_cols, lo, hi, name: str, source=None,
+                      max_encoder=encode_max):
     """The two maxes of ``f``; returns ``(plus, minus)`` encodings named ``<name>.max+`` / ``<name>.max-``."""
-    plus = encode_max(model, f.plus, z_cols, lo, hi, f"{name}.max+", source)
-    minus = encode_max(model, f.minus, z_cols, lo, hi, f"{name}.max-", source)
+    plus = max_encoder(model, f.plus, z_cols, lo, hi, f"{name}.max+", source)
+    minus = max_encoder(model, f.minus, z_cols, lo, hi, f"{name}.max-", source)
     return plus, minus
 
 
 def encode_dynamics(model: LinearModel, f: Kripfganz, z_cols, lo, hi, x_next: int, name: str,
-                    source=None) -> DifferenceEncoding:
+                    source=None, max_encoder=encode_max) -> DifferenceEncoding:
     """``x_next = max(plus(z)) - max(minus(z))``."""
-    plus, minus = encode_difference(model, f, z_cols, lo, hi, name, source)
+    plus, minus = encode_difference(model, f, z_cols, lo, hi, name, source, max_encoder)
     row = model.add_row(f"{name}.dyn", {x_next: 1.0, plus.y: -1.0, minus.y: 1.0}, 0.0, 0.0,
                         source=("dynamics", name, source))
     return DifferenceEncoding(name, plus, minus, row)
 
 
 def encode_mmps_constraint(model: LinearModel, f: Kripfganz, z_cols, lo, hi, g_lo: float, g_hi: float,
-                           name: str, source=None) -> DifferenceEncoding:
+                           name: str, source=None, max_encoder=encode_max) -> DifferenceEncoding:
     """``g_lo <= max(plus(z)) - max(minus(z)) <= g_hi``."""
-    plus, minus = encode_difference(model, f, z_cols, lo, hi, name, source)
+    plus, minus = encode_difference(model, f, z_cols, lo, hi, name, source, max_encoder)
     row = model.add_row(f"{name}.range", {plus.y: 1.0, minus.y: -1.0}, g_lo, g_hi,
                         source=("constraint", name, source))
     return DifferenceEncoding(name, plus, minus, row)

@@ -12,12 +12,11 @@ is exact: the code ``b`` picks one mode ``i`` and forces ``y <= phi_i <= max = y
 is slack because ``M_i >= ub(max) - lb(phi_i)`` (the same M as the one-binary-per-mode encoding,
 :func:`mmps.encode.bigm.big_m`). ``P = 1`` needs no binary. The LP relaxation is in general weaker than
 the one-hot form's; the paper's one-binary-per-mode encoding stays the default, this one is chosen
-explicitly (:func:`log_encoding` for :func:`mmps.encode.mpc.build_mpc`).
+explicitly (``build_mpc(..., encoding="log")``).
 """
 
 from __future__ import annotations
 
-import contextlib
 import math
 from dataclasses import dataclass
 
@@ -109,40 +108,3 @@ def encode_max_log(model: LinearModel, modes: ModeSet, z_cols, lo, hi, name: str
 def log_binaries(f: Kripfganz) -> int:
     """Binaries of ``f`` under the log encoding: ``ceil(log2 P+) + ceil(log2 P-)``."""
     return sum(codes(ms.count).shape[1] for ms in (f.plus, f.minus))
-
-
-def _dynamics(model, f: Kripfganz, z_cols, lo, hi, x_next: int, name: str, source=None):
-    from mmps.encode.difference import DifferenceEncoding
-
-    plus = encode_max_log(model, f.plus, z_cols, lo, hi, f"{name}.max+", source)
-    minus = encode_max_log(model, f.minus, z_cols, lo, hi, f"{name}.max-", source)
-    row = model.add_row(f"{name}.dyn", {x_next: 1.0, plus.y: -1.0, minus.y: 1.0}, 0.0, 0.0,
-                        source=("dynamics", name, source))
-    return DifferenceEncoding(name, plus, minus, row)
-
-
-def _constraint(model, c, z_cols, lo, hi, name):
-    from mmps.encode.difference import DifferenceEncoding
-
-    f = c.function
-    plus = encode_max_log(model, f.plus, z_cols, lo, hi, f"{name}.max+", c.name)
-    minus = encode_max_log(model, f.minus, z_cols, lo, hi, f"{name}.max-", c.name)
-    row = model.add_row(f"{name}.range", {plus.y: 1.0, minus.y: -1.0}, c.lo, c.hi, source=("constraint", name, c.name))
-    return DifferenceEncoding(name, plus, minus, row)
-
-
-@contextlib.contextmanager
-def log_encoding():
-    """Within the block, :func:`mmps.encode.mpc.build_mpc` encodes the maxes of the dynamics and of
-    the MMPS constraints of ``milp`` / ``miqcp`` targets logarithmically."""
-    from mmps.encode import registry
-    from mmps.spec.problem import MmpsConstraint
-
-    keys = [(t, k) for t in ("milp", "miqcp") for k in ("dynamics", MmpsConstraint)]
-    saved = {k: registry.ENCODERS[k] for k in keys}
-    try:
-        for t, k in keys:
-            registry.ENCODERS[(t, k)] = _dynamics if k == "dynamics" else _constraint
-        yield
-    finally:
-        registry.ENCODERS.update(saved)

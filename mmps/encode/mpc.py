@@ -35,11 +35,21 @@ from mmps.expr import Space
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Variable
 
 
-def expected_binaries(model: HybridModel, constraints: Sequence[HybridConstraint], horizon: int) -> int:
-    """The paper's count (Remark 1) from the mode counts."""
-    per_step = sum(p + m for p, m in model.modes.values())
+def expected_binaries(model: HybridModel, constraints: Sequence[HybridConstraint], horizon: int,
+                      encoding: str = "onehot") -> int:
+    """The paper's count (Remark 1) from the mode counts; with ``encoding="log"`` the logarithmic
+    encoding's, ``ceil(log2 P)`` per max of the dynamics and the MMPS constraints."""
+    if encoding == "log":
+        from mmps.encode.logenc import codes
+
+        def count(p: int) -> int:
+            return codes(p).shape[1]
+    else:
+        def count(p: int) -> int:
+            return p
+    per_step = sum(count(p) + count(m) for p, m in model.modes.values())
     for c in constraints:
-        per_step += sum(c.modes) if isinstance(c, MmpsConstraint) else c.union.count
+        per_step += sum(count(r) for r in c.modes) if isinstance(c, MmpsConstraint) else c.union.count
     return horizon * per_step
 
 
@@ -73,6 +83,7 @@ class MpcModel:
     boxes: np.ndarray
     x0: np.ndarray = field(default_factory=lambda: np.zeros(0))
     xref: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    encoding: str = "onehot"
 
     # --- sizes -----------------------------------------------------------------------------------
     @property
@@ -93,7 +104,7 @@ class MpcModel:
 
     @property
     def binaries_expected(self) -> int:
-        return expected_binaries(self.hybrid_model, self.constraints, self.horizon)
+        return expected_binaries(self.hybrid_model, self.constraints, self.horizon, self.encoding)
 
     @property
     def declared_lo(self) -> np.ndarray:
@@ -220,9 +231,10 @@ def _tracked(m: LinearModel, k: int, kind: str, v: Variable, weight: float) -> t
 
 def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_model: HybridModel,
               constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
-              target: str = "milp", x0=None, xref=None, name: str = "mpc") -> MpcModel:
+              target: str = "milp", x0=None, xref=None, name: str = "mpc", encoding: str = "onehot") -> MpcModel:
     """Compile the MPC problem once; see the module docstring. ``theta_x`` defaults to ones, ``theta_u``
-    to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon."""
+    to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon; ``encoding`` of the
+    mode choices: ``"onehot"`` (the paper's, default) or ``"log"`` (:mod:`mmps.encode.logenc`)."""
     states, inputs, constraints = list(states), list(inputs), list(constraints)
     if target not in ("milp", "miqcp"):
         raise EncodeError(f"build_mpc compiles milp or miqcp, got {target!r} (use mmps.encode.nlp for nlp)")
@@ -239,11 +251,13 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     lo = np.array([v.lo for v in states + inputs], float)
     hi = np.array([v.hi for v in states + inputs], float)
     # (what, its positions in z, its encoder, the encoding's name suffix)
+    dynamics = encoder(target, "dynamics", encoding)
     parts = [(hybrid_model.outputs[s], _sub_index(hybrid_model.outputs[s].space, full,
-                                                  f"model {hybrid_model.name!r}[{s}]"), encoder(target, "dynamics"),
-              f"f[{s}]") for s in names]
+                                                  f"model {hybrid_model.name!r}[{s}]"), dynamics, f"f[{s}]")
+             for s in names]
     parts += [(c, _sub_index(c.union.space if isinstance(c, EllipsoidConstraint) else c.function.space, full,
-                             f"constraint {c.name!r}"), encoder(target, c), f"g[{c.name}]") for c in constraints]
+                             f"constraint {c.name!r}"), encoder(target, c, encoding), f"g[{c.name}]")
+              for c in constraints]
 
     m = LinearModel(name=name)
     x_cols = np.zeros((horizon + 1, nx), np.int32)
@@ -272,7 +286,7 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
         blocks.append(np.arange(first, m.num_cols, dtype=np.int32))
     boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
     mpc = MpcModel(m, target, horizon, states, inputs, hybrid_model, constraints, x_cols, u_cols, ex_cols,
-                   eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes)
+                   eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding)
     if x0 is None:
         x0 = np.where(np.isfinite(lo[:nx] + hi[:nx]), 0.5 * (lo[:nx] + hi[:nx]), 0.0)
     mpc.set_initial_state(x0)

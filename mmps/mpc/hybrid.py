@@ -51,7 +51,7 @@ class HybridController(PlanController):
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, start: StartMode = "binaries",
-                 threads: int | None = 1):
+                 threads: int | None = 1, encoding: str = "onehot"):
         from mmps.encode.mpc import build_mpc
         from mmps.solvers.base import SolveOptions, check_capabilities
 
@@ -78,7 +78,8 @@ class HybridController(PlanController):
         theta_u = mpc.theta_u if mpc is not None else None
         self.mpc = build_mpc(problem.states, problem.inputs, problem.hybrid_models[spec.model],
                              [problem.hybrid_constraints[c] for c in spec.constraints], int(horizon),
-                             theta_x=theta_x, theta_u=theta_u, target=spec.target, name=spec.name)
+                             theta_x=theta_x, theta_u=theta_u, target=spec.target, name=spec.name,
+                             encoding=encoding)
         self.builds += 1
         model = self.mpc.model
         check_capabilities(self.solver, self.backend.CAPABILITIES, integer=model.num_integers > 0,

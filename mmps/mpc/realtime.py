@@ -93,15 +93,8 @@ class RealtimeController(HybridController):
         if solver not in ("highs", "scip", "gurobi"):
             raise MmpsError(f"unknown solver {solver!r} for the real-time controller; expected highs, scip or gurobi")
         base_solver = "scip" if solver == "scip" else "highs"
-        if encoding == "log":
-            from mmps.encode.logenc import log_encoding
-
-            with log_encoding():
-                super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
-                                 start=start, threads=threads)
-        else:
-            super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
-                             start=start, threads=threads)
+        super().__init__(problem, spec, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=base_solver,
+                         start=start, threads=threads, encoding=encoding)
         self.solver = solver
         self.budget = budget
         self.local_search = int((5 if budget is not None else 0) if local_search is None else local_search)
