@@ -6,10 +6,11 @@ from pathlib import Path
 import pytest
 
 SCRIPT = Path(__file__).resolve().parents[1] / "benchmarks" / "realtime.py"
+HULL = SCRIPT.with_name("hull_formulation.py")
 
 
-def _load():
-    spec = importlib.util.spec_from_file_location("realtime_benchmark", SCRIPT)
+def _load(script: Path = SCRIPT):
+    spec = importlib.util.spec_from_file_location(script.stem + "_benchmark", script)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -40,3 +41,17 @@ def test_harness_refuses_missing_controllers_with_the_fix(tmp_path):
     mod = _load()
     with pytest.raises(SystemExit, match="--synthetic"):
         mod.main(["--controllers", "NOPE", "--horizons", "2", "--steps", "1"])
+
+
+def test_hull_benchmark_gives_the_big_m_optimum_with_a_tighter_relaxation(capsys):
+    """The convex-hull rows are an exact second formulation: same MILP optimum at every step, and an
+    LP relaxation never weaker than big-M's (an independent check of the encoding)."""
+    assert _load(HULL).main(["--horizon", "3", "--steps", "3"]) == 0
+    out = capsys.readouterr().out
+    rows = [[c.strip() for c in line.split("|")[1:-1]] for line in out.splitlines()
+            if line[:3] in ("| 0", "| 1", "| 2")]
+    assert len(rows) == 3
+    for r in rows:
+        lp_b, lp_h, j_b, j_h = float(r[1]), float(r[2]), float(r[7]), float(r[8])
+        assert lp_h >= lp_b - 1e-7 and j_h == pytest.approx(j_b, rel=1e-5, abs=1e-6)
+        assert lp_h <= j_h + 1e-6

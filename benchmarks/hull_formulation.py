@@ -1,0 +1,209 @@
+"""Is the convex-hull (disjunctive) form of ``y = max_i phi_i(z)`` worth it? (issue 8)
+
+For each control step of path ``a``'s closed loop (the tightened per-step MILP, as HiGHS gets it),
+the step's MILP is solved twice: as mmps builds it (big-M), and with the convex hull of the graph of
+every multi-mode max of the dynamics over the step's box added::
+
+    z_j = sum_i w_ij,   lo_j d_i <= w_ij <= hi_j d_i,   y = sum_i (a_i' w_i + b_i d_i),
+    (a_i - a_l)' w_i + (b_i - b_l) d_i >= 0   (l != i: mode i is the maximum on its piece)
+
+(the ideal formulation of one max over a box; with ``d`` integral it selects the same points, so the
+optimum is the same). Printed per step: the LP relaxation value of both, and the MILP time, simplex
+iterations and objective of both, with the same MIP start and the same HiGHS settings::
+
+    python benchmarks/hull_formulation.py                       # T-BMP, Np = 10, maneuver 2
+    python benchmarks/hull_formulation.py --controller T-RMP --horizon 5 --steps 20
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+import scipy.sparse as sp  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+
+def capture(problem, spec, horizon, ref, plant, steps):
+    """Path ``a``'s closed loop; per step the tightened arrays, the z-boxes and the MIP start."""
+    from mmps.mpc import closed_loop
+    from mmps.mpc.realtime import RealtimeController
+
+    ctrl = RealtimeController(problem, spec, horizon, time_limit=30.0)
+    shots = []
+    solve_milp = ctrl._solve_milp
+
+    def recording(limit, start):
+        a = ctrl.arrays
+        Zlo, Zhi = _z_boxes(ctrl.tightener)  # the boxes of this step's (last) tightening
+        shots.append({"cost": a.cost.copy(), "lb": a.lb.copy(), "ub": a.ub.copy(), "row_lo": a.row_lo.copy(),
+                      "row_hi": a.row_hi.copy(), "data": a.data.copy(), "Zlo": Zlo, "Zhi": Zhi, "start": start})
+        return solve_milp(limit, start)
+
+    ctrl._solve_milp = recording
+    closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
+    return ctrl, shots
+
+
+def _z_boxes(t):
+    Np = t.mpc.horizon
+    return (np.hstack([t.X_lo[:Np], np.tile(t.u_lo, (Np, 1))]), np.hstack([t.X_hi[:Np], np.tile(t.u_hi, (Np, 1))]))
+
+
+def hull_rows(ctrl, shot):
+    """The hull rows and columns of every multi-mode max of the dynamics, as COO triplets over the
+    extended column space: ``(rows, cols, vals, row_lo, row_hi, n_new_cols)``."""
+    mpc, a = ctrl.mpc, ctrl.arrays
+    R, C, V, lo_r, hi_r = [], [], [], [], []
+    ncol = a.num_cols
+    row = 0
+
+    def add(entries, lo, hi):
+        nonlocal row
+        for c, v in entries.items():
+            R.append(row)
+            C.append(c)
+            V.append(v)
+        lo_r.append(lo)
+        hi_r.append(hi)
+        row += 1
+
+    for k in range(mpc.horizon):
+        for key, enc in mpc.encodings[k].items():
+            if not key.startswith("f["):
+                continue
+            zi = np.asarray(enc.z_index)
+            lo, hi = shot["Zlo"][k][zi], shot["Zhi"][k][zi]
+            for side in (enc.plus, enc.minus):
+                m = side.modes
+                if m.count < 2:
+                    continue
+                used = np.flatnonzero(np.any(m.A != 0, axis=0))
+                w = {}
+                for i in range(m.count):
+                    for j in used:
+                        w[i, j] = ncol
+                        ncol += 1
+                        d = int(side.d[i])
+                        add({w[i, j]: 1.0, d: -hi[j]}, -np.inf, 0.0)
+                        add({w[i, j]: 1.0, d: -lo[j]}, 0.0, np.inf)
+                for j in used:
+                    entries = {w[i, j]: 1.0 for i in range(m.count)}
+                    entries[int(side.z_cols[j])] = -1.0
+                    add(entries, 0.0, 0.0)
+                entries = {side.y: 1.0}
+                for i in range(m.count):
+                    for j in used:
+                        entries[w[i, j]] = -m.A[i, j]
+                    entries[int(side.d[i])] = -m.b[i]
+                add(entries, 0.0, 0.0)
+                for i in range(m.count):
+                    for l_ in range(m.count):
+                        if l_ != i:
+                            entries = {w[i, j]: m.A[i, j] - m.A[l_, j] for j in used}
+                            entries[int(side.d[i])] = m.b[i] - m.b[l_]
+                            add(entries, 0.0, np.inf)
+    return R, C, V, lo_r, hi_r, ncol - a.num_cols
+
+
+def highs_model(ctrl, shot, hull: bool, integer: bool):
+    import highspy
+
+    a = ctrl.arrays
+    A = sp.csr_matrix((shot["data"], a.indices, a.indptr), shape=(a.num_rows, a.num_cols))
+    cost, lb, ub, rlo, rhi = shot["cost"], shot["lb"], shot["ub"], shot["row_lo"], shot["row_hi"]
+    is_int = a.is_int
+    if hull:
+        R, C, V, lo_r, hi_r, extra = hull_rows(ctrl, shot)
+        n = a.num_cols + extra
+        H = sp.csr_matrix((V, (R, C)), shape=(len(lo_r), n))
+        A = sp.vstack([sp.hstack([A, sp.csr_matrix((a.num_rows, extra))]), H]).tocsr()
+        cost = np.concatenate([cost, np.zeros(extra)])
+        lb = np.concatenate([lb, np.full(extra, -np.inf)])
+        ub = np.concatenate([ub, np.full(extra, np.inf)])
+        rlo, rhi = np.concatenate([rlo, lo_r]), np.concatenate([rhi, hi_r])
+        is_int = np.concatenate([is_int, np.zeros(extra, bool)])
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = A.shape[1], A.shape[0]
+    lp.col_cost_, lp.col_lower_, lp.col_upper_ = cost, lb, ub
+    lp.row_lower_, lp.row_upper_ = rlo, rhi
+    lp.offset_ = a.offset
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.start_, lp.a_matrix_.index_ = A.indptr.astype(np.int32), A.indices.astype(np.int32)
+    lp.a_matrix_.value_ = A.data
+    if integer:
+        kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
+        lp.integrality_ = [kint if i else kcont for i in is_int]
+    return lp
+
+
+def solve(ctrl, shot, hull: bool, integer: bool):
+    """``(seconds, objective, simplex iterations)``."""
+    from mmps.mpc.realtime import REALTIME_HIGHS
+    from mmps.solvers.base import SolveOptions
+    from mmps.solvers.highs import new_highs
+
+    h = new_highs(SolveOptions(threads=1, time_limit=30.0))
+    if integer:
+        for key, value in REALTIME_HIGHS.items():
+            h.setOptionValue(key, value)
+    h.passModel(highs_model(ctrl, shot, hull, integer))
+    if integer and shot["start"] is not None:  # the binaries of the MIP start: the same incumbent for both
+        idx = ctrl.int_cols.astype(np.int32)
+        h.setSolution(int(idx.size), idx, np.asarray(shot["start"][1], float)[idx])
+    t0 = time.perf_counter()
+    h.run()
+    info = h.getInfo()
+    return time.perf_counter() - t0, float(info.objective_function_value), int(info.simplex_iteration_count)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
+    ap.add_argument("--controller", default="T-BMP")
+    ap.add_argument("--horizon", type=int, default=10)
+    ap.add_argument("--maneuver", type=int, default=2)
+    ap.add_argument("--steps", type=int, default=40)
+    args = ap.parse_args(argv)
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.mpc import SystemPlant
+
+    spec = str(Path(args.spec).resolve())
+    problem, system = _problem_and_system(spec)
+    ref = maneuver_reference(spec, args.maneuver)
+    ctrl, shots = capture(problem, problem.controllers[args.controller], args.horizon, ref, SystemPlant(system),
+                          args.steps)
+    print(f"# convex hull vs big-M: {args.controller}, Np = {args.horizon}, maneuver {args.maneuver}, "
+          f"{len(shots)} steps, HiGHS on 1 thread with REALTIME_HIGHS and the same MIP start\n")
+    print("| step | LP big-M | LP hull | MILP big-M ms | MILP hull ms | iters big-M | iters hull | "
+          "J big-M | J hull |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    rows = []
+    for k, shot in enumerate(shots):
+        lp_b, lp_h = solve(ctrl, shot, False, False)[1], solve(ctrl, shot, True, False)[1]
+        tb, jb, ib = solve(ctrl, shot, False, True)
+        th, jh, ih = solve(ctrl, shot, True, True)
+        rows.append((lp_b, lp_h, tb, th, ib, ih, jb, jh))
+        print(f"| {k} | {lp_b:.4f} | {lp_h:.4f} | {1e3 * tb:.1f} | {1e3 * th:.1f} | {ib} | {ih} | {jb:.6f} | "
+              f"{jh:.6f} |")
+    r = np.array(rows)
+    gap_b = np.mean(1 - r[:, 0] / np.maximum(r[:, 6], 1e-12))
+    gap_h = np.mean(1 - r[:, 1] / np.maximum(r[:, 6], 1e-12))
+    print(f"\nmean root gap of the LP relaxation: big-M {gap_b:.1%}, hull {gap_h:.1%}; MILP median "
+          f"{1e3 * np.median(r[:, 2]):.1f} ms (big-M) vs {1e3 * np.median(r[:, 3]):.1f} ms (hull), "
+          f"{np.median(r[:, 3]) / np.median(r[:, 2]):.2f}x; simplex iterations {r[:, 4].sum():.0f} vs "
+          f"{r[:, 5].sum():.0f}; largest optimum difference {np.max(np.abs(r[:, 6] - r[:, 7])):.2e}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
