@@ -26,8 +26,10 @@ Paths (``--paths``; default all but ``a-lp``):
 - ``cvxpy``    cvxpy with hand-written big-M, x0/reference as parameters, HiGHS (``cvxpy-rebuild``: rebuilt);
 - ``NL-1``, ``NL-5``  the nonlinear-model controllers (CasADi + IPOPT).
 
-Columns: median / p95 step time (ms), ratio of the median to path ``a``'s, modelling share
-(everything but the solvers' own time, over the solvers' time), median B&B nodes, mean gap, steps
+Columns: median / p95 step time (ms), ratio of the median to path ``a``'s, modelling share over
+the solvers' own time (mmps's paths: writing ``x(0)`` and the reference and handing model and
+start to the solver; other paths: everything but the solvers' time), mmps's preparation share
+(tightening, incumbent search, bookkeeping: the rest of the step), median B&B nodes, mean gap, steps
 with the LP incumbent and its median time from the step's start, mean M against the declared-box M,
 binaries fixed per step, constraint sides dropped per step (implied by the box), mean / max
 tracking error (%), fallbacks and statuses, and the machine-speed probe taken just before the row
@@ -165,6 +167,7 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
            "median_ms": 1e3 * float(np.median(t)), "p95_ms": 1e3 * float(np.percentile(t, 95)),
            "max_ms": 1e3 * float(t.max()), "solver_ms": 1e3 * float(np.median(solver)),
            "model_share": float((t.sum() - solver.sum()) / max(solver.sum(), 1e-12)),
+           "prep_share": float("nan"),
            "nodes": float(np.median([i.get("nodes", 0) for i in info])),
            "gap": float(np.nanmean([r.result.gap if np.isfinite(r.result.gap) else np.nan for r in recs]))
            if not nl else float("nan"),
@@ -172,6 +175,10 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
            "error_mean": res.metrics["error_mean"], "error_max": res.metrics["error_max"],
            "fallbacks": res.metrics["fallbacks"], "statuses": res.metrics["statuses"],
            "step_ms": (1e3 * t).round(2).tolist()}
+    if info and "prep_time" in info[0]:  # mmps's paths: the model layer apart from the preparation
+        model = float(sum(i["model_time"] for i in info))
+        row["model_share"] = model / max(solver.sum(), 1e-12)
+        row["prep_share"] = float((t.sum() - solver.sum() - model) / max(solver.sum(), 1e-12))
     inc = [i for i in info if i.get("incumbent", "none") in ("shifted modes", "rollout modes")]
     row["lp_incumbent"] = f"{len(inc)}/{len(info)}" if "incumbent" in (info[0] if info else {}) else ""
     row["t_first_ms"] = 1e3 * float(np.median([i["t_first"] for i in inc])) if inc else float("nan")
@@ -212,20 +219,22 @@ def fmt(v, spec=".1f") -> str:
 
 
 def table(rows: list[dict]) -> str:
-    head = ("| controller | Np | path | median ms | p95 ms | x (a) | model/solver | nodes | gap | LP inc. | t_inc ms "
-            "| M/M0 | fixed/bin | sides off | err mean % | err max % | fallbacks | statuses | probe ms |")
+    head = ("| controller | Np | path | median ms | p95 ms | x (a) | model/solver | prep/solver | nodes | gap "
+            "| LP inc. | t_inc ms | M/M0 | fixed/bin | sides off | err mean % | err max % | fallbacks | statuses "
+            "| probe ms |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     ref = {(r["controller"], r["Np"]): r["median_ms"] for r in rows if r.get("path") == "a" and "error" not in r}
     for r in rows:
         if "error" in r:
-            out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 15)
+            out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 16)
             continue
         a = ref.get((r["controller"], r["Np"]))
         ratio = r["median_ms"] / a if a else float("nan")
         st = ", ".join(f"{k}: {v}" for k, v in r["statuses"].items())
         fixed = f"{fmt(r['fixed'], '.0f')}/{r['binaries']}" if r.get("binaries") else "-"
         out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {fmt(r['median_ms'])} | {fmt(r['p95_ms'])} | "
-                   f"{fmt(ratio, '.2f')} | {fmt(r['model_share'], '.1%')} | {fmt(r['nodes'], '.0f')} | "
+                   f"{fmt(ratio, '.2f')} | {fmt(r['model_share'], '.1%')} | {fmt(r.get('prep_share'), '.1%')} | "
+                   f"{fmt(r['nodes'], '.0f')} | "
                    f"{fmt(r['gap'], '.2%')} | {r['lp_incumbent'] or '-'} | {fmt(r['t_first_ms'], '.2f')} | "
                    f"{fmt(r['m_ratio'], '.2f')} | {fixed} | {fmt(r.get('relaxed'), '.0f')} | "
                    f"{fmt(r['error_mean'], '.2f')} | {fmt(r['error_max'], '.2f')} | {r['fallbacks']} | {st} | "

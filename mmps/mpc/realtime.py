@@ -22,7 +22,9 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
 ``encoding="log"`` builds the model with the logarithmic mode encoding
 (:mod:`mmps.encode.logenc`). Back ends: ``highs`` (a fresh ``Highs`` per step, DESIGN section 5),
 ``gurobi`` (persistent model, if importable and licensed), ``scip`` (rebuilt per step).
-``info`` of each step has ``milp_time``, ``lp_time``, ``model_time``, ``nodes``, ``incumbent``
+``info`` of each step has ``milp_time``, ``lp_time``, ``model_time`` (the model layer: writing
+``x(0)`` and the reference, and handing the model and the start to the solver), ``prep_time``
+(tightening, incumbent search, bookkeeping), ``nodes``, ``incumbent``
 (where the start came from), ``first_incumbent`` and ``improved_incumbent`` (objectives before and
 after the local search), ``mode_switches``, ``t_first`` (seconds from the step's start to the
 improved incumbent) and the tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``,
@@ -128,6 +130,7 @@ class RealtimeController(HybridController):
         upd = self.mpc.set_initial_state(x0)
         upd.extend(self.mpc.set_reference(ref_window))
         self.arrays.apply(upd)
+        update_time = time.perf_counter() - t0
         info: dict[str, Any] = {"solver": self.solver, "updates": len(upd)}
         if self.tightener is not None:
             info.update(self.tightener.update(x0))
@@ -158,13 +161,16 @@ class RealtimeController(HybridController):
         limit = self.options.time_limit
         if self.budget is not None:  # HiGHS overshoots its limit (setup, root LP): keep a margin
             limit = max((1.0 - self.budget_margin) * (self.budget - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
+        t_milp = time.perf_counter()
         sol = self._solve_milp(limit, start)
+        handover = time.perf_counter() - t_milp - sol.time  # new solver object, options, model, start
         if not sol.has_solution and start_vec is not None:  # budget ran out before the solver kept the start
             sol = Solution("time_limit_feasible", x=start_vec, objective=self.arrays.objective(start_vec),
                            gap=float("inf"), time=sol.time, nodes=sol.nodes, solver=sol.solver, message=sol.message)
         elapsed = time.perf_counter() - t0
+        model_time = update_time + handover
         info.update(milp_time=sol.time, lp_time=lp_time, nodes=sol.nodes, solver_time=sol.time + lp_time,
-                    model_time=elapsed - sol.time - lp_time)
+                    model_time=model_time, prep_time=elapsed - sol.time - lp_time - model_time)
         if not sol.has_solution:
             return StepResult(np.empty((0, 0)), np.empty((0, 0)), sol.status, gap=sol.gap,
                               solve_time=sol.time + lp_time, message=sol.message, info=info)
