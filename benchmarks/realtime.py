@@ -261,7 +261,9 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--check-rt", action="store_true",
                     help="re-solve every step of path rt to optimality (untimed) and report its suboptimality")
-    ap.add_argument("--json", help="write the rows (with per-step times) to this file")
+    ap.add_argument("--json", help="write the rows (with per-step times) to this file, after every row")
+    ap.add_argument("--resume", action="store_true",
+                    help="with --json: keep the rows already in that file and run only the missing ones")
     args = ap.parse_args(argv)
     problem, ref, plant_factory, system, names = case(args)
     args.reference = ref
@@ -270,14 +272,23 @@ def main(argv=None) -> int:
         paths = [p for p in paths if not p.startswith("NL")]
         print("(no NL controllers in this problem: NL-1 / NL-5 skipped)", file=sys.stderr)
     rows = []
+    done = {}
+    if args.resume and args.json and Path(args.json).exists():  # rows of an interrupted run of the same job
+        done = {(r["path"], r["controller"], r["Np"]): r for r in json.loads(Path(args.json).read_text())}
     horizons = [int(h) for h in args.horizons.split(",")]
     for Np in horizons:
         for name in names:
             for path in paths:
                 if path.startswith("NL") and name != names[0]:
                     continue  # NL controllers do not depend on the hybrid controller
-                row = run(path, problem, ref, plant_factory, system, name, Np, args)
+                row = done.get((path, name, Np))
+                if row is None:
+                    row = run(path, problem, ref, plant_factory, system, name, Np, args)
                 rows.append(row)
+                if args.json:  # as it goes, atomically: an interrupted run keeps its rows (--resume)
+                    tmp = Path(args.json).with_suffix(".part")
+                    tmp.write_text(json.dumps(rows, indent=1, default=float))
+                    tmp.replace(args.json)
                 print(f"{row['controller']:>6} Np={Np:<3} {path:>8}: "
                       + (row["error"] if "error" in row else
                          f"median {row['median_ms']:8.1f} ms  p95 {row['p95_ms']:8.1f} ms  "
@@ -301,8 +312,6 @@ def main(argv=None) -> int:
         for r in checked:
             print(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['rt_checked']} | {r['rt_exact']} | "
                   f"{fmt(r['rt_subopt_mean'], '.2%')} | {fmt(r['rt_subopt_max'], '.2%')} |")
-    if args.json:
-        Path(args.json).write_text(json.dumps(rows, indent=1, default=float))
     return 0
 
 

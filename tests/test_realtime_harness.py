@@ -55,3 +55,20 @@ def test_hull_benchmark_gives_the_big_m_optimum_with_a_tighter_relaxation(capsys
         lp_b, lp_h, j_b, j_h = float(r[1]), float(r[2]), float(r[7]), float(r[8])
         assert lp_h >= lp_b - 1e-7 and j_h == pytest.approx(j_b, rel=1e-5, abs=1e-6)
         assert lp_h <= j_h + 1e-6
+
+
+def test_harness_writes_rows_as_it_goes_and_resumes(capsys, tmp_path):
+    mod = _load()
+    out_json = tmp_path / "rows.json"
+    common = ["--synthetic", "--modes", "2,1", "--constraint-modes", "2,1", "--horizons", "2", "--steps", "2",
+              "--json", str(out_json)]
+    assert mod.main(common + ["--paths", "a"]) == 0
+    import json
+
+    first = json.loads(out_json.read_text())
+    assert [r["path"] for r in first] == ["a"]
+    assert mod.main(common + ["--paths", "a,rt", "--resume"]) == 0
+    rows = json.loads(out_json.read_text())
+    assert [r["path"] for r in rows] == ["a", "rt"]
+    assert rows[0]["step_ms"] == first[0]["step_ms"]  # kept, not re-run
+    capsys.readouterr()
