@@ -89,3 +89,23 @@ def test_miqcp_controllers_are_refused_with_the_fix():
     p.controllers["SYN-EL"] = ControllerSpec("SYN-EL", "SYN", ("ell",), "miqcp", "scip")
     with pytest.raises(MmpsError, match="MILP targets only"):
         RealtimeController(p, p.controllers["SYN-EL"], 2)
+
+
+def test_reported_objective_is_the_value_of_the_applied_vector():
+    """HiGHS 1.16 reports 0.0598947 for this step's MILP (the vehicle's R-BMP, maneuver 1, step 7,
+    Np = 5, with the MIP start) while its vector is worth 0.0598723, the base controller's optimum:
+    the objective is recomputed from the vector (mmps.solvers.highs.with_true_objective)."""
+    from pathlib import Path
+
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+
+    spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
+    problem, _ = _problem_and_system(spec)
+    ref = maneuver_reference(spec, 1)
+    ctrl = problem.controllers["R-BMP"]
+    fast = RealtimeController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
+    base = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
+    a, b = fast.step(7, ref.states[7], ref.window(7, 5)), base.step(7, ref.states[7], ref.window(7, 5))
+    assert a.status == b.status == "optimal"
+    assert a.objective == pytest.approx(fast.arrays.objective(fast.last_vector), abs=1e-12)
+    assert a.objective == pytest.approx(b.objective, rel=1e-7)

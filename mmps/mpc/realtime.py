@@ -411,7 +411,7 @@ class RealtimeController(HybridController):
             from mmps.solvers.scip_arrays import solve_arrays
 
             return solve_arrays(self.arrays, opts, start)
-        from mmps.solvers.highs import new_highs, set_start, solve_loaded
+        from mmps.solvers.highs import new_highs, set_start, solve_loaded, with_true_objective
 
         h = new_highs(opts)
         for key, value in self.highs_options.items():
@@ -419,7 +419,7 @@ class RealtimeController(HybridController):
         h.passModel(self.arrays.highs_lp())
         if start is not None:
             set_start(h, *start)
-        return solve_loaded(h, True)
+        return with_true_objective(solve_loaded(h, True), self.arrays.objective)
 
 
 def _mode_col(enc, i: int) -> int:

@@ -175,7 +175,20 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
     pass_model(h, model)
     if start is not None:
         set_start(h, *start)
-    return solve_loaded(h, model.num_integers > 0)
+    return with_true_objective(solve_loaded(h, model.num_integers > 0), model.objective)
+
+
+def with_true_objective(sol: Solution, objective) -> Solution:
+    """``sol`` with its objective recomputed from its vector (``objective(x) = c'x + offset``).
+
+    HiGHS 1.16 can report the objective of a presolved model's point that its postsolved vector does
+    not have: the vehicle's R-BMP MILP with a MIP start, "MIP start solution is feasible: objective
+    value is 0.0598723 ... in the reduced space: 0.0598947", and 0.0598947 reported for a vector worth
+    0.0598723 (cf. HiGHS#2439: objectives of the original and the transformed space compared). The
+    vector is what gets applied, so its own value is what we report."""
+    if sol.x is not None:
+        sol.objective = float(objective(sol.x))
+    return sol
 
 
 def integrality_violation(model: LinearModel, x) -> float:
