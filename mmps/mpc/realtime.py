@@ -12,7 +12,7 @@ Per step, on top of :class:`~mmps.mpc.hybrid.HybridController` (same model, same
    previous plan's modes, else the modes of a rollout of the MMPS model from ``x(0)`` with the
    shifted inputs; the LP's solution is a feasible MILP point;
 4. a mode-switching local search on it (:meth:`RealtimeController.improve`), each move an LP with
-   the modes fixed (by default in budget mode only); the result goes in as a full MIP start;
+   the modes fixed; the result goes in as a full MIP start;
 5. ``cutoff_boxes``: the boxes tightened again with the incumbent's objective ``J``: a plan at
    least as good has ``|x_s(k) - x_ref,s(k)| <= J / Theta_s`` (every objective term is
    nonnegative), so the optimum is kept and the M values shrink;
@@ -62,10 +62,11 @@ REALTIME_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, 
 class RealtimeController(HybridController):
     """See the module docstring. ``highs_options`` are passed to ``Highs.setOptionValue`` verbatim
     (default: :data:`REALTIME_HIGHS` with the LP incumbent, HiGHS's own defaults without);
-    ``local_search`` bounds the rounds of :meth:`improve` (default: 5 with a budget, where the
-    incumbent is what gets applied, and 0 without, where the solver proves the optimum anyway and
-    the search did not make that faster: T-BMP, Np = 10, the 40 states of maneuver 2, step median
-    51 -> 36 ms, MILP time unchanged; ``candidates`` moves per round, the first
+    ``local_search`` bounds the rounds of :meth:`improve` (default 5; 0 is faster where the shifted
+    plan's modes are already optimal, T-BMP, Np = 10, the 40 states of maneuver 2: step median 41 ->
+    31 ms, but on the solver probe's hard case, 4+4 modes, it leaves HiGHS at its 5 s limit on every
+    step with 76 % tracking error against 9 of 10 steps proven and 4.4 % with the search;
+    ``candidates`` moves per round (8: as good as 16 on the hard case, 3 ms less per step on T-BMP), the first
     ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.2, measured
     against 0.5 and 0.05 with ``--check-rt``, T-BMP Np = 10: 39 of 40 steps within 0.01 % of the
     optimum, mean 0.07 %, against 39 / 0.12 % and 34 / 0.84 %); the MILP gets
@@ -74,8 +75,8 @@ class RealtimeController(HybridController):
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
                  mip_gap: float | None = None, solver: str | None = None, tighten: str = "interval",
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
-                 threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int | None = None,
-                 budget_margin: float = 0.3, candidates: int = 16,
+                 threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
+                 budget_margin: float = 0.3, candidates: int = 8,
                  search_share: float = 0.2, enumerate_steps: int = 1, cutoff_boxes: bool = True):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
@@ -99,7 +100,7 @@ class RealtimeController(HybridController):
                          start=start, threads=threads, encoding=encoding)
         self.solver = solver
         self.budget = budget
-        self.local_search = int((5 if budget is not None else 0) if local_search is None else local_search)
+        self.local_search = int(local_search)
         self.candidates = int(candidates)
         self.budget_margin = float(budget_margin)
         self.search_share = float(search_share)  # of the budget, at most, for the local search
