@@ -253,7 +253,7 @@ def main(argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=10.0, help="per step and solver (s) for every path")
     ap.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap (default: each solver's)")
     ap.add_argument("--budget", type=float, default=0.05, help="per-step budget of path rt (s)")
-    ap.add_argument("--search-share", type=float, default=0.2,
+    ap.add_argument("--search-share", type=float, default=0.5,
                     help="path rt: share of the budget for the mode local search (the MILP gets the rest)")
     ap.add_argument("--synthetic", action="store_true", help="a random MMPS model instead of the vehicle")
     ap.add_argument("--modes", default="2,2", help="synthetic: (P+, P-) per state")

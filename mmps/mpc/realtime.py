@@ -67,9 +67,10 @@ class RealtimeController(HybridController):
     31 ms, but on the solver probe's hard case, 4+4 modes, it leaves HiGHS at its 5 s limit on every
     step with 76 % tracking error against 9 of 10 steps proven and 4.4 % with the search;
     ``candidates`` moves per round (8: as good as 16 on the hard case, 3 ms less per step on T-BMP), the first
-    ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.2, measured
-    against 0.5 and 0.05 with ``--check-rt``, T-BMP Np = 10: 39 of 40 steps within 0.01 % of the
-    optimum, mean 0.07 %, against 39 / 0.12 % and 34 / 0.84 %); the MILP gets
+    ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.5, measured
+    against 0.2 and 0.05 with ``--check-rt``: T-BMP Np = 10, 39 of 40 steps within 0.01 % of the
+    optimum at 0.5 and 0.2, 34 at 0.05; the hard synthetic case (4+4 modes) 10.0 % tracking error at
+    0.5 against 18.2 % at 0.2, so 0.5 although 0.2 ends the vehicle's steps 6 ms sooner); the MILP gets
     ``(1 - budget_margin)`` of what is left of the budget."""
 
     def __init__(self, problem, spec, horizon: int, *, budget: float | None = None, time_limit: float | None = None,
@@ -77,7 +78,7 @@ class RealtimeController(HybridController):
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
                  threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
                  budget_margin: float = 0.3, candidates: int = 8,
-                 search_share: float = 0.2, enumerate_steps: int = 1, cutoff_boxes: bool = True):
+                 search_share: float = 0.5, enumerate_steps: int = 1, cutoff_boxes: bool = True):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
