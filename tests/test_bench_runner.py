@@ -89,3 +89,28 @@ def test_unreachable_peak_acceleration_is_a_clear_error():
 
     with pytest.raises(MmpsError, match="no steering scale reaches a peak acceleration of 30"):
         scaled_reference(SPEC, 1, 30.0)
+
+
+def test_realtime_runs_keep_plain_keys_and_take_the_fast_path(monkeypatch):
+    """``realtime`` is left out of a plain run's identity (stored keys stay) and enters a realtime
+    run's; a realtime run steps a RealtimeController (the same MILP, every step optimal)."""
+    from mmps.bench.store import run_key
+    from mmps.mpc.realtime import RealtimeController
+
+    plain = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0)
+    fast = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0, realtime=True)
+    assert "realtime" not in plain.to_dict() and fast.to_dict()["realtime"] is True
+    assert RunConfig.from_dict(plain.to_dict()) == plain and RunConfig.from_dict(fast.to_dict()) == fast
+    assert run_key(plain, "v", "h") != run_key(fast, "v", "h")
+    assert "realtime" in fast.label()
+    calls = []
+    solve = RealtimeController.solve
+    monkeypatch.setattr(RealtimeController, "solve", lambda self, *a: calls.append(1) or solve(self, *a))
+    a = run_one(plain)
+    assert not calls
+    b = run_one(fast)
+    assert len(calls) == 6
+    assert a["metrics"]["statuses"] == b["metrics"]["statuses"] == {"optimal": 6}
+    # NL controllers ignore the flag
+    nl = run_one(RunConfig("ideal", SPEC, "NL-1", 2, 5, steps=2, time_limit=5.0, realtime=True))
+    assert nl["metrics"]["target"] == "nlp"

@@ -167,7 +167,9 @@ def run_one(config: dict[str, Any] | RunConfig) -> dict[str, Any]:
     duration = MANEUVER_STEPS * dt
     steps = cfg.steps if cfg.steps is not None else MANEUVER_STEPS
     t0 = time.perf_counter()
-    controller = make_controller(problem, cfg.controller, cfg.horizon, time_limit=cfg.time_limit, system=system)
+    fast = cfg.realtime and problem.controllers[cfg.controller].target == "milp"
+    controller = make_controller(problem, cfg.controller, cfg.horizon, time_limit=cfg.time_limit, system=system,
+                                 realtime=fast)
     build_time = time.perf_counter() - t0
     plant = SystemPlant(system, _schedule(cfg, duration))
     result = closed_loop(problem, controller, plant, ref, steps, x0=ref.states[0])

@@ -10,6 +10,7 @@ controllers, maneuvers, horizons ``Np``, the plant's road friction ``mu`` (``nul
 from __future__ import annotations
 
 import json
+from collections.abc import Collection
 from dataclasses import asdict, dataclass, field, replace
 from difflib import get_close_matches
 from itertools import product
@@ -39,7 +40,10 @@ class RunConfig:
     ``mu``: the plant's road friction (``None``: the spec's nominal ``mu0``); ``disturbance``:
     ``(f0, f1, mu)``, the plant's friction is ``mu`` for ``f0*T <= t < f1*T``; ``peak_acceleration``:
     scale the maneuver's steering so the reference's peak ``sqrt(ax^2 + ay^2)`` is this (m/s^2);
-    ``steps``: closed-loop steps (``None``: the whole maneuver); ``time_limit``: solver seconds per step.
+    ``steps``: closed-loop steps (``None``: the whole maneuver); ``time_limit``: solver seconds per step;
+    ``realtime``: MILP controllers take mmps's fast exact path (:class:`~mmps.mpc.realtime.RealtimeController`,
+    same optimum) instead of the paper's plain MILP solve; left out of the run's identity when off, so
+    stores of plain runs keep their keys.
     """
 
     scenario: str
@@ -52,11 +56,14 @@ class RunConfig:
     peak_acceleration: float | None = None
     steps: int | None = None
     time_limit: float | None = None
+    realtime: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         if d["disturbance"] is not None:
             d["disturbance"] = list(d["disturbance"])
+        if not d["realtime"]:
+            del d["realtime"]
         return d
 
     @classmethod
@@ -80,6 +87,8 @@ class RunConfig:
             parts.append(f"a={self.peak_acceleration:g}")
         if self.time_limit is not None:
             parts.append(f"limit={self.time_limit:g}s")
+        if self.realtime:
+            parts.append("realtime")
         return " ".join(parts)
 
 
@@ -259,11 +268,12 @@ def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
 
 
 def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | None = None,
-           available: list[str] | None = None) -> list[RunConfig]:
+           available: list[str] | None = None, realtime: Collection[str] = ()) -> list[RunConfig]:
     """The scenario's runs: the product controllers x maneuvers x horizons x mu x peak accelerations.
 
     ``controllers`` overrides the scenario's list; ``available`` (the spec's controller names, in
-    order) resolves ``all`` and rejects unknown names with a close-match hint.
+    order) resolves ``all`` and rejects unknown names with a close-match hint; the controllers named
+    in ``realtime`` (MILP ones) run on the fast path (:attr:`RunConfig.realtime`).
     """
     names = list(controllers) if controllers else list(scenario.controllers)
     if names == ["all"]:
@@ -279,7 +289,7 @@ def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | Non
     return [
         RunConfig(scenario=scenario.name, spec=str(spec), controller=c, maneuver=m, horizon=h, mu=mu,
                   disturbance=scenario.disturbance, peak_acceleration=a, steps=scenario.steps,
-                  time_limit=scenario.limit_for(c))
+                  time_limit=scenario.limit_for(c), realtime=c in realtime)
         for c, m, h, mu, a in product(names, scenario.maneuvers, scenario.horizons, scenario.mu,
                                       scenario.peak_acceleration)
     ]
