@@ -15,8 +15,9 @@ Paths (``--paths``; default all but ``a-lp``):
   implied constraint sides dropped (no incumbent, HiGHS defaults);
 - ``a``        + implied constraint sides dropped, the fixed-mode LP incumbent as a full MIP start, the
   cutoff boxes and the HiGHS settings of ``REALTIME_HIGHS``: mmps's own path;
-- ``a-nosides``, ``a-nocut``, ``a-nosearch``, ``a-highs``  ``a`` without the implied-side relaxation,
-  without the cutoff boxes, without the mode local search, with HiGHS's default settings (one lever each);
+- ``a-nosides``, ``a-nocut``, ``a-nosearch``, ``a-fullsearch``, ``a-highs``  ``a`` without the implied-side
+  relaxation, without the cutoff boxes, without the mode local search, with the full search at every
+  step (never light), with HiGHS's default settings (one lever each);
 - ``a-lp``     ``a`` with LP-exact (instead of interval) reachable boxes;
 - ``a-log``    ``a`` with the logarithmic mode encoding;
 - ``a-scip``, ``a-gurobi``  ``a`` on SCIP (rebuilt per step) or Gurobi (persistent; if licensed);
@@ -52,7 +53,7 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-nosearch", "a-highs", "a-lp", "a-log", "a-scip",
+PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-nosearch", "a-fullsearch", "a-highs", "a-lp", "a-log", "a-scip",
          "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
 DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
@@ -80,6 +81,8 @@ def make(path: str, problem, name: str, Np: int, args, system=None):
         return ctrl
     if path == "a-nocut":
         return RealtimeController(problem, spec, Np, cutoff_boxes=False, **common)
+    if path == "a-fullsearch":
+        return RealtimeController(problem, spec, Np, quiet_steps=10**9, **common)
     if path == "a-nosearch":
         return RealtimeController(problem, spec, Np, local_search=0, **common)
     if path == "a-highs":

@@ -109,3 +109,22 @@ def test_reported_objective_is_the_value_of_the_applied_vector():
     assert a.status == b.status == "optimal"
     assert a.objective == pytest.approx(fast.arrays.objective(fast.last_vector), abs=1e-12)
     assert a.objective == pytest.approx(b.objective, rel=1e-7)
+
+
+def test_search_turns_light_after_quiet_steps_and_full_after_a_gain():
+    """Without a budget the search is light after ``quiet_steps`` steps whose first incumbent nothing
+    improved, and full again after a step where the search or the solver improved it."""
+    p = _problem(2)
+    c = RealtimeController(p, p.controllers["SYN"], 4, time_limit=30.0, quiet_steps=2)
+    plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
+    res = closed_loop(p, c, plant, p.mpc.reference, 25, x0=p.mpc.initial_state)
+    infos = [r.result.info for r in res.records]
+    quiet = 0
+    for info, r in zip(infos, res.records, strict=True):
+        assert info["search"] == ("light" if quiet >= 2 else "full")
+        gain = info["first_incumbent"] - info["improved_incumbent"] > 1e-6 * (1 + abs(info["first_incumbent"])) or \
+            info["improved_incumbent"] - r.result.objective > 1e-6 * (1 + abs(info["first_incumbent"]))
+        quiet = 0 if gain else quiet + 1
+    assert {"light", "full"} <= {i["search"] for i in infos}
+    budgeted = RealtimeController(p, p.controllers["SYN"], 4, budget=0.05, quiet_steps=0)
+    assert budgeted.step(0, p.mpc.initial_state, p.mpc.reference.window(0, 4)).info["search"] == "full"

@@ -66,7 +66,10 @@ class RealtimeController(HybridController):
     plan's modes are already optimal, T-BMP, Np = 10, the 40 states of maneuver 2: step median 41 ->
     31 ms, but on the solver probe's hard case, 4+4 modes, it leaves HiGHS at its 5 s limit on every
     step with 76 % tracking error against 9 of 10 steps proven and 4.4 % with the search;
-    ``candidates`` moves per round (8: as good as 16 on the hard case, 3 ms less per step on T-BMP), the first
+    ``candidates`` moves per round (8: as good as 16 on the hard case, 3 ms less per step on T-BMP);
+    without a budget, after ``quiet_steps`` steps in a row whose first incumbent neither the search
+    nor the solver improved, the search is light (stages 1 and 2 of :meth:`improve`) until one does
+    again; the first
     ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.5, measured
     against 0.2 and 0.05 with ``--check-rt``: T-BMP Np = 10, 39 of 40 steps within 0.01 % of the
     optimum at 0.5 and 0.2, 34 at 0.05; the hard synthetic case (4+4 modes) 10.0 % tracking error at
@@ -78,7 +81,8 @@ class RealtimeController(HybridController):
                  fix_modes: bool = True, incumbent: str = "lp", start: str = "binaries", encoding: str = "onehot",
                  threads: int | None = 1, highs_options: dict[str, Any] | None = None, local_search: int = 5,
                  budget_margin: float = 0.3, candidates: int = 8,
-                 search_share: float = 0.5, enumerate_steps: int = 1, cutoff_boxes: bool = True):
+                 search_share: float = 0.5, enumerate_steps: int = 1, cutoff_boxes: bool = True,
+                 quiet_steps: int = 3):
         from mmps.encode.arrays import ArrayModel
         from mmps.encode.tighten import MpcTightener
 
@@ -107,6 +111,8 @@ class RealtimeController(HybridController):
         self.search_share = float(search_share)  # of the budget, at most, for the local search
         self.enumerate_steps = int(enumerate_steps)
         self.cutoff_boxes = bool(cutoff_boxes)
+        self.quiet_steps = int(quiet_steps)
+        self._quiet = 0  # consecutive steps whose first incumbent nothing improved
         self.encoding = encoding
         self.incumbent = incumbent
         self.arrays = ArrayModel(self.mpc.model)
@@ -124,6 +130,10 @@ class RealtimeController(HybridController):
             from mmps.solvers.gurobi import GurobiPersistent
 
             self._gurobi = GurobiPersistent(self.arrays, threads=threads)
+
+    def reset(self) -> None:
+        super().reset()
+        self._quiet = 0
 
     # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm) -> StepResult:
@@ -143,7 +153,9 @@ class RealtimeController(HybridController):
             if start_vec is not None:
                 info["first_incumbent"] = self.arrays.objective(start_vec)
                 deadline = None if self.budget is None else t0 + self.search_share * self.budget
-                start_vec, t, info["mode_switches"] = self.improve(start_vec, deadline)
+                light = self.budget is None and self._quiet >= self.quiet_steps
+                info["search"] = "light" if light else "full"
+                start_vec, t, info["mode_switches"] = self.improve(start_vec, deadline, light)
                 lp_time += t
                 info["improved_incumbent"] = self.arrays.objective(start_vec)
                 if self.cutoff_boxes and self.tightener is not None and \
@@ -178,6 +190,10 @@ class RealtimeController(HybridController):
                               solve_time=sol.time + lp_time, message=sol.message, info=info)
         v = self.true_free_modes(np.asarray(sol.x, float))
         self.last_vector = v
+        if "improved_incumbent" in info:  # did the search, or the solver after it, improve the start?
+            first, found = info["first_incumbent"], info["improved_incumbent"]
+            tol = 1e-6 * (1.0 + abs(first))
+            self._quiet = 0 if first - found > tol or found - sol.objective > tol else self._quiet + 1
         modes = self.mpc.active_modes(v)
         return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
                           gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
@@ -224,7 +240,8 @@ class RealtimeController(HybridController):
                 return x, spent, what
         return None, spent, "none"
 
-    def improve(self, v: np.ndarray, deadline: float | None = None) -> tuple[np.ndarray, float, int]:
+    def improve(self, v: np.ndarray, deadline: float | None = None,
+                light: bool = False) -> tuple[np.ndarray, float, int]:
         """Mode-switching local search from the feasible point ``v`` (each move re-solves the LP with
         the modes fixed and is kept only if the objective drops):
 
@@ -236,8 +253,8 @@ class RealtimeController(HybridController):
            ``z(k)`` first (at most ``candidates`` per round), the first improvement kept;
         4. in budget mode, 2. for the later steps too, until the deadline.
 
-        At most ``local_search`` rounds, and none after ``deadline`` (a ``perf_counter`` time).
-        Returns ``(point, LP seconds, switches kept)``."""
+        At most ``local_search`` rounds, and none after ``deadline`` (a ``perf_counter`` time);
+        ``light``: 1. and 2. only. Returns ``(point, LP seconds, switches kept)``."""
         spent, kept = 0.0, 0
         best = self.arrays.objective(v)
 
@@ -259,8 +276,9 @@ class RealtimeController(HybridController):
                 break
             v, best, kept = x, self.arrays.objective(x), kept + flips
         steps = self.mpc.horizon if deadline is not None else self.enumerate_steps
-        stages = [("enumerate", k) for k in range(min(steps, self.enumerate_steps))] + [("moves", None)]
-        stages += [("enumerate", k) for k in range(self.enumerate_steps, steps)]
+        stages = [("enumerate", k) for k in range(min(steps, self.enumerate_steps))]
+        if not light:
+            stages += [("moves", None)] + [("enumerate", k) for k in range(self.enumerate_steps, steps)]
         for kind, k in stages:  # 2. the modes of the first step(s), 3. one or two switches, 4. later steps
             if late():
                 break
