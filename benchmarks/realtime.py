@@ -53,8 +53,8 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-nosearch", "a-fullsearch", "a-highs", "a-lp", "a-log", "a-scip",
-         "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
+PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-nosearch", "a-fullsearch", "a-highs", "a-lp", "a-log",
+         "a-scip", "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
 DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
 
