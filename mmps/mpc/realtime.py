@@ -68,7 +68,7 @@ class RealtimeController(HybridController):
     step with 76 % tracking error against 9 of 10 steps proven and 4.4 % with the search;
     ``candidates`` moves per round (8: as good as 16 on the hard case, 3 ms less per step on T-BMP);
     without a budget, after ``quiet_steps`` steps in a row whose first incumbent neither the search
-    nor the solver improved, the search is light (stages 1 and 2 of :meth:`improve`) until one does
+    nor the solver improved, the search is light (stage 1 of :meth:`improve`) until one does
     again; the first
     ``enumerate_steps`` steps enumerated, at most ``search_share`` of the budget: 0.5, measured
     against 0.2 and 0.05 with ``--check-rt``: T-BMP Np = 10, 39 of 40 steps within 0.01 % of the
@@ -254,7 +254,7 @@ class RealtimeController(HybridController):
         4. in budget mode, 2. for the later steps too, until the deadline.
 
         At most ``local_search`` rounds, and none after ``deadline`` (a ``perf_counter`` time);
-        ``light``: 1. and 2. only. Returns ``(point, LP seconds, switches kept)``."""
+        ``light``: 1. only. Returns ``(point, LP seconds, switches kept)``."""
         spent, kept = 0.0, 0
         best = self.arrays.objective(v)
 
@@ -276,7 +276,7 @@ class RealtimeController(HybridController):
                 break
             v, best, kept = x, self.arrays.objective(x), kept + flips
         steps = self.mpc.horizon if deadline is not None else self.enumerate_steps
-        stages = [("enumerate", k) for k in range(min(steps, self.enumerate_steps))]
+        stages = [] if light else [("enumerate", k) for k in range(min(steps, self.enumerate_steps))]
         if not light:
             stages += [("moves", None)] + [("enumerate", k) for k in range(self.enumerate_steps, steps)]
         for kind, k in stages:  # 2. the modes of the first step(s), 3. one or two switches, 4. later steps
