@@ -299,23 +299,30 @@ class RealtimeController(HybridController):
                     break
         return v, spent, kept
 
+    def step_maxes(self, k: int, z: np.ndarray | None = None, choosing: bool = True):
+        """``(max encoding, its point or None)`` for every max of step ``k`` (the plus and minus sides
+        of dynamics and MMPS constraints); ``z`` is ``z(k) = (x(k), u(k))``; with ``choosing`` the
+        sides freed by the tightening (their binaries select nothing) are left out."""
+        free = self.free_sides(k) if choosing else set()
+        for enc in self.mpc.encodings[k].values():
+            if not hasattr(enc, "plus"):
+                continue
+            zs = None if z is None else z[np.asarray(enc.z_index)][None]
+            for side in (enc.plus, enc.minus):
+                if id(side) not in free:
+                    yield side, zs
+
     def step_choices(self, v: np.ndarray, k: int, limit: int = 64):
         """Binaries of ``v`` with the modes of step ``k`` replaced by every other combination (modes
         fixed off by the tightening skipped), at most ``limit``; the other steps keep ``v``'s modes."""
         import itertools
 
         sides, options = [], []
-        free = self.free_sides(k)
-        for enc in self.mpc.encodings[k].values():
-            if not hasattr(enc, "plus"):
-                continue
-            for side in (enc.plus, enc.minus):
-                if id(side) in free:
-                    continue
-                allowed = [j for j in range(side.modes.count) if self.arrays.ub[_mode_col(side, j)] > 0.5]
-                if len(allowed) > 1:
-                    sides.append(side)
-                    options.append(allowed)
+        for side, _ in self.step_maxes(k):
+            allowed = [j for j in range(side.modes.count) if self.arrays.ub[_mode_col(side, j)] > 0.5]
+            if len(allowed) > 1:
+                sides.append(side)
+                options.append(allowed)
         current = tuple(side.active(v) for side in sides)
         base = np.array(v, float)
         for n, combo in enumerate(itertools.product(*options)):
@@ -334,20 +341,14 @@ class RealtimeController(HybridController):
         mpc = self.mpc
         by_step: list[list] = [[] for _ in range(mpc.horizon)]
         for k in range(mpc.horizon):
-            z = np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])
-            free = self.free_sides(k)
-            for enc in mpc.encodings[k].values():
-                if not hasattr(enc, "plus"):
+            for side, zs in self.step_maxes(k, np.concatenate([v[mpc.x_cols[k]], v[mpc.u_cols[k]]])):
+                if side.modes.count < 2:
                     continue
-                zs = z[np.asarray(enc.z_index)][None]
-                for side in (enc.plus, enc.minus):
-                    if side.modes.count < 2 or id(side) in free:
-                        continue
-                    vals = side.modes.values(zs)[0]
-                    cur = side.active(v)
-                    for j in range(side.modes.count):
-                        if j != cur and self.arrays.ub[_mode_col(side, j)] > 0.5:
-                            by_step[k].append((float(vals[cur] - vals[j]), side, j))
+                vals = side.modes.values(zs)[0]
+                cur = side.active(v)
+                for j in range(side.modes.count):
+                    if j != cur and self.arrays.ub[_mode_col(side, j)] > 0.5:
+                        by_step[k].append((float(vals[cur] - vals[j]), side, j))
         moves = []
         for cands in by_step:
             for a, (g1, s1, j1) in enumerate(cands):
@@ -367,22 +368,14 @@ class RealtimeController(HybridController):
         w = np.array(v, float)
         flips = 0
         for k in range(mpc.horizon):
-            z = np.concatenate([w[mpc.x_cols[k]], w[mpc.u_cols[k]]])
-            free = self.free_sides(k)
-            for enc in mpc.encodings[k].values():
-                if not hasattr(enc, "plus"):
-                    continue
-                zs = z[np.asarray(enc.z_index)][None]
-                for side in (enc.plus, enc.minus):
-                    if id(side) in free:
-                        continue
-                    vals = side.modes.values(zs)[0]
-                    cur = side.active(w)
-                    ties = np.flatnonzero(vals >= vals.max() - tol * (1 + abs(vals.max())))
-                    others = [int(i) for i in ties if i != cur and self.arrays.ub[_mode_col(side, i)] > 0.5]
-                    if others:
-                        set_mode(side, w, others[0])
-                        flips += 1
+            for side, zs in self.step_maxes(k, np.concatenate([w[mpc.x_cols[k]], w[mpc.u_cols[k]]])):
+                vals = side.modes.values(zs)[0]
+                cur = side.active(w)
+                ties = np.flatnonzero(vals >= vals.max() - tol * (1 + abs(vals.max())))
+                others = [int(i) for i in ties if i != cur and self.arrays.ub[_mode_col(side, i)] > 0.5]
+                if others:
+                    set_mode(side, w, others[0])
+                    flips += 1
         return np.round(w[self.int_cols]), flips
 
     def solve_fixed_lp(self, binaries) -> tuple[np.ndarray | None, float]:
@@ -412,12 +405,8 @@ class RealtimeController(HybridController):
         x = np.asarray(x0, float)
         for k in range(mpc.horizon):
             z = np.concatenate([x, U[k]])
-            for enc in mpc.encodings[k].values():
-                if not hasattr(enc, "plus"):
-                    continue
-                zs = z[np.asarray(enc.z_index)][None]
-                for side in (enc.plus, enc.minus):
-                    set_mode(side, v, int(side.modes.active(zs)[0]))
+            for side, zs in self.step_maxes(k, z, choosing=False):
+                set_mode(side, v, int(side.modes.active(zs)[0]))
             x = np.clip([float(f.evaluate(z[idx][None])[0]) for f, idx in zip(self.functions, self.f_index,
                                                                                 strict=True)], lo[:nx], hi[:nx])
         return v[self.int_cols]
