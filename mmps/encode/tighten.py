@@ -41,28 +41,10 @@ import numpy as np
 
 from mmps.errors import EncodeError
 from mmps.expr import Kripfganz, ModeSet
+from mmps.expr.affine import box_range
 
 #: a mode is fixed off only when another one beats it by more than this over the whole box
 DOMINANCE_TOL = 1e-9
-
-
-def box_range(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Exact ranges of the affine rows ``A z + b`` over the box(es) ``[lo, hi]``.
-
-    ``A`` has shape ``(..., n)``; ``lo``/``hi`` shape ``(n,)`` or ``(K, n)`` (then the result gets a
-    leading axis ``K``)."""
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    if lo.ndim == 2:
-        Ax = A[None]
-        lo_ = lo.reshape((lo.shape[0],) + (1,) * (A.ndim - 1) + (lo.shape[1],))
-        hi_ = hi.reshape(lo_.shape)
-    else:
-        Ax, lo_, hi_ = A, lo, hi
-    pos = np.maximum(Ax, 0.0)
-    neg = np.minimum(Ax, 0.0)
-    lb = b + (pos * lo_ + neg * hi_).sum(axis=-1)
-    ub = b + (pos * hi_ + neg * lo_).sum(axis=-1)
-    return lb, ub
 
 
 def pairwise(modes: ModeSet) -> tuple[np.ndarray, np.ndarray]:
@@ -87,18 +69,23 @@ def dominated_modes(modes: ModeSet, lo, hi, tol: float = DOMINANCE_TOL) -> np.nd
     return out
 
 
-def function_range(f: Kripfganz, lo, hi, method: str = "interval") -> tuple[float, float]:
-    """A valid enclosure ``[lb, ub]`` of ``f`` over the box (exact with ``method="lp"``)."""
+def function_range(f: Kripfganz, lo, hi, method: str = "interval"):
+    """A valid enclosure ``[lb, ub]`` of ``f`` over the box (exact with ``method="lp"``): the
+    intersection of the independent bound ``[max_i lb(p_i) - max_j ub(m_j), max_i ub(p_i) -
+    max_j lb(m_j)]`` and the pairwise one (module docstring). ``lo``/``hi`` of shape ``(K, n)``
+    (interval method only) give arrays of the ``K`` boxes' enclosures."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     if method == "lp":
         return _lp_range(f, lo, hi)
     if method != "interval":
         raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
-    lb0, ub0 = f.bounds(lo, hi)
+    plb, pub = box_range(f.plus.A, f.plus.b, lo, hi)
+    mlb, mub = box_range(f.minus.A, f.minus.b, lo, hi)
     A = f.plus.A[:, None, :] - f.minus.A[None, :, :]
-    b = f.plus.b[:, None] - f.minus.b[None, :]
-    dlb, dub = box_range(A, b, lo, hi)
-    return max(lb0, float(dlb.min(axis=1).max())), min(ub0, float(dub.max(axis=0).min()))
+    dlb, dub = box_range(A, f.plus.b[:, None] - f.minus.b[None, :], lo, hi)  # (..., P, Q)
+    lb = np.maximum(plb.max(-1) - mub.max(-1), dlb.min(-1).max(-1))
+    ub = np.minimum(pub.max(-1) - mlb.max(-1), dub.max(-2).min(-1))
+    return (float(lb), float(ub)) if lo.ndim == 1 else (lb, ub)
 
 
 def _lp_range(f: Kripfganz, lo: np.ndarray, hi: np.ndarray) -> tuple[float, float]:
@@ -160,7 +147,6 @@ class Propagator:
         vp = np.isfinite(self.bp)
         vm = np.isfinite(self.bm)
         self.valid_p, self.valid_m = vp, vm
-        self.bp0, self.bm0 = np.where(vp, self.bp, 0.0), np.where(vm, self.bm, 0.0)
         self._stacked()
 
     def _stacked(self) -> None:
@@ -337,7 +323,7 @@ class _ConstraintSides:
         e0 = encs[0]
         self.encs = encs
         self.z_index = np.asarray(e0.z_index)
-        self.plus, self.minus = e0.plus.modes, e0.minus.modes
+        self.function = Kripfganz(e0.plus.modes, e0.minus.modes)
         self.g_lo = np.array([arrays.row_lo[e.row] for e in encs])
         self.g_hi = np.array([arrays.row_hi[e.row] for e in encs])
         self.p_lo_rows = np.array([e.plus.lo_rows for e in encs], np.int64)
@@ -350,16 +336,8 @@ class _ConstraintSides:
         self.upper_implied = np.zeros(len(encs), bool)
 
     def ranges(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (independent and
-        pairwise, as :meth:`Propagator.ranges`)."""
-        p, m = self.plus, self.minus
-        plb, pub = box_range(p.A, p.b, lo, hi)
-        mlb, mub = box_range(m.A, m.b, lo, hi)
-        A = p.A[:, None, :] - m.A[None, :, :]
-        dlb, dub = box_range(A, p.b[:, None] - m.b[None, :], lo, hi)  # (Np, P, Q)
-        lb = np.maximum(plb.max(-1) - mub.max(-1), dlb.min(-1).max(-1))
-        ub = np.minimum(pub.max(-1) - mlb.max(-1), dub.max(-2).min(-1))
-        return lb, ub
+        """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (:func:`function_range`)."""
+        return function_range(self.function, lo, hi)
 
     def relax(self, a, lo: np.ndarray, hi: np.ndarray) -> int:
         """Write this step's rows: the rows of an implied side get an infinite bound (the plus side's

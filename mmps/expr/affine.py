@@ -87,21 +87,30 @@ class Affine:
 
     def bounds(self, lo: np.ndarray, hi: np.ndarray) -> tuple[float, float]:
         """Exact range over the box ``lo <= z <= hi``: ``b + sum_i min/max(a_i lo_i, a_i hi_i)``."""
-        lb, ub = _box_range(self.coef[None, :], np.array([self.const]), lo, hi)
+        lb, ub = box_range(self.coef[None, :], np.array([self.const]), lo, hi)
         return float(lb[0]), float(ub[0])
 
     def __repr__(self) -> str:
         return f"Affine({format_affine(self.space, self.coef, self.const)})"
 
 
-def _box_range(A: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray):
-    lo = np.asarray(lo, dtype=float)
-    hi = np.asarray(hi, dtype=float)
+def box_range(A: np.ndarray, b: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+    """Exact ranges of the affine rows ``A z + b`` over the box(es) ``[lo, hi]``:
+    ``b + sum_j min/max(a_j lo_j, a_j hi_j)``, a zero coefficient contributing 0 even over an
+    infinite bound.
+
+    ``A`` has shape ``(..., n)``; ``lo``/``hi`` shape ``(n,)`` or ``(K, n)`` (then the result gets a
+    leading axis ``K``)."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    A = np.asarray(A, dtype=float)
+    if lo.ndim == 2:
+        shape = (lo.shape[0],) + (1,) * (A.ndim - 1) + (lo.shape[1],)
+        A, lo, hi = A[None], lo.reshape(shape), hi.reshape(shape)
     with np.errstate(invalid="ignore"):
         p, q = A * lo, A * hi
     p = np.where(A == 0, 0.0, p)
     q = np.where(A == 0, 0.0, q)
-    return b + np.minimum(p, q).sum(axis=1), b + np.maximum(p, q).sum(axis=1)
+    return b + np.minimum(p, q).sum(axis=-1), b + np.maximum(p, q).sum(axis=-1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -151,7 +160,7 @@ class ModeSet:
 
     def mode_bounds(self, lo, hi) -> tuple[np.ndarray, np.ndarray]:
         """Exact per-mode ranges over the box, each of shape ``(P,)``."""
-        return _box_range(self.A, self.b, lo, hi)
+        return box_range(self.A, self.b, lo, hi)
 
     def max_bounds(self, lo, hi) -> tuple[float, float]:
         """Interval bound of ``max_i phi_i`` over the box: ``[max_i lb_i, max_i ub_i]``."""

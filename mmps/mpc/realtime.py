@@ -276,9 +276,9 @@ class RealtimeController(HybridController):
                 break
             v, best, kept = x, self.arrays.objective(x), kept + flips
         steps = self.mpc.horizon if deadline is not None else self.enumerate_steps
-        stages = [] if light else [("enumerate", k) for k in range(min(steps, self.enumerate_steps))]
-        if not light:
-            stages += [("moves", None)] + [("enumerate", k) for k in range(self.enumerate_steps, steps)]
+        stages = [] if light else ([("enumerate", k) for k in range(min(steps, self.enumerate_steps))]
+                                   + [("moves", None)]
+                                   + [("enumerate", k) for k in range(self.enumerate_steps, steps)])
         for kind, k in stages:  # 2. the modes of the first step(s), 3. one or two switches, 4. later steps
             if late():
                 break
