@@ -29,9 +29,10 @@ def test_nl1_matches_the_milp_closed_loop(scalar):
 
 
 def test_nl5_never_worse_than_nl1_on_the_same_step(scalar):
-    # a wall-time limit per solve keeps the (nonsmooth) hard cases short; the property holds regardless
-    nl1 = make_controller(scalar, "NL-1", 4, time_limit=0.1)
-    nl5 = make_controller(scalar, "NL-1", 4, starts=5, time_limit=0.1)
+    # a wall-time limit per solve keeps the (nonsmooth) hard cases bounded; it must leave room: at 0.1 s
+    # the same 658-iteration solve finished for NL-1 and timed out as NL-5's first start in a slow moment
+    nl1 = make_controller(scalar, "NL-1", 4, time_limit=2.0)
+    nl5 = make_controller(scalar, "NL-1", 4, starts=5, time_limit=2.0)
     assert nl5.starts == 5
     rng = np.random.default_rng(3)
     for k in range(6):
