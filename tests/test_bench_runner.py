@@ -91,26 +91,23 @@ def test_unreachable_peak_acceleration_is_a_clear_error():
         scaled_reference(SPEC, 1, 30.0)
 
 
-def test_realtime_runs_keep_plain_keys_and_take_the_fast_path(monkeypatch):
-    """``realtime`` is left out of a plain run's identity (stored keys stay) and enters a realtime
-    run's; a realtime run steps a RealtimeController (the same MILP, every step optimal)."""
+def test_runs_carry_the_preset_and_old_stores_are_read_as_their_presets():
+    """The preset is part of a run's identity and of its metrics; a config stored before presets
+    existed reads as ``paper`` (a plain run) or ``fast`` (a ``realtime`` run). Both presets reach the
+    same optimum at every step."""
     from mmps.bench.store import run_key
-    from mmps.mpc.realtime import RealtimeController
 
-    plain = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0)
-    fast = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0, realtime=True)
-    assert "realtime" not in plain.to_dict() and fast.to_dict()["realtime"] is True
-    assert RunConfig.from_dict(plain.to_dict()) == plain and RunConfig.from_dict(fast.to_dict()) == fast
-    assert run_key(plain, "v", "h") != run_key(fast, "v", "h")
-    assert "realtime" in fast.label()
-    calls = []
-    solve = RealtimeController.solve
-    monkeypatch.setattr(RealtimeController, "solve", lambda self, *a: calls.append(1) or solve(self, *a))
-    a = run_one(plain)
-    assert not calls
-    b = run_one(fast)
-    assert len(calls) == 6
+    fast = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0, preset="fast")
+    paper = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0, preset="paper")
+    assert RunConfig.from_dict(fast.to_dict()) == fast and RunConfig.from_dict(paper.to_dict()) == paper
+    assert run_key(fast, "v", "h") != run_key(paper, "v", "h")
+    assert "preset=paper" in paper.label()
+    legacy = {k: v for k, v in paper.to_dict().items() if k != "preset"}
+    assert RunConfig.from_dict(legacy).preset == "paper"
+    assert RunConfig.from_dict(legacy | {"realtime": True}).preset == "fast"
+    a, b = run_one(fast), run_one(paper)
+    assert a["metrics"]["preset"] == "fast" and b["metrics"]["preset"] == "paper"
     assert a["metrics"]["statuses"] == b["metrics"]["statuses"] == {"optimal": 6}
-    # NL controllers ignore the flag
-    nl = run_one(RunConfig("ideal", SPEC, "NL-1", 2, 5, steps=2, time_limit=5.0, realtime=True))
-    assert nl["metrics"]["target"] == "nlp"
+    assert a["metrics"]["error_mean"] == pytest.approx(b["metrics"]["error_mean"], rel=1e-4)
+    nl = run_one(RunConfig("ideal", SPEC, "NL-1", 2, 5, steps=2, time_limit=5.0))
+    assert nl["metrics"]["target"] == "nlp" and nl["metrics"]["preset"] is None

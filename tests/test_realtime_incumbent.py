@@ -6,7 +6,7 @@ import pytest
 
 from mmps.mpc import HybridPlant, closed_loop
 from mmps.mpc.hybrid import HybridController
-from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.hybrid import HybridController
 from mmps.mpc.synthetic import synthetic_problem
 from mmps.solvers.gurobi import available as gurobi_available
 
@@ -19,7 +19,7 @@ def _problem(seed=0):
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_fixed_mode_lp_incumbent_is_feasible_for_the_milp(seed, encoding):
     p = _problem(seed)
-    c = RealtimeController(p, p.controllers["SYN"], 4, time_limit=30.0, mip_gap=1e-9, encoding=encoding)
+    c = HybridController(p, p.controllers["SYN"], 4, time_limit=30.0, mip_gap=1e-9, encoding=encoding)
     ref = p.mpc.reference
     x = p.mpc.initial_state
     plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
@@ -28,11 +28,11 @@ def test_fixed_mode_lp_incumbent_is_feasible_for_the_milp(seed, encoding):
         assert r.status == "optimal"
         # the model now holds this step's data: check the LP point against the MILP's rows and integrality
         bins = c.rollout_binaries(x)
-        v, _ = c.solve_fixed_lp(bins)
+        v, _ = c.search.solve_fixed_lp(bins)
         if v is not None:
-            assert c.arrays.violation(v) <= 1e-6
+            assert c.model.violation(v) <= 1e-6
             assert np.allclose(v[c.int_cols], np.round(v[c.int_cols]))
-            assert c.arrays.objective(v) >= r.objective - 1e-6  # an incumbent, never below the optimum
+            assert c.model.objective(v) >= r.objective - 1e-6  # an incumbent, never below the optimum
         if k == 0:
             assert r.info["incumbent"] == "rollout modes", "the first step's incumbent comes from a rollout"
         assert r.info["incumbent"] in ("shifted modes", "rollout modes")
@@ -45,7 +45,7 @@ def test_realtime_matches_the_base_controller_step_by_step():
     spec = p.controllers["SYN"]
     plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
     base = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
-    fast = closed_loop(p, RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
+    fast = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
     ob = [r.result.objective for r in base.records]
     of = [r.result.objective for r in fast.records]
     np.testing.assert_allclose(of, ob, rtol=1e-5, atol=1e-6)
@@ -55,7 +55,7 @@ def test_realtime_matches_the_base_controller_step_by_step():
 def test_budget_mode_always_applies_a_plan():
     p = _problem(2)
     plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
-    c = RealtimeController(p, p.controllers["SYN"], 6, budget=0.01)
+    c = HybridController(p, p.controllers["SYN"], 6, budget=0.01)
     res = closed_loop(p, c, plant, steps=4)
     assert res.metrics["fallbacks"] == 0
     for rec in res.records:
@@ -72,7 +72,7 @@ def test_other_back_ends_give_the_highs_optimum(solver):
     x0, ref = p.mpc.initial_state, p.mpc.reference.window(0, 3)
     objs = []
     for s in ("highs", solver):
-        c = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, solver=s)
+        c = HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, solver=s)
         r = c.step(0, x0, ref)
         assert r.status == "optimal"
         objs.append(r.objective)
@@ -88,7 +88,7 @@ def test_miqcp_controllers_are_refused_with_the_fix():
     p.hybrid_constraints["ell"] = random_ellipsoids(p.space, 2, np.random.default_rng(0), name="ell")
     p.controllers["SYN-EL"] = ControllerSpec("SYN-EL", "SYN", ("ell",), "miqcp", "scip")
     with pytest.raises(MmpsError, match="MILP targets only"):
-        RealtimeController(p, p.controllers["SYN-EL"], 2)
+        HybridController(p, p.controllers["SYN-EL"], 2)
 
 
 def test_reported_objective_is_the_value_of_the_applied_vector():
@@ -103,11 +103,11 @@ def test_reported_objective_is_the_value_of_the_applied_vector():
     problem, _ = _problem_and_system(spec)
     ref = maneuver_reference(spec, 1)
     ctrl = problem.controllers["R-BMP"]
-    fast = RealtimeController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
+    fast = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
     base = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
     a, b = fast.step(7, ref.states[7], ref.window(7, 5)), base.step(7, ref.states[7], ref.window(7, 5))
     assert a.status == b.status == "optimal"
-    assert a.objective == pytest.approx(fast.arrays.objective(fast.last_vector), abs=1e-12)
+    assert a.objective == pytest.approx(fast.model.objective(fast.last_vector), abs=1e-12)
     assert a.objective == pytest.approx(b.objective, rel=1e-7)
 
 
@@ -115,7 +115,7 @@ def test_search_turns_light_after_quiet_steps_and_full_after_a_gain():
     """Without a budget the search is light after ``quiet_steps`` steps whose first incumbent nothing
     improved, and full again after a step where the search or the solver improved it."""
     p = _problem(2)
-    c = RealtimeController(p, p.controllers["SYN"], 4, time_limit=30.0, quiet_steps=2)
+    c = HybridController(p, p.controllers["SYN"], 4, time_limit=30.0, quiet_steps=2)
     plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
     res = closed_loop(p, c, plant, p.mpc.reference, 25, x0=p.mpc.initial_state)
     infos = [r.result.info for r in res.records]
@@ -126,5 +126,5 @@ def test_search_turns_light_after_quiet_steps_and_full_after_a_gain():
             info["improved_incumbent"] - r.result.objective > 1e-6 * (1 + abs(info["first_incumbent"]))
         quiet = 0 if gain else quiet + 1
     assert {"light", "full"} <= {i["search"] for i in infos}
-    budgeted = RealtimeController(p, p.controllers["SYN"], 4, budget=0.05, quiet_steps=0)
+    budgeted = HybridController(p, p.controllers["SYN"], 4, budget=0.05, quiet_steps=0)
     assert budgeted.step(0, p.mpc.initial_state, p.mpc.reference.window(0, 4)).info["search"] == "full"

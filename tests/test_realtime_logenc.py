@@ -11,7 +11,7 @@ from mmps.encode.model import LinearModel
 from mmps.encode.mpc import build_mpc
 from mmps.errors import EncodeError
 from mmps.expr import ModeSet, Space
-from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.hybrid import HybridController
 from mmps.mpc.synthetic import synthetic_problem
 from mmps.solvers import highs
 from mmps.solvers.base import SolveOptions
@@ -64,7 +64,7 @@ def test_log_encoding_gives_the_one_hot_optimum(seed):
     x0, ref = p.mpc.initial_state, p.mpc.reference.window(0, 3)
     out = {}
     for enc in ("onehot", "log"):
-        c = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, encoding=enc, incumbent="none",
+        c = HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, encoding=enc, incumbent="none",
                                tighten="none")
         r = c.step(0, x0, ref)
         assert r.status == "optimal"

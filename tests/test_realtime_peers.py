@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from mmps.mpc.peers import PeerController
-from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.hybrid import HybridController
 from mmps.mpc.synthetic import synthetic_problem
 
 
@@ -13,7 +13,7 @@ def test_peers_give_the_mmps_optimum(seed):
     p = synthetic_problem(modes=(3, 2), constraint_modes=(2, 2), seed=seed)
     spec = p.controllers["SYN"]
     x0, ref = p.mpc.initial_state, p.mpc.reference.window(0, 3)
-    ours = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9).step(0, x0, ref)
+    ours = HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9).step(0, x0, ref)
     assert ours.status == "optimal"
     for kind in ("pyomo", "cvxpy", "cvxpy-rebuild"):
         r = PeerController(p, spec, 3, kind, time_limit=30.0, mip_gap=1e-9).step(0, x0, ref)

@@ -7,7 +7,7 @@ import pytest
 
 from mmps.encode.bigm import big_m
 from mmps.encode.tighten import Propagator, big_m_pairwise, dominated_modes, function_range, reachable_boxes
-from mmps.mpc.realtime import RealtimeController
+from mmps.mpc.hybrid import HybridController
 from mmps.mpc.synthetic import synthetic_problem
 
 
@@ -115,7 +115,7 @@ def test_tightened_milp_has_the_declared_box_optimum(seed):
     x0 = p.mpc.initial_state
     objs = []
     for tighten in ("none", "interval"):
-        c = RealtimeController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, tighten=tighten, incumbent="none")
+        c = HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, tighten=tighten, incumbent="none")
         r = c.step(0, x0, ref.window(0, 3))
         assert r.status == "optimal"
         objs.append(r.objective)
@@ -138,7 +138,7 @@ def test_constraint_range_encloses_sampled_values():
     from mmps.encode.tighten import _ConstraintSides
 
     p = synthetic_problem(modes=(2, 2), constraint_modes=(3, 2), seed=4)
-    c = RealtimeController(p, p.controllers["SYN"], 3, incumbent="none")
+    c = HybridController(p, p.controllers["SYN"], 3, incumbent="none")
     sides = c.tightener.sides[0]
     assert isinstance(sides, _ConstraintSides)
     g = p.hybrid_constraints["region"].function
@@ -160,8 +160,8 @@ def test_implied_sides_are_dropped_without_changing_the_optimum():
     problem, spec, ref = _vehicle()
     g = problem.hybrid_constraints["BMP"]
     Np = 5
-    on = RealtimeController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
-    off = RealtimeController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
+    on = HybridController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
+    off = HybridController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
     off.tightener.sides = []
     for k in (0, 12, 25):
         x0 = ref.states[k]
@@ -186,7 +186,7 @@ def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
     p = synthetic_problem(modes=(2, 2), constraint_modes=(2, 2), seed=seed)
     spec, ref, x0 = p.controllers["SYN"], p.mpc.reference, p.mpc.initial_state
     Np = 4
-    c = RealtimeController(p, spec, Np, time_limit=30.0, mip_gap=1e-9, cutoff_boxes=False)
+    c = HybridController(p, spec, Np, time_limit=30.0, mip_gap=1e-9, cutoff=False)
     r = c.step(0, x0, ref.window(0, Np))
     assert r.status == "optimal"
     c.tightener.update(x0)
@@ -195,9 +195,9 @@ def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
     candidates = list(c.single_switches(v_opt, 200))
     for k in range(Np):
         candidates += list(c.step_choices(v_opt, k))
-    plans = [v for v in (c.solve_fixed_lp(b)[0] for b in candidates) if v is not None]
+    plans = [v for v in (c.search.solve_fixed_lp(b)[0] for b in candidates) if v is not None]
     assert len(plans) >= 10
-    J = np.array([c.arrays.objective(v) for v in plans])
+    J = np.array([c.model.objective(v) for v in plans])
     cutoff = float(np.median(J))
     c.tightener.boxes(x0, cutoff)
     lo, hi = c.tightener.X_lo, c.tightener.X_hi
@@ -208,7 +208,7 @@ def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
             assert np.all(lo - 1e-7 <= X) and np.all(hi + 1e-7 >= X)
             inside += 1
     assert inside >= 5
-    on = RealtimeController(p, spec, Np, time_limit=30.0, mip_gap=1e-9)
+    on = HybridController(p, spec, Np, time_limit=30.0, mip_gap=1e-9)
     r2 = on.step(0, x0, ref.window(0, Np))
     assert r2.status == "optimal" and r2.objective == pytest.approx(r.objective, rel=1e-6, abs=1e-7)
     assert on.tightener.objective_boxes(r2.objective) is not None

@@ -167,16 +167,17 @@ def run_one(config: dict[str, Any] | RunConfig) -> dict[str, Any]:
     duration = MANEUVER_STEPS * dt
     steps = cfg.steps if cfg.steps is not None else MANEUVER_STEPS
     t0 = time.perf_counter()
-    fast = cfg.realtime and problem.controllers[cfg.controller].target == "milp"
+    preset = {} if cfg.preset is None else {"preset": cfg.preset}
     controller = make_controller(problem, cfg.controller, cfg.horizon, time_limit=cfg.time_limit, system=system,
-                                 realtime=fast)
+                                 **preset)
     build_time = time.perf_counter() - t0
     plant = SystemPlant(system, _schedule(cfg, duration))
     result = closed_loop(problem, controller, plant, ref, steps, x0=ref.states[0])
     recs = result.records
     metrics = dict(result.metrics)
     metrics.update(
-        target=problem.controllers[cfg.controller].target, build_time=build_time, builds=result.builds,
+        target=problem.controllers[cfg.controller].target, preset=cfg.preset, build_time=build_time,
+        builds=result.builds,
         peak_acceleration_ref=peak_acceleration(system, ref.states, ref.inputs) if ref.inputs is not None else None,
         steering_scale=scale, initial_error=result.initial_error, threads=os.environ.get("OMP_NUM_THREADS"),
     )

@@ -41,9 +41,10 @@ class RunConfig:
     ``(f0, f1, mu)``, the plant's friction is ``mu`` for ``f0*T <= t < f1*T``; ``peak_acceleration``:
     scale the maneuver's steering so the reference's peak ``sqrt(ax^2 + ay^2)`` is this (m/s^2);
     ``steps``: closed-loop steps (``None``: the whole maneuver); ``time_limit``: solver seconds per step;
-    ``realtime``: MILP controllers take mmps's fast exact path (:class:`~mmps.mpc.realtime.RealtimeController`,
-    same optimum) instead of the paper's plain MILP solve; left out of the run's identity when off, so
-    stores of plain runs keep their keys.
+    ``preset``: the hybrid controllers' preset (``fast`` or ``paper``, :mod:`mmps.mpc.stages`; ``None``
+    for NL controllers, which have none). Stores written before presets existed are read as
+    ``paper`` (their plain runs) and ``fast`` (their ``realtime`` runs); their keys are not rewritten
+    (a key also hashes the code version, so new code reruns them anyway).
     """
 
     scenario: str
@@ -56,19 +57,19 @@ class RunConfig:
     peak_acceleration: float | None = None
     steps: int | None = None
     time_limit: float | None = None
-    realtime: bool = False
+    preset: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         if d["disturbance"] is not None:
             d["disturbance"] = list(d["disturbance"])
-        if not d["realtime"]:
-            del d["realtime"]
         return d
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> RunConfig:
         d = dict(d)
+        if "preset" not in d:  # a store from before presets: plain runs were the paper's solve
+            d["preset"] = "fast" if d.pop("realtime", False) else "paper"
         if d.get("disturbance") is not None:
             d["disturbance"] = tuple(float(v) for v in d["disturbance"])
         return cls(**d)
@@ -87,8 +88,8 @@ class RunConfig:
             parts.append(f"a={self.peak_acceleration:g}")
         if self.time_limit is not None:
             parts.append(f"limit={self.time_limit:g}s")
-        if self.realtime:
-            parts.append("realtime")
+        if self.preset is not None:
+            parts.append(f"preset={self.preset}")
         return " ".join(parts)
 
 
@@ -268,12 +269,12 @@ def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
 
 
 def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | None = None,
-           available: list[str] | None = None, realtime: Collection[str] = ()) -> list[RunConfig]:
+           available: list[str] | None = None, hybrid: Collection[str] = (), preset: str = "fast") -> list[RunConfig]:
     """The scenario's runs: the product controllers x maneuvers x horizons x mu x peak accelerations.
 
     ``controllers`` overrides the scenario's list; ``available`` (the spec's controller names, in
     order) resolves ``all`` and rejects unknown names with a close-match hint; the controllers named
-    in ``realtime`` (MILP ones) run on the fast path (:attr:`RunConfig.realtime`).
+    in ``hybrid`` (MILP / MIQCP ones) run with ``preset`` (:attr:`RunConfig.preset`).
     """
     names = list(controllers) if controllers else list(scenario.controllers)
     if names == ["all"]:
@@ -289,7 +290,7 @@ def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | Non
     return [
         RunConfig(scenario=scenario.name, spec=str(spec), controller=c, maneuver=m, horizon=h, mu=mu,
                   disturbance=scenario.disturbance, peak_acceleration=a, steps=scenario.steps,
-                  time_limit=scenario.limit_for(c), realtime=c in realtime)
+                  time_limit=scenario.limit_for(c), preset=preset if c in hybrid else None)
         for c, m, h, mu, a in product(names, scenario.maneuvers, scenario.horizons, scenario.mu,
                                       scenario.peak_acceleration)
     ]

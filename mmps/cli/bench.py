@@ -34,9 +34,9 @@ def register(subparsers) -> None:
     p.add_argument("--out", type=Path, metavar="DIR",
                    help="results folder (default: bench-results/quick or bench-results/full)")
     p.add_argument("--force", action="store_true", help="rerun runs already in the store")
-    p.add_argument("--realtime", action="store_true",
-                   help="MILP controllers on mmps's fast exact path (per-step tightening, LP incumbent; same "
-                        "optimum, docs/realtime.md) instead of the paper's plain MILP solve")
+    p.add_argument("--preset", default="fast", choices=("fast", "paper"),
+                   help="hybrid controllers: 'fast' (default) or 'paper' (the paper's plain solve); same optimum, "
+                        "docs/controller.md")
     p.add_argument("--scenarios-file", type=Path, metavar="FILE",
                    help=f"scenario definitions (default: {DEFAULT_SCENARIOS}, else the one shipped with mmps)")
     p.add_argument("--maneuvers", nargs="+", type=int, metavar="K", help="restrict to these maneuvers")
@@ -72,7 +72,7 @@ def plan(args: argparse.Namespace):
         raise MmpsError(f"{sf.file}: its spec {sf.spec} does not exist")
     problem = load(sf.spec)
     available = list(problem.controllers)
-    fast = [n for n, c in problem.controllers.items() if c.target == "milp"] if getattr(args, "realtime", False) else []
+    hybrid = [n for n, c in problem.controllers.items() if c.target in ("milp", "miqcp")]
     names = args.scenario if args.scenario != ["all"] else "all"
     runs = []
     for scen in select(sf, names):
@@ -86,7 +86,8 @@ def plan(args: argparse.Namespace):
             scen = replace(scen, steps=args.steps)
         if args.time_limit is not None:
             scen = replace(scen, time_limit=args.time_limit, time_limits=())
-        runs += expand(scen, sf.spec, controllers=args.controllers, available=available, realtime=fast)
+        runs += expand(scen, sf.spec, controllers=args.controllers, available=available, hybrid=hybrid,
+                       preset=getattr(args, "preset", "fast"))
     for name, value in (("--workers", args.workers), ("--steps", args.steps), ("--time-limit", args.time_limit)):
         if value is not None and value <= 0:
             raise MmpsError(f"{name} must be positive, got {value}")

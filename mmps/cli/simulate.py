@@ -14,6 +14,19 @@ from pathlib import Path
 from mmps.errors import MmpsError
 
 
+def add_preset_arguments(p) -> None:
+    """``--preset`` and ``--budget`` of the hybrid controllers (simulate, solve, bench)."""
+    from mmps.mpc.stages import PRESETS
+
+    p.add_argument("--preset", default="fast", choices=PRESETS,
+                   help="hybrid controllers: 'fast' (per-step tightened big-M, fixed-mode LP incumbent with a local "
+                        "search; default) or 'paper' (the paper's plain solve: declared-box M, shifted binaries as "
+                        "start); both reach the same optimum")
+    p.add_argument("--budget", type=float, metavar="S",
+                   help="hybrid controllers: a wall-time budget per step in seconds (e.g. 0.05); the best incumbent "
+                        "is applied when it runs out")
+
+
 def register(subparsers) -> None:
     p = subparsers.add_parser("simulate", help="run one controller in closed loop on the spec's plant",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -29,14 +42,10 @@ def register(subparsers) -> None:
     p.add_argument("--steps", type=int, help="control steps (default: the spec's mpc.steps, or the reference)")
     p.add_argument("--time-limit", type=float, help="solver time limit per control step in seconds")
     p.add_argument("--mip-gap", type=float, help="relative MIP gap of the hybrid controllers")
-    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip), overriding the spec")
+    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi), overriding the spec")
     p.add_argument("--jit", action="store_true",
                    help="NL controllers: compile the NLP's functions with the C compiler (faster steps, ~10 s build)")
-    p.add_argument("--realtime", action="store_true",
-                   help="MILP controllers: the fast path (per-step tightened big-M, fixed-mode LP incumbent)")
-    p.add_argument("--budget", type=float, metavar="S",
-                   help="MILP controllers: real-time mode with this time budget per step in seconds (e.g. 0.05); "
-                        "the best incumbent is applied when it runs out")
+    add_preset_arguments(p)
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
     p.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
@@ -112,11 +121,11 @@ def run(args: argparse.Namespace) -> int:
     plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=duration, system=system)
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
                                  mip_gap=args.mip_gap, solver=args.solver, system=system, jit=args.jit,
-                                 realtime=args.realtime, budget=args.budget)
+                                 preset=args.preset, budget=args.budget)
     x0 = reference.states[0] if args.maneuver is not None else None
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
                 "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit,
-                "realtime": args.realtime, "budget": args.budget}
+                "preset": args.preset, "budget": args.budget}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     out = Path(args.out)
@@ -146,10 +155,10 @@ def _stem(name: str, args) -> str:
         parts.append(f"mu{args.mu:g}")
     if args.disturbance:
         parts.append("dist")
+    if args.preset != "fast":
+        parts.append(args.preset)
     if args.budget is not None:
         parts.append(f"rt{args.budget * 1e3:g}ms")
-    elif args.realtime:
-        parts.append("rt")
     return "-".join(p for p in parts if p)
 
 

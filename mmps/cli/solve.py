@@ -13,7 +13,8 @@ import json
 import numpy as np
 
 from mmps.cli.compile import add_selection_args, build
-from mmps.errors import MmpsError, SolverError
+from mmps.cli.simulate import add_preset_arguments
+from mmps.errors import MmpsError
 
 
 def register(subparsers) -> None:
@@ -21,13 +22,14 @@ def register(subparsers) -> None:
                               description="Compile and solve the MPC problem at the spec's initial state "
                                           "(or --x0) and print the input sequence, objective, status, active modes.")
     add_selection_args(p)
-    p.add_argument("--solver", choices=["highs", "scip", "ipopt"], default=None,
+    p.add_argument("--solver", choices=["highs", "scip", "gurobi", "ipopt"], default=None,
                    help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
     p.add_argument("--x0", nargs="+", default=None, metavar="V",
                    help="initial state: one number per state in order, or NAME=VALUE pairs")
     p.add_argument("--time-limit", type=float, default=None, help="seconds")
     p.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap")
     p.add_argument("--threads", type=int, default=None)
+    add_preset_arguments(p)
     p.set_defaults(run=run)
 
 
@@ -60,16 +62,20 @@ def parse_x0(tokens: list[str] | None, names: list[str]):
 
 
 def run(args: argparse.Namespace) -> int:
-    from mmps.encode.compile import initial_state, reference_window
-    from mmps.solvers import Solution, SolveOptions, backend, check_capabilities
+    from mmps.encode.compile import initial_state, reference_window, select
+    from mmps.solvers import Solution, backend, check_capabilities
     from mmps.solvers._quiet import silence_stdout
     from mmps.spec import load
 
     with silence_stdout():
         names = load(args.spec).state_names
         x0 = parse_x0(args.x0, names)
-        options = SolveOptions(time_limit=args.time_limit, mip_gap=args.mip_gap, threads=args.threads)
-        problem, compiled, sel, horizon = build(args, x0)
+        sel = select(load(args.spec), args.target, args.controller)
+        if sel.target == "nlp":
+            problem, compiled, sel, horizon = build(args, x0)
+        else:
+            problem = load(args.spec)
+            horizon = hybrid_horizon(problem, args)
         default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
         solver = args.solver or sel.solver or default
         mod = backend(solver)
@@ -96,15 +102,10 @@ def run(args: argparse.Namespace) -> int:
                 U = compiled.inputs_of(sol.x) if sol.x is not None else None
             modes = None
         else:
-            model = compiled.model
-            check_capabilities(solver, mod.CAPABILITIES, integer=model.num_integers > 0,
-                               quadratic=model.is_quadratic, nonlinear=False, target=sel.target)
-            if solver == "ipopt":
-                raise SolverError("internal: ipopt cannot take a MIP")
-            sol = mod.solve(model, options)
-            X = compiled.states_of(sol.x) if sol.x is not None else None
-            U = compiled.inputs_of(sol.x) if sol.x is not None else None
-            modes = compiled.active_modes(sol.x) if sol.x is not None else None
+            check_capabilities(solver, mod.CAPABILITIES, integer=True, quadratic=sel.target == "miqcp",
+                               nonlinear=False, target=sel.target)
+            sol, X, U, modes, big_m = solve_hybrid(problem, sel, horizon, solver, x0, args)
+    extra = {} if sel.target == "nlp" else {"preset": args.preset, "big_m": big_m}
     out = {"spec": problem.name, "target": sel.target, "solver": solver, "controller": sel.controller,
            "model": "nonlinear" if sel.nonlinear else sel.model.name, "horizon": horizon, "status": sol.status,
            "objective": None if not np.isfinite(sol.objective) else sol.objective,
@@ -113,12 +114,58 @@ def run(args: argparse.Namespace) -> int:
            "input_names": problem.input_names, "state_names": problem.state_names,
            "active_modes": None if modes is None else [{k: list(v) if isinstance(v, tuple) else v
                                                         for k, v in step.items()} for step in modes],
-           "message": sol.message}
+           "message": sol.message} | extra
     if args.json:
         print(json.dumps(out))
     else:
         print(format_result(out))
     return 0 if sol.has_solution else 1
+
+
+def hybrid_horizon(problem, args) -> int:
+    if args.horizon is not None:
+        if args.horizon < 1:
+            raise MmpsError(f"--horizon must be a positive integer, got {args.horizon}")
+        return int(args.horizon)
+    if problem.mpc is None:
+        raise MmpsError("no horizon: give --horizon N or declare mpc: horizon: in the spec")
+    return int(problem.mpc.horizon)
+
+
+def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
+    """One step of the hybrid controller of the selection (the preset's stages): ``(solution, X, U,
+    modes per step, {"declared": M range over the declared box, "solved": M range of the solved model})``."""
+    from mmps.encode.compile import initial_state, reference_window
+    from mmps.mpc.hybrid import HybridController
+    from mmps.spec.problem import ControllerSpec
+
+    spec = ControllerSpec(sel.controller or "solve", sel.model.name, tuple(c.name for c in sel.constraints),
+                          sel.target, solver)
+    options = {k: v for k, v in (("time_limit", args.time_limit), ("mip_gap", args.mip_gap),
+                                 ("threads", args.threads)) if v is not None}
+    ctrl = HybridController(problem, spec, horizon, preset=args.preset, budget=args.budget, solver=solver,
+                            encoding=args.encoding, **options)
+    x0 = initial_state(problem) if x0 is None else x0
+    if x0 is None:
+        raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")
+    ref = reference_window(problem, horizon)
+    ctrl.mpc.set_initial_state(x0)
+    declared = _m_range(ctrl.mpc.big_m_values())
+    step = ctrl.solve(0, np.asarray(x0, float), np.tile(x0, (horizon, 1)) if ref is None else ref, None)
+    ok = step.u_plan.size > 0
+    from mmps.solvers import Solution
+
+    sol = Solution(status=step.status, x=np.zeros(0) if ok else None, objective=step.objective, gap=step.gap,
+                   time=step.solve_time, nodes=int(step.info.get("nodes", 0)), solver=solver, message=step.message)
+    X = np.vstack([np.asarray(x0, float)[None], step.x_plan]) if ok else None
+    U = step.u_plan if ok else None
+    modes = [{name: per_step[k] for name, per_step in step.modes.items()} for k in range(horizon)] if ok else None
+    return sol, X, U, modes, {"declared": declared, "solved": _m_range(ctrl.mpc.big_m_values())}
+
+
+def _m_range(M) -> dict:
+    M = np.asarray(M, float)
+    return {"min": float(M.min()) if M.size else 0.0, "max": float(M.max()) if M.size else 0.0}
 
 
 def format_result(out: dict) -> str:

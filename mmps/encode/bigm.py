@@ -43,6 +43,9 @@ class MaxEncoding:
     M: np.ndarray
     box_lo: np.ndarray
     box_hi: np.ndarray
+    #: how ``M`` was computed: ``"box"`` (``ub(max_k phi_k) - lb(phi_i)``) or ``"pairwise"``
+    #: (``max_k ub(phi_k - phi_i)``, written by :class:`mmps.encode.tighten.MpcTightener`)
+    m_rule: str = "box"
 
     def update_box(self, model: LinearModel, lo, hi) -> ModelUpdate:
         """Recompute ``M`` and the bounds of ``y`` over the box ``[lo, hi]`` (in ``modes.space`` order)."""
@@ -53,7 +56,7 @@ class MaxEncoding:
             upd.coef(row, self.d[i], M[i])
             upd.row(row, -INF, self.modes.b[i] + M[i])
         upd.col(self.y, ylo, yhi)
-        self.M, self.box_lo, self.box_hi = M, lo, hi
+        self.M, self.box_lo, self.box_hi, self.m_rule = M, lo, hi, "box"
         return upd
 
     def active(self, v: np.ndarray) -> int:
@@ -66,6 +69,9 @@ class MaxEncoding:
         k = int(np.argmax(ub))
         used = np.flatnonzero(np.any(self.modes.A != 0, axis=0))
         box = ", ".join(f"{self.modes.space.names[j]} in [{self.box_lo[j]:.6g}, {self.box_hi[j]:.6g}]" for j in used)
+        if self.m_rule == "pairwise":
+            return [f"{self.name}[{i}]: M = {self.M[i]:.6g} = max_k ub(phi_k - phi_{i}), pairwise interval bounds "
+                    f"over the step's reachable box {{{box or 'constant modes'}}}" for i in range(self.modes.count)]
         return [
             f"{self.name}[{i}]: M = {self.M[i]:.6g} = ub(max_k phi_k) {ub[k]:.6g} (mode {k}) - lb(phi_{i}) "
             f"{lb[i]:.6g}, interval bounds over the box {{{box or 'constant modes'}}}"

@@ -49,6 +49,7 @@ class LogMaxEncoding:
     M: np.ndarray
     box_lo: np.ndarray
     box_hi: np.ndarray
+    m_rule: str = "box"  # see MaxEncoding.m_rule
 
     @property
     def d(self) -> np.ndarray:
@@ -65,7 +66,7 @@ class LogMaxEncoding:
                 upd.coef(row, col, M[i] if self.codes[i, l] else -M[i])
             upd.row(row, -INF, self.modes.b[i] + n1[i] * M[i])
         upd.col(self.y, ylo, yhi)
-        self.M, self.box_lo, self.box_hi = M, lo, hi
+        self.M, self.box_lo, self.box_hi, self.m_rule = M, lo, hi, "box"
         return upd
 
     def active(self, v) -> int:
@@ -76,7 +77,9 @@ class LogMaxEncoding:
         return int(np.sum(b << np.arange(b.size)))
 
     def m_sources(self) -> list[str]:
-        return [f"{self.name}[{i}]: M = {self.M[i]:.6g} = ub(max_k phi_k) - lb(phi_{i}) over the box (log encoding)"
+        rule = "max_k ub(phi_k - phi_{i}) over the step's reachable box" if self.m_rule == "pairwise" else \
+            "ub(max_k phi_k) - lb(phi_{i}) over the box"
+        return [f"{self.name}[{i}]: M = {self.M[i]:.6g} = {rule.format(i=i)} (log encoding)"
                 for i in range(self.modes.count)]
 
 

@@ -5,9 +5,13 @@
 
 Every column and row has a deterministic name built from the node path (e.g. ``t0.f[vx].max+[2].d``)
 and a *source*: a short record of the node it came from (``("mode", "t0.f[vx].max+", 2)``...), so a
-solution can be mapped back to active modes. The model is built once; the index arrays stay valid
-when bounds, right-hand sides or single coefficients change (``set_*`` methods), which is how the
-MPC parameters (initial state, reference, per-step boxes) are updated without a rebuild.
+solution can be mapped back to active modes.
+
+The model is built once (``add_*``, Python lists and row dicts) and then *frozen* (:meth:`freeze`):
+bounds, costs and row bounds become numpy arrays and the matrix one CSR whose sparsity pattern never
+changes. A control loop then updates that same object in place (bounds, row bounds, coefficients by
+index), and every reader — back ends, the tightener, provenance, the scaling report, export — sees
+the model that is solved. There is no second copy to drift.
 """
 
 from __future__ import annotations
@@ -53,13 +57,38 @@ class LinearModel:
     row_lo: list[float] = field(default_factory=list)
     row_hi: list[float] = field(default_factory=list)
     quad_rows: list[QuadRow] = field(default_factory=list)
-    _coef: list[dict[int, float]] = field(default_factory=list)
+    _coef: list[dict[int, float]] | None = field(default_factory=list)
     _csr: sp.csr_matrix | None = field(default=None, repr=False)
+    _integer: np.ndarray | None = field(default=None, repr=False)
+    #: per-model data a back end keeps between solves of a frozen model (HiGHS's integrality list, a
+    #: persistent Gurobi model), never part of the model's meaning
+    cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def frozen(self) -> bool:
+        return self._coef is None
+
+    def freeze(self) -> LinearModel:
+        """Fix the structure: arrays for bounds, costs and row bounds, one CSR matrix (see the module
+        docstring). Idempotent; returns ``self``."""
+        if self.frozen:
+            return self
+        A = self.matrix()
+        self.lb, self.ub = np.array(self.lb, float), np.array(self.ub, float)
+        self.cost, self.is_int = np.array(self.cost, float), np.array(self.is_int, bool)
+        self.row_lo, self.row_hi = np.array(self.row_lo, float), np.array(self.row_hi, float)
+        self._csr, self._coef = A, None
+        return self
+
+    def _check_open(self) -> None:
+        if self.frozen:
+            raise RuntimeError(f"internal: model {self.name!r} is frozen; build it completely before freeze()")
 
     # --- building --------------------------------------------------------------------------------
     def add_var(self, name: str, lb: float = -INF, ub: float = INF, *, integer: bool = False,
                 cost: float = 0.0, source: Any = None) -> int:
         """Add a column and return its index."""
+        self._check_open()
         self.col_names.append(name)
         self.col_source.append(source)
         self.lb.append(float(lb))
@@ -71,6 +100,7 @@ class LinearModel:
     def add_row(self, name: str, coefs: dict[int, float], lo: float = -INF, hi: float = INF,
                 source: Any = None) -> int:
         """Add ``lo <= sum coefs[j] v[j] <= hi`` (zero coefficients dropped) and return its index."""
+        self._check_open()
         self.row_names.append(name)
         self.row_source.append(source)
         self.row_lo.append(float(lo))
@@ -85,19 +115,46 @@ class LinearModel:
 
     # --- parameter updates (no rebuild) ----------------------------------------------------------
     def set_coef(self, row: int, col: int, value: float) -> None:
-        """Change one coefficient; the cached sparse matrix is updated in place when the entry exists."""
-        self._coef[row][col] = float(value)
+        """Change one coefficient (in the CSR data when the entry is stored; a frozen model gains a new
+        entry only for a nonzero value, which rebuilds its pattern)."""
+        if not self.frozen:
+            self._coef[row][col] = float(value)
         A = self._csr
-        if A is not None:
-            lo, hi = A.indptr[row], A.indptr[row + 1]
-            pos = lo + int(np.searchsorted(A.indices[lo:hi], col))
-            if pos < hi and A.indices[pos] == col:
-                A.data[pos] = float(value)
-            else:
-                self._csr = None
+        if A is None:
+            return
+        pos = self.position([row], [col], missing_ok=True)[0]
+        if pos >= 0:
+            A.data[pos] = float(value)
+        elif not self.frozen:
+            self._csr = None
+        elif value != 0.0:
+            B = A.tolil()
+            B[row, col] = float(value)
+            self._csr = B.tocsr()
+            self._csr.sort_indices()
 
     def coef(self, row: int, col: int) -> float:
-        return self._coef[row].get(col, 0.0)
+        if not self.frozen:
+            return self._coef[row].get(col, 0.0)
+        pos = self.position([row], [col], missing_ok=True)[0]
+        return float(self._csr.data[pos]) if pos >= 0 else 0.0
+
+    def position(self, rows, cols, missing_ok: bool = False) -> np.ndarray:
+        """Positions in the CSR ``data`` of the entries ``(rows[i], cols[i])`` (shape of ``rows``); with
+        ``missing_ok`` an entry that is not stored (a zero coefficient) gets ``-1``."""
+        A = self.matrix()
+        rows, cols = np.asarray(rows, np.int64), np.asarray(cols, np.int64)
+        out = np.empty(rows.shape, np.int64)
+        flat = out.reshape(-1)
+        for i, (r, c) in enumerate(zip(rows.ravel(), cols.ravel(), strict=True)):
+            s, e = A.indptr[r], A.indptr[r + 1]
+            j = s + int(np.searchsorted(A.indices[s:e], c))
+            if j >= e or A.indices[j] != c:
+                if not missing_ok:
+                    raise KeyError(f"internal: no coefficient at row {r}, column {c}")
+                j = -1
+            flat[i] = j
+        return out
 
     # --- views -----------------------------------------------------------------------------------
     @property
@@ -110,7 +167,30 @@ class LinearModel:
 
     @property
     def num_integers(self) -> int:
-        return int(sum(self.is_int))
+        return int(self.integer.size)
+
+    @property
+    def integer(self) -> np.ndarray:
+        """Indices of the integer columns (``int32``; cached once frozen)."""
+        if self._integer is not None:
+            return self._integer
+        idx = np.flatnonzero(np.asarray(self.is_int, bool)).astype(np.int32)
+        if self.frozen:
+            self._integer = idx
+        return idx
+
+    @property
+    def data(self) -> np.ndarray:
+        """The CSR values of ``A`` (a frozen model's are written in place by the control loop)."""
+        return self.matrix().data
+
+    @property
+    def indices(self) -> np.ndarray:
+        return self.matrix().indices
+
+    @property
+    def indptr(self) -> np.ndarray:
+        return self.matrix().indptr
 
     @property
     def is_quadratic(self) -> bool:
@@ -121,13 +201,13 @@ class LinearModel:
         return {
             "lb": np.array(self.lb, float), "ub": np.array(self.ub, float), "cost": np.array(self.cost, float),
             "row_lo": np.array(self.row_lo, float), "row_hi": np.array(self.row_hi, float),
-            "integer": np.flatnonzero(np.array(self.is_int, bool)).astype(np.int32),
+            "integer": self.integer.copy(),
         }
 
     def matrix(self) -> sp.csr_matrix:
         """The constraint matrix ``A`` (rows in order, columns sorted within a row); cached, so treat it as
         read-only (change coefficients with :meth:`set_coef`)."""
-        if self._csr is not None and self._csr.shape == (self.num_rows, self.num_cols):
+        if self._csr is not None and (self.frozen or self._csr.shape == (self.num_rows, self.num_cols)):
             return self._csr
         indptr = [0]
         indices: list[int] = []
@@ -173,8 +253,11 @@ class LinearModel:
         obj = " ".join(f"{_sg(c)}*{self.col_names[j]}" for j, c in enumerate(self.cost) if c != 0)
         lines.append(f"minimize {obj or '0'} {_sg(self.offset) if self.offset else ''}".rstrip())
         lines.append("rows:")
+        A = self.matrix()
         for i, name in enumerate(self.row_names):
-            terms = " ".join(f"{_sg(self._coef[i][j])}*{self.col_names[j]}" for j in sorted(self._coef[i]))
+            lo, hi = A.indptr[i], A.indptr[i + 1]
+            terms = " ".join(f"{_sg(a)}*{self.col_names[j]}" for j, a in zip(A.indices[lo:hi], A.data[lo:hi],
+                                                                              strict=True))
             lines.append(f"  {name}: {_g(self.row_lo[i])} <= {terms} <= {_g(self.row_hi[i])}")
         for q in self.quad_rows:
             quad = " ".join(f"{_sg(c)}*{self.col_names[r]}*{self.col_names[s]}"

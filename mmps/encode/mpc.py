@@ -100,7 +100,7 @@ class MpcModel:
 
     @property
     def integer_cols(self) -> np.ndarray:
-        return self.model.arrays()["integer"]
+        return self.model.integer
 
     @property
     def binaries_expected(self) -> int:
@@ -289,6 +289,7 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
                    eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding)
     if x0 is None:
         x0 = np.where(np.isfinite(lo[:nx] + hi[:nx]), 0.5 * (lo[:nx] + hi[:nx]), 0.0)
+    m.freeze()
     mpc.set_initial_state(x0)
     mpc.set_reference(np.tile(mpc.x0, (horizon, 1)) if xref is None else xref)
     return mpc

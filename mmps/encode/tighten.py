@@ -205,7 +205,8 @@ class Propagator:
 class MpcTightener:
     """Per control step, the reachable boxes from the measured state and, from them, new big-M values
     (pairwise, per mode and step), fixings ``d_i = 0`` of dominated modes and tighter state bounds,
-    written straight into an :class:`~mmps.encode.arrays.ArrayModel` of ``mpc.model``.
+    written straight into the frozen ``mpc.model`` (and its encodings' ``M``, so provenance describes
+    the model that is solved).
 
     Every change is valid for the problem with ``x(0) = x0``: the boxes contain every feasible
     ``z(k)``, so no feasible point is cut off (see the module docstring). Encodings other than the
@@ -214,10 +215,11 @@ class MpcTightener:
     the rows of MMPS-constraint sides that the box implies (see the module docstring).
     """
 
-    def __init__(self, mpc, arrays, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True,
+    def __init__(self, mpc, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True,
                  relax_sides: bool = True):
         if method not in ("interval", "lp"):
             raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
+        arrays = mpc.model.freeze()
         self.mpc, self.arrays, self.method = mpc, arrays, method
         self.fix_modes, self.state_bounds = fix_modes, state_bounds
         nx = mpc.nx
@@ -364,6 +366,7 @@ class _Group:
 
     def __init__(self, maxes, z_index: np.ndarray, arrays):
         e0 = maxes[0]
+        self.maxes = list(maxes)
         self.modes: ModeSet = e0.modes
         self.z_index = z_index
         self.Ad, self.bd = pairwise(self.modes)
@@ -387,6 +390,8 @@ class _Group:
         lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
         M = np.maximum(ubD.max(axis=-1), 0.0)
         self.M = M
+        for e, m, l, h in zip(self.maxes, M, lo, hi, strict=True):
+            e.M, e.box_lo, e.box_hi, e.m_rule = m, l, h, "pairwise"
         b = self.modes.b
         lbm, ubm = box_range(self.modes.A, b, lo, hi)  # (Np, P)
         a.lb[self.y] = lbm.max(axis=-1)

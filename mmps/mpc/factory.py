@@ -33,14 +33,14 @@ def unknown(kind: str, got: Any, valid: list[str]) -> MmpsError:
 
 def make_controller(problem: Problem, name: str, horizon: int | None = None, *, time_limit: float | None = None,
                     mip_gap: float | None = None, solver: str | None = None, system=None, seed: int = 0,
-                    jit: bool = False, realtime: bool = False, budget: float | None = None,
+                    jit: bool = False, preset: str = "fast", budget: float | None = None,
                     **options: Any) -> Controller:
     """The controller ``name`` of ``problem`` over horizon ``horizon`` (default: the spec's ``mpc.horizon``).
 
-    ``realtime`` (or a ``budget`` in seconds per step) selects, for MILP controllers, the
-    :class:`~mmps.mpc.realtime.RealtimeController` path: per-step tightened big-M, the fixed-mode LP
-    incumbent and, with a budget, the best incumbent when the budget runs out (docs/realtime.md).
-    """
+    Hybrid (MILP / MIQCP) controllers take ``preset`` (``fast``, default, or ``paper``), ``budget``
+    (seconds per step) and stage options by name (:class:`~mmps.mpc.hybrid.HybridController`);
+    NL controllers take ``jit``, ``seed`` and their own options. An option that does not apply to the
+    controller's kind is refused with the reason."""
     if name not in problem.controllers:
         raise unknown("controller", name, controller_names(problem))
     spec = problem.controllers[name]
@@ -51,24 +51,20 @@ def make_controller(problem: Problem, name: str, horizon: int | None = None, *, 
     if int(horizon) < 1:
         raise MmpsError(f"the horizon must be at least 1, got {horizon}")
     if spec.target == "nlp":
+        if preset != "fast" or budget is not None:
+            raise MmpsError(f"--preset and --budget choose how a hybrid controller solves its MILP / MIQCP; "
+                            f"{name!r} is an NLP controller")
         from mmps.mpc.nonlinear import NonlinearController
 
         return NonlinearController(problem, spec, int(horizon), time_limit=time_limit, system=system, seed=seed,
                                    jit=jit, **options)
     if jit:
         raise MmpsError(f"jit compiles NLP functions; controller {name!r} is a {spec.target} controller")
-    if realtime or budget is not None:
-        if spec.target != "milp":
-            raise MmpsError(f"the real-time path (--realtime / --budget) handles MILP controllers; {name!r} is a "
-                            f"{spec.target} controller")
-        from mmps.mpc.realtime import RealtimeController
-
-        return RealtimeController(problem, spec, int(horizon), budget=budget, time_limit=time_limit,
-                                  mip_gap=mip_gap, solver=solver, **options)
     from mmps.mpc.hybrid import HybridController
 
-    return HybridController(problem, spec, int(horizon), time_limit=time_limit, mip_gap=mip_gap, solver=solver,
-                            **options)
+    overrides = {k: v for k, v in (("time_limit", time_limit), ("mip_gap", mip_gap), ("solver", solver))
+                 if v is not None}
+    return HybridController(problem, spec, int(horizon), preset=preset, budget=budget, **overrides, **options)
 
 
 def make_plant(problem: Problem, *, mu: float | None = None, disturbance: bool = False, duration: float | None = None,

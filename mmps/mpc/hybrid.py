@@ -1,59 +1,80 @@
-"""Hybrid MPC controllers ``{R,S,T}-{RMP,BMP}`` (MILP) and ``{R,S,T}-{REL,BEL}`` (MIQCP).
+"""Hybrid MPC controllers ``{R,S,T}-{RMP,BMP}`` (MILP) and ``{R,S,T}-{REL,BEL}`` (MIQCP): one class.
 
-The MPC problem (paper eqs. hmpcj-hmpcphi; :func:`mmps.encode.mpc.build_mpc`) is compiled ONCE per
-controller. Per control step only two things change, as bounds and row bounds of the built model:
-``x(0) = x_measured`` (column bounds) and ``x_ref(k+1..k+Np)`` (the slack rows' bounds). The shifted
-previous solution goes in as a MIP start, by default its binaries only (DESIGN.md section 5: on a
-fresh solver object per step this gave by far the best closed-loop cost with HiGHS; the solver then
-completes the continuous part itself). Back ends: HiGHS (MILP, default), SCIP (MILP and MIQCP).
+The MPC problem (paper eqs. hmpcj-hmpcphi; :func:`mmps.encode.mpc.build_mpc`) is compiled once per
+controller and frozen; every step updates that one model in place and hands it to the back end:
+
+1. ``x(0) = x_measured`` (column bounds) and ``x_ref(k+1..k+Np)`` (the slack rows' bounds);
+2. the stages of :mod:`mmps.mpc.stages`: tightening, incumbent, budget, and the MIP session
+   ``solve(model, options, start)`` (:mod:`mmps.solvers`).
+
+``preset="fast"`` (default) and ``preset="paper"`` (declared-box M, shifted binaries as start, solver
+defaults) reach the same optimum; single stage options override a preset by name
+(``HybridController(..., local_search=0)``). A time-limit or budget stop with an incumbent applies
+the incumbent; without one the controller falls back to the shifted previous plan.
+
+``info`` of each step: ``solver``, ``preset``, ``updates``, ``milp_time`` (the back end), ``lp_time``
+(fixed-mode LPs), ``model_time`` (writing ``x(0)``/reference and handing the model to the solver),
+``prep_time`` (tightening, search, bookkeeping), ``nodes``, ``incumbent`` (where the start came
+from), ``first_incumbent``/``improved_incumbent``, ``mode_switches``, ``t_first``, and the
+tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``, ``box_share``, ``*_cutoff``).
 """
 
 from __future__ import annotations
 
 import time
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 
-from mmps.errors import MmpsError, SolverError
+from mmps.errors import MmpsError
 from mmps.mpc.controller import Plan, PlanController
 from mmps.mpc.result import StepResult
+from mmps.mpc.stages import Stages, preset_stages
+from mmps.solvers.base import Solution, SolveOptions
 from mmps.spec.problem import ControllerSpec, Problem
 
 #: a generous default time limit per control step (s); the paper states none
 DEFAULT_TIME_LIMIT = 60.0
-#: a requested limit of 0 means "as little as the solver allows"
-MIN_TIME_LIMIT = 1e-6
-BACKENDS = ("highs", "scip")
-StartMode = Literal["binaries", "full", "none"]
+#: the smallest time limit handed to a solver (s)
+MIN_SOLVER_TIME = 1e-3
+#: MIP back ends of a hybrid controller
+BACKENDS = ("highs", "scip", "gurobi")
 
 
 def _backend(name: str):
-    if name == "highs":
-        from mmps.solvers import highs
+    from mmps.solvers import backend
 
-        return highs
-    if name == "scip":
-        from mmps.solvers import scip
+    if name not in BACKENDS:
+        raise MmpsError(f"unknown solver {name!r} for a hybrid controller; expected one of {list(BACKENDS)}")
+    return backend(name)
 
-        return scip
-    raise SolverError(f"unknown solver {name!r} for a hybrid controller; expected one of {list(BACKENDS)}")
+
+def check_solver_options(solver: str, options: SolveOptions) -> None:
+    """Refuse unknown or invalid back-end options when the controller is built, not at its first step."""
+    if solver == "highs" and options.highs_options:
+        from mmps.solvers.highs import new_highs
+
+        new_highs(SolveOptions(highs_options=options.highs_options))
+    if solver == "scip" and options.scip_options:
+        from mmps.encode.model import LinearModel
+        from mmps.solvers.scip import to_scip
+
+        to_scip(LinearModel(name="options"), SolveOptions(scip_options=options.scip_options))
 
 
 class HybridController(PlanController):
-    """A MILP / MIQCP MPC controller over horizon ``Np``, built once (``builds == 1``).
+    """A MILP / MIQCP MPC controller over horizon ``Np``, built once (``builds == 1``); see the module
+    docstring. ``preset``: ``fast`` or ``paper``; ``stages``: a full :class:`~mmps.mpc.stages.Stages`
+    instead of a preset; ``budget``: seconds per step; ``time_limit``, ``mip_gap``, ``solver``,
+    ``threads``, ``highs_options``, ``scip_options`` and any stage field by name override the preset."""
 
-    ``start``: the MIP start from the shifted previous solution: ``"binaries"`` (default), ``"full"``
-    (the whole shifted vector) or ``"none"``. ``time_limit`` (s, per step) and ``mip_gap`` go to the
-    solver; a time-limit stop with an incumbent applies the incumbent, without one the controller
-    falls back to the shifted previous plan.
-    """
-
-    def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
-                 mip_gap: float | None = None, solver: str | None = None, start: StartMode = "binaries",
-                 threads: int | None = 1, encoding: str = "onehot"):
+    def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, preset: str = "fast",
+                 stages: Stages | None = None, budget: float | None = None, encoding: str = "onehot",
+                 **options: Any):
         from mmps.encode.mpc import build_mpc
-        from mmps.solvers.base import SolveOptions, check_capabilities
+        from mmps.encode.tighten import MpcTightener
+        from mmps.mpc.search import ModeSearch
+        from mmps.solvers.base import check_capabilities
 
         if spec.target not in ("milp", "miqcp"):
             raise MmpsError(f"controller {spec.name!r} has target {spec.target!r}; a hybrid controller needs milp "
@@ -66,57 +87,131 @@ class HybridController(PlanController):
         if missing:
             raise MmpsError(f"controller {spec.name!r} uses hybrid constraints {missing}, which the spec does not "
                             f"declare (hybrid constraints: {', '.join(problem.hybrid_constraints) or 'none'})")
-        if start not in ("binaries", "full", "none"):
-            raise MmpsError(f"start must be 'binaries', 'full' or 'none', got {start!r}")
+        if encoding not in ("onehot", "log"):
+            raise MmpsError(f"encoding must be 'onehot' or 'log', got {encoding!r}")
+        base = stages if stages is not None else preset_stages(preset, spec.target)
+        if budget is not None:
+            options["seconds"] = budget
+        self.stages = base.with_options(**options)
+        self.preset = preset if stages is None else "custom"
         n, m = len(problem.states), len(problem.inputs)
-        lo, hi = problem.lo[n:], problem.hi[n:]
-        super().__init__(spec.name, horizon, np.clip(np.zeros(m), lo, hi))
-        self.solver = solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
+        super().__init__(spec.name, horizon, np.clip(np.zeros(m), problem.lo[n:], problem.hi[n:]))
+        ses = self.stages.session
+        self.solver = ses.solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
         self.backend = _backend(self.solver)
         mpc = problem.mpc
-        theta_x = mpc.theta_x if mpc is not None else None
-        theta_u = mpc.theta_u if mpc is not None else None
         self.mpc = build_mpc(problem.states, problem.inputs, problem.hybrid_models[spec.model],
                              [problem.hybrid_constraints[c] for c in spec.constraints], int(horizon),
-                             theta_x=theta_x, theta_u=theta_u, target=spec.target, name=spec.name,
-                             encoding=encoding)
+                             theta_x=None if mpc is None else mpc.theta_x, theta_u=None if mpc is None else mpc.theta_u,
+                             target=spec.target, name=spec.name, encoding=encoding)
         self.builds += 1
-        model = self.mpc.model
-        check_capabilities(self.solver, self.backend.CAPABILITIES, integer=model.num_integers > 0,
-                           quadratic=model.is_quadratic, nonlinear=False, target=spec.target)
-        tl = DEFAULT_TIME_LIMIT if time_limit is None else max(float(time_limit), MIN_TIME_LIMIT)
-        self.options = SolveOptions(time_limit=tl, mip_gap=mip_gap, threads=threads)
-        self.start = start
+        self.model = self.mpc.model
+        check_capabilities(self.solver, self.backend.CAPABILITIES, integer=self.model.num_integers > 0,
+                           quadratic=self.model.is_quadratic, nonlinear=False, target=spec.target)
+        inc = self.stages.incumbent
+        if inc.incumbent == "lp" and self.model.is_quadratic:
+            raise MmpsError(f"the 'lp' incumbent fixes the modes and solves an LP; controller {spec.name!r} has "
+                            "quadratic (ellipsoid) rows: use incumbent 'shifted' (the fast preset's for MIQCP)")
+        tl = DEFAULT_TIME_LIMIT if ses.time_limit is None else max(float(ses.time_limit), MIN_SOLVER_TIME)
+        self.options = SolveOptions(time_limit=tl, mip_gap=ses.mip_gap, threads=ses.threads,
+                                    highs_options=dict(ses.highs_options) or None,
+                                    scip_options=dict(ses.scip_options) or None)
+        check_solver_options(self.solver, self.options)
+        tg = self.stages.tightening
+        self.tightener = None if tg.tighten == "none" else MpcTightener(self.mpc, tg.tighten, tg.fix_modes,
+                                                                       relax_sides=tg.relax_sides)
+        self.search = ModeSearch(self.mpc, self.tightener, inc, self.u_hold, ses.threads) if inc.incumbent == "lp" \
+            else None
+        self.encoding = encoding
         self.last_vector: np.ndarray | None = None
-        self.updates = 0  # number of changed bounds / row bounds at the last step
+        self._quiet = 0  # consecutive steps whose first incumbent nothing improved
+        self.updates = 0
 
     def reset(self) -> None:
         super().reset()
         self.last_vector = None
+        self._quiet = 0
 
+    # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
+        t0 = time.perf_counter()
         upd = self.mpc.set_initial_state(x0)
         upd.extend(self.mpc.set_reference(ref_window))
         self.updates = len(upd)
-        start = None
-        if self.start != "none" and self.last_vector is not None:
-            v = self.mpc.shifted_start(self.last_vector)
-            idx = self.mpc.integer_cols if self.start == "binaries" else np.arange(v.size, dtype=np.int32)
-            start = (idx, v[idx])
-        t0 = time.perf_counter()
-        sol = self.backend.solve(self.mpc.model, self.options, start)
+        update_time = time.perf_counter() - t0
+        info: dict[str, Any] = {"solver": self.solver, "preset": self.preset, "updates": self.updates}
+        if self.tightener is not None:
+            info.update(self.tightener.update(x0))
+        start, start_vec, lp_time = self._incumbent(x0, t0, info)
+        info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
+        limit = self.options.time_limit
+        budget = self.stages.budget
+        if budget.seconds is not None:  # the solver gets what is left, with a margin for its overshoot
+            limit = max((1.0 - budget.margin) * (budget.seconds - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
+        t_milp = time.perf_counter()
+        sol = self.backend.solve(self.model, self._options(limit), start)
+        handover = time.perf_counter() - t_milp - sol.time
+        if not sol.has_solution and start_vec is not None:  # the limit ran out before the solver kept the start
+            sol = Solution("time_limit_feasible", x=start_vec, objective=self.model.objective(start_vec),
+                           gap=float("inf"), time=sol.time, nodes=sol.nodes, solver=sol.solver, message=sol.message)
         elapsed = time.perf_counter() - t0
-        info: dict[str, Any] = {"nodes": sol.nodes, "solver": self.solver, "solver_time": sol.time,
-                                "updates": self.updates}
+        model_time = update_time + handover
+        info.update(milp_time=sol.time, lp_time=lp_time, nodes=sol.nodes, solver_time=sol.time + lp_time,
+                    model_time=model_time, prep_time=elapsed - sol.time - lp_time - model_time)
         if not sol.has_solution:
-            return StepResult(np.empty((0, 0)), np.empty((0, 0)), sol.status, gap=sol.gap, solve_time=elapsed,
-                              message=sol.message, info=info)
+            return StepResult(np.empty((0, 0)), np.empty((0, 0)), sol.status, gap=sol.gap,
+                              solve_time=sol.time + lp_time, message=sol.message, info=info)
         v = np.asarray(sol.x, float)
+        if self.search is not None:
+            v = self.search.true_free_modes(v)
         self.last_vector = v
+        if "improved_incumbent" in info:  # did the search, or the solver after it, improve the start?
+            first, found = info["first_incumbent"], info["improved_incumbent"]
+            tol = 1e-6 * (1.0 + abs(first))
+            self._quiet = 0 if first - found > tol or found - sol.objective > tol else self._quiet + 1
         modes = self.mpc.active_modes(v)
         return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
                           gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
-                          solve_time=elapsed, message=sol.message, info=info)
+                          solve_time=sol.time + lp_time, message=sol.message, info=info)
+
+    def _options(self, limit: float | None) -> SolveOptions:
+        o = self.options
+        return SolveOptions(time_limit=limit, mip_gap=o.mip_gap, threads=o.threads, highs_options=o.highs_options,
+                            scip_options=o.scip_options)
+
+    def _incumbent(self, x0: np.ndarray, t0: float, info: dict) -> tuple[tuple | None, np.ndarray | None, float]:
+        """The incumbent stage: ``(MIP start, feasible start vector or None, LP seconds)``."""
+        inc = self.stages.incumbent
+        info["incumbent"] = "none"
+        if inc.incumbent == "lp":
+            search = self.search
+            search.new_step()
+            vec, lp_time, info["incumbent"] = search.first_incumbent(x0, self.last_vector)
+            if vec is not None:
+                info["first_incumbent"] = self.model.objective(vec)
+                budget = self.stages.budget.seconds
+                deadline = None if budget is None else t0 + inc.search_share * budget
+                light = budget is None and self._quiet >= inc.quiet_steps
+                info["search"] = "light" if light else "full"
+                vec, t, info["mode_switches"] = search.improve(vec, deadline, light)
+                lp_time += t
+                info["improved_incumbent"] = J = self.model.objective(vec)
+                tight = self.tightener
+                if self.stages.tightening.cutoff and tight is not None and tight.cutoff_tightens(J):
+                    stats = tight.update(x0, cutoff=J)
+                    search.new_step()
+                    info.update(m_ratio_cutoff=stats["m_ratio"], fixed_cutoff=stats["fixed"])
+                return (np.arange(vec.size, dtype=np.int32), vec), vec, lp_time
+            return None, None, lp_time
+        if inc.incumbent == "shifted" and self.last_vector is not None:
+            v = self.mpc.shifted_start(self.last_vector)
+            if inc.start == "binaries":
+                idx = self.mpc.integer_cols
+                info["incumbent"] = "shifted binaries"
+                return (idx, np.round(v[idx])), None, 0.0
+            info["incumbent"] = "shifted full"
+            return (np.arange(v.size, dtype=np.int32), v), None, 0.0
+        return None, None, 0.0
 
     def _fallback(self, failed, x0, warm):
         # keep the MIP start in step with the applied (shifted) plan

@@ -11,17 +11,20 @@ from mmps.encode.model import LinearModel
 from mmps.errors import SolverError
 from mmps.solvers.base import HAS_SOLUTION, STATUSES, Capabilities, Solution, SolveOptions, check_capabilities
 
-#: back ends for solver-neutral (linear / quadratic-row) models
-MIP_SOLVERS = ("highs", "scip")
-SOLVERS = ("highs", "scip", "ipopt")
+#: back ends for solver-neutral (linear / quadratic-row) models (gurobi only where gurobipy is licensed)
+MIP_SOLVERS = ("highs", "scip", "gurobi")
+SOLVERS = ("highs", "scip", "gurobi", "ipopt")
 
 
 def backend(name: str):
-    """The back-end module ``mmps.solvers.<name>`` (``highs``, ``scip``)."""
+    """The back-end module ``mmps.solvers.<name>``: each has ``CAPABILITIES`` and
+    ``solve(model, options, start) -> Solution`` (IPOPT: on an NLP)."""
     if name == "highs":
         from mmps.solvers import highs as mod
     elif name == "scip":
         from mmps.solvers import scip as mod
+    elif name == "gurobi":
+        from mmps.solvers import gurobi as mod
     elif name == "ipopt":
         from mmps.solvers import ipopt as mod
     else:

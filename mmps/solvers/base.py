@@ -77,6 +77,18 @@ class SolveOptions:
                 raise SolverError(f"{what} must map option names (str) to values, got {opts!r}")
 
 
+def integrality_policy(model, user_options: Mapping[str, Any] | None, key: str) -> float | None:
+    """The integrality tolerance mmps sets on a back end (option ``key``), or ``None`` to keep the
+    solver's default: :func:`mmps.encode.scaling.integrality_tolerance` of the model as it is solved
+    (its big-M coefficients now, e.g. after per-step tightening), unless the user sets ``key``.
+    Every back end and every controller path applies this one rule (docs/solvers.md)."""
+    from mmps.encode.scaling import integrality_tolerance
+
+    if key in (user_options or {}) or not model.num_integers:
+        return None
+    return integrality_tolerance(model)
+
+
 @dataclass(frozen=True)
 class Capabilities:
     integer: bool = False

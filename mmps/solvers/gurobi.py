@@ -1,10 +1,11 @@
-"""Optional Gurobi back end (``gurobipy``, if importable and licensed) for an
-:class:`~mmps.encode.arrays.ArrayModel` kept up to date by a control loop.
+"""Optional Gurobi back end (``gurobipy``, if importable and licensed) for MILP models, persistent
+across the solves of a frozen :class:`~mmps.encode.model.LinearModel` that a control loop updates.
 
-The model is loaded once (matrix API: one ``MConstr`` each for the equality, ``<=`` and ``>=`` rows);
-per solve only the changed column bounds, row bounds and coefficients are written, and a (partial)
-MIP start is set through ``Start``. The pip build's licence is size-limited (2000 variables and 2000
-rows at the time of writing): a larger model fails with status ``error`` and Gurobi's message.
+:func:`solve` loads the model once (matrix API: one ``MConstr`` each for the equality, ``<=`` and ``>=``
+rows, kept in ``model.cache``); per solve only the changed column bounds, row bounds and coefficients
+are written, and a (partial) MIP start is set through ``Start``. The pip build's licence is
+size-limited (2000 variables and 2000 rows at the time of writing): a larger model fails with status
+``error`` and Gurobi's message.
 """
 
 from __future__ import annotations
@@ -13,9 +14,23 @@ import time
 
 import numpy as np
 
-from mmps.solvers.base import Solution, SolveOptions
+from mmps.encode.model import LinearModel
+from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities, integrality_policy
 
 NAME = "gurobi"
+CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
+
+
+def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple | None = None) -> Solution:
+    """Solve ``model`` with Gurobi, reusing the persistent Gurobi model of a frozen ``model``."""
+    check_capabilities(NAME, CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
+                       nonlinear=False, target=model.name)
+    opts = options or SolveOptions()
+    model.freeze()
+    session = model.cache.get(NAME)
+    if session is None:
+        session = model.cache[NAME] = GurobiPersistent(model, threads=opts.threads)
+    return session.solve(opts, start)
 
 
 def available() -> bool:
@@ -88,6 +103,8 @@ class GurobiPersistent:
             m.Params.TimeLimit = float(options.time_limit) if options.time_limit is not None else gp.GRB.INFINITY
             if options.mip_gap is not None:
                 m.Params.MIPGap = float(options.mip_gap)
+            tol = integrality_policy(self.a, None, "IntFeasTol")
+            m.Params.IntFeasTol = max(float(tol), 1e-9) if tol is not None else 1e-5
             st = np.full(self.a.num_cols, gp.GRB.UNDEFINED)
             if start is not None:
                 st[np.asarray(start[0])] = start[1]

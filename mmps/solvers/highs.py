@@ -33,10 +33,9 @@ import time
 import numpy as np
 
 from mmps.encode.model import LinearModel, ModelUpdate
-from mmps.encode.scaling import integrality_tolerance
 from mmps.errors import SolverError
 from mmps.solvers._quiet import silence_stdout
-from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities
+from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities, integrality_policy
 
 NAME = "highs"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
@@ -82,40 +81,63 @@ def set_option(h, key: str, value) -> None:
 
 
 def apply_model_options(h, model: LinearModel, options: SolveOptions | None = None) -> None:
-    """The options that depend on ``model``: ``mip_feasibility_tolerance`` from
-    :func:`mmps.encode.scaling.integrality_tolerance` (a big-M model past the warning threshold), unless
-    ``options.highs_options`` sets it."""
-    user = dict((options.highs_options if options else None) or {})
-    tol = integrality_tolerance(model) if model.num_integers else None
-    if tol is not None and "mip_feasibility_tolerance" not in user:
+    """The options that depend on ``model``: the integrality tolerance of
+    :func:`mmps.solvers.base.integrality_policy` as ``mip_feasibility_tolerance``."""
+    tol = integrality_policy(model, options.highs_options if options else None, "mip_feasibility_tolerance")
+    if tol is not None:
         set_option(h, "mip_feasibility_tolerance", float(tol))
 
 
-def pass_model(h, model: LinearModel, names: bool = False) -> None:
-    """Load ``model`` into the ``Highs`` object ``h`` (rowwise sparse matrix, integrality; the column and
-    row names only with ``names``, as they cost more than the rest for a one-shot solve)."""
+def lp_of(model: LinearModel, integer: bool = True):
+    """A ``highspy.HighsLp`` of the model's current data (its arrays, no copy of the matrix);
+    ``integer=False`` drops integrality (the LP relaxation)."""
     import highspy
 
     check_capabilities(NAME, CAPABILITIES, integer=False, quadratic=model.is_quadratic, nonlinear=False)
-    a = model.arrays()
+    a = model.arrays() if not model.frozen else None
     A = model.matrix()
     lp = highspy.HighsLp()
     lp.num_col_, lp.num_row_ = model.num_cols, model.num_rows
-    lp.col_cost_, lp.col_lower_, lp.col_upper_ = a["cost"], a["lb"], a["ub"]
-    lp.row_lower_, lp.row_upper_ = a["row_lo"], a["row_hi"]
+    if a is None:
+        lp.col_cost_, lp.col_lower_, lp.col_upper_ = model.cost, model.lb, model.ub
+        lp.row_lower_, lp.row_upper_ = model.row_lo, model.row_hi
+    else:
+        lp.col_cost_, lp.col_lower_, lp.col_upper_ = a["cost"], a["lb"], a["ub"]
+        lp.row_lower_, lp.row_upper_ = a["row_lo"], a["row_hi"]
     lp.offset_ = float(model.offset)
     lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-    lp.a_matrix_.start_ = A.indptr.astype(np.int32)
-    lp.a_matrix_.index_ = A.indices.astype(np.int32)
-    lp.a_matrix_.value_ = A.data.astype(float)
-    if model.num_integers:
-        kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
-        lp.integrality_ = [kint if i else kcont for i in model.is_int]
+    lp.a_matrix_.start_ = A.indptr.astype(np.int32, copy=False)
+    lp.a_matrix_.index_ = A.indices.astype(np.int32, copy=False)
+    lp.a_matrix_.value_ = A.data
+    if integer and model.num_integers:
+        lp.integrality_ = _integrality(model)
+    return lp
+
+
+def _integrality(model: LinearModel) -> list:
+    """HiGHS's integrality list (built once per frozen model: the pattern never changes)."""
+    import highspy
+
+    cached = model.cache.get("highs_integrality")
+    if cached is not None:
+        return cached
+    kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
+    out = [kint if i else kcont for i in model.is_int]
+    if model.frozen:
+        model.cache["highs_integrality"] = out
+    return out
+
+
+def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True) -> None:
+    """Load ``model`` into the ``Highs`` object ``h`` (the column and row names only with ``names``,
+    as they cost more than the rest for a one-shot solve)."""
+    import highspy
+
+    lp = lp_of(model, integer)
     if names:
         lp.col_names_ = list(model.col_names)
         lp.row_names_ = list(model.row_names)
-    status = h.passModel(lp)
-    if status == highspy.HighsStatus.kError:
+    if h.passModel(lp) == highspy.HighsStatus.kError:
         raise RuntimeError(f"internal: HiGHS rejected the model {model.name!r}")
 
 
@@ -167,7 +189,8 @@ def solve_loaded(h, is_mip: bool = True) -> Solution:
 
 
 def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple | None = None) -> Solution:
-    """One-shot solve on a new ``Highs`` object. ``start``: ``(index, values)`` MIP start."""
+    """Solve on a new ``Highs`` object (DESIGN section 5: a reused object drops partial MIP starts).
+    ``start``: ``(index, values)``, a partial or full MIP start."""
     check_capabilities(NAME, CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
                        nonlinear=False, target=model.name)
     h = new_highs(options)
@@ -221,3 +244,53 @@ def write(model: LinearModel, path: str) -> None:
     h = new_highs()
     pass_model(h, model, names=True)
     h.writeModel(str(path))
+
+
+#: the fixed-mode LPs of :class:`PersistentLp`: dual simplex from the last basis, no presolve
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
+
+
+class PersistentLp:
+    """One ``Highs`` object holding the LP relaxation of a frozen :class:`LinearModel`, kept in step with it
+    (:meth:`sync`: all bounds, changed coefficients) and solved with some columns fixed; HiGHS then
+    warm-starts the dual simplex from the previous basis. It has no time limit, which avoids the
+    cumulative-clock pitfall of reused objects (DESIGN section 5)."""
+
+    def __init__(self, arrays: LinearModel, threads: int | None = 1):
+        self.a = arrays
+        self.h = new_highs(SolveOptions(threads=threads))
+        for key, value in LP_OPTIONS.items():
+            self.h.setOptionValue(key, value)
+        pass_model(self.h, arrays, integer=False)
+        self.data = arrays.data.copy()
+        self.cols = np.arange(arrays.num_cols, dtype=np.int32)
+        self.rows = np.arange(arrays.num_rows, dtype=np.int32)
+        self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
+        self.basis, self.last_ok = None, True
+
+    def sync(self) -> None:
+        a, h = self.a, self.h
+        h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
+        h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
+        for p in np.flatnonzero(a.data != self.data):
+            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
+        self.data[:] = a.data
+
+    def solve(self, cols: np.ndarray, values: np.ndarray) -> tuple[np.ndarray | None, float]:
+        import highspy
+
+        h = self.h
+        cols = np.asarray(cols, np.int32)
+        h.changeColsBounds(cols.size, cols, np.asarray(values, float), np.asarray(values, float))
+        if self.basis is not None and not self.last_ok:  # restart from the last optimal basis, not from an
+            h.setBasis(self.basis)                          # infeasible LP's (HiGHS keeps an optimal one)
+        t0 = time.perf_counter()
+        h.run()
+        t = time.perf_counter() - t0
+        self.last_ok = h.getModelStatus() == highspy.HighsModelStatus.kOptimal
+        if not self.last_ok:
+            return None, t
+        self.basis = h.getBasis()
+        x = np.array(h.getSolution().col_value, float)
+        x[cols] = values
+        return x, t

@@ -14,9 +14,8 @@ import time
 import numpy as np
 
 from mmps.encode.model import INF, LinearModel
-from mmps.encode.scaling import integrality_tolerance
 from mmps.errors import SolverError
-from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities
+from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities, integrality_policy
 
 NAME = "scip"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=True, nonlinear=False)
@@ -44,8 +43,8 @@ def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
         s.setParam("limits/time", float(opts.time_limit))
     if opts.mip_gap is not None:
         s.setParam("limits/gap", float(opts.mip_gap))
-    tol = integrality_tolerance(model) if model.num_integers else None  # big-M past the threshold
-    if tol is not None and "numerics/feastol" not in (opts.scip_options or {}):
+    tol = integrality_policy(model, opts.scip_options, "numerics/feastol")
+    if tol is not None:
         s.setParam("numerics/feastol", float(tol))
     for key, value in (opts.scip_options or {}).items():
         try:

@@ -1,0 +1,151 @@
+"""The stages of a hybrid MPC step, as small option objects, and the named presets that combine them.
+
+A step of :class:`~mmps.mpc.hybrid.HybridController` runs, in order:
+
+1. :class:`Tightening`: reachable boxes from the measured state give per-step big-M, dominated modes
+   fixed off, tighter state bounds and implied constraint sides dropped (all exact,
+   :mod:`mmps.encode.tighten`); ``cutoff`` tightens again inside the incumbent's objective level;
+2. :class:`Incumbent`: the MIP start: none, the shifted previous plan (its binaries or the whole
+   vector), or the LP with the modes fixed (shifted plan's modes, else a rollout's) improved by a
+   mode-switching local search (:mod:`mmps.mpc.search`);
+3. :class:`Budget`: an optional wall-time budget for the whole step; the solver gets what is left and
+   the best incumbent is applied when it runs out;
+4. :class:`Session`: the MIP back end (HiGHS, SCIP, Gurobi) with its options, through the one
+   back-end contract ``solve(model, options, start)`` (:mod:`mmps.solvers`).
+
+Presets (:data:`PRESETS`): ``fast`` (the default everywhere) and ``paper`` (the paper's plain solve:
+declared-box M, the shifted binaries as MIP start, the solver's default options). Measurements
+behind the choices are in ``docs/controller.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from mmps.errors import MmpsError
+
+#: HiGHS options of the fast preset: with a good incumbent the primal heuristics, the restarts and
+#: the root reduced-cost heuristic only delay the proof (docs/controller.md)
+FAST_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False,
+              "mip_heuristic_run_feasibility_jump": False, "mip_heuristic_run_root_reduced_cost": False,
+              "mip_allow_restart": False}
+
+
+def _choice(what: str, value: str, valid: tuple[str, ...]) -> None:
+    if value not in valid:
+        raise MmpsError(f"{what} must be one of {', '.join(map(repr, valid))}, got {value!r}")
+
+
+@dataclass(frozen=True)
+class Tightening:
+    """``tighten``: ``none`` (declared-box M), ``interval`` or ``lp`` (exact ranges, slower);
+    ``fix_modes`` fixes dominated modes off; ``relax_sides`` drops implied constraint sides;
+    ``cutoff`` re-tightens inside ``|x_s(k) - ref| <= J / Theta_s`` for the incumbent's ``J``."""
+
+    tighten: str = "interval"
+    fix_modes: bool = True
+    relax_sides: bool = True
+    cutoff: bool = True
+
+    def __post_init__(self) -> None:
+        _choice("tighten", self.tighten, ("none", "interval", "lp"))
+
+
+@dataclass(frozen=True)
+class Incumbent:
+    """``incumbent``: ``none``, ``shifted`` (the shifted previous solution; ``start`` says whether its
+    ``binaries`` or the ``full`` vector) or ``lp`` (fixed-mode LP plus local search: at most
+    ``local_search`` rounds of ``candidates`` moves, the first ``enumerate_steps`` steps enumerated,
+    light after ``quiet_steps`` steps nothing improved, at most ``search_share`` of a budget)."""
+
+    incumbent: str = "lp"
+    start: str = "binaries"
+    local_search: int = 5
+    candidates: int = 8
+    enumerate_steps: int = 1
+    quiet_steps: int = 3
+    search_share: float = 0.5
+
+    def __post_init__(self) -> None:
+        _choice("incumbent", self.incumbent, ("none", "shifted", "lp"))
+        _choice("incumbent start", self.start, ("binaries", "full"))
+        if not 0.0 < self.search_share <= 1.0:
+            raise MmpsError(f"search_share must be in (0, 1], got {self.search_share}")
+
+
+@dataclass(frozen=True)
+class Budget:
+    """``seconds`` of wall time per step (``None``: no budget, the solver's time limit only); the
+    solver gets ``(1 - margin)`` of what is left after the incumbent stage (HiGHS overshoots)."""
+
+    seconds: float | None = None
+    margin: float = 0.3
+
+    def __post_init__(self) -> None:
+        if self.seconds is not None and not (self.seconds > 0 and self.seconds < float("inf")):
+            raise MmpsError(f"the time budget must be positive finite seconds, got {self.seconds}")
+        if not 0.0 <= self.margin < 1.0:
+            raise MmpsError(f"budget margin must be in [0, 1), got {self.margin}")
+
+
+@dataclass(frozen=True)
+class Session:
+    """The MIP back end: ``solver`` (``None``: HiGHS for MILP, SCIP for MIQCP), ``time_limit`` (s per
+    step), relative ``mip_gap``, ``threads``, and verbatim ``highs_options`` / ``scip_options``
+    (validated when the controller is built)."""
+
+    solver: str | None = None
+    time_limit: float | None = None
+    mip_gap: float | None = None
+    threads: int | None = 1
+    highs_options: Mapping[str, Any] = field(default_factory=dict)
+    scip_options: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Stages:
+    """One option object per stage (see the module docstring)."""
+
+    tightening: Tightening = Tightening()
+    incumbent: Incumbent = Incumbent()
+    budget: Budget = Budget()
+    session: Session = Session()
+
+    def with_options(self, **options: Any) -> Stages:
+        """A copy with single fields changed by name (``local_search=0``, ``tighten="lp"``,
+        ``highs_options={...}``...); an unknown name is refused with the closest valid one."""
+        parts = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        owner = {name: stage for stage, obj in parts.items() for name in (f.name for f in dataclasses.fields(obj))}
+        changes: dict[str, dict[str, Any]] = {}
+        for key, value in options.items():
+            if key not in owner:
+                hint = difflib.get_close_matches(key, list(owner), n=1)
+                more = f"; did you mean {hint[0]!r}?" if hint else ""
+                raise MmpsError(f"unknown hybrid controller option {key!r}{more} (valid: {', '.join(sorted(owner))})")
+            changes.setdefault(owner[key], {})[key] = value
+        return dataclasses.replace(self, **{stage: dataclasses.replace(parts[stage], **kw)
+                                            for stage, kw in changes.items()})
+
+
+PRESETS = ("fast", "paper")
+
+
+def preset_stages(name: str, target: str = "milp") -> Stages:
+    """The stages of preset ``name`` for ``target`` (``milp`` or ``miqcp``).
+
+    ``fast``: interval tightening with cutoff boxes; for MILP the fixed-mode LP incumbent with the
+    local search and :data:`FAST_HIGHS`; for MIQCP (whose fixed-mode problem is a QCP, not an LP)
+    the shifted binaries. ``paper``: no tightening, the shifted binaries, solver defaults."""
+    if name == "fast":
+        if target == "miqcp":
+            return Stages(Tightening(), Incumbent(incumbent="shifted"))
+        return Stages(Tightening(), Incumbent(incumbent="lp"), session=Session(highs_options=dict(FAST_HIGHS)))
+    if name == "paper":
+        return Stages(Tightening(tighten="none"), Incumbent(incumbent="shifted"))
+    hint = difflib.get_close_matches(str(name), PRESETS, n=1)
+    raise MmpsError(f"unknown preset {name!r}" + (f"; did you mean {hint[0]!r}?" if hint else "")
+                    + f" (valid: {', '.join(PRESETS)})")

@@ -1,0 +1,70 @@
+"""Presets and stage options reach every hybrid controller from the factory and the CLI, and are
+refused, with the reason, where they do not apply."""
+
+from pathlib import Path
+
+import pytest
+
+from mmps.cli import main
+from mmps.errors import MmpsError
+from mmps.mpc import closed_loop
+from mmps.mpc.factory import make_controller, make_plant
+from mmps.mpc.hybrid import HybridController
+from mmps.mpc.stages import FAST_HIGHS
+from mmps.spec import load
+
+SCALAR = Path(__file__).resolve().parents[1] / "examples" / "scalar.yaml"
+BM = Path(__file__).resolve().parents[1] / "examples" / "bemporad_morari.yaml"
+
+
+@pytest.mark.parametrize("name", ["exact-diamond", "PWL-ellipses"])
+def test_budget_runs_milp_and_miqcp_controllers_in_closed_loop(name):
+    problem = load(SCALAR)
+    ctrl = make_controller(problem, name, budget=0.5)
+    assert isinstance(ctrl, HybridController) and ctrl.stages.budget.seconds == 0.5
+    result = closed_loop(problem, ctrl, make_plant(problem), steps=5)
+    assert result.builds == 1
+    assert result.metrics["fallbacks"] == 0
+
+
+def test_presets_set_their_stages():
+    problem = load(SCALAR)
+    fast = make_controller(problem, "exact-diamond")
+    paper = make_controller(problem, "exact-diamond", preset="paper")
+    assert fast.preset == "fast" and fast.tightener is not None and fast.search is not None
+    assert dict(fast.options.highs_options) == FAST_HIGHS
+    assert paper.preset == "paper" and paper.tightener is None and paper.search is None
+    assert paper.options.highs_options is None and paper.stages.incumbent.incumbent == "shifted"
+    miqcp = make_controller(problem, "PWL-ellipses")
+    assert miqcp.solver == "scip" and miqcp.tightener is not None and miqcp.search is None
+
+
+def test_bad_presets_and_options_are_refused_with_the_fix():
+    problem = load(SCALAR)
+    with pytest.raises(MmpsError, match="did you mean 'paper'"):
+        make_controller(problem, "exact-diamond", preset="papr")
+    with pytest.raises(MmpsError, match="did you mean 'local_search'"):
+        make_controller(problem, "exact-diamond", local_serch=0)
+    with pytest.raises(MmpsError, match="quadratic"):
+        make_controller(problem, "PWL-ellipses", incumbent="lp")
+    with pytest.raises(MmpsError, match="NLP controller"):
+        make_controller(load(BM), "NL-1", preset="paper")
+    with pytest.raises(MmpsError, match="positive finite seconds"):
+        make_controller(problem, "exact-diamond", budget=float("nan"))
+
+
+def test_unknown_highs_option_is_refused_at_build_on_every_preset():
+    problem = load(SCALAR)
+    for preset in ("fast", "paper"):
+        with pytest.raises(MmpsError, match="HiGHS refused option"):
+            make_controller(problem, "exact-diamond", preset=preset, highs_options={"no_such_option": 1})
+
+
+def test_cli_preset_paper_and_budget_on_a_miqcp_controller(capsys, tmp_path):
+    assert main(["simulate", str(SCALAR), "-c", "PWL-ellipses", "--budget", "0.5", "--no-progress",
+                 "--steps", "3", "--out", str(tmp_path)]) == 0
+    assert main(["simulate", str(SCALAR), "-c", "exact-diamond", "--preset", "paper", "--no-progress",
+                 "--steps", "3", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "scalar-exact-diamond-paper.json").is_file()
+    with pytest.raises(SystemExit):  # the flag is gone: --preset fast is the default
+        main(["simulate", str(SCALAR), "-c", "exact-diamond", "--realtime"])
