@@ -34,22 +34,26 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 
 def capture(problem, spec, horizon, ref, plant, steps):
-    """Path ``a``'s closed loop; per step the tightened arrays, the z-boxes and the MIP start."""
+    """The fast preset's closed loop; per step the tightened model's arrays, the z-boxes and the MIP
+    start, recorded through the controller's back-end hook (``ctrl.backend``)."""
     from mmps.mpc import closed_loop
-    from mmps.mpc.realtime import RealtimeController
+    from mmps.mpc.factory import make_controller
 
-    ctrl = RealtimeController(problem, spec, horizon, time_limit=30.0)
+    ctrl = make_controller(problem, spec.name, horizon, time_limit=30.0)
     shots = []
-    solve_milp = ctrl._solve_milp
+    backend = ctrl.backend
 
-    def recording(limit, start):
-        a = ctrl.arrays
-        Zlo, Zhi = _z_boxes(ctrl.tightener)  # the boxes of this step's (last) tightening
-        shots.append({"cost": a.cost.copy(), "lb": a.lb.copy(), "ub": a.ub.copy(), "row_lo": a.row_lo.copy(),
-                      "row_hi": a.row_hi.copy(), "data": a.data.copy(), "Zlo": Zlo, "Zhi": Zhi, "start": start})
-        return solve_milp(limit, start)
+    class Recording:
+        CAPABILITIES = backend.CAPABILITIES
 
-    ctrl._solve_milp = recording
+        @staticmethod
+        def solve(a, options, start):
+            Zlo, Zhi = _z_boxes(ctrl.tightener)  # the boxes of this step's (last) tightening
+            shots.append({"cost": a.cost.copy(), "lb": a.lb.copy(), "ub": a.ub.copy(), "row_lo": a.row_lo.copy(),
+                          "row_hi": a.row_hi.copy(), "data": a.data.copy(), "Zlo": Zlo, "Zhi": Zhi, "start": start})
+            return backend.solve(a, options, start)
+
+    ctrl.backend = Recording
     closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
     return ctrl, shots
 
@@ -62,7 +66,7 @@ def _z_boxes(t):
 def hull_rows(ctrl, shot):
     """The hull rows and columns of every multi-mode max of the dynamics, as COO triplets over the
     extended column space: ``(rows, cols, vals, row_lo, row_hi, n_new_cols)``."""
-    mpc, a = ctrl.mpc, ctrl.arrays
+    mpc, a = ctrl.mpc, ctrl.model
     R, C, V, lo_r, hi_r = [], [], [], [], []
     ncol = a.num_cols
     row = 0
@@ -118,7 +122,7 @@ def hull_rows(ctrl, shot):
 def highs_model(ctrl, shot, hull: bool, integer: bool):
     import highspy
 
-    a = ctrl.arrays
+    a = ctrl.model
     A = sp.csr_matrix((shot["data"], a.indices, a.indptr), shape=(a.num_rows, a.num_cols))
     cost, lb, ub, rlo, rhi = shot["cost"], shot["lb"], shot["ub"], shot["row_lo"], shot["row_hi"]
     is_int = a.is_int
@@ -148,17 +152,17 @@ def highs_model(ctrl, shot, hull: bool, integer: bool):
 
 def solve(ctrl, shot, hull: bool, integer: bool):
     """``(seconds, objective, simplex iterations)``."""
-    from mmps.mpc.realtime import REALTIME_HIGHS
+    from mmps.mpc.stages import FAST_HIGHS
     from mmps.solvers.base import SolveOptions
     from mmps.solvers.highs import new_highs
 
     h = new_highs(SolveOptions(threads=1, time_limit=30.0))
     if integer:
-        for key, value in REALTIME_HIGHS.items():
+        for key, value in FAST_HIGHS.items():
             h.setOptionValue(key, value)
     h.passModel(highs_model(ctrl, shot, hull, integer))
     if integer and shot["start"] is not None:  # the binaries of the MIP start: the same incumbent for both
-        idx = ctrl.int_cols.astype(np.int32)
+        idx = ctrl.mpc.integer_cols.astype(np.int32)
         h.setSolution(int(idx.size), idx, np.asarray(shot["start"][1], float)[idx])
     t0 = time.perf_counter()
     h.run()

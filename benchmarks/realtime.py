@@ -7,27 +7,26 @@ one per (controller, Np, path), measured in one run on this machine, one thread 
     python benchmarks/realtime.py --controllers T-BMP --horizons 10 --steps 10
     python benchmarks/realtime.py --synthetic --modes 2,2         # no fitted models needed
 
-Paths (``--paths``; default all but ``a-lp``):
+Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.HybridController`
+(:data:`HYBRID_PATHS`, one lever each over the ``fast`` preset):
 
-- ``base``     mmps.mpc.hybrid.HybridController as it is (model built once; sparse matrix rebuilt per step);
-- ``a0``       RealtimeController, array model only (shifted binaries as MIP start, declared-box M);
-- ``a1``       + reachable boxes from the measured state: per-step pairwise M, dominated modes fixed off,
-  implied constraint sides dropped (no incumbent, HiGHS defaults);
-- ``a``        + implied constraint sides dropped, the fixed-mode LP incumbent as a full MIP start, the
-  cutoff boxes and the HiGHS settings of ``REALTIME_HIGHS``: mmps's own path;
-- ``a-nosides``, ``a-nocut``, ``a-nosearch``, ``a-fullsearch``, ``a-highs``  ``a`` without the implied-side
-  relaxation, without the cutoff boxes, without the mode local search, with the full search at every
-  step (never light), with HiGHS's default settings (one lever each);
-- ``a-lp``     ``a`` with LP-exact (instead of interval) reachable boxes;
-- ``a-log``    ``a`` with the logarithmic mode encoding;
-- ``a-scip``, ``a-gurobi``  ``a`` on SCIP (rebuilt per step) or Gurobi (persistent; if licensed);
-- ``rt``       ``a`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the budget
-  (``rt-gurobi``: the same on Gurobi);
+- ``paper``       the ``paper`` preset (declared-box M, shifted binaries as MIP start, HiGHS defaults);
+- ``fast-none``   the fast preset without tightening and incumbent (HiGHS defaults);
+- ``fast-boxes``  + reachable boxes: per-step pairwise M, dominated modes fixed off, implied constraint
+  sides dropped (no incumbent, HiGHS defaults);
+- ``fast``        the ``fast`` preset, the default: + the fixed-mode LP incumbent with the local search
+  (MILP; MIQCP: the shifted binaries), the cutoff boxes and :data:`mmps.mpc.stages.FAST_HIGHS`;
+- ``fast-nosides``, ``fast-nocut``, ``fast-nosearch``, ``fast-fullsearch``, ``fast-highs``: without the
+  implied-side relaxation, the cutoff boxes, the local search, with the full search at every step,
+  with HiGHS's default settings;
+- ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``;
+- ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
+  budget (``rt-gurobi``: the same on Gurobi);
 - ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
 - ``cvxpy``    cvxpy with hand-written big-M, x0/reference as parameters, HiGHS (``cvxpy-rebuild``: rebuilt);
 - ``NL-1``, ``NL-5``  the nonlinear-model controllers (CasADi + IPOPT).
 
-Columns: median / p95 step time (ms), ratio of the median to path ``a``'s, modelling share over
+Columns: median / p95 step time (ms), ratio of the median to path ``fast``'s, modelling share over
 the solvers' own time (mmps's paths: writing ``x(0)`` and the reference and handing model and
 start to the solver; other paths: everything but the solvers' time), mmps's preparation share
 (tightening, incumbent search, bookkeeping: the rest of the step), median B&B nodes, mean gap, steps
@@ -53,57 +52,45 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-PATHS = ("base", "a0", "a1", "a", "a-nosides", "a-nocut", "a-nosearch", "a-fullsearch", "a-highs", "a-lp", "a-log",
-         "a-scip", "a-gurobi", "rt", "rt-gurobi", "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
-DEFAULT_PATHS = ("base", "a0", "a1", "a", "a-log", "a-scip", "a-gurobi", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
+#: the hybrid paths: HybridController options over the fast preset (one lever each, docs/controller.md)
+HYBRID_PATHS = {
+    "paper": {"preset": "paper"},
+    "fast-none": {"tighten": "none", "incumbent": "none", "highs_options": None},
+    "fast-boxes": {"incumbent": "none", "highs_options": None},
+    "fast": {},
+    "fast-nosides": {"relax_sides": False},
+    "fast-nocut": {"cutoff": False},
+    "fast-nosearch": {"local_search": 0},
+    "fast-fullsearch": {"quiet_steps": 10**9},
+    "fast-highs": {"highs_options": None},
+    "fast-lp": {"tighten": "lp"},
+    "fast-log": {"encoding": "log"},
+    "fast-scip": {"solver": "scip"},
+    "fast-gurobi": {"solver": "gurobi"},
+    "rt": {"budget": None},
+    "rt-gurobi": {"budget": None, "solver": "gurobi"},
+}
+PATHS = (*HYBRID_PATHS, "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
+DEFAULT_PATHS = ("paper", "fast-none", "fast-boxes", "fast", "fast-log", "fast-scip", "fast-gurobi", "rt", "pyomo",
+                 "cvxpy", "NL-1", "NL-5")
 
 
 def make(path: str, problem, name: str, Np: int, args, system=None):
     """The controller of ``path`` for controller ``name`` of ``problem`` at horizon ``Np``."""
-    from mmps.mpc.hybrid import HybridController
+    from mmps.mpc.factory import make_controller
     from mmps.mpc.peers import PeerController
-    from mmps.mpc.realtime import RealtimeController
 
     spec = problem.controllers[name]
-    tl, gap = args.time_limit, args.mip_gap
-    if path == "base":
-        return HybridController(problem, spec, Np, time_limit=tl, mip_gap=gap)
-    common = dict(time_limit=tl, mip_gap=gap)
-    if path == "a0":
-        return RealtimeController(problem, spec, Np, tighten="none", incumbent="none", **common)
-    if path == "a1":
-        return RealtimeController(problem, spec, Np, incumbent="none", **common)
-    if path == "a":
-        return RealtimeController(problem, spec, Np, **common)
-    if path == "a-nosides":
-        ctrl = RealtimeController(problem, spec, Np, **common)
-        ctrl.tightener.sides = []
-        return ctrl
-    if path == "a-nocut":
-        return RealtimeController(problem, spec, Np, cutoff_boxes=False, **common)
-    if path == "a-fullsearch":
-        return RealtimeController(problem, spec, Np, quiet_steps=10**9, **common)
-    if path == "a-nosearch":
-        return RealtimeController(problem, spec, Np, local_search=0, **common)
-    if path == "a-highs":
-        return RealtimeController(problem, spec, Np, highs_options={}, **common)
-    if path == "a-lp":
-        return RealtimeController(problem, spec, Np, tighten="lp", **common)
-    if path == "a-log":
-        return RealtimeController(problem, spec, Np, encoding="log", **common)
-    if path == "a-scip":
-        return RealtimeController(problem, spec, Np, solver="scip", **common)
-    if path == "a-gurobi":
-        return RealtimeController(problem, spec, Np, solver="gurobi", **common)
-    if path in ("rt", "rt-gurobi"):
-        return RealtimeController(problem, spec, Np, budget=args.budget, search_share=args.search_share,
-                                  solver="gurobi" if path == "rt-gurobi" else "highs", **common)
+    common = dict(time_limit=args.time_limit, mip_gap=args.mip_gap)
+    if path in HYBRID_PATHS:
+        options = dict(HYBRID_PATHS[path])
+        if "budget" in options:
+            options.update(budget=args.budget, search_share=args.search_share)
+        return make_controller(problem, name, Np, **common, **options)
     if path in ("pyomo", "cvxpy", "cvxpy-rebuild"):
         return PeerController(problem, spec, Np, path, **common)
     if path in ("NL-1", "NL-5"):
-        from mmps.mpc.factory import make_controller
-
-        return make_controller(problem, path, Np, time_limit=tl, system=system)
+        return make_controller(problem, path, Np, time_limit=args.time_limit, system=system)
     raise SystemExit(f"unknown path {path!r}; expected one of {', '.join(PATHS)}")
 
 
@@ -199,7 +186,7 @@ def run(path, problem, ref, plant_factory, system, name, Np, args) -> dict:
 def rt_suboptimality(problem, name, Np, args, recs) -> dict:
     """Re-solve every step of the budgeted loop at the state it met, to optimality (path ``a``, untimed),
     and compare the objective of the plan the budget applied: ``(J_rt - J*) / max(J*, 1e-9)``."""
-    ctrl = make("a", problem, name, Np, args)
+    ctrl = make("fast", problem, name, Np, args)
     sub, proven = [], 0
     for r in recs:
         opt = ctrl.step(r.k, r.x, problem_reference_window(args, r, Np))
@@ -226,7 +213,7 @@ def table(rows: list[dict]) -> str:
             "| LP inc. | t_inc ms | M/M0 | fixed/bin | sides off | err mean % | err max % | fallbacks | statuses "
             "| probe ms |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
-    ref = {(r["controller"], r["Np"]): r["median_ms"] for r in rows if r.get("path") == "a" and "error" not in r}
+    ref = {(r["controller"], r["Np"]): r["median_ms"] for r in rows if r.get("path") == "fast" and "error" not in r}
     for r in rows:
         if "error" in r:
             out.append(f"| {r['controller']} | {r['Np']} | {r['path']} | {r['error'][:80]} |" + " |" * 16)

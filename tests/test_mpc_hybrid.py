@@ -106,7 +106,7 @@ def test_one_build_per_controller_and_minimal_updates(scalar, monkeypatch):
     calls = []
     real = enc.build_mpc
     monkeypatch.setattr(enc, "build_mpc", lambda *a, **k: calls.append(1) or real(*a, **k))
-    ctrl = make_controller(scalar, "exact-diamond", 4)
+    ctrl = make_controller(scalar, "exact-diamond", 4, preset="paper")  # the fast preset also tightens
     plant = make_plant(scalar)
     ref = Reference(times=np.arange(41.0), states=np.sin(np.arange(41.0) / 5)[:, None] * 2)
     snapshots = []
@@ -135,14 +135,18 @@ def test_one_build_per_controller_and_minimal_updates(scalar, monkeypatch):
         assert set(np.flatnonzero((rl != rl0) | (rh != rh0)).tolist()) <= ref_rows
 
 
-def test_zero_time_limit_falls_back(scalar):
-    ctrl = make_controller(scalar, "exact-diamond", 6, time_limit=0.0)
+def test_zero_time_limit_falls_back_without_an_incumbent_and_applies_one_with(scalar):
+    ctrl = make_controller(scalar, "exact-diamond", 6, time_limit=0.0, preset="paper")
     res = closed_loop(scalar, ctrl, make_plant(scalar), steps=5)
     assert res.metrics["fallbacks"] >= 1
     for r in res.records:
         if r.result.fallback:
             assert r.result.status in ("time_limit_infeasible", "infeasible", "error")
     assert len(res.records) == 5
+    fast = closed_loop(scalar, make_controller(scalar, "exact-diamond", 6, time_limit=0.0), make_plant(scalar),
+                       steps=5)  # the fixed-mode LP's incumbent is feasible: applied, not a fallback
+    assert fast.metrics["fallbacks"] == 0
+    assert all(r.result.status in ("time_limit_feasible", "optimal") for r in fast.records)
 
 
 def test_infeasible_step_falls_back_to_shifted_plan(scalar):

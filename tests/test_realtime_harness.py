@@ -20,10 +20,10 @@ def test_harness_prints_one_row_per_path_and_the_budget_check(capsys, tmp_path):
     mod = _load()
     out_json = tmp_path / "rows.json"
     assert mod.main(["--synthetic", "--modes", "2,1", "--constraint-modes", "2,1", "--horizons", "2",
-                     "--steps", "3", "--paths", "base,a,rt,pyomo,cvxpy", "--check-rt", "--json", str(out_json)]) == 0
+                     "--steps", "3", "--paths", "paper,fast,rt,pyomo,cvxpy", "--check-rt", "--json", str(out_json)]) == 0
     out = capsys.readouterr().out
     rows = [line for line in out.splitlines() if line.startswith("| SYN |")]
-    assert [r.split("|")[3].strip() for r in rows[:5]] == ["base", "a", "rt", "pyomo", "cvxpy"]
+    assert [r.split("|")[3].strip() for r in rows[:5]] == ["paper", "fast", "rt", "pyomo", "cvxpy"]
     assert len(rows) == 6  # and the suboptimality row of path rt
     import json
 
@@ -62,13 +62,13 @@ def test_harness_writes_rows_as_it_goes_and_resumes(capsys, tmp_path):
     out_json = tmp_path / "rows.json"
     common = ["--synthetic", "--modes", "2,1", "--constraint-modes", "2,1", "--horizons", "2", "--steps", "2",
               "--json", str(out_json)]
-    assert mod.main(common + ["--paths", "a"]) == 0
+    assert mod.main(common + ["--paths", "fast"]) == 0
     import json
 
     first = json.loads(out_json.read_text())
-    assert [r["path"] for r in first] == ["a"]
-    assert mod.main(common + ["--paths", "a,rt", "--resume"]) == 0
+    assert [r["path"] for r in first] == ["fast"]
+    assert mod.main(common + ["--paths", "fast,rt", "--resume"]) == 0
     rows = json.loads(out_json.read_text())
-    assert [r["path"] for r in rows] == ["a", "rt"]
+    assert [r["path"] for r in rows] == ["fast", "rt"]
     assert rows[0]["step_ms"] == first[0]["step_ms"]  # kept, not re-run
     capsys.readouterr()

@@ -1,11 +1,10 @@
-"""The fixed-mode LP incumbent is a feasible MILP point; the real-time controller with a budget
-returns usable plans; tightening, incumbent and back ends do not change the step's optimum."""
+"""The fixed-mode LP incumbent is a feasible MILP point; the fast preset with a budget returns usable
+plans; tightening, incumbent and back ends do not change the step's optimum."""
 
 import numpy as np
 import pytest
 
 from mmps.mpc import HybridPlant, closed_loop
-from mmps.mpc.hybrid import HybridController
 from mmps.mpc.hybrid import HybridController
 from mmps.mpc.synthetic import synthetic_problem
 from mmps.solvers.gurobi import available as gurobi_available
@@ -27,11 +26,11 @@ def test_fixed_mode_lp_incumbent_is_feasible_for_the_milp(seed, encoding):
         r = c.step(k, x, ref.window(k, 4))
         assert r.status == "optimal"
         # the model now holds this step's data: check the LP point against the MILP's rows and integrality
-        bins = c.rollout_binaries(x)
+        bins = c.search.rollout_binaries(x)
         v, _ = c.search.solve_fixed_lp(bins)
         if v is not None:
             assert c.model.violation(v) <= 1e-6
-            assert np.allclose(v[c.int_cols], np.round(v[c.int_cols]))
+            assert np.allclose(v[c.mpc.integer_cols], np.round(v[c.mpc.integer_cols]))
             assert c.model.objective(v) >= r.objective - 1e-6  # an incumbent, never below the optimum
         if k == 0:
             assert r.info["incumbent"] == "rollout modes", "the first step's incumbent comes from a rollout"
@@ -40,11 +39,12 @@ def test_fixed_mode_lp_incumbent_is_feasible_for_the_milp(seed, encoding):
         x = plant.step(k, x, r.u)
 
 
-def test_realtime_matches_the_base_controller_step_by_step():
+def test_fast_preset_matches_the_paper_preset_step_by_step():
     p = _problem(1)
     spec = p.controllers["SYN"]
     plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
-    base = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
+    base = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9, preset="paper"), plant,
+                       steps=5)
     fast = closed_loop(p, HybridController(p, spec, 3, time_limit=30.0, mip_gap=1e-9), plant, steps=5)
     ob = [r.result.objective for r in base.records]
     of = [r.result.objective for r in fast.records]
@@ -79,16 +79,20 @@ def test_other_back_ends_give_the_highs_optimum(solver):
     assert objs[1] == pytest.approx(objs[0], rel=1e-5, abs=1e-6)
 
 
-def test_miqcp_controllers_are_refused_with_the_fix():
+def test_miqcp_controllers_take_the_fast_stages_and_match_the_paper_preset():
     from mmps.encode.synthetic import random_ellipsoids
-    from mmps.errors import MmpsError
     from mmps.spec.problem import ControllerSpec
 
     p = _problem(0)
     p.hybrid_constraints["ell"] = random_ellipsoids(p.space, 2, np.random.default_rng(0), name="ell")
     p.controllers["SYN-EL"] = ControllerSpec("SYN-EL", "SYN", ("ell",), "miqcp", "scip")
-    with pytest.raises(MmpsError, match="MILP targets only"):
-        HybridController(p, p.controllers["SYN-EL"], 2)
+    x0, ref = p.mpc.initial_state, p.mpc.reference.window(0, 3)
+    fast = HybridController(p, p.controllers["SYN-EL"], 3, mip_gap=1e-9)
+    paper = HybridController(p, p.controllers["SYN-EL"], 3, mip_gap=1e-9, preset="paper")
+    a, b = fast.step(0, x0, ref), paper.step(0, x0, ref)
+    assert fast.model.is_quadratic and a.status == b.status == "optimal"
+    assert a.objective == pytest.approx(b.objective, rel=1e-6, abs=1e-9)
+    assert a.info["m_ratio"] <= 1.0
 
 
 def test_reported_objective_is_the_value_of_the_applied_vector():
@@ -104,7 +108,7 @@ def test_reported_objective_is_the_value_of_the_applied_vector():
     ref = maneuver_reference(spec, 1)
     ctrl = problem.controllers["R-BMP"]
     fast = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
-    base = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)
+    base = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9, preset="paper")
     a, b = fast.step(7, ref.states[7], ref.window(7, 5)), base.step(7, ref.states[7], ref.window(7, 5))
     assert a.status == b.status == "optimal"
     assert a.objective == pytest.approx(fast.model.objective(fast.last_vector), abs=1e-12)

@@ -161,8 +161,7 @@ def test_implied_sides_are_dropped_without_changing_the_optimum():
     g = problem.hybrid_constraints["BMP"]
     Np = 5
     on = HybridController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
-    off = HybridController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9)
-    off.tightener.sides = []
+    off = HybridController(problem, spec, Np, time_limit=60.0, mip_gap=1e-9, relax_sides=False)
     for k in (0, 12, 25):
         x0 = ref.states[k]
         a, b = on.step(k, x0, ref.window(k, Np)), off.step(k, x0, ref.window(k, Np))
@@ -190,11 +189,11 @@ def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
     r = c.step(0, x0, ref.window(0, Np))
     assert r.status == "optimal"
     c.tightener.update(x0)
-    c._lp_step = -1
+    c.search.new_step()
     v_opt = c.last_vector
-    candidates = list(c.single_switches(v_opt, 200))
+    candidates = list(c.search.single_switches(v_opt, 200))
     for k in range(Np):
-        candidates += list(c.step_choices(v_opt, k))
+        candidates += list(c.search.step_choices(v_opt, k))
     plans = [v for v in (c.search.solve_fixed_lp(b)[0] for b in candidates) if v is not None]
     assert len(plans) >= 10
     J = np.array([c.model.objective(v) for v in plans])

@@ -62,8 +62,8 @@ def test_quadratic_model_to_highs_is_refused_naming_the_fix():
 
 
 def test_unknown_solver_and_bad_options():
-    with pytest.raises(SolverError, match=r"unknown solver 'gurobi'; expected one of \['highs', 'scip', 'ipopt'\]"):
-        backend("gurobi")
+    with pytest.raises(SolverError, match=r"unknown solver 'cplex'; expected one of \['highs', 'scip', 'gurobi', "):
+        backend("cplex")
     with pytest.raises(SolverError, match="time limit must be positive"):
         SolveOptions(time_limit=0)
     with pytest.raises(SolverError, match="mip gap"):

@@ -5,8 +5,8 @@ A binary ``d`` with coefficient ``a`` in a row that also holds continuous column
 ``y <= phi(z) + M (1 - d)``) is accepted by a MIP solver at ``d = tol`` (the integrality tolerance,
 ``1e-6`` by default in HiGHS ``mip_feasibility_tolerance`` and SCIP ``numerics/feastol``), which relaxes
 the row by ``tol * |a|``. With ``M = 5.5e4`` (``examples/bemporad_morari.yaml``) that is ``0.055``: SCIP and
-HiGHS with presolve off then report an "optimum" no integral point attains (0.566120 against the true
-0.581306 at the example's initial state), which ``benchmarks/solver_agreement.py`` measures.
+HiGHS with presolve off then report an "optimum" no integral point attains (docs/controller.md,
+"Solver policy"; ``benchmarks/solver_agreement.py`` measures it).
 :func:`integrality_tolerance` tightens the tolerance for such models; ERGO-Code/HiGHS#2866 and #3296 are
 reports of wrong HiGHS answers on badly scaled big-M models, so the report warns past the thresholds.
 

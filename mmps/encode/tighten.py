@@ -236,9 +236,8 @@ class MpcTightener:
             if not hasattr(encs[0], "plus"):
                 continue
             for side in ("plus", "minus"):
-                maxes = [getattr(e, side) for e in encs]
-                if maxes[0].modes.count > 1:  # a single mode has M = 0 and no choice: nothing to tighten
-                    self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
+                maxes = [getattr(e, side) for e in encs]  # a single mode gets M = 0: provenance is the model
+                self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
         self.sides = [_ConstraintSides([step[key] for step in mpc.encodings], arrays)
                       for key in mpc.encodings[0] if key.startswith("g[") and hasattr(mpc.encodings[0][key], "plus")
                       and not hasattr(mpc.encodings[0][key].plus, "codes")] if relax_sides else []

@@ -12,6 +12,10 @@ defaults) reach the same optimum; single stage options override a preset by name
 (``HybridController(..., local_search=0)``). A time-limit or budget stop with an incumbent applies
 the incumbent; without one the controller falls back to the shifted previous plan.
 
+The back end is ``ctrl.backend``: any object with ``CAPABILITIES`` and ``solve(model, options,
+start) -> Solution`` (the :mod:`mmps.solvers` contract); a wrapper with that method may replace it,
+which is how benchmarks record the per-step problems.
+
 ``info`` of each step: ``solver``, ``preset``, ``updates``, ``milp_time`` (the back end), ``lp_time``
 (fixed-mode LPs), ``model_time`` (writing ``x(0)``/reference and handing the model to the solver),
 ``prep_time`` (tightening, search, bookkeeping), ``nodes``, ``incumbent`` (where the start came
@@ -150,6 +154,16 @@ class HybridController(PlanController):
             limit = max((1.0 - budget.margin) * (budget.seconds - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
         t_milp = time.perf_counter()
         sol = self.backend.solve(self.model, self._options(limit), start)
+        if start_vec is not None and sol.has_solution and self._refutes(start_vec, sol):
+            # a feasible start below the solver's bound refutes its proof (seen with HiGHS 1.16's presolve
+            # on tightened models, docs/controller.md): once more without presolve, then the better point
+            info["refuted_bound"] = sol.info.get("bound", sol.objective)
+            again = self.backend.solve(self.model, self._options(limit, presolve=False), start)
+            again.time += sol.time
+            sol = again
+            if sol.has_solution and self._refutes(start_vec, sol):
+                sol.x, sol.objective = start_vec, self.model.objective(start_vec)
+                sol.message += "; applied the start, which the solver's point does not beat"
         handover = time.perf_counter() - t_milp - sol.time
         if not sol.has_solution and start_vec is not None:  # the limit ran out before the solver kept the start
             sol = Solution("time_limit_feasible", x=start_vec, objective=self.model.objective(start_vec),
@@ -174,10 +188,17 @@ class HybridController(PlanController):
                           gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
                           solve_time=sol.time + lp_time, message=sol.message, info=info)
 
-    def _options(self, limit: float | None) -> SolveOptions:
+    def _options(self, limit: float | None, presolve: bool = True) -> SolveOptions:
         o = self.options
-        return SolveOptions(time_limit=limit, mip_gap=o.mip_gap, threads=o.threads, highs_options=o.highs_options,
-                            scip_options=o.scip_options)
+        highs, scip = dict(o.highs_options or {}), dict(o.scip_options or {})
+        if not presolve:
+            highs["presolve"], scip["presolving/maxrounds"] = "off", 0
+        return SolveOptions(time_limit=limit, mip_gap=o.mip_gap, threads=o.threads, highs_options=highs or None,
+                            scip_options=scip or None)
+
+    def _refutes(self, start_vec: np.ndarray, sol: Solution) -> bool:
+        """Whether the feasible start is better than the solver's point (so its bound cannot hold)."""
+        return self.model.objective(start_vec) < sol.objective - 1e-9 * (1.0 + abs(sol.objective))
 
     def _incumbent(self, x0: np.ndarray, t0: float, info: dict) -> tuple[tuple | None, np.ndarray | None, float]:
         """The incumbent stage: ``(MIP start, feasible start vector or None, LP seconds)``."""

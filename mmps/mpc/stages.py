@@ -116,8 +116,9 @@ class Stages:
     session: Session = Session()
 
     def with_options(self, **options: Any) -> Stages:
-        """A copy with single fields changed by name (``local_search=0``, ``tighten="lp"``,
-        ``highs_options={...}``...); an unknown name is refused with the closest valid one."""
+        """A copy with single fields changed by name (``local_search=0``, ``tighten="lp"``...); an
+        unknown name is refused with the closest valid one. ``highs_options`` / ``scip_options`` are
+        merged over the preset's (``None`` clears them: the solver's defaults)."""
         parts = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         owner = {name: stage for stage, obj in parts.items() for name in (f.name for f in dataclasses.fields(obj))}
         changes: dict[str, dict[str, Any]] = {}
@@ -126,6 +127,8 @@ class Stages:
                 hint = difflib.get_close_matches(key, list(owner), n=1)
                 more = f"; did you mean {hint[0]!r}?" if hint else ""
                 raise MmpsError(f"unknown hybrid controller option {key!r}{more} (valid: {', '.join(sorted(owner))})")
+            if key in ("highs_options", "scip_options"):
+                value = {} if value is None else {**getattr(parts[owner[key]], key), **value}
             changes.setdefault(owner[key], {})[key] = value
         return dataclasses.replace(self, **{stage: dataclasses.replace(parts[stage], **kw)
                                             for stage, kw in changes.items()})

@@ -6,24 +6,11 @@ a new ``Highs`` object per one-shot solve, ``int32`` index arrays, the run time 
 (``getRunTime`` is cumulative per object). For a persistent object in a control loop use
 :func:`new_highs`, :func:`pass_model`, :func:`apply_update` and :func:`solve_loaded`.
 
-**Options (decided by measurement, ``benchmarks/solver_agreement.py``).** HiGHS's own defaults (presolve
-on), except ``mip_feasibility_tolerance = 1e-8`` (:func:`apply_model_options`) when a binary has a
-coefficient above ``1e4`` in a row with continuous columns (:func:`mmps.encode.scaling.integrality_tolerance`,
-the big-M warning threshold). ``SolveOptions.highs_options`` overrides anything, verbatim.
-
-Why: on ``examples/bemporad_morari.yaml`` (``MMPS-box``, M up to 5.5e4) SCIP's 0.566120 and HiGHS's
-0.566120 with presolve off are not optima: their binaries sit 7.6e-7 off 0/1, inside the 1e-6 integrality
-tolerance, which relaxes each big-M row by up to ``7.6e-7 * 5.5e4 = 0.042``; with the binaries rounded,
-that point costs 0.582431 (:func:`fixed_integer_lp`). HiGHS's 0.581306 (integral binaries) is the optimum,
-confirmed by HiGHS and SCIP at tolerances 1e-7..1e-9. It is not a presolve bug: the presolve rule whose
-removal reproduces 0.566120 on that instance is the enumeration presolve (``presolve_rule_off`` bit 16),
-which fixes those binaries exactly. Over 247 instances (the two examples' MILP controllers at ``Np`` 2..6
-from random initial states, random vehicle-size problems with 2+2 / 4+4 modes at ``Np`` 3..10, 3 s limits),
-against the best exactly integral point any configuration found, claimed optima that were wrong (all of
-them below any integral point, all on the Bemporad-Morari model): HiGHS defaults 4 of 150, presolve off 9,
-enumeration presolve off 9, SCIP defaults 14; with the integrality tolerance 1e-8 (HiGHS or SCIP) 0.
-Time relative to HiGHS defaults (geometric mean over instances both proved): tolerance 1e-8 0.93x,
-presolve off 1.33x, SCIP 0.62x. So presolve stays on, and big-M models past the threshold get 1e-8.
+**Options.** HiGHS's own defaults (presolve on), except the integrality tolerance of
+:func:`mmps.solvers.base.integrality_policy` (``mip_feasibility_tolerance``) on big-M models;
+``SolveOptions.highs_options`` overrides anything, verbatim, and an unknown option is refused. Why, with
+the measurements (247 instances, the wrong "optimum" 0.566120 of ``examples/bemporad_morari.yaml``):
+``docs/controller.md``, section "Solver policy".
 """
 
 from __future__ import annotations
@@ -183,9 +170,10 @@ def solve_loaded(h, is_mip: bool = True) -> Solution:
     x = np.array(h.getSolution().col_value, float) if status in ("optimal", "time_limit_feasible") else None
     gap = float(info.mip_gap) if is_mip else 0.0
     obj = float(info.objective_function_value) if x is not None else float("nan")
+    bound = float(info.mip_dual_bound) if is_mip else obj
     return Solution(status=status, x=x, objective=obj,
                     gap=gap, time=elapsed, nodes=int(info.mip_node_count) if is_mip else 0, solver=NAME,
-                    message=h.modelStatusToString(ms))
+                    message=h.modelStatusToString(ms), info={"bound": bound, "reported_objective": obj})
 
 
 def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple | None = None) -> Solution:
@@ -202,13 +190,9 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
 
 
 def with_true_objective(sol: Solution, objective) -> Solution:
-    """``sol`` with its objective recomputed from its vector (``objective(x) = c'x + offset``).
-
-    HiGHS 1.16 can report the objective of a presolved model's point that its postsolved vector does
-    not have: the vehicle's R-BMP MILP with a MIP start, "MIP start solution is feasible: objective
-    value is 0.0598723 ... in the reduced space: 0.0598947", and 0.0598947 reported for a vector worth
-    0.0598723 (cf. HiGHS#2439: objectives of the original and the transformed space compared). The
-    vector is what gets applied, so its own value is what we report."""
+    """``sol`` with its objective recomputed from its vector (``objective(x) = c'x + offset``): HiGHS 1.16
+    can report a presolved point's objective that the postsolved vector does not have (cf. HiGHS#2439;
+    docs/controller.md); the vector is what gets applied, so its own value is what we report."""
     if sol.x is not None:
         sol.objective = float(objective(sol.x))
     return sol

@@ -2,9 +2,9 @@
 
 SCIP solves on one thread (``threads`` is accepted and ignored: SCIP's concurrent mode is not used);
 ``time_limit`` is ``limits/time``, ``mip_gap`` is ``limits/gap``. A gap-limit stop is ``optimal``
-(within the requested gap), as HiGHS reports it. A big-M model past the warning threshold gets
-``numerics/feastol = 1e-8`` (:func:`mmps.encode.scaling.integrality_tolerance`; the reason and the numbers
-are in :mod:`mmps.solvers.highs`); ``SolveOptions.scip_options`` sets any parameter, winning over that.
+(within the requested gap), as HiGHS reports it. The integrality policy of
+:func:`mmps.solvers.base.integrality_policy` sets ``numerics/feastol`` (docs/controller.md);
+``SolveOptions.scip_options`` sets any parameter, winning over that.
 """
 
 from __future__ import annotations
