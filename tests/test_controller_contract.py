@@ -62,7 +62,8 @@ def _agree(problem, name, Np, steps, reference, fast_kw=None, paper_kw=None):
     for r in res.records:
         b = paper.step(r.k, r.x, reference.window(r.k, Np))
         assert r.result.status == b.status == "optimal", (name, r.k, r.result.status, b.status)
-        assert r.result.objective == pytest.approx(b.objective, rel=1e-6, abs=1e-6), (name, r.k)  # abs: row feasibility tol 1e-7 x weights
+        # abs floor: the row feasibility tolerance 1e-7 times the weights
+        assert r.result.objective == pytest.approx(b.objective, rel=1e-6, abs=1e-6), (name, r.k)
     return len(res.records)
 
 
@@ -110,7 +111,7 @@ def test_per_step_m_never_exceeds_the_declared_box_m_and_provenance_is_the_solve
     for k in (0, 10, 20, 30):
         fast.step(k, ref.states[k], ref.window(k, 5))
         M = fast.mpc.big_m_values()
-        assert M.shape == declared.shape and np.all(M <= declared + 1e-9) and M.sum() < declared.sum()
+        assert M.shape == declared.shape and np.all(declared + 1e-9 >= M) and M.sum() < declared.sum()
         model = fast.model
         # every max's M is the coefficient of its binary in its hi row, and its row bound, in the solved model
         for step in fast.mpc.encodings:

@@ -20,7 +20,8 @@ def test_harness_prints_one_row_per_path_and_the_budget_check(capsys, tmp_path):
     mod = _load()
     out_json = tmp_path / "rows.json"
     assert mod.main(["--synthetic", "--modes", "2,1", "--constraint-modes", "2,1", "--horizons", "2",
-                     "--steps", "3", "--paths", "paper,fast,rt,pyomo,cvxpy", "--check-rt", "--json", str(out_json)]) == 0
+                     "--steps", "3", "--paths", "paper,fast,rt,pyomo,cvxpy", "--check-rt", "--json",
+                     str(out_json)]) == 0
     out = capsys.readouterr().out
     rows = [line for line in out.splitlines() if line.startswith("| SYN |")]
     assert [r.split("|")[3].strip() for r in rows[:5]] == ["paper", "fast", "rt", "pyomo", "cvxpy"]

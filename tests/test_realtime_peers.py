@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from mmps.mpc.peers import PeerController
 from mmps.mpc.hybrid import HybridController
+from mmps.mpc.peers import PeerController
 from mmps.mpc.synthetic import synthetic_problem
 
 
