@@ -10,7 +10,7 @@ from mmps.errors import MmpsError
 from mmps.mpc import closed_loop
 from mmps.mpc.factory import make_controller, make_plant
 from mmps.mpc.hybrid import HybridController
-from mmps.mpc.stages import FAST_HIGHS
+from mmps.mpc.stages import FAST_HIGHS, FAST_SCIP
 from mmps.spec import load
 
 SCALAR = Path(__file__).resolve().parents[1] / "examples" / "scalar.yaml"
@@ -37,6 +37,7 @@ def test_presets_set_their_stages():
     assert paper.options.highs_options is None and paper.stages.incumbent.incumbent == "shifted"
     miqcp = make_controller(problem, "PWL-ellipses")
     assert miqcp.solver == "scip" and miqcp.tightener is not None and miqcp.search is None
+    assert miqcp.stages.incumbent.incumbent == "none" and dict(miqcp.options.scip_options) == FAST_SCIP
 
 
 def test_bad_presets_and_options_are_refused_with_the_fix():

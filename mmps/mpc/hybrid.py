@@ -156,7 +156,8 @@ class HybridController(PlanController):
         sol = self.backend.solve(self.model, self._options(limit), start)
         if start_vec is not None and sol.has_solution and self._refutes(start_vec, sol):
             # a feasible start below the solver's bound refutes its proof (seen with HiGHS 1.16's presolve
-            # on tightened models, docs/controller.md): once more without presolve, then the better point
+            # on tightened models, docs/controller.md): once more without presolve (HiGHS) or with the
+            # solver's defaults (SCIP), then the better point
             info["refuted_bound"] = sol.info.get("bound", sol.objective)
             again = self.backend.solve(self.model, self._options(limit, presolve=False), start)
             again.time += sol.time
@@ -191,8 +192,8 @@ class HybridController(PlanController):
     def _options(self, limit: float | None, presolve: bool = True) -> SolveOptions:
         o = self.options
         highs, scip = dict(o.highs_options or {}), dict(o.scip_options or {})
-        if not presolve:
-            highs["presolve"], scip["presolving/maxrounds"] = "off", 0
+        if not presolve:  # HiGHS without presolve; SCIP with its defaults (it crashes without presolve on MIQCPs)
+            highs["presolve"], scip = "off", {}
         return SolveOptions(time_limit=limit, mip_gap=o.mip_gap, threads=o.threads, highs_options=highs or None,
                             scip_options=scip or None)
 

@@ -33,6 +33,9 @@ from mmps.errors import MmpsError
 FAST_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False,
               "mip_heuristic_run_feasibility_jump": False, "mip_heuristic_run_root_reduced_cost": False,
               "mip_allow_restart": False}
+#: SCIP parameters of the fast preset: the MPEC heuristic (NLP solves on a complementarity
+#: reformulation) and root separation beyond 3 rounds cost more than they save here (docs/controller.md)
+FAST_SCIP = {"heuristics/mpec/freq": -1, "separating/maxroundsroot": 3}
 
 
 def _choice(what: str, value: str, valid: tuple[str, ...]) -> None:
@@ -140,13 +143,13 @@ PRESETS = ("fast", "paper")
 def preset_stages(name: str, target: str = "milp") -> Stages:
     """The stages of preset ``name`` for ``target`` (``milp`` or ``miqcp``).
 
-    ``fast``: interval tightening with cutoff boxes; for MILP the fixed-mode LP incumbent with the
-    local search and :data:`FAST_HIGHS`; for MIQCP (whose fixed-mode problem is a QCP, not an LP)
-    the shifted binaries. ``paper``: no tightening, the shifted binaries, solver defaults."""
+    ``fast``: interval tightening with cutoff boxes, :data:`FAST_HIGHS` and :data:`FAST_SCIP`; for
+    MILP the fixed-mode LP incumbent with the local search; for MIQCP no start (its fixed-mode
+    problem is a QCP, not an LP, and SCIP completing a partial start cost more than it saved).
+    ``paper``: no tightening, the shifted binaries, solver defaults."""
     if name == "fast":
-        if target == "miqcp":
-            return Stages(Tightening(), Incumbent(incumbent="shifted"))
-        return Stages(Tightening(), Incumbent(incumbent="lp"), session=Session(highs_options=dict(FAST_HIGHS)))
+        session = Session(highs_options=dict(FAST_HIGHS), scip_options=dict(FAST_SCIP))
+        return Stages(Tightening(), Incumbent(incumbent="none" if target == "miqcp" else "lp"), session=session)
     if name == "paper":
         return Stages(Tightening(tighten="none"), Incumbent(incumbent="shifted"))
     hint = difflib.get_close_matches(str(name), PRESETS, n=1)
