@@ -21,7 +21,7 @@ PNG = b"\x89PNG\r\n\x1a\n"
 def small_store(folder):
     runs = []
     for c in ("NL-5", "T-BMP", "T-BEL"):
-        runs += [RunConfig("ideal", "s", c, 1, h, steps=20) for h in (5, 10)]
+        runs += [RunConfig("ideal", "s", c, 1, h, steps=20, preset=None if c == "NL-5" else "fast") for h in (5, 10)]
         runs += [RunConfig("offset", "s", c, 2, 10, mu=mu, steps=20) for mu in (0.7, 1.0)]
         runs += [RunConfig("disturbance", "s", c, m, 10, disturbance=(0.25, 0.5, 0.4)) for m in (1, 2)]
         runs += [RunConfig("limits", "s", c, 1, 10, mu=0.85, peak_acceleration=a, steps=20) for a in (4.9, 8.2)]
@@ -51,6 +51,8 @@ def test_report_from_small_store(tmp_path):
     for title in ("## Ideal case", "## Friction offset", "## Friction disturbance", "## Handling limits",
                   "## Failed runs"):
         assert title in md
+    assert "Hybrid controllers' preset: `fast` (4 runs), `unrecorded` (12 runs)" in md
+    assert {r["preset"] for r in rows if r["controller"] == "T-BMP"} == {"fast", ""}
     assert "(6.39)" in md and "(4.68)" in md  # the paper's NL-5 disturbance times for M1, M2 beside ours
     assert "| NL-5 | 2 |" in md and "10.2" in md  # offset summary: NL-5's paper point 10.20 s
     for f in files:

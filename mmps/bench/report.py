@@ -21,6 +21,7 @@ from mmps.bench.tables import (
     mean_time_by_maneuver,
     ok_rows,
     summary_boxes,
+    target_of,
     write_csv,
 )
 from mmps.errors import MmpsError
@@ -50,7 +51,8 @@ def build_report(folder: str | Path) -> list[Path]:
           f"{', '.join(sorted({r.spec_hash for r in rows})) or '–'}. All runs: [runs.csv](runs.csv).", "",
           "Errors are the relative tracking error in percent (`e(k) = 100 ||D(x - x_ref)|| / ||D x_ref||`, D the "
           "inverse state bounds); times are wall seconds per control step (model update + solve). The paper's "
-          "numbers (MATLAB, Gurobi, KNITRO on a 4-core Xeon) stand beside ours where it publishes them.", ""]
+          "numbers (MATLAB, Gurobi, KNITRO on a 4-core Xeon) stand beside ours where it publishes them.", "",
+          preset_line(rows), ""]
     if last:
         md += [f"Last sweep (`mmps {last.get('command', 'bench')}`): {last['runs']} runs, {last['skipped']} already "
                f"stored, {last['ok']} ok, {last['failed']} failed, {last['lost']} lost, wall time "
@@ -73,6 +75,19 @@ def build_report(folder: str | Path) -> list[Path]:
     report.write_text("\n".join(md) + "\n")
     written.append(report)
     return written
+
+
+def preset_line(rows: list[Row]) -> str:
+    """Which preset produced the hybrid controllers' rows (``docs/controller.md``)."""
+    counts: dict[str, int] = defaultdict(int)
+    for r in rows:
+        if target_of(r) in ("milp", "miqcp"):
+            counts[r.config.preset or "unrecorded"] += 1
+    if not counts:
+        return "No hybrid-controller runs."
+    return ("Hybrid controllers' preset: " + ", ".join(f"`{p}` ({n} runs)" for p, n in sorted(counts.items()))
+            + " (`fast`: per-step tightening and the LP incumbent; `paper`: the paper's plain solve; same optimum). "
+            "Each run's preset is in runs.csv.")
 
 
 def _fig(written: list[Path], folder: Path, path: Path | None, caption: str) -> list[str]:
