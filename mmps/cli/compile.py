@@ -61,7 +61,7 @@ def build(args: argparse.Namespace, x0=None):
 
 def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import summary
-    from mmps.solvers._quiet import silence_stdout
+    from mmps.solvers.quiet import silence_stdout
 
     with silence_stdout():
         problem, compiled, sel, horizon = build(args)

@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller, make_plant
     from mmps.solvers import SolveOptions, solve
-    from mmps.solvers._quiet import silence_stdout
+    from mmps.solvers.quiet import silence_stdout
     from mmps.spec import load
 
     path = args.spec or default_spec()

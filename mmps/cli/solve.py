@@ -64,7 +64,7 @@ def parse_x0(tokens: list[str] | None, names: list[str]):
 def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import initial_state, reference_window, select
     from mmps.solvers import Solution, backend, check_capabilities
-    from mmps.solvers._quiet import silence_stdout
+    from mmps.solvers.quiet import silence_stdout
     from mmps.spec import load
 
     with silence_stdout():

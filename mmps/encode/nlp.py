@@ -191,7 +191,7 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
         opts["ipopt.max_wall_time"] = float(time_limit)
     for k, v in (ipopt_options or {}).items():
         opts[k if "." in k or k in _NLPSOL_KEYS else f"ipopt.{k}"] = v
-    from mmps.solvers._quiet import silence_stdout
+    from mmps.solvers.quiet import silence_stdout
 
     with silence_stdout():
         solver = ca.nlpsol(name, "ipopt", {"x": w, "p": p, "f": f, "g": ca.vertcat(*g)}, opts)

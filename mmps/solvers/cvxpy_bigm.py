@@ -77,7 +77,7 @@ class CvxpyBigM:
               threads: int = 1) -> PeerSolution:
         import cvxpy as cp
 
-        from mmps.solvers._quiet import silence_stdout
+        from mmps.solvers.quiet import silence_stdout
 
         self.x0.value = np.asarray(x0, float)
         self.xref.value = np.asarray(xref, float)

@@ -21,8 +21,8 @@ import numpy as np
 
 from mmps.encode.model import LinearModel, ModelUpdate
 from mmps.errors import SolverError
-from mmps.solvers._quiet import silence_stdout
 from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities, integrality_policy
+from mmps.solvers.quiet import silence_stdout
 
 NAME = "highs"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)

@@ -121,7 +121,7 @@ def solve(states, inputs, model, constraints, horizon: int, x0, xref, theta_x, t
     from pyomo.contrib.appsi.base import TerminationCondition as Term
     from pyomo.contrib.appsi.solvers import Highs
 
-    from mmps.solvers._quiet import silence_stdout
+    from mmps.solvers.quiet import silence_stdout
 
     t0 = time.perf_counter()
     m = build(states, inputs, model, constraints, horizon, x0, xref, theta_x, theta_u)
