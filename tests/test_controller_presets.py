@@ -69,3 +69,17 @@ def test_cli_preset_paper_and_budget_on_a_miqcp_controller(capsys, tmp_path):
     assert (tmp_path / "scalar-exact-diamond-paper.json").is_file()
     with pytest.raises(SystemExit):  # the flag is gone: --preset fast is the default
         main(["simulate", str(SCALAR), "-c", "exact-diamond", "--realtime"])
+
+
+def test_solve_json_reports_the_solved_m_range_beside_the_declared_one(capsys):
+    import json
+
+    assert main(["solve", str(BM), "--controller", "MMPS-box", "--json"]) == 0
+    fast = json.loads(capsys.readouterr().out)
+    assert main(["solve", str(BM), "--controller", "MMPS-box", "--json", "--preset", "paper"]) == 0
+    paper = json.loads(capsys.readouterr().out)
+    assert fast["preset"] == "fast" and paper["preset"] == "paper"
+    assert fast["status"] == paper["status"] == "optimal"
+    assert fast["objective"] == pytest.approx(paper["objective"], rel=1e-6)
+    assert fast["big_m"]["declared"] == paper["big_m"]["declared"] == paper["big_m"]["solved"]
+    assert fast["big_m"]["solved"]["max"] < 0.1 * fast["big_m"]["declared"]["max"]
