@@ -1,22 +1,19 @@
 """The controller contract over every kind the factory makes, the two presets' agreement, and the
 provenance of the solved model (one model: what is reported is what was solved)."""
 
+import importlib.util
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from mmps.mpc import closed_loop
-from mmps.mpc.factory import make_controller, make_plant
+from mmps.mpc.factory import make_controller
 from mmps.solvers.base import STATUSES
 from mmps.spec import load
 
 ROOT = Path(__file__).resolve().parents[1]
 SCALAR, BM, VEHICLE = ROOT / "examples" / "scalar.yaml", ROOT / "examples" / "bemporad_morari.yaml", \
     ROOT / "specs" / "vehicle.yaml"
-#: an absolute gap far below the objectives, so "optimal" means optimal to 1e-9 relative
-TIGHT = {"mip_gap": 1e-9}
-HIGHS_TIGHT = {"mip_abs_gap": 1e-10}
 
 
 @pytest.mark.parametrize("spec,name", [(SCALAR, "exact-diamond"), (SCALAR, "PWL-ellipses"), (BM, "MMPS-box"),
@@ -42,29 +39,18 @@ def test_step_returns_inputs_in_the_box_a_known_status_and_the_documented_fallba
     assert cold.fallback and np.allclose(cold.u_plan, np.clip(0.0, lo, hi))  # no plan yet: the held input
 
 
-def _closed_loop_states(problem, name, Np, steps, reference, **kw):
-    ctrl = make_controller(problem, name, Np, **TIGHT, **kw)
-    res = closed_loop(problem, ctrl, make_plant(problem), reference, steps, x0=reference.states[0])
-    return ctrl, res
+def _agreement():
+    spec = importlib.util.spec_from_file_location("preset_agreement", ROOT / "benchmarks" / "preset_agreement.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.agreement
 
 
 def _agree(problem, name, Np, steps, reference, fast_kw=None, paper_kw=None):
-    milp = problem.controllers[name].target == "milp"
-
-    def options(kw):
-        kw = dict(kw or {})
-        if milp:
-            kw["highs_options"] = {**HIGHS_TIGHT, **kw.get("highs_options", {})}
-        return kw
-
-    _, res = _closed_loop_states(problem, name, Np, steps, reference, **options(fast_kw))
-    paper = make_controller(problem, name, Np, preset="paper", **TIGHT, **options(paper_kw))
-    for r in res.records:
-        b = paper.step(r.k, r.x, reference.window(r.k, Np))
-        assert r.result.status == b.status == "optimal", (name, r.k, r.result.status, b.status)
-        # abs floor: the row feasibility tolerance 1e-7 times the weights
-        assert r.result.objective == pytest.approx(b.objective, rel=1e-6, abs=1e-6), (name, r.k)
-    return len(res.records)
+    rows = _agreement()(problem, name, Np, steps, reference, fast_kw, paper_kw)
+    bad = [r for r in rows if not r["agree"]]
+    assert not bad, (name, bad[:3])
+    return len(rows)
 
 
 def test_fast_and_paper_reach_the_same_optimum_on_bemporad_morari_with_and_without_presolve():
