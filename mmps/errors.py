@@ -31,3 +31,7 @@ class EncodeError(MmpsError, ValueError):
 
 class SolverError(MmpsError, RuntimeError):
     """A back end cannot take the model (capabilities) or is not installed."""
+
+
+class SpecWarning(UserWarning):
+    """A spec is valid but probably not what was meant (e.g. a default that differs between sections)."""

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mmps.encode.mpc import MpcModel, build_mpc, expected_binaries
+from mmps.encode.mpc import MpcModel, build_mpc, expected_binaries, mpc_terms
 from mmps.encode.scaling import scaling_report
 from mmps.errors import EncodeError
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Problem
@@ -105,9 +105,8 @@ def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None
     if sel.nonlinear or sel.target not in ("milp", "miqcp"):
         raise EncodeError(f"compile_mpc builds milp or miqcp, got {sel.target!r}")
     Np = _horizon(problem, horizon)
-    tx, tu = _weights(problem)
     x0 = initial_state(problem) if x0 is None else x0
-    mpc = build_mpc(problem.states, problem.inputs, sel.model, sel.constraints, Np, theta_x=tx, theta_u=tu,
+    mpc = build_mpc(problem.states, problem.inputs, sel.model, sel.constraints, Np, **mpc_terms(problem, Np),
                     target=sel.target, x0=x0, xref=reference_window(problem, Np), name=problem.name,
                     encoding=encoding)
     return mpc, sel

@@ -15,6 +15,22 @@ Columns: ``t0.x[s]`` (``x(0)``, fixed by its bounds to the measured state), and 
           hybrid constraints on z(k), k = 0..Np-1
           x(k), u(k) within their declared bounds
 
+Optional terms (all off by default; off, the model is exactly the paper's), each an exact l1 term with
+nonnegative cost on nonnegative columns, created inside the step's block:
+
+- input reference: ``u_ref(k)`` in the ``e_u`` rows' bounds (:meth:`MpcModel.set_input_reference`);
+- input rate: ``Theta_du e_du(k)`` with ``-e_du(k) <= u(k) - u(k-1) <= e_du(k)`` (column ``t{k}.e_du[i]``,
+  rows ``t{k}.e_du[i].pos/.neg``) and/or the bound ``|u(k) - u(k-1)| <= du_max`` (row ``t{k}.du[i]``);
+  ``u(-1)`` is the previously applied input (:meth:`MpcModel.set_previous_input`; unknown: the
+  step-0 rows are free);
+- terminal weight: ``Theta_N`` replaces ``Theta_x`` as the cost of ``e_x(Np)``;
+- soft state box: ``x(k)`` may leave its declared box ``[lo, hi]`` at cost ``W (s_lo + s_hi)`` with
+  ``lo <= x(k) + s_lo - s_hi <= hi`` (columns ``t{k}.sx[s].lo/.hi``, row ``t{k}.sx[s]``); the hard box
+  (columns' bounds, big-M boxes) is the declared box widened by ``margin`` times its width;
+- soft MMPS constraint (``soft: W``): ``lo <= y+ - y- + s_lo - s_hi <= hi`` with costs ``W``
+  (columns ``t{k}.g[name].soft.lo/.hi`` in the ``.range`` row). :meth:`MpcModel.violations` reports
+  ``s_lo + s_hi`` per step: with ``W`` above the constraint's multiplier the penalty is exact.
+
 Binaries: ``Np (R+ + R- + sum_s (P_s+ + P_s-))`` (MILP) or ``Np (n_e + sum_s (P_s+ + P_s-))`` (MIQCP),
 summing ``R+ + R-`` / ``n_e`` over the constraints (paper, Remark 1). The big-M box of step ``k`` is
 the declared bounds, widened at ``k = 0`` to contain the measured state; :meth:`MpcModel.set_step_box`
@@ -84,6 +100,12 @@ class MpcModel:
     x0: np.ndarray = field(default_factory=lambda: np.zeros(0))
     xref: np.ndarray = field(default_factory=lambda: np.zeros(0))
     encoding: str = "onehot"
+    #: ``{name: (Np, 2) slack columns}`` of the soft terms (``box[x]`` for a state, the constraint's name)
+    soft_cols: dict[str, np.ndarray] = field(default_factory=dict)
+    #: rows carrying ``u(-1)`` in their bounds: ``[(row, input, kind, value)]``, kind ``pos``/``neg``/``rate``
+    prev_rows: list[tuple[int, int, str, float]] = field(default_factory=list)
+    #: parameter changes made between steps, handed over with the next :meth:`set_initial_state`
+    pending: ModelUpdate = field(default_factory=ModelUpdate)
 
     # --- sizes -----------------------------------------------------------------------------------
     @property
@@ -134,7 +156,8 @@ class MpcModel:
             upd.extend(self._step_box_update(0, box_lo, box_hi))
         apply_update(self.model, upd)
         self.x0 = x0
-        return upd
+        pending, self.pending = self.pending, ModelUpdate()
+        return pending.extend(upd)
 
     def set_reference(self, xref, uref=None) -> ModelUpdate:
         """Set ``x_ref(1..Np)`` (shape ``(Np, nx)``) and optionally ``u_ref(0..Np-1)`` (``(Np, nu)``)."""
@@ -156,6 +179,45 @@ class MpcModel:
         apply_update(self.model, upd)
         self.xref = xref
         return upd
+
+    def set_input_reference(self, uref) -> ModelUpdate:
+        """Set ``u_ref(0..Np-1)`` (shape ``(Np, nu)``); also handed over with the next :meth:`set_initial_state`."""
+        uref = np.asarray(uref, float)
+        if uref.shape != (self.horizon, self.nu) or not np.all(np.isfinite(uref)):
+            raise EncodeError(f"the input reference must be finite with shape ({self.horizon}, {self.nu}), "
+                              f"got {uref.shape}")
+        upd = ModelUpdate()
+        for pos, neg, r in zip(self.eu_rows_pos.ravel(), self.eu_rows_neg.ravel(), uref.ravel(), strict=True):
+            upd.row(pos, -INF, r)
+            upd.row(neg, r, INF)
+        apply_update(self.model, upd)
+        self.pending.extend(upd)
+        return upd
+
+    def set_previous_input(self, u_prev) -> ModelUpdate:
+        """``u(-1)``, the input applied at the previous step, for the step-0 input-rate terms (None: unknown,
+        those rows become free); also handed over with the next :meth:`set_initial_state`."""
+        upd = ModelUpdate()
+        if not self.prev_rows:
+            return upd
+        u = None if u_prev is None else _vector(u_prev, self.nu, "previous input")
+        for row, i, kind, value in self.prev_rows:
+            if u is None:
+                upd.row(row, -INF, INF)
+            elif kind == "pos":
+                upd.row(row, -INF, u[i])
+            elif kind == "neg":
+                upd.row(row, u[i], INF)
+            else:
+                upd.row(row, u[i] - value, u[i] + value)
+        apply_update(self.model, upd)
+        self.pending.extend(upd)
+        return upd
+
+    def violations(self, v) -> dict[str, np.ndarray]:
+        """Per soft term, its l1 violation at each step, ``(Np,)`` (``box[x]``: ``x(1..Np)`` outside its box)."""
+        v = np.asarray(v, float)
+        return {name: v[cols].sum(axis=1) for name, cols in self.soft_cols.items()}
 
     def set_step_box(self, k: int, lo, hi) -> ModelUpdate:
         """Use the box ``[lo, hi]`` over ``z(k) = (x(k), u(k))`` for the big-M values of step ``k``.
@@ -229,12 +291,37 @@ def _tracked(m: LinearModel, k: int, kind: str, v: Variable, weight: float) -> t
     return col, e, pos, neg
 
 
+def _optional(v, n: int, what: str) -> np.ndarray | None:
+    """A nonnegative weight / bound vector, or None when absent or all zero (the term is then not built)."""
+    if v is None:
+        return None
+    v = _vector(v, n, what) if np.ndim(v) else np.full(n, float(v))
+    if np.any(v < 0):
+        raise EncodeError(f"the {what} must be >= 0, got {v.tolist()}")
+    return v if np.any(v > 0) else None
+
+
+def _rate_bounds(v, n: int) -> np.ndarray | None:
+    """Positive input-rate bounds per input (``inf``: none), or None when there are none."""
+    if v is None:
+        return None
+    v = np.broadcast_to(np.asarray(v, float), (n,)).astype(float)
+    if np.any(np.isnan(v)) or np.any(v <= 0):
+        raise EncodeError(f"the input-rate bounds must be > 0 (inf: none), got {v.tolist()}")
+    return None if np.all(np.isinf(v)) else v
+
+
 def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_model: HybridModel,
               constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
-              target: str = "milp", x0=None, xref=None, name: str = "mpc", encoding: str = "onehot") -> MpcModel:
+              target: str = "milp", x0=None, xref=None, name: str = "mpc", encoding: str = "onehot",
+              uref=None, theta_du=None, du_max=None, theta_terminal=None, soft_states=None,
+              soft_margin: float = 0.1) -> MpcModel:
     """Compile the MPC problem once; see the module docstring. ``theta_x`` defaults to ones, ``theta_u``
-    to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon; ``encoding`` of the
-    mode choices: ``"onehot"`` (the paper's, default) or ``"log"`` (:mod:`mmps.encode.logenc`)."""
+    to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon, ``uref`` to 0;
+    ``encoding`` of the mode choices: ``"onehot"`` (the paper's, default) or ``"log"``
+    (:mod:`mmps.encode.logenc`). Optional terms (None or zeros: not built): ``theta_du`` and ``du_max``
+    (per input), ``theta_terminal`` (per state), ``soft_states`` (weight per state, hard box widened by
+    ``soft_margin`` of its width); soft MMPS constraints come with the constraint (``soft``)."""
     states, inputs, constraints = list(states), list(inputs), list(constraints)
     if target not in ("milp", "miqcp"):
         raise EncodeError(f"build_mpc compiles milp or miqcp, got {target!r} (use mmps.encode.nlp for nlp)")
@@ -248,6 +335,14 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
                           f"got {list(hybrid_model.outputs)}")
     theta_x = np.ones(nx) if theta_x is None else _vector(theta_x, nx, "state weights Theta_x")
     theta_u = np.zeros(nu) if theta_u is None else _vector(theta_u, nu, "input weights Theta_u")
+    theta_du = _optional(theta_du, nu, "input-rate weights Theta_du")
+    du_max = _rate_bounds(du_max, nu)
+    theta_terminal = None if theta_terminal is None else _vector(theta_terminal, nx, "terminal weights")
+    soft_states = _optional(soft_states, nx, "soft state-bound weights")
+    soft_box = None
+    if soft_states is not None:
+        soft_box = [(v.lo, v.hi) for v in states]
+        states = [_widened(v, soft_margin) if w > 0 else v for v, w in zip(states, soft_states, strict=True)]
     lo = np.array([v.lo for v in states + inputs], float)
     hi = np.array([v.hi for v in states + inputs], float)
     # (what, its positions in z, its encoder, the encoding's name suffix)
@@ -266,12 +361,20 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     for s, v in enumerate(states):
         x_cols[0, s] = m.add_var(f"t0.x[{v.name}]", v.lo, v.hi, source=("state", 0, v.name))
     blocks, encodings = [], []
+    soft_cols: dict[str, list] = {}
+    prev_rows: list[tuple[int, int, str, float]] = []
     for k in range(horizon):
         first = m.num_cols
         for i, v in enumerate(inputs):
             u_cols[k, i], eu_cols[k, i], eu_pos[k, i], eu_neg[k, i] = _tracked(m, k, "u", v, theta_u[i])
+        if theta_du is not None or du_max is not None:
+            prev_rows += _rate_terms(m, k, inputs, u_cols, theta_du, du_max)
         for s, v in enumerate(states):
-            x_cols[k + 1, s], ex_cols[k, s], ex_pos[k, s], ex_neg[k, s] = _tracked(m, k + 1, "x", v, theta_x[s])
+            weight = theta_x[s] if theta_terminal is None or k < horizon - 1 else theta_terminal[s]
+            x_cols[k + 1, s], ex_cols[k, s], ex_pos[k, s], ex_neg[k, s] = _tracked(m, k + 1, "x", v, weight)
+            if soft_states is not None and soft_states[s] > 0:
+                soft_cols.setdefault(f"box[{v.name}]", []).append(
+                    _soft_row(m, f"t{k + 1}.sx[{v.name}]", {int(x_cols[k + 1, s]): 1.0}, *soft_box[s], soft_states[s]))
         z = np.concatenate([x_cols[k], u_cols[k]])
         step: dict[str, object] = {}
         for j, (obj, idx, fn, label) in enumerate(parts):
@@ -280,16 +383,87 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
                          source=hybrid_model.name)
             else:
                 enc = fn(m, obj, z[idx], lo[idx], hi[idx], f"t{k}.{label}")
+                if getattr(obj, "soft", None):
+                    soft_cols.setdefault(obj.name, []).append(_soften(m, enc, f"t{k}.{label}", obj))
             enc.z_index = idx
             step[label] = enc
         encodings.append(step)
         blocks.append(np.arange(first, m.num_cols, dtype=np.int32))
     boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
     mpc = MpcModel(m, target, horizon, states, inputs, hybrid_model, constraints, x_cols, u_cols, ex_cols,
-                   eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding)
+                   eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding,
+                   soft_cols={k: np.array(v, np.int32) for k, v in soft_cols.items()}, prev_rows=prev_rows)
     if x0 is None:
         x0 = np.where(np.isfinite(lo[:nx] + hi[:nx]), 0.5 * (lo[:nx] + hi[:nx]), 0.0)
     m.freeze()
     mpc.set_initial_state(x0)
-    mpc.set_reference(np.tile(mpc.x0, (horizon, 1)) if xref is None else xref)
+    mpc.set_reference(np.tile(mpc.x0, (horizon, 1)) if xref is None else xref, uref)
+    mpc.set_previous_input(None)
+    mpc.pending = ModelUpdate()
     return mpc
+
+
+def _widened(v: Variable, margin: float) -> Variable:
+    """``v`` with its box widened by ``margin`` times its width on each side (the hard box of a soft bound)."""
+    if not margin >= 0:
+        raise EncodeError(f"the soft-bound margin must be >= 0, got {margin}")
+    pad = margin * (v.hi - v.lo)
+    return Variable(v.name, v.lo - pad, v.hi + pad, v.unit, v.description)
+
+
+def _soft_row(m: LinearModel, name: str, coefs: dict[int, float], lo: float, hi: float, weight: float) -> list[int]:
+    """``lo <= coefs . z + s_lo - s_hi <= hi`` with slacks ``s_lo, s_hi >= 0`` at cost ``weight``; the slacks."""
+    s_lo = m.add_var(f"{name}.lo", 0.0, INF, cost=weight, source=("soft", name, "lo"))
+    s_hi = m.add_var(f"{name}.hi", 0.0, INF, cost=weight, source=("soft", name, "hi"))
+    m.add_row(name, {**coefs, s_lo: 1.0, s_hi: -1.0}, lo, hi, source=("soft", name, None))
+    return [s_lo, s_hi]
+
+
+def _soften(m: LinearModel, enc, name: str, c: HybridConstraint) -> list[int]:
+    """Put the slacks ``+ s_lo - s_hi`` (cost ``c.soft``) into an MMPS constraint's ``.range`` row."""
+    if not isinstance(c, MmpsConstraint):
+        raise EncodeError(f"constraint {c.name!r}: soft constraints are MMPS constraints (lo <= g <= hi); "
+                          "an ellipsoid union cannot be softened")
+    s_lo = m.add_var(f"{name}.soft.lo", 0.0, INF, cost=float(c.soft), source=("soft", c.name, "lo"))
+    s_hi = m.add_var(f"{name}.soft.hi", 0.0, INF, cost=float(c.soft), source=("soft", c.name, "hi"))
+    m.set_coef(enc.row, s_lo, 1.0)
+    m.set_coef(enc.row, s_hi, -1.0)
+    return [s_lo, s_hi]
+
+
+def _rate_terms(m: LinearModel, k: int, inputs: Sequence[Variable], u_cols: np.ndarray, theta_du, du_max
+                ) -> list[tuple[int, int, str, float]]:
+    """The input-rate terms of step ``k`` (see the module docstring); the step-0 rows that carry ``u(-1)``."""
+    prev: list[tuple[int, int, str, float]] = []
+    for i, v in enumerate(inputs):
+        d = {int(u_cols[k, i]): 1.0}
+        if k > 0:
+            d[int(u_cols[k - 1, i])] = -1.0
+        if theta_du is not None and theta_du[i] > 0:
+            e = m.add_var(f"t{k}.e_du[{v.name}]", 0.0, INF, cost=theta_du[i], source=("slack", k, v.name))
+            pos = m.add_row(f"t{k}.e_du[{v.name}].pos", {**d, e: -1.0}, -INF, 0.0, source=("rate", k, v.name))
+            neg = m.add_row(f"t{k}.e_du[{v.name}].neg", {**d, e: 1.0}, 0.0, INF, source=("rate", k, v.name))
+            if k == 0:
+                prev += [(pos, i, "pos", 0.0), (neg, i, "neg", 0.0)]
+        if du_max is not None and np.isfinite(du_max[i]):
+            r = m.add_row(f"t{k}.du[{v.name}]", d, -du_max[i], du_max[i], source=("rate", k, v.name))
+            if k == 0:
+                prev.append((r, i, "rate", float(du_max[i])))
+    return prev
+
+
+def mpc_terms(problem, horizon: int | None = None) -> dict[str, object]:
+    """The :func:`build_mpc` keyword arguments of a problem's ``mpc:`` section (weights, the input
+    reference of step 0 over ``horizon`` when an input is weighted, the optional terms); ``{}`` without
+    a section."""
+    mpc = problem.mpc
+    if mpc is None:
+        return {}
+    out: dict[str, object] = {"theta_x": mpc.theta_x, "theta_u": mpc.theta_u, "theta_du": mpc.theta_du,
+                              "du_max": mpc.du_max, "theta_terminal": mpc.theta_terminal,
+                              "soft_states": mpc.soft_states, "soft_margin": mpc.soft_margin}
+    ref = mpc.reference
+    if ref.inputs is not None and np.any(np.asarray(mpc.theta_u) > 0):
+        idx = np.minimum(np.arange(mpc.horizon if horizon is None else horizon), len(ref.inputs) - 1)
+        out["uref"] = np.asarray(ref.inputs, float)[idx]
+    return out

@@ -10,11 +10,12 @@ subset ``variables`` of ``z`` (columns of ``A`` in that order; other variables g
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
 
-from mmps.errors import ExprError
+from mmps.errors import ExprError, SpecWarning
 from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space, check_positive_definite
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope
@@ -23,7 +24,7 @@ from mmps.spec.safeyaml import load_yaml
 
 RESERVED_MODELS = ("nonlinear", "exact")
 MODEL_KEYS = ("outputs", "fit", "description")
-MMPS_CONSTRAINT_KEYS = ("mmps", "plus", "minus", "variables", "lo", "hi", "fit", "description")
+MMPS_CONSTRAINT_KEYS = ("mmps", "plus", "minus", "variables", "lo", "hi", "soft", "fit", "description")
 ELLIPSOID_KEYS = ("ellipsoids", "variables", "fit", "description")
 MAX_ELLIPSOIDS = 1000
 
@@ -101,22 +102,39 @@ def hybrid_constraint(scope: Scope, where: Where, name: str, raw: Any) -> Hybrid
     if not isinstance(fit, dict):
         raise (where / "fit").expected("a mapping (free-form fit metadata)", fit)
     if "ellipsoids" in raw:
+        if "soft" in raw:
+            raise (where / "soft").error("an ellipsoid union cannot be soft (its violation is not linear); "
+                                         "approximate the region by an MMPS constraint to soften it")
         m = where.mapping(raw, required=("ellipsoids",), optional=ELLIPSOID_KEYS[1:])
         return EllipsoidConstraint(name, _ellipsoids(scope, where, m), source, fit=fit)
     if "mmps" in raw:
-        m = where.mapping(raw, required=("mmps",), optional=("lo", "hi", "fit", "description"))
+        m = where.mapping(raw, required=("mmps",), optional=("lo", "hi", "soft", "fit", "description"))
         function = scope.kripfganz(where / "mmps", m["mmps"])
     elif "plus" in raw:
-        m = where.mapping(raw, required=("plus",), optional=("minus", "variables", "lo", "hi", "fit", "description"))
+        m = where.mapping(raw, required=("plus",), optional=("minus", "variables", "lo", "hi", "soft", "fit",
+                                                             "description"))
         function = _function(scope, where, {k: m[k] for k in ("plus", "minus", "variables") if k in m})
     else:
         raise where.error("expected one of the keys mmps (an MMPS expression), plus/minus (mode matrices) "
                           f"or ellipsoids, found keys {sorted(raw)}")
+    if "lo" not in m:
+        warnings.warn(f"{where.file or '<spec>'}: {where.path}: lo not given; a hybrid constraint's lo defaults to 0 "
+                      "(the paper's 0 <= g <= 1), unlike a true constraint's -inf: write lo explicitly",
+                      SpecWarning, stacklevel=2)
     lo = scope.constant(where / "lo", m.get("lo", 0.0))
     hi = scope.constant(where / "hi", m.get("hi", 1.0))
     if lo > hi:
         raise where.error(f"lo ({lo:g}) must not exceed hi ({hi:g})")
-    return MmpsConstraint(name, function, lo, hi, source, fit=fit)
+    soft = soft_weight(scope, where / "soft", m["soft"]) if "soft" in m else 0.0
+    return MmpsConstraint(name, function, lo, hi, source, fit=fit, soft=soft)
+
+
+def soft_weight(scope: Scope, where: Where, raw: Any) -> float:
+    """The weight ``W > 0`` of a soft constraint's l1 penalty."""
+    w = scope.constant(where, raw)
+    if not w > 0:
+        raise where.error(f"expected a positive penalty weight, found {w:g}")
+    return w
 
 
 def _ellipsoids(scope: Scope, where: Where, m: dict) -> EllipsoidUnion:
@@ -189,6 +207,55 @@ def dump_hybrid_constraint(c: HybridConstraint) -> dict[str, Any]:
         }
     else:
         out = {**dump_function(c.function), "lo": float(c.lo), "hi": float(c.hi)}
+        if c.soft:
+            out["soft"] = float(c.soft)
     if c.fit:
         out["fit"] = _plain(c.fit)
+    return out
+
+
+# --- the optional MPC terms (mpc: section) -------------------------------------------------------
+def _per_name(scope: Scope, where: Where, raw: Any, names: list[str], positive: bool) -> dict[str, float]:
+    items = where.mapping(raw, optional=names, what="a mapping of names to numbers")
+    out = {}
+    for n, v in items.items():
+        x = scope.constant(where / n, v)
+        if x < 0 or (positive and x == 0):
+            raise (where / n).error(f"expected a {'positive' if positive else 'nonnegative'} number, found {x:g}")
+        out[n] = x
+    return out
+
+
+def mpc_terms(scope: Scope, where: Where, m: dict, weights: dict, p) -> dict[str, Any]:
+    """The optional terms of ``mpc:`` as :class:`~mmps.spec.problem.MpcSettings` fields:
+    ``weights: {delta_inputs: {u: w}, terminal: {x: w}}`` (terminal: states not listed keep ``Theta_x``),
+    ``rate_bounds: {u: R}``, ``soft_bounds: {states: W | {x: W}, margin: 0.1}``."""
+    xs, us = p.state_names, p.input_names
+    out: dict[str, Any] = {}
+    if weights.get("delta_inputs") is not None:
+        d = _per_name(scope, where / "weights" / "delta_inputs", weights["delta_inputs"], us, False)
+        out["theta_du"] = np.array([d.get(u, 0.0) for u in us])
+    if weights.get("terminal") is not None:
+        t = _per_name(scope, where / "weights" / "terminal", weights["terminal"], xs, False)
+        theta_x = weights.get("states") or {}
+        out["theta_terminal"] = np.array([t[s] if s in t else scope.constant(where / "weights" / "states" / s,
+                                                                             theta_x.get(s, 0.0)) for s in xs])
+    if m.get("rate_bounds") is not None:
+        r = _per_name(scope, where / "rate_bounds", m["rate_bounds"], us, True)
+        out["du_max"] = np.array([r.get(u, np.inf) for u in us])
+    if m.get("soft_bounds") is not None:
+        sw = where / "soft_bounds"
+        sb = sw.mapping(m["soft_bounds"], required=("states",), optional=("margin",),
+                        what="a mapping {states: W or {state: W}, margin: fraction of the box width}")
+        raw = sb["states"]
+        if isinstance(raw, dict):
+            ws = _per_name(scope, sw / "states", raw, xs, True)
+            out["soft_states"] = np.array([ws.get(s, 0.0) for s in xs])
+        else:
+            out["soft_states"] = np.full(len(xs), soft_weight(scope, sw / "states", raw))
+        if "margin" in sb:
+            margin = scope.constant(sw / "margin", sb["margin"])
+            if margin <= 0:
+                raise (sw / "margin").error(f"expected a positive fraction of the box width, found {margin:g}")
+            out["soft_margin"] = margin
     return out

@@ -17,7 +17,7 @@ from mmps.expr import Expr, Space, evaluate, to_mmps
 from mmps.expr import substitute as _substitute
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope
-from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model
+from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model, mpc_terms, soft_weight
 from mmps.spec.problem import (
     ControllerSpec,
     EllipsoidConstraint,
@@ -216,7 +216,7 @@ class _Loader:
         out = {}
         for key, value in items.items():
             kw = w / key
-            m = kw.mapping(value, required=("expr",), optional=("lo", "hi", "description"),
+            m = kw.mapping(value, required=("expr",), optional=("lo", "hi", "soft", "description"),
                            what="a mapping {expr, lo, hi}")
             if "lo" not in m and "hi" not in m:
                 raise kw.error("give at least one of lo and hi")
@@ -226,7 +226,8 @@ class _Loader:
             hi = self.s.constant(kw / "hi", m["hi"]) if "hi" in m else np.inf
             if lo > hi:
                 raise kw.error(f"lo ({lo:g}) must not exceed hi ({hi:g})")
-            out[key] = NonlinearConstraint(key, expr, lo, hi)
+            soft = soft_weight(self.s, kw / "soft", m["soft"]) if "soft" in m else 0.0
+            out[key] = NonlinearConstraint(key, expr, lo, hi, soft)
         return out
 
     def exact(self, model: NonlinearModel, states: list[str]) -> HybridModel | None:
@@ -296,12 +297,14 @@ class _Loader:
     # --- mpc ---------------------------------------------------------------------------------------
     def mpc(self, raw: Any, p: Problem) -> MpcSettings:
         w = self.w / "mpc"
-        m = w.mapping(raw, required=("horizon", "weights", "reference"), optional=("initial_state", "steps"))
+        m = w.mapping(raw, required=("horizon", "weights", "reference"),
+                      optional=("initial_state", "steps", "rate_bounds", "soft_bounds"))
         horizon = (w / "horizon").integer(m["horizon"], 1, MAX_HORIZON)
         ww = w / "weights"
-        wm = ww.mapping(m["weights"], optional=("states", "inputs"))
+        wm = ww.mapping(m["weights"], optional=("states", "inputs", "delta_inputs", "terminal"))
         theta_x = self.weights(ww / "states", _opt(wm, "states"), p.state_names)
         theta_u = self.weights(ww / "inputs", _opt(wm, "inputs"), p.input_names)
+        terms = mpc_terms(self.s, w, m, wm, p)
         ref = self.reference(w / "reference", m["reference"], p)
         if "initial_state" in m:
             iw = w / "initial_state"
@@ -319,7 +322,7 @@ class _Loader:
             steps = len(ref.times) - 1
         else:
             raise w.error("missing required key 'steps' (a constant reference does not fix the length)")
-        return MpcSettings(horizon, theta_x, theta_u, ref, x0, steps)
+        return MpcSettings(horizon, theta_x, theta_u, ref, x0, steps, **terms)
 
     def weights(self, w: Where, raw: Any, names: list[str]) -> np.ndarray:
         items = w.mapping(raw, optional=names, what="a mapping of names to weights")

@@ -40,12 +40,13 @@ class NonlinearModel:
 
 @dataclass(frozen=True)
 class NonlinearConstraint:
-    """``lo <= expr(x, u) <= hi`` on the true model."""
+    """``lo <= expr(x, u) <= hi`` on the true model (``soft > 0``: an l1 penalty of that weight)."""
 
     name: str
     expr: Expr
     lo: float
     hi: float
+    soft: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -65,7 +66,8 @@ class HybridModel:
 
 @dataclass(frozen=True)
 class MmpsConstraint:
-    """``lo <= g(z) <= hi`` with ``g = max(gamma+) - max(gamma-)`` (a union of polytopes)."""
+    """``lo <= g(z) <= hi`` with ``g = max(gamma+) - max(gamma-)`` (a union of polytopes); ``soft > 0``:
+    an exact l1 penalty ``soft * violation`` instead of a hard constraint."""
 
     name: str
     function: Kripfganz
@@ -73,6 +75,7 @@ class MmpsConstraint:
     hi: float = 1.0
     source: str = ""
     fit: dict[str, Any] = field(default_factory=dict)
+    soft: float = 0.0
 
     @property
     def modes(self) -> tuple[int, int]:
@@ -127,7 +130,10 @@ class Reference:
 
 @dataclass(frozen=True)
 class MpcSettings:
-    """The MPC problem of the paper: horizon ``Np``, diagonal weights ``Theta_x``, ``Theta_u``."""
+    """The MPC problem of the paper: horizon ``Np``, diagonal weights ``Theta_x``, ``Theta_u``; and the
+    optional terms (None: absent; :func:`mmps.encode.mpc.build_mpc`): input-rate weights ``theta_du``
+    and bounds ``du_max``, terminal weights ``theta_terminal``, soft state-box weights ``soft_states``
+    (hard box widened by ``soft_margin`` of its width)."""
 
     horizon: int
     theta_x: np.ndarray
@@ -135,6 +141,11 @@ class MpcSettings:
     reference: Reference
     initial_state: np.ndarray
     steps: int
+    theta_du: np.ndarray | None = None
+    du_max: np.ndarray | None = None
+    theta_terminal: np.ndarray | None = None
+    soft_states: np.ndarray | None = None
+    soft_margin: float = 0.1
 
 
 @dataclass
@@ -159,6 +170,13 @@ class Problem:
     #: the parameters as written (numbers as ``Num``), in order: re-evaluate with overrides via
     #: :func:`mmps.spec.evaluate_parameters`
     parameter_exprs: dict[str, Expr] = field(default_factory=dict)
+
+    def plant(self, **options: Any):
+        """The plant to simulate this problem on: its nonlinear model, else its hybrid model
+        (:func:`mmps.mpc.factory.make_plant`; options ``mu``, ``disturbance``, ``duration``)."""
+        from mmps.mpc.factory import make_plant  # the one upward call: a convenience of the public API
+
+        return make_plant(self, **options)
 
     @property
     def variables(self) -> list[Variable]:
