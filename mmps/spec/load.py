@@ -54,12 +54,22 @@ def loads(text: str, file: str | Path | None = None) -> Problem:
     scope = Scope(base)
     raw = loads_yaml(text, name, scope.lines.setdefault(name, {}))
     try:
-        return _Loader(Where(name), scope).problem(raw, Path(file) if file is not None else None)
+        p = _Loader(Where(name), scope).problem(raw, Path(file) if file is not None else None)
     except SpecError as exc:
         line = line_of(scope.lines.get(exc.file, {}), exc.path)
         if line is None:
             raise
         raise SpecError(f"{exc.detail} (line {line})", file=exc.file, path=exc.path) from None
+    p.data = raw
+    return p
+
+
+def load_mapping(data: Any, name: str | None = None, base: str | Path | None = None) -> Problem:
+    """Check a spec given as plain Python data (what the YAML would parse to); errors name ``name`` and
+    the key path; relative file paths are anchored at ``base`` (default: the working directory)."""
+    p = _Loader(Where(name), Scope(Path(base).resolve() if base is not None else Path.cwd())).problem(data, None)
+    p.data = data
+    return p
 
 
 def _opt(mapping: dict, key: str) -> Any:
@@ -370,4 +380,4 @@ def evaluate_parameters(problem: Problem, overrides: dict[str, float] | None = N
     return values
 
 
-__all__ = ["load", "loads", "evaluate_parameters"]
+__all__ = ["load", "loads", "load_mapping", "evaluate_parameters"]

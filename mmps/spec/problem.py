@@ -170,6 +170,19 @@ class Problem:
     #: the parameters as written (numbers as ``Num``), in order: re-evaluate with overrides via
     #: :func:`mmps.spec.evaluate_parameters`
     parameter_exprs: dict[str, Expr] = field(default_factory=dict)
+    #: the checked spec as plain data (what its YAML parses to), for :meth:`to_yaml`
+    data: dict[str, Any] | None = field(default=None, repr=False, compare=False)
+
+    def to_yaml(self) -> str:
+        """The spec as YAML text that :func:`mmps.spec.loads` reads back to the same problem (relative
+        file references resolve against the same folder). Needs a problem from a spec or a builder."""
+        import yaml
+
+        if self.data is None:
+            from mmps.errors import SpecError
+
+            raise SpecError(f"problem {self.name!r} was not made from a spec or a ProblemBuilder; nothing to write")
+        return yaml.safe_dump(self.data, sort_keys=False, allow_unicode=True)
 
     def plant(self, **options: Any):
         """The plant to simulate this problem on: its nonlinear model, else its hybrid model
