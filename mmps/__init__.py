@@ -20,7 +20,7 @@ __version__ = "0.1.0"
 _LAZY = {
     "load": "mmps.api", "Controller": "mmps.api", "Step": "mmps.api", "Plan": "mmps.api",
     "closed_loop": "mmps.api", "Problem": "mmps.spec.problem",
-    "ProblemBuilder": "mmps.spec.build", "problem_from_dict": "mmps.spec.build",
+    "ProblemBuilder": "mmps.spec.build", "problem_from_dict": "mmps.spec.build", "spec": "mmps.spec",
 }
 
 __all__ = ["MmpsError", "ExprError", "SpecError", "EncodeError", "SolverError", "__version__", *_LAZY]
@@ -30,7 +30,8 @@ def __getattr__(name: str):
     if name in _LAZY:
         import importlib
 
-        value = getattr(importlib.import_module(_LAZY[name]), name)
+        module = importlib.import_module(_LAZY[name])
+        value = module if module.__name__ == f"mmps.{name}" else getattr(module, name)
         globals()[name] = value
         return value
     raise AttributeError(f"module 'mmps' has no attribute {name!r}")

@@ -10,6 +10,7 @@ from __future__ import annotations
 from mmps.encode.model import LinearModel
 from mmps.errors import SolverError
 from mmps.solvers.base import HAS_SOLUTION, STATUSES, Capabilities, Solution, SolveOptions, check_capabilities
+from mmps.solvers.pyomo_export import to_pyomo
 
 #: back ends for solver-neutral (linear / quadratic-row) models (gurobi only where gurobipy is licensed)
 MIP_SOLVERS = ("highs", "scip", "gurobi")
@@ -42,4 +43,4 @@ def solve(model: LinearModel, solver: str = "highs", options: SolveOptions | Non
 
 
 __all__ = ["HAS_SOLUTION", "STATUSES", "Capabilities", "Solution", "SolveOptions", "check_capabilities",
-           "backend", "solve", "MIP_SOLVERS", "SOLVERS"]
+           "backend", "solve", "to_pyomo", "MIP_SOLVERS", "SOLVERS"]
