@@ -20,6 +20,7 @@ spec's reference by default, or a constant target, a trajectory (one row per ste
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from mmps.encode.mpc import size_warning
 from mmps.errors import MmpsError
 from mmps.mpc.factory import make_controller
 from mmps.mpc.loop import closed_loop as _run_loop
@@ -108,6 +110,11 @@ class Controller:
         self.reference = reference
         self.k = 0
         self._u_prev: np.ndarray | None = None
+        if self.mpc is not None:
+            m = self.mpc
+            hard = size_warning(m.hybrid_model, m.constraints, m.horizon, m.encoding)
+            if hard:
+                warnings.warn(f"controller {self.name!r}: {hard}", RuntimeWarning, stacklevel=2)
 
     @property
     def builds(self) -> int:

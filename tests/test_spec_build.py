@@ -33,8 +33,9 @@ def _scalar(symbolic: bool) -> ProblemBuilder:
         b.hybrid_constraint("diamond", "(abs(x) + 2*abs(u))/5", lo=0, hi=1)
     b.hybrid_model("PWL", {"x": {"plus": {"A": np.array([[0.5, 1.0], [1.5, 1.0]]), "b": [0.0, -1.0]},
                                  "minus": {"A": [[0.0, 0.0], [0.5, 0.0]], "b": [0.0, -1.5]}}})
-    b.hybrid_constraint("ellipses", variables=["x", "u"], ellipsoids=[
-        {"center": [2.0, 0.0], "Q": [[0.111, 0.0], [0.0, 1.0]]}, {"center": [-2.0, 0.0], "Q": [[0.111, 0.0], [0.0, 1.0]]}])
+    Q = [[0.111, 0.0], [0.0, 1.0]]
+    b.hybrid_constraint("ellipses", variables=["x", "u"], ellipsoids=[{"center": [2.0, 0.0], "Q": Q},
+                                                                      {"center": [-2.0, 0.0], "Q": Q}])
     b.controller("exact-diamond", model="exact", constraints=["diamond"], target="milp", solver="highs")
     b.controller("PWL-ellipses", model="PWL", constraints=["ellipses"], target="miqcp", solver="scip")
     b.controller("NL-1", model="nonlinear", target="nlp", starts=1)
@@ -61,8 +62,8 @@ def test_a_problem_built_from_sympy_has_the_same_functions_and_round_trips():
     p = _scalar(symbolic=True).build(base=EXAMPLES)
     ref = load(EXAMPLES / "scalar.yaml")
     Z = np.random.default_rng(0).uniform(ref.lo, ref.hi, (200, 2))
-    for name in ("exact",):
-        assert np.allclose(p.hybrid_models[name].outputs["x"].evaluate(Z), ref.hybrid_models[name].outputs["x"].evaluate(Z))
+    f, g = p.hybrid_models["exact"].outputs["x"], ref.hybrid_models["exact"].outputs["x"]
+    assert np.allclose(f.evaluate(Z), g.evaluate(Z))
     assert np.allclose(p.hybrid_constraints["diamond"].function.evaluate(Z),
                        ref.hybrid_constraints["diamond"].function.evaluate(Z))
     again = loads(p.to_yaml(), file=EXAMPLES / "from-python.yaml")

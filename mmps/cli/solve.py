@@ -8,13 +8,20 @@ bad spec or option.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import sys
 
 import numpy as np
 
 from mmps.cli.compile import add_selection_args, build
 from mmps.cli.simulate import add_preset_arguments
 from mmps.errors import MmpsError
+
+#: seconds; a big MILP otherwise runs for minutes without a word
+DEFAULT_TIME_LIMIT = 60.0
+#: the back ends' options that print their log
+VERBOSE = {"highs": ("highs_options", {"output_flag": True}), "scip": ("scip_options", {"display/verblevel": 4})}
 
 
 def register(subparsers) -> None:
@@ -26,7 +33,9 @@ def register(subparsers) -> None:
                    help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
     p.add_argument("--x0", nargs="+", default=None, metavar="V",
                    help="initial state: one number per state in order, or NAME=VALUE pairs")
-    p.add_argument("--time-limit", type=float, default=None, help="seconds")
+    p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
+                   help=f"seconds (default {DEFAULT_TIME_LIMIT:g}; the status says when it was hit)")
+    p.add_argument("--verbose", action="store_true", help="show the MIP solver's log (HiGHS, SCIP)")
     p.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap")
     p.add_argument("--threads", type=int, default=None)
     add_preset_arguments(p)
@@ -63,11 +72,12 @@ def parse_x0(tokens: list[str] | None, names: list[str]):
 
 def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import initial_state, reference_window, select
+    from mmps.encode.mpc import size_warning
     from mmps.solvers import Solution, backend, check_capabilities
     from mmps.solvers.quiet import silence_stdout
     from mmps.spec import load
 
-    with silence_stdout():
+    with contextlib.nullcontext() if args.verbose else silence_stdout():
         names = load(args.spec).state_names
         x0 = parse_x0(args.x0, names)
         sel = select(load(args.spec), args.target, args.controller)
@@ -76,6 +86,9 @@ def run(args: argparse.Namespace) -> int:
         else:
             problem = load(args.spec)
             horizon = hybrid_horizon(problem, args)
+            hard = size_warning(sel.model, sel.constraints, horizon, args.encoding)
+            if hard:
+                print(f"warning: {hard}", file=sys.stderr)
         default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
         solver = args.solver or sel.solver or default
         mod = backend(solver)
@@ -143,6 +156,9 @@ def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
                           sel.target, solver)
     options = {k: v for k, v in (("time_limit", args.time_limit), ("mip_gap", args.mip_gap),
                                  ("threads", args.threads)) if v is not None}
+    if getattr(args, "verbose", False) and solver in VERBOSE:
+        key, value = VERBOSE[solver]
+        options[key] = value
     ctrl = HybridController(problem, spec, horizon, preset=args.preset, budget=args.budget, solver=solver,
                             encoding=args.encoding, **options)
     x0 = initial_state(problem) if x0 is None else x0

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mmps.encode.mpc import MpcModel, build_mpc, expected_binaries, mpc_terms
+from mmps.encode.mpc import MpcModel, build_mpc, expected_binaries, mpc_terms, size_warning
 from mmps.encode.scaling import scaling_report
 from mmps.errors import EncodeError
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Problem
@@ -159,7 +159,8 @@ def summary(problem: Problem, target: str, horizon: int, sel: Selection, compile
                    constraints=m.num_rows + len(m.quad_rows), quadratic_constraints=len(m.quad_rows),
                    big_m={"min": rep["big_m"]["min"], "max": rep["big_m"]["max"]},
                    coefficients={"min": rep["coefficients"]["min"], "max": rep["coefficients"]["max"]},
-                   warnings=rep["warnings"])
+                   warnings=rep["warnings"] + [w for w in [size_warning(sel.model, sel.constraints, horizon,
+                                                                         compiled.encoding)] if w])
     else:
         out.update(variables=compiled.num_w, binaries=0, binaries_expected=0, temperature=compiled.info.get("T"),
                    constraints=int(compiled.lbg.size), big_m=None, warnings=[])

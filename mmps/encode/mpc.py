@@ -50,6 +50,21 @@ from mmps.errors import EncodeError
 from mmps.expr import Space
 from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, Variable
 
+#: above this many binaries a MILP / MIQCP of this kind may take minutes per solve (docs/api.md)
+HARD_BINARIES = 200
+
+
+def size_warning(model: HybridModel, constraints: Sequence[HybridConstraint], horizon: int,
+                 encoding: str = "onehot", limit: int = HARD_BINARIES) -> str | None:
+    """A one-line warning naming the fixes when the binaries make branch and bound slow, else None."""
+    n = expected_binaries(model, constraints, horizon, encoding)
+    if n <= limit:
+        return None
+    modes = ", ".join(f"{s} {p}+{m}" for s, (p, m) in model.modes.items())
+    return (f"{n} binaries ({n // horizon} per step x Np = {horizon}; modes {modes}): a solve may take "
+            f"minutes. Fewer modes (`mmps fit` with fewer modes), a shorter horizon, the log encoding "
+            f"(--encoding log) or a per-step budget (--budget S, budget=) keep it fast")
+
 
 def expected_binaries(model: HybridModel, constraints: Sequence[HybridConstraint], horizon: int,
                       encoding: str = "onehot") -> int:
