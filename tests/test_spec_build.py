@@ -100,3 +100,23 @@ def test_strings_go_through_the_safe_parser():
     b.model({"x": "__import__('os').getcwd()"})
     with pytest.raises(SpecError, match="model.equations.x"):
         b.build()
+
+
+def test_an_unknown_solver_name_is_refused_with_a_suggestion():
+    b = ProblemBuilder("s")
+    b.state("x", -1, 1)
+    b.input("u", -1, 1)
+    b.model({"x": "x + u"})
+    b.controller("C", model="exact", solver="hihgs")
+    with pytest.raises(SpecError, match=r"controllers.C.solver: expected one of highs, scip, gurobi.*'highs'"):
+        b.build()
+    b.controller("C", model="exact", target="milp", solver="ipopt")
+    with pytest.raises(SpecError, match="controllers.C.solver"):
+        b.build()
+
+
+def test_compile_suggests_a_close_controller_name():
+    from mmps.errors import EncodeError
+
+    with pytest.raises(EncodeError, match="did you mean 'exact-diamond'"):
+        compile_mpc(load(EXAMPLES / "scalar.yaml"), controller="exact-diamon")

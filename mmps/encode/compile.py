@@ -8,6 +8,7 @@ all of them for ``nlp``. The default target is ``milp`` unless the spec only has
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,7 +41,10 @@ def select(problem: Problem, target: str | None = None, controller: str | None =
     """The hybrid model, constraints and target to compile (see the module docstring)."""
     if controller is not None:
         if controller not in problem.controllers:
-            raise EncodeError(f"unknown controller {controller!r}; the spec declares {sorted(problem.controllers)}")
+            hint = difflib.get_close_matches(str(controller), list(problem.controllers), n=1, cutoff=0.5)
+            more = f"; did you mean {hint[0]!r}?" if hint else ""
+            raise EncodeError(f"unknown controller {controller!r}{more} (the spec declares "
+                              f"{', '.join(problem.controllers) or 'none'})")
         c = problem.controllers[controller]
         if c.model == "nonlinear":
             if (target or c.target) != "nlp":

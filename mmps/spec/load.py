@@ -39,6 +39,8 @@ MAX_VARIABLES = 1000
 MAX_HORIZON = 1000
 MAX_STEPS = 1_000_000
 TARGETS = ("milp", "miqcp", "nlp")
+#: the back ends that take each target (mmps.solvers)
+SOLVERS = {"milp": ("highs", "scip", "gurobi"), "miqcp": ("scip",), "nlp": ("ipopt",)}
 
 
 def load(path: str | Path) -> Problem:
@@ -296,7 +298,7 @@ class _Loader:
                 raise (kw / "constraints").error(f"target {target} cannot take the 'nonlinear' constraints")
             if target == "milp" and ellipsoids:
                 raise (kw / "target").error("ellipsoid constraints need target miqcp (or nlp), found milp")
-            solver = (kw / "solver").text(m["solver"]) if "solver" in m else None
+            solver = (kw / "solver").choice(m["solver"], SOLVERS[target]) if "solver" in m else None
             starts = (kw / "starts").integer(m["starts"], 1, 1000) if "starts" in m else 1
             options = m.get("options", {})
             if not isinstance(options, dict):
