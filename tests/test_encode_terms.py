@@ -151,3 +151,27 @@ def test_a_terminal_weight_keeps_the_cutoff_boxes_valid():
     lo, hi = MpcTightener(mpc, ArrayModel(mpc.model)).objective_boxes(sol.objective)
     x = mpc.states_of(sol.x)
     assert np.all(x[1:] >= lo[1:] - 1e-9) and np.all(x[1:] <= hi[1:] + 1e-9)
+
+
+def test_the_quadratic_objective_is_the_sum_of_squares_and_needs_an_miqp_back_end():
+    from scipy.optimize import minimize
+
+    from mmps.errors import SolverError
+    from mmps.solvers import scip, solve
+
+    tx, tu, tdu, r, x0 = 1.0, 0.5, 0.3, np.array([1.2, 1.8, 2.0]), 0.1
+    mpc = build_mpc(STATES, INPUTS, _integrator(), [], 3, theta_x=[tx], theta_u=[tu], x0=[x0], xref=r[:, None],
+                    theta_du=[tdu], objective="quadratic")
+    mpc.set_previous_input([0.0])
+    with pytest.raises(SolverError, match="quadratic"):
+        solve(mpc.model, "highs")
+    sol = scip.solve(mpc.model)
+
+    def cost(u):
+        x = x0 + np.cumsum(u)
+        return tx * np.sum((x - r) ** 2) + tu * np.sum(u ** 2) + tdu * np.sum(np.diff(np.r_[0.0, u]) ** 2)
+
+    best = minimize(cost, np.zeros(3), bounds=[(-1, 1)] * 3, method="L-BFGS-B", options={"ftol": 1e-14, "gtol": 1e-10})
+    assert sol.status == "optimal"
+    assert sol.objective == pytest.approx(best.fun, abs=1e-5)
+    assert np.allclose(mpc.inputs_of(sol.x)[:, 0], best.x, atol=1e-3)

@@ -44,7 +44,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mmps.encode.model import INF, LinearModel, ModelUpdate, apply_update
+from mmps.encode.model import INF, LinearModel, ModelUpdate, QuadRow, apply_update
 from mmps.encode.registry import encoder
 from mmps.errors import EncodeError
 from mmps.expr import Space
@@ -330,13 +330,15 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
               constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
               target: str = "milp", x0=None, xref=None, name: str = "mpc", encoding: str = "onehot",
               uref=None, theta_du=None, du_max=None, theta_terminal=None, soft_states=None,
-              soft_margin: float = 0.1) -> MpcModel:
+              soft_margin: float = 0.1, objective: str = "l1") -> MpcModel:
     """Compile the MPC problem once; see the module docstring. ``theta_x`` defaults to ones, ``theta_u``
     to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon, ``uref`` to 0;
     ``encoding`` of the mode choices: ``"onehot"`` (the paper's, default) or ``"log"``
     (:mod:`mmps.encode.logenc`). Optional terms (None or zeros: not built): ``theta_du`` and ``du_max``
     (per input), ``theta_terminal`` (per state), ``soft_states`` (weight per state, hard box widened by
-    ``soft_margin`` of its width); soft MMPS constraints come with the constraint (``soft``)."""
+    ``soft_margin`` of its width); soft MMPS constraints come with the constraint (``soft``).
+    ``objective="quadratic"``: the tracking and rate terms squared (``sum w e^2``, an epigraph quadratic
+    row: an MIQCP, for SCIP; the soft penalties stay l1, which keeps them exact)."""
     states, inputs, constraints = list(states), list(inputs), list(constraints)
     if target not in ("milp", "miqcp"):
         raise EncodeError(f"build_mpc compiles milp or miqcp, got {target!r} (use mmps.encode.nlp for nlp)")
@@ -375,18 +377,27 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     ex_cols, ex_pos, ex_neg = (np.zeros((horizon, nx), np.int32) for _ in range(3))
     for s, v in enumerate(states):
         x_cols[0, s] = m.add_var(f"t0.x[{v.name}]", v.lo, v.hi, source=("state", 0, v.name))
+    if objective not in ("l1", "quadratic"):
+        raise EncodeError(f"the objective is 'l1' or 'quadratic', got {objective!r}")
+    lin = 1.0 if objective == "l1" else 0.0  # quadratic: the slacks' squares go into one epigraph row
+    squares: list[tuple[int, float]] = []
     blocks, encodings = [], []
     soft_cols: dict[str, list] = {}
     prev_rows: list[tuple[int, int, str, float]] = []
     for k in range(horizon):
         first = m.num_cols
         for i, v in enumerate(inputs):
-            u_cols[k, i], eu_cols[k, i], eu_pos[k, i], eu_neg[k, i] = _tracked(m, k, "u", v, theta_u[i])
+            u_cols[k, i], eu_cols[k, i], eu_pos[k, i], eu_neg[k, i] = _tracked(m, k, "u", v, lin * theta_u[i])
+            squares.append((int(eu_cols[k, i]), theta_u[i]))
         if theta_du is not None or du_max is not None:
-            prev_rows += _rate_terms(m, k, inputs, u_cols, theta_du, du_max)
+            rows, e_du = _rate_terms(m, k, inputs, u_cols, theta_du, None if theta_du is None else lin * theta_du,
+                                     du_max)
+            prev_rows += rows
+            squares += [(j, theta_du[i]) for i, j in e_du.items()]
         for s, v in enumerate(states):
             weight = theta_x[s] if theta_terminal is None or k < horizon - 1 else theta_terminal[s]
-            x_cols[k + 1, s], ex_cols[k, s], ex_pos[k, s], ex_neg[k, s] = _tracked(m, k + 1, "x", v, weight)
+            x_cols[k + 1, s], ex_cols[k, s], ex_pos[k, s], ex_neg[k, s] = _tracked(m, k + 1, "x", v, lin * weight)
+            squares.append((int(ex_cols[k, s]), weight))
             if soft_states is not None and soft_states[s] > 0:
                 soft_cols.setdefault(f"box[{v.name}]", []).append(
                     _soft_row(m, f"t{k + 1}.sx[{v.name}]", {int(x_cols[k + 1, s]): 1.0}, *soft_box[s], soft_states[s]))
@@ -404,6 +415,8 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
             step[label] = enc
         encodings.append(step)
         blocks.append(np.arange(first, m.num_cols, dtype=np.int32))
+    if objective == "quadratic":
+        _epigraph(m, [(j, w) for j, w in squares if w > 0])
     boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
     mpc = MpcModel(m, target, horizon, states, inputs, hybrid_model, constraints, x_cols, u_cols, ex_cols,
                    eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding,
@@ -416,6 +429,15 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     mpc.set_previous_input(None)
     mpc.pending = ModelUpdate()
     return mpc
+
+
+def _epigraph(m: LinearModel, squares: list[tuple[int, float]]) -> None:
+    """``sum_j w_j e_j^2 <= t`` (quadratic row ``obj.squares``) with ``t`` (column ``obj.t``) at cost 1: since
+    ``e_j >= |x - x_ref|`` and the square grows on ``e >= 0``, ``t = sum w (x - x_ref)^2`` at the optimum."""
+    t = m.add_var("obj.t", 0.0, INF, cost=1.0, source=("objective", "quadratic", None))
+    idx = np.array([j for j, _ in squares], np.int64)
+    m.add_quad_row(QuadRow("obj.squares", idx, idx, np.array([w for _, w in squares], float),
+                           np.array([t], np.int64), np.array([-1.0]), 0.0, source=("objective", "quadratic", None)))
 
 
 def _widened(v: Variable, margin: float) -> Variable:
@@ -446,16 +468,19 @@ def _soften(m: LinearModel, enc, name: str, c: HybridConstraint) -> list[int]:
     return [s_lo, s_hi]
 
 
-def _rate_terms(m: LinearModel, k: int, inputs: Sequence[Variable], u_cols: np.ndarray, theta_du, du_max
-                ) -> list[tuple[int, int, str, float]]:
-    """The input-rate terms of step ``k`` (see the module docstring); the step-0 rows that carry ``u(-1)``."""
+def _rate_terms(m: LinearModel, k: int, inputs: Sequence[Variable], u_cols: np.ndarray, weighted, theta_du,
+                du_max) -> tuple[list[tuple[int, int, str, float]], dict[int, int]]:
+    """The input-rate terms of step ``k`` (see the module docstring): the step-0 rows that carry ``u(-1)``
+    and ``{input: its e_du column}``; ``weighted`` says which inputs have a rate weight, ``theta_du`` is its
+    l1 cost (zeros for a quadratic objective)."""
     prev: list[tuple[int, int, str, float]] = []
+    cols: dict[int, int] = {}
     for i, v in enumerate(inputs):
         d = {int(u_cols[k, i]): 1.0}
         if k > 0:
             d[int(u_cols[k - 1, i])] = -1.0
-        if theta_du is not None and theta_du[i] > 0:
-            e = m.add_var(f"t{k}.e_du[{v.name}]", 0.0, INF, cost=theta_du[i], source=("slack", k, v.name))
+        if weighted is not None and weighted[i] > 0:
+            e = cols[i] = m.add_var(f"t{k}.e_du[{v.name}]", 0.0, INF, cost=theta_du[i], source=("slack", k, v.name))
             pos = m.add_row(f"t{k}.e_du[{v.name}].pos", {**d, e: -1.0}, -INF, 0.0, source=("rate", k, v.name))
             neg = m.add_row(f"t{k}.e_du[{v.name}].neg", {**d, e: 1.0}, 0.0, INF, source=("rate", k, v.name))
             if k == 0:
@@ -464,7 +489,7 @@ def _rate_terms(m: LinearModel, k: int, inputs: Sequence[Variable], u_cols: np.n
             r = m.add_row(f"t{k}.du[{v.name}]", d, -du_max[i], du_max[i], source=("rate", k, v.name))
             if k == 0:
                 prev.append((r, i, "rate", float(du_max[i])))
-    return prev
+    return prev, cols
 
 
 def mpc_terms(problem, horizon: int | None = None) -> dict[str, object]:
@@ -476,7 +501,8 @@ def mpc_terms(problem, horizon: int | None = None) -> dict[str, object]:
         return {}
     out: dict[str, object] = {"theta_x": mpc.theta_x, "theta_u": mpc.theta_u, "theta_du": mpc.theta_du,
                               "du_max": mpc.du_max, "theta_terminal": mpc.theta_terminal,
-                              "soft_states": mpc.soft_states, "soft_margin": mpc.soft_margin}
+                              "soft_states": mpc.soft_states, "soft_margin": mpc.soft_margin,
+                              "objective": mpc.objective}
     ref = mpc.reference
     if ref.inputs is not None and np.any(np.asarray(mpc.theta_u) > 0):
         idx = np.minimum(np.arange(mpc.horizon if horizon is None else horizon), len(ref.inputs) - 1)

@@ -229,9 +229,11 @@ def _per_name(scope: Scope, where: Where, raw: Any, names: list[str], positive: 
 def mpc_terms(scope: Scope, where: Where, m: dict, weights: dict, p) -> dict[str, Any]:
     """The optional terms of ``mpc:`` as :class:`~mmps.spec.problem.MpcSettings` fields:
     ``weights: {delta_inputs: {u: w}, terminal: {x: w}}`` (terminal: states not listed keep ``Theta_x``),
-    ``rate_bounds: {u: R}``, ``soft_bounds: {states: W | {x: W}, margin: 0.1}``."""
+    ``rate_bounds: {u: R}``, ``soft_bounds: {states: W | {x: W}, margin: 0.1}``, ``objective: l1 | quadratic``."""
     xs, us = p.state_names, p.input_names
     out: dict[str, Any] = {}
+    if "objective" in m:
+        out["objective"] = (where / "objective").choice(m["objective"], ("l1", "quadratic"))
     if weights.get("delta_inputs") is not None:
         d = _per_name(scope, where / "weights" / "delta_inputs", weights["delta_inputs"], us, False)
         out["theta_du"] = np.array([d.get(u, 0.0) for u in us])

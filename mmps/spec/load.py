@@ -310,7 +310,7 @@ class _Loader:
     def mpc(self, raw: Any, p: Problem) -> MpcSettings:
         w = self.w / "mpc"
         m = w.mapping(raw, required=("horizon", "weights", "reference"),
-                      optional=("initial_state", "steps", "rate_bounds", "soft_bounds"))
+                      optional=("initial_state", "steps", "rate_bounds", "soft_bounds", "objective"))
         horizon = (w / "horizon").integer(m["horizon"], 1, MAX_HORIZON)
         ww = w / "weights"
         wm = ww.mapping(m["weights"], optional=("states", "inputs", "delta_inputs", "terminal"))

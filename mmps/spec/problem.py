@@ -133,7 +133,7 @@ class MpcSettings:
     """The MPC problem of the paper: horizon ``Np``, diagonal weights ``Theta_x``, ``Theta_u``; and the
     optional terms (None: absent; :func:`mmps.encode.mpc.build_mpc`): input-rate weights ``theta_du``
     and bounds ``du_max``, terminal weights ``theta_terminal``, soft state-box weights ``soft_states``
-    (hard box widened by ``soft_margin`` of its width)."""
+    (hard box widened by ``soft_margin`` of its width), ``objective`` ``l1`` (the paper's) or ``quadratic``."""
 
     horizon: int
     theta_x: np.ndarray
@@ -146,6 +146,7 @@ class MpcSettings:
     theta_terminal: np.ndarray | None = None
     soft_states: np.ndarray | None = None
     soft_margin: float = 0.1
+    objective: Literal["l1", "quadratic"] = "l1"
 
 
 @dataclass
