@@ -64,7 +64,10 @@ def run(args: argparse.Namespace) -> int:
         sols = {s: solve(model, s, SolveOptions(time_limit=30.0)) for s in ("highs", "scip")}
     for s, sol in sols.items():
         print(f"solve       {s:5s}: {sol.status}, objective {sol.objective:.6g}, {sol.time * 1e3:.1f} ms")
-    objs = [sol.objective for sol in sols.values() if sol.has_solution]
+    limited = [s for s, sol in sols.items() if sol.status.startswith("time_limit")]
+    if limited:
+        print(f"compare     not compared: {', '.join(limited)} stopped at the 30 s time limit (no proven optimum)")
+    objs = [sol.objective for sol in sols.values() if sol.status == "optimal"]
     if len(objs) == 2 and abs(objs[0] - objs[1]) > 1e-6 * max(1.0, abs(objs[0])):
         raise MmpsError(f"HiGHS and SCIP disagree on the optimum ({objs[0]} vs {objs[1]})")
     first = sols["highs"]
