@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from mmps.encode.mpc import size_warning
-from mmps.errors import MmpsError
+from mmps.errors import MmpsError, SpecWarning
 from mmps.mpc.factory import make_controller
 from mmps.mpc.loop import closed_loop as _run_loop
 from mmps.mpc.plant import Plant
@@ -115,6 +115,10 @@ class Controller:
             hard = size_warning(m.hybrid_model, m.constraints, m.horizon, m.encoding)
             if hard:
                 warnings.warn(f"controller {self.name!r}: {hard}", RuntimeWarning, stacklevel=2)
+        missing = ignored_terms(problem, self.mpc, problem.controllers[name].target)
+        if missing:
+            warnings.warn(f"controller {self.name!r} does not use the spec's {', '.join(missing)}", SpecWarning,
+                          stacklevel=2)
 
     @property
     def builds(self) -> int:
@@ -179,6 +183,34 @@ class Controller:
 
     def _reference(self, ref: ReferenceLike) -> Reference:
         return as_reference(self.problem, ref, self.k + self.horizon + 1)
+
+
+def ignored_terms(problem: Problem, mpc, target: str) -> list[str]:
+    """The optional MPC terms of the spec that the built controller does not contain (NLP controllers
+    have none of them yet; a hybrid controller has them when its builder passes
+    :func:`mmps.encode.mpc.mpc_terms`)."""
+    s = problem.mpc
+    if s is None:
+        return []
+    wanted = {"input-rate weights": s.theta_du is not None and np.any(s.theta_du > 0),
+              "input-rate bounds": s.du_max is not None and np.any(np.isfinite(s.du_max)),
+              "terminal weights": s.theta_terminal is not None,
+              "soft state bounds": s.soft_states is not None and np.any(s.soft_states > 0),
+              "quadratic objective": s.objective == "quadratic"}
+    if target == "nlp":
+        soft = [c for c in problem.constraints.values() if c.soft]
+        return [k for k, v in wanted.items() if v] + (["soft constraints (treated as hard)"] if soft else [])
+    if mpc is None:
+        return []
+    cols, rows = mpc.model.col_names, mpc.model.row_names
+    cost_N = np.asarray(mpc.model.cost)[mpc.ex_cols[-1]]
+    built = {"input-rate weights": any(n.startswith("t0.e_du[") for n in cols),
+             "input-rate bounds": any(n.startswith("t0.du[") for n in rows),
+             "terminal weights": mpc.model.is_quadratic or s.theta_terminal is not None
+             and np.allclose(cost_N, s.theta_terminal),
+             "soft state bounds": any(k.startswith("box[") for k in mpc.soft_cols),
+             "quadratic objective": mpc.model.is_quadratic}
+    return [k for k, v in wanted.items() if v and not built[k]]
 
 
 def as_reference(problem: Problem, ref: ReferenceLike, length: int) -> Reference:
