@@ -1,5 +1,5 @@
-"""Soft constraints through the public API: the step reports the violation; the real-time MILP path
-(per-step tightening, implied constraint sides, the fixed-mode LP incumbent) keeps the optimum."""
+"""Soft constraints through the public API: the step reports the violation; the fast preset (per-step
+tightening, implied constraint sides, the fixed-mode LP incumbent) keeps the paper preset's optimum."""
 
 from __future__ import annotations
 
@@ -34,9 +34,9 @@ def test_hard_is_infeasible_soft_reports_the_violation():
 
 
 @pytest.mark.parametrize("x0", [[0.1, 0.0], [0.15, 0.5], [1.9, -0.5], [1.0, 0.0]])
-def test_the_realtime_path_keeps_the_soft_optimum(x0):
+def test_the_fast_preset_keeps_the_soft_optimum(x0):
     p = _tank(50.0)
-    plain = mmps.Controller(p, "MPC").make_step(x0)
-    fast = mmps.Controller(p, "MPC", realtime=True).make_step(x0)
+    plain = mmps.Controller(p, "MPC", preset="paper").make_step(x0)
+    fast = mmps.Controller(p, "MPC", preset="fast").make_step(x0)
     assert plain.status == fast.status == "optimal"
     assert fast.objective == pytest.approx(plain.objective, abs=1e-6)

@@ -142,13 +142,12 @@ def test_terms_off_leave_the_model_unchanged():
 def test_a_terminal_weight_keeps_the_cutoff_boxes_valid():
     """The realtime cutoff boxes read Theta per step from the objective: a small terminal weight widens
     the last box instead of cutting off the optimum."""
-    from mmps.encode.arrays import ArrayModel
     from mmps.encode.tighten import MpcTightener
 
     mpc = build_mpc(STATES, INPUTS, _pwl(), [], 3, theta_x=[1.0], theta_u=[0.1], x0=[2.5], xref=np.zeros((3, 1)),
                     theta_terminal=[0.01], theta_du=[0.5], soft_states=[5.0])
     sol = _solve(mpc)
-    lo, hi = MpcTightener(mpc, ArrayModel(mpc.model)).objective_boxes(sol.objective)
+    lo, hi = MpcTightener(mpc).objective_boxes(sol.objective)
     x = mpc.states_of(sol.x)
     assert np.all(x[1:] >= lo[1:] - 1e-9) and np.all(x[1:] <= hi[1:] + 1e-9)
 

@@ -50,3 +50,12 @@ def test_pyomo_export_has_the_model_structure(mpc):
     m = to_pyomo(mpc.model)
     assert len(m.v) == mpc.model.num_cols and len(m.rows) == mpc.model.num_rows
     assert m.col_names == mpc.model.col_names
+
+
+def test_pyomo_export_skips_rows_without_bounds(mpc):
+    import copy
+
+    m2 = copy.deepcopy(mpc.model)
+    m2.row_lo[0], m2.row_hi[0] = -np.inf, np.inf
+    p = to_pyomo(m2)
+    assert 0 not in p.rows and len(p.rows) == m2.num_rows - 1

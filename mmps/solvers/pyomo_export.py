@@ -1,7 +1,7 @@
 """The solver-neutral model as a Pyomo ``ConcreteModel`` (for any solver Pyomo drives).
 
 Columns become ``m.v[j]`` (bounds, ``Binary``/``Integers``/``Reals``), rows ``m.rows[i]`` as
-``lo <= a'v <= hi``, quadratic rows ``m.quad[q]``, the objective ``m.obj``; the original names are
+``lo <= a'v <= hi`` (a row with both bounds infinite is left out), quadratic rows ``m.quad[q]``, the objective ``m.obj``; the original names are
 kept in ``m.col_names`` / ``m.row_names`` (Pyomo component names cannot hold ``[`` ``]`` freely).
 """
 
@@ -33,6 +33,8 @@ def to_pyomo(model: LinearModel):
         sl = slice(A.indptr[i], A.indptr[i + 1])
         expr = sum(float(a) * m.v[int(j)] for j, a in zip(A.indices[sl], A.data[sl], strict=True))
         lo, hi = model.row_lo[i], model.row_hi[i]
+        if lo == -INF and hi == INF:  # a row relaxed away (e.g. an implied constraint side): no constraint
+            return pyo.Constraint.Skip
         return (None if lo == -INF else lo, expr, None if hi == INF else hi)
 
     m.rows = pyo.Constraint(range(model.num_rows), rule=row)
