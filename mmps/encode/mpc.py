@@ -177,34 +177,16 @@ class MpcModel:
     def set_reference(self, xref, uref=None) -> ModelUpdate:
         """Set ``x_ref(1..Np)`` (shape ``(Np, nx)``) and optionally ``u_ref(0..Np-1)`` (``(Np, nu)``)."""
         xref = np.asarray(xref, float)
-        if xref.shape != (self.horizon, self.nx) or not np.all(np.isfinite(xref)):
-            raise EncodeError(f"the reference window must be finite with shape ({self.horizon}, {self.nx}), "
-                              f"got {xref.shape}")
-        upd = ModelUpdate()
-        for pos, neg, r in zip(self.ex_rows_pos.ravel(), self.ex_rows_neg.ravel(), xref.ravel(), strict=True):
-            upd.row(pos, -INF, r)
-            upd.row(neg, r, INF)
+        upd = _slack_bounds(self.ex_rows_pos, self.ex_rows_neg, xref, "reference window")
         if uref is not None:
-            uref = np.asarray(uref, float)
-            if uref.shape != (self.horizon, self.nu):
-                raise EncodeError(f"the input reference must have shape ({self.horizon}, {self.nu}), got {uref.shape}")
-            for pos, neg, r in zip(self.eu_rows_pos.ravel(), self.eu_rows_neg.ravel(), uref.ravel(), strict=True):
-                upd.row(pos, -INF, r)
-                upd.row(neg, r, INF)
+            upd.extend(_slack_bounds(self.eu_rows_pos, self.eu_rows_neg, uref, "input reference"))
         apply_update(self.model, upd)
         self.xref = xref
         return upd
 
     def set_input_reference(self, uref) -> ModelUpdate:
         """Set ``u_ref(0..Np-1)`` (shape ``(Np, nu)``); also handed over with the next :meth:`set_initial_state`."""
-        uref = np.asarray(uref, float)
-        if uref.shape != (self.horizon, self.nu) or not np.all(np.isfinite(uref)):
-            raise EncodeError(f"the input reference must be finite with shape ({self.horizon}, {self.nu}), "
-                              f"got {uref.shape}")
-        upd = ModelUpdate()
-        for pos, neg, r in zip(self.eu_rows_pos.ravel(), self.eu_rows_neg.ravel(), uref.ravel(), strict=True):
-            upd.row(pos, -INF, r)
-            upd.row(neg, r, INF)
+        upd = _slack_bounds(self.eu_rows_pos, self.eu_rows_neg, uref, "input reference")
         apply_update(self.model, upd)
         self.pending.extend(upd)
         return upd
@@ -278,6 +260,18 @@ class MpcModel:
     def active_modes(self, v) -> list[dict[str, object]]:
         """Per step, ``{encoding name: active mode}`` (``(i+, i-)`` for a max difference, ``e`` for ellipsoids)."""
         return [{name: enc.active(v) for name, enc in step.items()} for step in self.encodings]
+
+
+def _slack_bounds(pos_rows: np.ndarray, neg_rows: np.ndarray, ref, what: str) -> ModelUpdate:
+    """The reference ``r`` (one per row pair) as the bounds ``v - e <= r`` (``.pos``), ``v + e >= r`` (``.neg``)."""
+    ref = np.asarray(ref, float)
+    if ref.shape != pos_rows.shape or not np.all(np.isfinite(ref)):
+        raise EncodeError(f"the {what} must be finite with shape {pos_rows.shape}, got {ref.shape}")
+    upd = ModelUpdate()
+    for pos, neg, r in zip(pos_rows.ravel(), neg_rows.ravel(), ref.ravel(), strict=True):
+        upd.row(pos, -INF, r)
+        upd.row(neg, r, INF)
+    return upd
 
 
 def _vector(v, n: int, what: str) -> np.ndarray:

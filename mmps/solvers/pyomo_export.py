@@ -1,8 +1,9 @@
 """The solver-neutral model as a Pyomo ``ConcreteModel`` (for any solver Pyomo drives).
 
 Columns become ``m.v[j]`` (bounds, ``Binary``/``Integers``/``Reals``), rows ``m.rows[i]`` as
-``lo <= a'v <= hi`` (a row with both bounds infinite is left out), quadratic rows ``m.quad[q]``, the objective ``m.obj``; the original names are
-kept in ``m.col_names`` / ``m.row_names`` (Pyomo component names cannot hold ``[`` ``]`` freely).
+``lo <= a'v <= hi`` (a row with both bounds infinite is left out), quadratic rows ``m.quad[q]``, the
+objective ``m.obj``; the original names are kept in ``m.col_names`` / ``m.row_names`` (Pyomo
+component names cannot hold ``[`` ``]`` freely).
 """
 
 from __future__ import annotations
