@@ -40,7 +40,7 @@ def test_api_doc_runs(monkeypatch):
     assert ns["step"].violation["level"][0] > 0
 
 
-@pytest.mark.parametrize("module", ["mmps.api", "mmps.spec.build"])
+@pytest.mark.parametrize("module", ["mmps.api", "mmps.spec.build", "mmps.spec.problem"])
 def test_docstring_examples_run(module, monkeypatch):
     import doctest
     import importlib

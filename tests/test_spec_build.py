@@ -120,3 +120,15 @@ def test_compile_suggests_a_close_controller_name():
 
     with pytest.raises(EncodeError, match="did you mean 'exact-diamond'"):
         compile_mpc(load(EXAMPLES / "scalar.yaml"), controller="exact-diamon")
+
+
+def test_an_omitted_hybrid_lo_warns_and_names_the_key_path():
+    from mmps.errors import SpecWarning
+
+    b = ProblemBuilder("w")
+    b.state("x", -1, 1)
+    b.input("u", -1, 1)
+    b.hybrid_constraint("c", "abs(x)", hi=0.5)
+    with pytest.warns(SpecWarning, match=r"hybrid.constraints.c: lo not given"):
+        p = b.build()
+    assert p.hybrid_constraints["c"].lo == 0.0

@@ -176,7 +176,13 @@ class Problem:
 
     def to_yaml(self) -> str:
         """The spec as YAML text that :func:`mmps.spec.loads` reads back to the same problem (relative
-        file references resolve against the same folder). Needs a problem from a spec or a builder."""
+        file references resolve against the same folder). Needs a problem from a spec or a builder.
+
+        >>> from mmps.spec import load, loads
+        >>> p = load("examples/scalar.yaml")
+        >>> loads(p.to_yaml(), file="examples/copy.yaml").controllers == p.controllers
+        True
+        """
         import yaml
 
         if self.data is None:
@@ -187,7 +193,13 @@ class Problem:
 
     def plant(self, **options: Any):
         """The plant to simulate this problem on: its nonlinear model, else its hybrid model
-        (:func:`mmps.mpc.factory.make_plant`; options ``mu``, ``disturbance``, ``duration``)."""
+        (:func:`mmps.mpc.factory.make_plant`; options ``mu``, ``disturbance``, ``duration``).
+
+        >>> from mmps.spec import load
+        >>> plant = load("examples/scalar.yaml").plant()
+        >>> float(plant.step(0, [2.5], [0.0])[0])      # x+ = max(0.5 x + u, 1.5 x - 1 + u) - max(0, 0.5 (x - 3))
+        2.75
+        """
         from mmps.mpc.factory import make_plant  # the one upward call: a convenience of the public API
 
         return make_plant(self, **options)
