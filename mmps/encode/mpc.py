@@ -29,7 +29,13 @@ nonnegative cost on nonnegative columns, created inside the step's block:
   (columns' bounds, big-M boxes) is the declared box widened by ``margin`` times its width;
 - soft MMPS constraint (``soft: W``): ``lo <= y+ - y- + s_lo - s_hi <= hi`` with costs ``W``
   (columns ``t{k}.g[name].soft.lo/.hi`` in the ``.range`` row). :meth:`MpcModel.violations` reports
-  ``s_lo + s_hi`` per step: with ``W`` above the constraint's multiplier the penalty is exact.
+  ``s_lo + s_hi`` per step: with ``W`` above the constraint's multiplier the penalty is exact;
+- quadratic objective: the tracking and rate slacks enter squared, ``sum w e^2 <= t`` (quadratic row
+  ``obj.squares``, column ``obj.t`` at cost 1), an MIQCP; the soft penalties stay l1.
+
+Every term keeps the objective a sum of nonnegative costs on nonnegative columns, and the cost of
+``e_x(k)`` is ``Theta_x`` (``Theta_N`` at ``k = Np``, 0 with the quadratic objective), so the cutoff
+boxes ``|x_s(k) - x_ref,s(k)| <= J / cost`` of :mod:`mmps.encode.tighten` stay valid per step.
 
 Binaries: ``Np (R+ + R- + sum_s (P_s+ + P_s-))`` (MILP) or ``Np (n_e + sum_s (P_s+ + P_s-))`` (MIQCP),
 summing ``R+ + R-`` / ``n_e`` over the constraints (paper, Remark 1). The big-M box of step ``k`` is
