@@ -20,6 +20,7 @@ spec's reference by default, or a constant target, a trajectory (one row per ste
 
 from __future__ import annotations
 
+import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -134,22 +135,25 @@ class Controller:
         self.inner.reset()
         self.k = 0
         self._u_prev = None
-        mpc = self.mpc
-        if mpc is not None and hasattr(mpc, "set_previous_input"):
-            mpc.set_previous_input(None)
+        if self.mpc is not None:
+            self.mpc.set_previous_input(None)
 
     # --- the closed-loop protocol ----------------------------------------------------------------
     def step(self, k: int, x_measured, ref_window) -> StepResult:
-        """Plan at step ``k`` from ``x_measured`` to track ``ref_window`` ``(Np, nx)`` (the protocol call);
-        sets this step's input reference and the previous input for the input-rate terms first."""
+        """Plan at step ``k`` from ``x_measured`` to track ``ref_window`` ``(Np, nx)`` (the protocol call)."""
+        return self._advance(k, x_measured, ref_window, self.reference)
+
+    def _advance(self, k: int, x, window, ref: ReferenceLike) -> StepResult:
+        """Set this step's input reference (when ``ref`` has inputs) and the previous input (for the
+        input-rate terms), plan, remember the applied input."""
         mpc = self.mpc
         if mpc is not None:
-            uref = _input_window(self._reference(self.reference), k, self.horizon, len(self.problem.inputs))
-            if uref is not None and hasattr(mpc, "set_input_reference"):
-                mpc.set_input_reference(uref)
-            if hasattr(mpc, "set_previous_input"):
-                mpc.set_previous_input(self._u_prev)
-        res = self.inner.step(k, np.asarray(x_measured, float), np.asarray(ref_window, float))
+            if not callable(ref):
+                uref = _input_window(self._reference(ref), k, self.horizon, len(self.problem.inputs))
+                if uref is not None:
+                    mpc.set_input_reference(uref)
+            mpc.set_previous_input(self._u_prev)
+        res = self.inner.step(k, np.asarray(x, float), np.asarray(window, float))
         self._u_prev = np.asarray(res.u_plan, float)[0].copy()
         self.k = k + 1
         return res
@@ -165,17 +169,17 @@ class Controller:
         x0 = np.asarray(x0, float).reshape(-1)
         if x0.shape != (n,):
             raise MmpsError(f"x0 must have {n} entries {self.problem.state_names}, got {x0.size}")
-        ref = self._reference(self.reference if reference is None else reference)
+        ref = self.reference if reference is None else reference
         k = self.k
-        window = ref.window(k, self.horizon)
-        mpc = self.mpc
-        t0 = _now()
-        res = self.step(k, x0, window)
-        elapsed = _now() - t0
-        violation = {}
-        vec = getattr(self.inner, "last_vector", None)
-        if mpc is not None and vec is not None and not res.fallback and hasattr(mpc, "violations"):
-            violation = mpc.violations(vec)
+        if callable(ref):  # sample only the window
+            window = as_reference(self.problem, [ref(j) for j in range(k + 1, k + 1 + self.horizon)], 0).states
+        else:
+            window = self._reference(ref).window(k, self.horizon)
+        t0 = time.perf_counter()
+        res = self._advance(k, x0, window, ref)
+        elapsed = time.perf_counter() - t0
+        mpc, vec = self.mpc, getattr(self.inner, "last_vector", None)
+        violation = mpc.violations(vec) if mpc is not None and vec is not None and not res.fallback else {}
         states = np.vstack([x0[None, :], np.asarray(res.x_plan, float).reshape(-1, n)])
         return Step(u=np.asarray(res.u_plan, float)[0].copy(), plan=Plan(states, np.asarray(res.u_plan, float)),
                     status=res.status, objective=float(res.objective), modes=dict(res.modes), time=elapsed,
@@ -268,12 +272,6 @@ def closed_loop(ctrl: Controller, plant: Plant | None = None, steps: int | None 
                          progress=progress)
     finally:
         ctrl.reference = saved
-
-
-def _now() -> float:
-    import time
-
-    return time.perf_counter()
 
 
 __all__ = ["load", "Controller", "Step", "Plan", "closed_loop", "as_reference"]
