@@ -25,7 +25,7 @@ def _integrator(reference: dict, theta_u: float = 1.0, horizon: int = 3):
 
 
 def _oracle(x0, xref, uref, horizon=3, tx=0.1, tu=1.0):
-    us = np.round(np.arange(-1, 1.001, 0.05), 10)
+    us = np.round(np.arange(-1, 1.001, 0.1), 10)  # the data lie on this grid, so do the optimal vertices
     best = np.inf
     for seq in itertools.product(us, repeat=horizon):
         x = x0 + np.cumsum(seq)
