@@ -64,7 +64,8 @@ def test_a_large_soft_weight_gives_the_hard_optimum_where_that_is_feasible(x0, r
     soft = _solve(soft_mpc)
     if hard.status != "optimal":
         return
-    assert soft.objective == pytest.approx(hard.objective, abs=1e-6)
+    # equal up to the solvers' tolerances: a feasibility tolerance of 1e-9 on a slack costs W * 1e-9 = 1e-6
+    assert soft.objective == pytest.approx(hard.objective, abs=1e-5)
     assert np.all(soft_mpc.violations(soft.x)["xbox"] <= 1e-7)
 
 
