@@ -110,7 +110,6 @@ class Controller:
         self.name, self.horizon = self.inner.name, self.inner.horizon
         self.reference = reference
         self.k = 0
-        self._u_prev: np.ndarray | None = None
         if self.mpc is not None:
             m = self.mpc
             hard = size_warning(m.hybrid_model, m.constraints, m.horizon, m.encoding)
@@ -134,9 +133,6 @@ class Controller:
         """Start again at step 0 and forget the previous plan (the compiled model is kept)."""
         self.inner.reset()
         self.k = 0
-        self._u_prev = None
-        if self.mpc is not None:
-            self.mpc.set_previous_input(None)
 
     # --- the closed-loop protocol ----------------------------------------------------------------
     def step(self, k: int, x_measured, ref_window) -> StepResult:
@@ -144,17 +140,14 @@ class Controller:
         return self._advance(k, x_measured, ref_window, self.reference)
 
     def _advance(self, k: int, x, window, ref: ReferenceLike) -> StepResult:
-        """Set this step's input reference (when ``ref`` has inputs) and the previous input (for the
-        input-rate terms), plan, remember the applied input."""
+        """Set this step's input reference (when ``ref`` has inputs) and plan (the controller itself
+        hands the previously applied input to the input-rate terms)."""
         mpc = self.mpc
-        if mpc is not None:
-            if not callable(ref):
-                uref = _input_window(self._reference(ref), k, self.horizon, len(self.problem.inputs))
-                if uref is not None:
-                    mpc.set_input_reference(uref)
-            mpc.set_previous_input(self._u_prev)
+        if mpc is not None and not callable(ref):
+            uref = _input_window(self._reference(ref), k, self.horizon, len(self.problem.inputs))
+            if uref is not None:
+                mpc.set_input_reference(uref)
         res = self.inner.step(k, np.asarray(x, float), np.asarray(window, float))
-        self._u_prev = np.asarray(res.u_plan, float)[0].copy()
         self.k = k + 1
         return res
 

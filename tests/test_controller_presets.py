@@ -3,6 +3,7 @@ refused, with the reason, where they do not apply."""
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from mmps.cli import main
@@ -83,3 +84,19 @@ def test_solve_json_reports_the_solved_m_range_beside_the_declared_one(capsys):
     assert fast["objective"] == pytest.approx(paper["objective"], rel=1e-6)
     assert fast["big_m"]["declared"] == paper["big_m"]["declared"] == paper["big_m"]["solved"]
     assert fast["big_m"]["solved"]["max"] < 0.1 * fast["big_m"]["declared"]["max"]
+
+
+@pytest.mark.parametrize("preset", ["fast", "paper"])
+def test_rate_bounds_hold_in_a_plain_closed_loop(tmp_path, preset):
+    """The controller itself hands u(-1) to the input-rate rows: in `mmps simulate`'s closed loop
+    (no API wrapper) every applied input moves by at most the bound."""
+    text = SCALAR.read_text().replace("mpc:\n  horizon: 3", "mpc:\n  horizon: 3\n  rate_bounds: {u: 0.2}")
+    spec = tmp_path / "scalar.yaml"
+    spec.write_text(text)
+    (tmp_path / "scalar-reference.csv").write_text((SCALAR.parent / "scalar-reference.csv").read_text())
+    problem = load(spec)
+    assert problem.mpc.du_max is not None
+    res = closed_loop(problem, make_controller(problem, "exact-diamond", preset=preset), make_plant(problem), steps=8)
+    u = np.array([r.u[0] for r in res.records])
+    assert res.metrics["fallbacks"] == 0
+    assert np.all(np.abs(np.diff(u)) <= 0.2 + 1e-7) and np.abs(np.diff(u)).max() > 0.1

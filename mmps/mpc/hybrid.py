@@ -3,7 +3,8 @@
 The MPC problem (paper eqs. hmpcj-hmpcphi; :func:`mmps.encode.mpc.build_mpc`) is compiled once per
 controller and frozen; every step updates that one model in place and hands it to the back end:
 
-1. ``x(0) = x_measured`` (column bounds) and ``x_ref(k+1..k+Np)`` (the slack rows' bounds);
+1. ``x(0) = x_measured`` (column bounds), ``x_ref(k+1..k+Np)`` (the slack rows' bounds) and, for
+   input-rate terms, ``u(-1)``: the input applied at the previous step;
 2. the stages of :mod:`mmps.mpc.stages`: tightening, incumbent, budget, and the MIP session
    ``solve(model, options, start)`` (:mod:`mmps.solvers`).
 
@@ -75,7 +76,7 @@ class HybridController(PlanController):
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, preset: str = "fast",
                  stages: Stages | None = None, budget: float | None = None, encoding: str = "onehot",
                  **options: Any):
-        from mmps.encode.mpc import build_mpc
+        from mmps.encode.mpc import build_mpc, mpc_terms
         from mmps.encode.tighten import MpcTightener
         from mmps.mpc.search import ModeSearch
         from mmps.solvers.base import check_capabilities
@@ -103,19 +104,21 @@ class HybridController(PlanController):
         ses = self.stages.session
         self.solver = ses.solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
         self.backend = _backend(self.solver)
-        mpc = problem.mpc
         self.mpc = build_mpc(problem.states, problem.inputs, problem.hybrid_models[spec.model],
                              [problem.hybrid_constraints[c] for c in spec.constraints], int(horizon),
-                             theta_x=None if mpc is None else mpc.theta_x, theta_u=None if mpc is None else mpc.theta_u,
-                             target=spec.target, name=spec.name, encoding=encoding)
+                             **mpc_terms(problem, int(horizon)), target=spec.target, name=spec.name,
+                             encoding=encoding)
         self.builds += 1
         self.model = self.mpc.model
         check_capabilities(self.solver, self.backend.CAPABILITIES, integer=self.model.num_integers > 0,
                            quadratic=self.model.is_quadratic, nonlinear=False, target=spec.target)
+        if self.stages.incumbent.incumbent == "lp" and self.model.is_quadratic:
+            if "incumbent" in options:
+                raise MmpsError(f"the 'lp' incumbent fixes the modes and solves an LP; controller {spec.name!r} "
+                                "has quadratic rows (ellipsoids or a quadratic objective): use incumbent 'none' "
+                                "or 'shifted'")
+            self.stages = self.stages.with_options(incumbent="none")  # as the fast preset's MIQCP
         inc = self.stages.incumbent
-        if inc.incumbent == "lp" and self.model.is_quadratic:
-            raise MmpsError(f"the 'lp' incumbent fixes the modes and solves an LP; controller {spec.name!r} has "
-                            "quadratic (ellipsoid) rows: use incumbent 'shifted' (the fast preset's for MIQCP)")
         tl = DEFAULT_TIME_LIMIT if ses.time_limit is None else max(float(ses.time_limit), MIN_SOLVER_TIME)
         self.options = SolveOptions(time_limit=tl, mip_gap=ses.mip_gap, threads=ses.threads,
                                     highs_options=dict(ses.highs_options) or None,
@@ -139,7 +142,8 @@ class HybridController(PlanController):
     # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         t0 = time.perf_counter()
-        upd = self.mpc.set_initial_state(x0)
+        self.mpc.set_previous_input(None if self.previous is None else self.previous.u[0])  # u(-1)
+        upd = self.mpc.set_initial_state(x0)  # with the pending u(-1) update
         upd.extend(self.mpc.set_reference(ref_window))
         self.updates = len(upd)
         update_time = time.perf_counter() - t0
