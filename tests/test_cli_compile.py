@@ -143,14 +143,18 @@ def test_solve_human_output(tiny, capsys):
     (["solve", "{tiny}", "--x0", "1", "2"], "expected 1 numbers"),
     (["solve", "{tiny}", "--x0", "y=1"], "unknown state 'y'"),
     (["compile", "{tiny}", "--controller", "T-BMP"], "unknown controller 'T-BMP'"),
-    (["compile", "{tiny}", "--horizon", "0"], "--horizon must be a positive integer"),
+    (["compile", "{tiny}", "--horizon", "0"], "--horizon: expected a whole number >= 1"),
     (["compile", "{tiny}", "-o", "m.txt"], "must end in .mps or .lp"),
     (["compile", "{tiny}", "--target", "nlp", "-o", "m.lp"], "an NLP cannot be written"),
     (["compile", "/no/such/spec.yaml"], "file not found"),
 ])
 def test_bad_input_exits_2_with_a_clear_message(tiny, capsys, argv, message):
     argv = [a.replace("{tiny}", str(tiny)) for a in argv]
-    assert main(argv) == 2
+    try:
+        rc = main(argv)
+    except SystemExit as exc:  # refused by the option parser
+        rc = exc.code
+    assert rc == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
 

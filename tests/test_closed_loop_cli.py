@@ -39,10 +39,13 @@ def test_simulate_json_output_is_clean(tmp_path, capsys):
     (["--controller", "T-BMP"], "unknown controller 'T-BMP'"),
     (["--controller", "exact-diamond", "--maneuver", "2"], "unknown maneuver 2"),
     (["--controller", "exact-diamond", "--mu", "0.8"], "--mu / --disturbance"),
-    (["--controller", "exact-diamond", "--horizon", "0"], "--horizon must be at least 1"),
+    (["--controller", "exact-diamond", "--horizon", "0"], "--horizon/-N: expected a whole number >= 1"),
 ])
 def test_simulate_errors_exit_2(tmp_path, capsys, argv, message):
-    rc = main(["simulate", SCALAR, *argv, "--out", str(tmp_path), "--no-progress"])
+    try:
+        rc = main(["simulate", SCALAR, *argv, "--out", str(tmp_path), "--no-progress"])
+    except SystemExit as exc:  # refused by the option parser
+        rc = exc.code
     assert rc == 2
     err = capsys.readouterr().err
     assert message in err

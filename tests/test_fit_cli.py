@@ -34,7 +34,7 @@ def _reload(tmp_path: Path, models: dict, constraints: dict):
         path = tmp_path / f"constraint-{name}.yaml"
         path.write_text(yaml.safe_dump(dump_hybrid_constraint(c), sort_keys=False))
         raw["hybrid"]["constraints"][name] = {"file": str(path)}
-    return loads(yaml.safe_dump(raw, sort_keys=False), file=SPEC)
+    return loads(yaml.safe_dump(raw, sort_keys=False), file=SPEC, allow=[tmp_path])
 
 
 def test_fitted_objects_reload_and_evaluate_identically(ctx, tmp_path):

@@ -98,8 +98,10 @@ def test_huge_text_is_refused():
 
 def test_referenced_device_files_are_refused(write):
     spec = write("s.yaml", MINIMAL + "hybrid: {models: {H: {file: /dev/zero}}}\n")
-    with pytest.raises(SpecError, match="file not found|not a regular file"):
+    with pytest.raises(SpecError, match="outside the spec's folder"):
         load(spec)
+    with pytest.raises(SpecError, match="file not found|not a regular file"):
+        load(spec, allow=["/dev"])
 
 
 def test_referenced_file_cannot_chain(write):
@@ -124,3 +126,18 @@ def test_spec_wide_mode_budget(monkeypatch):
     with pytest.raises(SpecError, match="more than 10 modes in total") as info:
         loads(MINIMAL + "hybrid:\n  constraints:\n" + cons)
     assert info.value.path == "hybrid.constraints.c2.mmps"
+
+
+def test_nesting_is_our_error_whatever_libyaml_refuses_first(monkeypatch):
+    """A fast parser that gives up in its own words (as libyaml's nesting limit does) still yields our message."""
+    import yaml
+
+    import mmps.spec.safeyaml as safeyaml
+
+    class Refusing(yaml.SafeLoader):
+        def check_event(self, *choices):
+            raise yaml.scanner.ScannerError(problem="a dependency's own wording")
+
+    monkeypatch.setattr(safeyaml, "_FastLoader", Refusing)
+    with pytest.raises(SpecError, match="nests more than 100 levels"):
+        loads("x: " + "[" * 5000 + "]" * 5000 + "\n", file="h.yaml")

@@ -30,14 +30,22 @@ TITLES = {"ideal": "Ideal case", "offset": "Friction offset", "disturbance": "Fr
           "limits": "Handling limits"}
 
 
-def build_report(folder: str | Path) -> list[Path]:
-    """Write the CSV tables, PNG figures and ``report.md`` into ``folder``; returns the files written."""
+def build_report(folder: str | Path, counts: dict[str, int] | None = None) -> list[Path]:
+    """Write the CSV tables, PNG figures and ``report.md`` into ``folder``; returns the files written.
+    ``counts`` (if given) receives ``rows`` (reported) and ``skipped`` (stored rows that could not be read)."""
     folder = Path(folder)
     if not (folder / "results.sqlite").is_file():
         raise MmpsError(f"{folder}: no results store (results.sqlite) here; run 'mmps bench --out {folder}' first")
-    with Store(folder) as st:
-        rows = st.rows()
+    with Store(folder, readonly=True) as st:
+        stored = st.rows()
         last = st.get_meta("last_sweep")
+        unreadable = st.skipped
+    rows = [r for r in stored if usable(r)]
+    skipped = unreadable + len(stored) - len(rows)
+    if counts is not None:
+        counts.update(rows=len(rows), skipped=skipped)
+    if not isinstance(last, dict) or not all(isinstance(last.get(k), (int, float)) for k in _LAST_NUMBERS):
+        last = None
     figdir = folder / "figures"
     figdir.mkdir(exist_ok=True)
     written: list[Path] = [write_csv(folder / "runs.csv", (flat(r) for r in rows), RUN_COLUMNS)]
@@ -53,6 +61,9 @@ def build_report(folder: str | Path) -> list[Path]:
           "inverse state bounds); times are wall seconds per control step (model update + solve). The paper's "
           "numbers (MATLAB, Gurobi, KNITRO on a 4-core Xeon) stand beside ours where it publishes them.", "",
           preset_line(rows), ""]
+    if skipped:
+        md += [f"**{skipped} stored row(s) could not be read (damaged JSON, configuration or metrics) and are "
+               "left out of every table below.**", ""]
     if last:
         md += [f"Last sweep (`mmps {last.get('command', 'bench')}`): {last['runs']} runs, {last['skipped']} already "
                f"stored, {last['ok']} ok, {last['failed']} failed, {last['lost']} lost, wall time "
@@ -88,6 +99,29 @@ def preset_line(rows: list[Row]) -> str:
     return ("Hybrid controllers' preset: " + ", ".join(f"`{p}` ({n} runs)" for p, n in sorted(counts.items()))
             + " (`fast`: per-step tightening and the LP incumbent; `paper`: the paper's plain solve; same optimum). "
             "Each run's preset is in runs.csv.")
+
+
+#: numbers the "last sweep" line needs
+_LAST_NUMBERS = ("runs", "skipped", "ok", "failed", "lost", "wall_time")
+#: metrics every ok row's tables need, as numbers (None allowed: a metric not measured)
+_NEEDED = ("error_mean", "error_max", "time_mean")
+
+
+def _number(v: Any) -> bool:
+    return v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
+
+
+def usable(row: Row) -> bool:
+    """A row the tables and figures can take: ok rows with numeric metrics and equal-length numeric series."""
+    if row.status not in ("ok", "failed") or not isinstance(row.error, (str, type(None))):
+        return False
+    if row.status != "ok":
+        return True
+    if not all(_number(row.metrics.get(k)) for k in _NEEDED) or not isinstance(row.metrics.get("statuses", {}), dict):
+        return False
+    series = [row.series.get(k) for k in ("t", "error", "mu") if k in row.series]
+    numeric = all(isinstance(v, list) and all(_number(x) for x in v) for v in series)
+    return numeric and len({len(v) for v in series}) <= 1
 
 
 def _fig(written: list[Path], folder: Path, path: Path | None, caption: str) -> list[str]:

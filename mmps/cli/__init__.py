@@ -6,8 +6,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
+from mmps.cli.common import fail
 from mmps.errors import MmpsError
 
 #: subcommand modules, in the order ``mmps --help`` lists them (missing ones are skipped)
@@ -15,9 +17,8 @@ COMMANDS = ["demo", "validate", "compile", "solve", "maneuvers", "fit", "simulat
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2 with usage; keep that, add a hint
-        self.print_usage(sys.stderr)
-        self.exit(2, f"mmps: error: {message}\n")
+    def error(self, message: str) -> None:  # one line and exit 2, like every other error
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -25,6 +26,8 @@ def build_parser() -> argparse.ArgumentParser:
     from mmps import __version__
 
     parser.add_argument("--version", action="version", version=f"mmps {__version__}")
+    parser.add_argument("--allow-files", action="append", default=[], metavar="DIR",
+                        help="a folder outside the spec's own that its file:/csv: references may use (repeatable)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name in COMMANDS:
         try:
@@ -43,11 +46,23 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "command", None):
         parser.print_help()
         return 2
+    if args.allow_files:  # through the environment, so that sweep workers load specs alike
+        from mmps.spec.context import ALLOW_ENV
+
+        os.environ[ALLOW_ENV] = os.pathsep.join([*args.allow_files, os.environ.get(ALLOW_ENV, "")]).rstrip(os.pathsep)
     try:
-        return int(args.run(args) or 0)
+        code = int(args.run(args) or 0)
+        sys.stdout.flush()
+        return code
     except MmpsError as exc:
-        print(f"mmps {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+        return fail(args.command, str(exc))
+    except BrokenPipeError:  # the reader (e.g. `| head`) went away: stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
+    except OSError as exc:  # the file system or the environment (disk full, permissions)
+        where = f" ({exc.filename})" if exc.filename else ""
+        return fail(args.command, f"{exc.strerror or exc}{where}")
     except KeyboardInterrupt:
         print(f"mmps {args.command}: interrupted", file=sys.stderr)
         return 130

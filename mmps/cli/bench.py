@@ -9,6 +9,7 @@ import sys
 from datetime import datetime, timezone
 from pathlib import Path
 
+from mmps.cli.common import check_controller, count, horizon, output_dir, positive, scheduler
 from mmps.errors import MmpsError
 
 DEFAULT_SCENARIOS = Path("specs") / "scenarios.yaml"
@@ -26,9 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("--quick", action="store_true",
                    help="the reduced sweep of the scenario file's 'quick' section (Np=10, maneuvers 1-2, six "
                         "controllers, short time limits)")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, metavar="N",
+    p.add_argument("--workers", type=count, default=os.cpu_count() or 1, metavar="N",
                    help="parallel runs (local processes, or LocalCluster workers with --scheduler local)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
+    p.add_argument("--scheduler", type=scheduler, metavar="ADDRESS",
                    help="run on a Dask distributed cluster: a scheduler address (tcp://host:8786), or 'local' for a "
                         "LocalCluster of --workers processes")
     p.add_argument("--out", type=Path, metavar="DIR",
@@ -40,9 +41,9 @@ def register(subparsers) -> None:
     p.add_argument("--scenarios-file", type=Path, metavar="FILE",
                    help=f"scenario definitions (default: {DEFAULT_SCENARIOS}, else the one shipped with mmps)")
     p.add_argument("--maneuvers", nargs="+", type=int, metavar="K", help="restrict to these maneuvers")
-    p.add_argument("--horizons", nargs="+", type=int, metavar="NP", help="replace the scenario's horizons")
-    p.add_argument("--steps", type=int, metavar="K", help="closed-loop steps per run (default: the whole maneuver)")
-    p.add_argument("--time-limit", type=float, metavar="S",
+    p.add_argument("--horizons", nargs="+", type=horizon, metavar="NP", help="replace the scenario's horizons")
+    p.add_argument("--steps", type=count, metavar="K", help="closed-loop steps per run (default: the whole maneuver)")
+    p.add_argument("--time-limit", type=positive, metavar="S",
                    help="solver seconds per control step, for every controller (replaces the file's limits)")
     p.add_argument("--dry-run", action="store_true", help="list the runs (and which are stored) and exit")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -93,6 +94,8 @@ def plan(args: argparse.Namespace):
             raise MmpsError(f"{name} must be positive, got {value}")
     if not runs:
         raise MmpsError("the selection holds no runs (check --maneuvers against the scenarios' maneuvers)")
+    for name in dict.fromkeys(c.controller for c in runs):  # big-M limit and warnings, before any run
+        check_controller(problem, name, min(c.horizon for c in runs if c.controller == name), "bench")
     return sf, longest_first(runs, problem), {str(sf.spec): spec_hash(sf.spec)}
 
 
@@ -112,7 +115,7 @@ def run(args: argparse.Namespace) -> int:
     from mmps.bench.runner import run_one
 
     sf, runs, hashes = plan(args)
-    out = args.out or Path("bench-results") / ("quick" if args.quick else "full")
+    out = output_dir(args.out or Path("bench-results") / ("quick" if args.quick else "full"))
     cv = code_version()
     with Store(out) as store:
         if args.dry_run:

@@ -11,7 +11,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from mmps.errors import EncodeError
+from mmps.cli.common import check_model, claim, horizon, output_file, positive
+from mmps.errors import EncodeError, MmpsError
 
 
 def add_selection_args(p: argparse.ArgumentParser) -> None:
@@ -19,9 +20,10 @@ def add_selection_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--target", choices=["milp", "miqcp", "nlp"], default=None,
                    help="milp (big-M, MMPS constraints), miqcp (ellipsoid unions) or nlp (log-sum-exp smoothing); "
                         "default: the controller's target, else milp")
-    p.add_argument("--horizon", type=int, default=None, help="prediction horizon Np (default: the spec's mpc: horizon)")
+    p.add_argument("--horizon", type=horizon, default=None,
+                   help="prediction horizon Np (default: the spec's mpc: horizon)")
     p.add_argument("--controller", default=None, help="use this controller's hybrid model and constraints")
-    p.add_argument("--temperature", type=float, default=None, help="log-sum-exp temperature T of the nlp target "
+    p.add_argument("--temperature", type=positive, default=None, help="log-sum-exp temperature T of the nlp target "
                    "(error at most T log P per max; default 0.01)")
     p.add_argument("--encoding", choices=["onehot", "log"], default="onehot",
                    help="mode choice of every max: one binary per mode (the paper's, default) or ceil(log2 P) "
@@ -36,6 +38,7 @@ def register(subparsers) -> None:
     add_selection_args(p)
     p.add_argument("-o", "--output", default=None, metavar="FILE.mps|FILE.lp", help="write the model to this file")
     p.add_argument("--show-m", action="store_true", help="print every big-M value and how it was computed")
+    p.add_argument("--force", action="store_true", help="replace an existing -o file")
     p.set_defaults(run=run)
 
 
@@ -43,13 +46,17 @@ def build(args: argparse.Namespace, x0=None):
     """``(problem, compiled, selection, horizon)`` for the parsed arguments."""
     from mmps.encode.compile import DEFAULT_TEMPERATURE, compile_mpc, compile_nlp, select
     from mmps.spec import load
+    from mmps.spec.limits import check_horizon
 
     problem = load(args.spec)
-    if args.horizon is not None and args.horizon < 1:
-        raise EncodeError(f"--horizon must be a positive integer, got {args.horizon}")
-    if args.temperature is not None and not args.temperature > 0:
-        raise EncodeError(f"--temperature must be positive, got {args.temperature}")
-    target = select(problem, args.target, args.controller).target
+    first = select(problem, args.target, args.controller)
+    target = first.target
+    if args.temperature is not None and target != "nlp":
+        raise MmpsError(f"--temperature does not apply to target {target}: it smooths the maxes of the nlp target")
+    if getattr(args, "encoding", "onehot") != "onehot" and target == "nlp":
+        raise MmpsError("--encoding does not apply to target nlp: it encodes the mode choice of milp / miqcp")
+    if args.horizon is not None:
+        check_horizon(problem, first.controller, args.horizon, "--horizon")
     if target == "nlp":
         T = DEFAULT_TEMPERATURE if args.temperature is None else args.temperature
         compiled, sel = compile_nlp(problem, args.horizon, args.controller, temperature=T)
@@ -63,15 +70,23 @@ def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import summary
     from mmps.solvers.quiet import silence_stdout
 
+    target = output_file(args.output) if args.output else None
+    if target is not None:
+        claim([target], args.force)
     with silence_stdout():
         problem, compiled, sel, horizon = build(args)
+        if sel.target != "nlp":  # the summary lists the warnings; the limit holds before anything is written
+            check_model(compiled, f"controller {sel.controller}" if sel.controller else "the model", "compile",
+                        warn=False)
         path = None
-        if args.output:
+        if target is not None:
             if sel.target == "nlp":
                 raise EncodeError("an NLP cannot be written as .mps/.lp; use --target milp or --target miqcp")
             from mmps.solvers.export import export_model
 
-            path = str(export_model(compiled.model, args.output))
+            path = str(export_model(compiled.model, target))
+            if not target.is_file():
+                raise MmpsError(f"-o {target}: the writer reported no error but wrote no file")
         info = summary(problem, sel.target, horizon, sel, compiled, path)
     if args.json:
         print(json.dumps(info, indent=None, sort_keys=False))

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from mmps.cli.common import check_model, count, fail
 from mmps.errors import MmpsError
 
 DEFAULT_SPEC = Path("examples") / "bemporad_morari.yaml"
@@ -21,7 +22,7 @@ def register(subparsers) -> None:
                               description=__doc__.split("\n\n")[1].replace("\n", " "))
     p.add_argument("spec", nargs="?", type=Path, default=None,
                    help=f"spec YAML with a milp controller (default: {DEFAULT_SPEC})")
-    p.add_argument("--steps", type=int, default=None, help="closed-loop steps (default: the spec's mpc: steps)")
+    p.add_argument("--steps", type=count, default=None, help="closed-loop steps (default: the spec's mpc: steps)")
     p.set_defaults(run=run)
 
 
@@ -30,6 +31,35 @@ def default_spec() -> Path:
         if (base / DEFAULT_SPEC).is_file():
             return base / DEFAULT_SPEC
     raise MmpsError(f"the built-in example {DEFAULT_SPEC} is not here; pass a spec: mmps demo SPEC")
+
+
+#: seconds each solver gets for the demo's one MPC problem
+TIME_LIMIT = 30.0
+NAMES = {"highs": "HiGHS", "scip": "SCIP"}
+
+
+def verdict(sols: dict, big_m: float) -> str | None:
+    """Why the two solvers' answers cannot be trusted (a solve outcome: exit 1): an error, one infeasible
+    while the other finds a point, or two different optima; ``None`` when both proved the same optimum or
+    a time limit stopped one (then nothing is compared)."""
+    if any(sol.status.startswith("time_limit") for sol in sols.values()):
+        return None  # not a disagreement: the caller says which solver stopped at the time limit
+    broken = [s for s, sol in sols.items() if sol.status == "error"]
+    if broken:
+        return f"{NAMES[broken[0]]} failed: {sols[broken[0]].message}"
+    found = {s: sol for s, sol in sols.items() if sol.has_solution}
+    fix = f"the model is numerically fragile (largest big-M {big_m:.3g}): rescale the variables or tighten the bounds"
+    if len(found) == 1:
+        (s, sol), = found.items()
+        other = next(o for o in sols if o != s)
+        return (f"{NAMES[other]} says infeasible while {NAMES[s]} finds a point with objective {sol.objective:.6g}; "
+                f"{fix}")
+    if not found:
+        return "both solvers say the MPC problem is infeasible at the spec's initial state"
+    a, b = (found[s].objective for s in ("highs", "scip"))
+    if abs(a - b) > 1e-6 * max(1.0, abs(a)):
+        return f"HiGHS and SCIP disagree on the optimum ({a:.9g} vs {b:.9g}); {fix}"
+    return None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -60,16 +90,18 @@ def run(args: argparse.Namespace) -> int:
           f"{binaries} binaries (paper's formula: {mpc.binaries_expected}), {model.num_rows} rows, "
           f"big-M in [{m_values.min():.3g}, {m_values.max():.3g}]")
 
+    check_model(mpc, f"controller {name}", "demo")
     with silence_stdout():
-        sols = {s: solve(model, s, SolveOptions(time_limit=30.0)) for s in ("highs", "scip")}
+        sols = {s: solve(model, s, SolveOptions(time_limit=TIME_LIMIT)) for s in ("highs", "scip")}
     for s, sol in sols.items():
         print(f"solve       {s:5s}: {sol.status}, objective {sol.objective:.6g}, {sol.time * 1e3:.1f} ms")
-    limited = [s for s, sol in sols.items() if sol.status.startswith("time_limit")]
+    limited = [NAMES[s] for s, sol in sols.items() if sol.status.startswith("time_limit")]
     if limited:
-        print(f"compare     not compared: {', '.join(limited)} stopped at the 30 s time limit (no proven optimum)")
-    objs = [sol.objective for sol in sols.values() if sol.status == "optimal"]
-    if len(objs) == 2 and abs(objs[0] - objs[1]) > 1e-6 * max(1.0, abs(objs[0])):
-        raise MmpsError(f"HiGHS and SCIP disagree on the optimum ({objs[0]} vs {objs[1]})")
+        print(f"compare     not compared: {', '.join(limited)} stopped at the {TIME_LIMIT:g} s time limit "
+              "(no proven optimum)")
+    problem_text = verdict(sols, float(m_values.max()))
+    if problem_text is not None:
+        return fail("demo", problem_text, 1)
     first = sols["highs"]
     if first.has_solution:
         u = mpc.inputs_of(first.x)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 
@@ -18,7 +19,11 @@ def register(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     from mmps.bench.report import build_report
 
-    files = build_report(args.dir)
+    counts: dict[str, int] = {}
+    files = build_report(args.dir, counts)
+    if counts.get("skipped"):
+        print(f"mmps report: skipped {counts['skipped']} stored row(s) that could not be read (see report.md)",
+              file=sys.stderr)
     n_png = sum(f.suffix == ".png" for f in files)
     n_csv = sum(f.suffix == ".csv" for f in files)
     print(f"wrote {n_csv} CSV tables, {n_png} figures and {args.dir / 'report.md'}")

@@ -11,7 +11,30 @@ import json
 import sys
 from pathlib import Path
 
+from mmps.cli.common import (
+    check_controller,
+    claim,
+    count,
+    gap,
+    horizon,
+    inside,
+    output_dir,
+    positive,
+    refuse_flags,
+    safe_name,
+    seconds,
+)
 from mmps.errors import MmpsError
+
+#: flags that apply to one kind of controller only: ``flag -> (kinds, why)``
+APPLIES = {
+    "--mip-gap": ({"hybrid"}, "an NLP has no MIP gap"),
+    "--solver": ({"hybrid"}, "NL controllers always solve with IPOPT"),
+    "--budget": ({"hybrid"}, "the per-step budget is a hybrid controller's"),
+    "--jit": ({"NL"}, "only the NLP's functions are compiled"),
+}
+#: the files one run writes, by suffix (plots only with --plot; g-g and Kamm only for a vehicle model)
+OUTPUTS = (".csv", ".json", "-time.png", "-gg.png", "-kamm.png")
 
 
 def add_preset_arguments(p) -> None:
@@ -22,7 +45,7 @@ def add_preset_arguments(p) -> None:
                    help="hybrid controllers: 'fast' (per-step tightened big-M, fixed-mode LP incumbent with a local "
                         "search; default) or 'paper' (the paper's plain solve: declared-box M, shifted binaries as "
                         "start); both reach the same optimum")
-    p.add_argument("--budget", type=float, metavar="S",
+    p.add_argument("--budget", type=positive, metavar="S",
                    help="hybrid controllers: a wall-time budget per step in seconds (e.g. 0.05); the best incumbent "
                         "is applied when it runs out")
 
@@ -34,20 +57,21 @@ def register(subparsers) -> None:
     p.add_argument("--controller", "-c", required=True, help="a controller the spec declares (e.g. T-BMP, NL-1)")
     p.add_argument("--maneuver", "-m", type=int, help="maneuver number: <spec dir>/maneuvers/maneuver-N.csv "
                    "(default: the spec's own mpc reference)")
-    p.add_argument("--horizon", "-N", type=int, help="prediction horizon Np (default: the spec's mpc.horizon)")
+    p.add_argument("--horizon", "-N", type=horizon, help="prediction horizon Np (default: the spec's mpc.horizon)")
     fr = p.add_mutually_exclusive_group()
-    fr.add_argument("--mu", type=float, help="road friction of the plant (the prediction model keeps mu0)")
+    fr.add_argument("--mu", type=positive, help="road friction of the plant (the prediction model keeps mu0)")
     fr.add_argument("--disturbance", action="store_true",
                     help="friction disturbance: mu = 0.4 during the second quarter of the maneuver")
-    p.add_argument("--steps", type=int, help="control steps (default: the spec's mpc.steps, or the reference)")
-    p.add_argument("--time-limit", type=float, help="solver time limit per control step in seconds")
-    p.add_argument("--mip-gap", type=float, help="relative MIP gap of the hybrid controllers")
+    p.add_argument("--steps", type=count, help="control steps (default: the spec's mpc.steps, or the reference)")
+    p.add_argument("--time-limit", type=seconds, help="solver time limit per control step in seconds")
+    p.add_argument("--mip-gap", type=gap, help="relative MIP gap of the hybrid controllers")
     p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi), overriding the spec")
     p.add_argument("--jit", action="store_true",
                    help="NL controllers: compile the NLP's functions with the C compiler (faster steps, ~10 s build)")
     add_preset_arguments(p)
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
+    p.add_argument("--force", action="store_true", help="replace the files of an earlier run with the same name")
     p.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=run)
@@ -81,17 +105,13 @@ def run(args: argparse.Namespace) -> int:
     from mmps.mpc.factory import controller_names, make_controller, make_plant, unknown
     from mmps.mpc.io import summary, write_csv, write_json
     from mmps.spec import load
+    from mmps.spec.limits import check_horizon
 
     spec = Path(args.spec)
     problem = load(spec)
     if args.controller not in problem.controllers:
         raise unknown("controller", args.controller, controller_names(problem))
-    for opt in ("horizon", "steps"):
-        v = getattr(args, opt)
-        if v is not None and v < 1:
-            raise MmpsError(f"--{opt} must be at least 1, got {v}")
-    if args.time_limit is not None and args.time_limit < 0:
-        raise MmpsError(f"--time-limit must be >= 0 seconds, got {args.time_limit}")
+    refuse_flags(args, "NL" if problem.controllers[args.controller].target == "nlp" else "hybrid", APPLIES)
     if args.mu is not None and not 0 < args.mu <= 2:
         raise MmpsError(f"--mu must be in (0, 2], got {args.mu}")
     if args.maneuver is not None:
@@ -110,6 +130,12 @@ def run(args: argparse.Namespace) -> int:
     horizon = args.horizon or (problem.mpc.horizon if problem.mpc else None)
     if horizon is None:
         raise MmpsError(f"{spec} has no mpc.horizon; give --horizon")
+    check_horizon(problem, args.controller, horizon, "--horizon")
+    check_controller(problem, args.controller, horizon, "simulate")
+    out = output_dir(args.out)
+    stem = safe_name(_stem(problem.name, args))
+    files = {suffix: inside(out, stem + suffix) for suffix in OUTPUTS}
+    claim(files.values(), args.force)
     system = None
     if problem.model is not None:
         from mmps.system import System
@@ -128,13 +154,11 @@ def run(args: argparse.Namespace) -> int:
                 "preset": args.preset, "budget": args.budget}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
-    out = Path(args.out)
-    stem = _stem(problem.name, args)
-    paths = [write_csv(result, out / f"{stem}.csv"), write_json(result, out / f"{stem}.json")]
+    paths = [write_csv(result, files[".csv"]), write_json(result, files[".json"])]
     if args.plot:
         from mmps.mpc.plots import plot_time, plot_vehicle
 
-        paths.append(plot_time(result, out / f"{stem}-time.png"))
+        paths.append(plot_time(result, files["-time.png"]))
         if system is not None:
             paths.extend(plot_vehicle(result, system, plant, out, stem))
     if args.json:
@@ -144,6 +168,11 @@ def run(args: argparse.Namespace) -> int:
         print(format_metrics(result))
         for p in paths:
             print(f"wrote {p}")
+    partial = result.settings.get("partial")
+    if partial:
+        print(f"mmps simulate: interrupted after {partial['steps_done']} of {partial['steps_planned']} steps; "
+              "the files hold the steps done (marked partial in the JSON)", file=sys.stderr)
+        return 130
     return 0
 
 

@@ -14,6 +14,7 @@ import sys
 
 import numpy as np
 
+from mmps.cli.common import check_model, count, gap, seconds
 from mmps.cli.compile import add_selection_args, build
 from mmps.cli.simulate import add_preset_arguments
 from mmps.errors import MmpsError
@@ -33,16 +34,27 @@ def register(subparsers) -> None:
                    help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
     p.add_argument("--x0", nargs="+", default=None, metavar="V",
                    help="initial state: one number per state in order, or NAME=VALUE pairs")
-    p.add_argument("--time-limit", type=float, default=DEFAULT_TIME_LIMIT,
+    p.add_argument("--time-limit", type=seconds, default=DEFAULT_TIME_LIMIT,
                    help=f"seconds (default {DEFAULT_TIME_LIMIT:g}; the status says when it was hit)")
     p.add_argument("--verbose", action="store_true", help="show the MIP solver's log (HiGHS, SCIP)")
-    p.add_argument("--mip-gap", type=float, default=None, help="relative MIP gap")
-    p.add_argument("--threads", type=int, default=None)
+    p.add_argument("--mip-gap", type=gap, default=None, help="relative MIP gap")
+    p.add_argument("--threads", type=count, default=None)
     add_preset_arguments(p)
     p.set_defaults(run=run)
 
 
-def parse_x0(tokens: list[str] | None, names: list[str]):
+def parse_x0(tokens: list[str] | None, names: list[str], box=None):
+    """The initial state from ``--x0`` tokens, checked inside the state box ``(lo, hi)`` when given."""
+    x0 = _x0(tokens, names)
+    if x0 is not None and box is not None:
+        for name, v, lo, hi in zip(names, x0, *box, strict=True):
+            if not np.isfinite(v) or not lo <= v <= hi:
+                raise MmpsError(f"--x0: {name} = {v:g} is outside the state box [{lo:g}, {hi:g}]; the MPC problem "
+                                "cannot start there")
+    return x0
+
+
+def _x0(tokens: list[str] | None, names: list[str]):
     if tokens is None:
         return None
     values: dict[str, float] = {}
@@ -76,16 +88,20 @@ def run(args: argparse.Namespace) -> int:
     from mmps.solvers import Solution, backend, check_capabilities
     from mmps.solvers.quiet import silence_stdout
     from mmps.spec import load
+    from mmps.spec.limits import check_horizon
 
     with contextlib.nullcontext() if args.verbose else silence_stdout():
-        names = load(args.spec).state_names
-        x0 = parse_x0(args.x0, names)
-        sel = select(load(args.spec), args.target, args.controller)
+        spec = load(args.spec)
+        x0 = parse_x0(args.x0, spec.state_names, ([v.lo for v in spec.states], [v.hi for v in spec.states]))
+        sel = select(spec, args.target, args.controller)
+        if sel.target == "nlp" and args.mip_gap is not None:
+            raise MmpsError("--mip-gap does not apply to target nlp: an NLP has no MIP gap")
         if sel.target == "nlp":
             problem, compiled, sel, horizon = build(args, x0)
         else:
-            problem = load(args.spec)
+            problem = spec
             horizon = hybrid_horizon(problem, args)
+            check_horizon(problem, sel.controller, horizon, "--horizon")
             hard = size_warning(sel.model, sel.constraints, horizon, args.encoding)
             if hard:
                 print(f"warning: {hard}", file=sys.stderr)
@@ -166,6 +182,7 @@ def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
         raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")
     ref = reference_window(problem, horizon)
     ctrl.mpc.set_initial_state(x0)
+    check_model(ctrl.mpc, f"controller {sel.controller}" if sel.controller else "the model", "solve")
     declared = _m_range(ctrl.mpc.big_m_values())
     step = ctrl.solve(0, np.asarray(x0, float), np.tile(x0, (horizon, 1)) if ref is None else ref, None)
     ok = step.u_plan.size > 0

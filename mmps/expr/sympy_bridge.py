@@ -7,6 +7,8 @@ order (deterministic, though not necessarily the order they were written in).
 
 from __future__ import annotations
 
+import math
+
 import sympy as sp
 
 from mmps.errors import ExprError
@@ -42,16 +44,32 @@ def to_sympy(node: Node) -> sp.Expr:
     return go(node)
 
 
-def from_sympy(expr: sp.Expr, space: Space) -> Node:
-    """An MMPS tree from a sympy expression built of symbols of ``space``, Max, Min, +, constants * ."""
+def from_sympy(expr: sp.Basic | str, space: Space) -> Node:
+    """An MMPS tree from a sympy expression built of symbols of ``space``, Max, Min, +, constants * .
+
+    Only sympy objects are converted here; a string goes through mmps's whitelist parser
+    (:func:`mmps.expr.parse`), never through ``sympify`` (which evaluates Python code)."""
+    if isinstance(expr, str):
+        from mmps.expr.evaluate import to_mmps
+        from mmps.expr.parse import parse
+
+        return to_mmps(parse(expr, space.names), space)
+    if not isinstance(expr, sp.Basic):
+        raise ExprError(f"expected a sympy expression or a string, got {type(expr).__name__}")
     index = {n: i for i, n in enumerate(space.names)}
 
     def ordered(args):
         return sorted(args, key=sp.default_sort_key)
 
+    def number(e: sp.Expr) -> float:
+        v = float(e)
+        if not math.isfinite(v):
+            raise ExprError(f"not a finite number: {e}")
+        return v
+
     def go(e: sp.Expr) -> Node:
         if e.is_Number:
-            return affine(space, [0.0] * space.n, float(e))
+            return affine(space, [0.0] * space.n, number(e))
         if e.is_Symbol:
             if e.name not in index:
                 raise ExprError(f"symbol {e.name!r} is not a variable of {list(space.names)}")
@@ -68,14 +86,14 @@ def from_sympy(expr: sp.Expr, space: Space) -> Node:
             consts = [a for a in e.args if a.is_Number]
             rest = [a for a in e.args if not a.is_Number]
             if not rest:
-                return affine(space, [0.0] * space.n, float(sp.Mul(*consts)))
+                return affine(space, [0.0] * space.n, number(sp.Mul(*consts)))
             if len(rest) != 1:
                 raise ExprError(f"not MMPS: {e} is a product of non-constant factors")
-            c = float(sp.Mul(*consts)) if consts else 1.0
+            c = number(sp.Mul(*consts)) if consts else 1.0
             return scale(c, go(rest[0]))
         if isinstance(e, sp.Abs):
             inner = go(e.args[0])
             return maximum(inner, scale(-1.0, inner))
         raise ExprError(f"not MMPS: {e} ({type(e).__name__})")
 
-    return go(sp.sympify(expr) if not isinstance(expr, sp.Basic) else expr)
+    return go(expr)

@@ -3,11 +3,14 @@
 At step ``k = 0..K-1``: ``res = controller.step(k, x(k), x_ref(k+1..k+Np))``; ``u(k) = res.u_plan[0]``
 clipped to the input box; ``x(k+1) = plant.step(k, x(k), u(k))``. The step time is the wall time of
 ``controller.step`` (model update + solve + fallback handling). A failing solve is the controller's
-business (it falls back and says so); the loop never stops early.
+business (it falls back and says so); the loop stops early only on Ctrl-C, after the step in progress,
+with the steps done and ``settings["partial"]`` in the result.
 """
 
 from __future__ import annotations
 
+import signal
+import threading
 import time
 from typing import Any
 
@@ -65,23 +68,22 @@ def closed_loop(
 
         iterator = tqdm(iterator, desc=f"{controller.name} Np={controller.horizon}", unit="step", leave=False)
     states = [x.copy()]
-    for k in iterator:
-        window = reference.window(k, controller.horizon)
-        t0 = time.perf_counter()
-        res = controller.step(k, x.copy(), window)
-        step_time = time.perf_counter() - t0
-        u = np.clip(np.asarray(res.u_plan, float)[0].reshape(m), ulo, uhi)
-        cons = plant.constraints(k, x, u)
-        x_next = plant.step(k, x, u)
-        x_ref_next = ref_at(k + 1)
-        err = float(tracking_error(x_next, x_ref_next, scale)[0])
-        records.append(StepRecord(k, k * dt, x.copy(), u, x_next.copy(), x_ref_next, err, step_time, res, cons,
-                                  violated(cons, plant.constraint_lo, plant.constraint_hi)))
-        if progress:
-            iterator.set_postfix(err=f"{err:.2f}%", t=f"{step_time * 1e3:.0f}ms", status=res.status[:12])
-        x = x_next
-        states.append(x.copy())
-
+    stop = _Interrupt()
+    with stop:
+        for k in iterator:
+            if stop.requested:
+                break
+            x = _one_step(k, x, controller, plant, reference, ref_at, scale, ulo, uhi, m, dt, records, states, stop)
+            if progress:
+                r = records[-1]
+                iterator.set_postfix(err=f"{r.error:.2f}%", t=f"{r.step_time * 1e3:.0f}ms",
+                                     status=r.result.status[:12])
+    done = len(records)
+    settings = dict(settings or {})
+    if stop.requested:
+        if done == 0:
+            raise KeyboardInterrupt
+        settings["partial"] = {"steps_done": done, "steps_planned": steps, "reason": "interrupted (Ctrl-C)"}
     metrics = summarize([r.error for r in records], [r.step_time for r in records],
                         [r.result.fallback for r in records], [r.violated for r in records],
                         [r.result.status for r in records], [r.result.solve_time for r in records])
@@ -89,12 +91,62 @@ def closed_loop(
         problem=problem.name, controller=controller.name, horizon=controller.horizon,
         state_names=problem.state_names, input_names=problem.input_names,
         constraint_names=list(plant.constraint_names),
-        times=np.arange(steps + 1) * dt, states=np.array(states),
-        inputs=np.array([r.u for r in records]), reference=np.array([ref_at(k) for k in range(steps + 1)]),
+        times=np.arange(done + 1) * dt, states=np.array(states),
+        inputs=np.array([r.u for r in records]), reference=np.array([ref_at(k) for k in range(done + 1)]),
         records=records, metrics=metrics, builds=int(getattr(controller, "builds", 0)),
-        settings=dict(settings or {}),
+        settings=settings,
         initial_error=float(tracking_error(states[0], ref_at(0), scale)[0]),
     )
+
+
+def _one_step(k, x, controller, plant, reference, ref_at, scale, ulo, uhi, m, dt, records, states, stop):
+    """Plan, apply and record step ``k``; returns ``x(k+1)``."""
+    window = reference.window(k, controller.horizon)
+    t0 = time.perf_counter()
+    res = controller.step(k, x.copy(), window)
+    step_time = time.perf_counter() - t0
+    if _solver_interrupted(res):  # IPOPT took the Ctrl-C for itself and stopped its solve: stop the loop too
+        stop.requested = True
+    u = np.clip(np.asarray(res.u_plan, float)[0].reshape(m), ulo, uhi)
+    cons = plant.constraints(k, x, u)
+    x_next = plant.step(k, x, u)
+    x_ref_next = ref_at(k + 1)
+    err = float(tracking_error(x_next, x_ref_next, scale)[0])
+    records.append(StepRecord(k, k * dt, x.copy(), u, x_next.copy(), x_ref_next, err, step_time, res, cons,
+                              violated(cons, plant.constraint_lo, plant.constraint_hi)))
+    states.append(x_next.copy())
+    return x_next
+
+
+def _solver_interrupted(res) -> bool:
+    text = f"{getattr(res, 'status', '')} {getattr(res, 'message', '')}".lower()
+    return "user_requested_stop" in text or "user requested stop" in text
+
+
+class _Interrupt:
+    """While inside: the first Ctrl-C (SIGINT) asks the loop to stop after the current step (the steps done
+    are kept and marked partial); a second one interrupts at once. Outside the main thread, or with SIGINT
+    ignored: no change."""
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous = None
+
+    def _handler(self, signum, frame) -> None:
+        if self.requested:
+            raise KeyboardInterrupt
+        self.requested = True
+
+    def __enter__(self) -> _Interrupt:
+        # an ignored SIGINT (a sweep's worker: its driver handles Ctrl-C) stays ignored
+        main = threading.current_thread() is threading.main_thread()
+        if main and signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+            self._previous = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
 
 
 def _sample_time(problem: Problem, reference: Reference) -> float:

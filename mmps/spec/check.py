@@ -28,8 +28,8 @@ RESERVED = {"pi", "max", "min", "abs", "sqrt", "exp", "log", "sin", "cos", "tan"
 MAX_MAGNITUDE = 1e12
 
 
-def found(value: Any) -> str:
-    """Short description of a raw YAML value for error messages."""
+def found(value: Any, quote: bool = True) -> str:
+    """Short description of a raw YAML value for error messages (text shown only when ``quote``)."""
     if value is None:
         return "nothing (null)"
     if isinstance(value, bool):
@@ -37,6 +37,8 @@ def found(value: Any) -> str:
     if isinstance(value, (int, float)):
         return f"the number {value!r}"
     if isinstance(value, str):
+        if not quote:
+            return f"a text of {len(value)} characters"
         text = value if len(value) <= 40 else value[:37] + "..."
         return f"the text {text!r}"
     if isinstance(value, Mapping):
@@ -54,23 +56,28 @@ def suggest(name: str, choices: Iterable[str]) -> str:
 
 @dataclass(frozen=True)
 class Where:
-    """A key path in one file."""
+    """A key path in one file; ``quiet`` for a file the spec refers to, whose text messages never quote."""
 
     file: str | None
     path: str = ""
+    quiet: bool = False
 
     def __truediv__(self, key: Any) -> Where:
         key = str(key)
-        return Where(self.file, f"{self.path}.{key}" if self.path else key)
+        return Where(self.file, f"{self.path}.{key}" if self.path else key, self.quiet)
 
     def at(self, index: int) -> Where:
-        return Where(self.file, f"{self.path}[{index}]")
+        return Where(self.file, f"{self.path}[{index}]", self.quiet)
+
+    def show(self, text: Any) -> str:
+        """``repr(text)``, or a placeholder in a quiet file."""
+        return "(a name not shown: the file is referenced)" if self.quiet else repr(text)
 
     def error(self, message: str) -> SpecError:
         return SpecError(message, file=self.file, path=self.path or None)
 
     def expected(self, what: str, value: Any) -> SpecError:
-        return self.error(f"expected {what}, found {found(value)}")
+        return self.error(f"expected {what}, found {found(value, not self.quiet)}")
 
     # --- containers ------------------------------------------------------------------------------
     def mapping(self, value: Any, *, required: Sequence[str] = (), optional: Sequence[str] = (),
@@ -81,10 +88,12 @@ class Where:
         allowed = list(required) + list(optional)
         for key in value:
             if not isinstance(key, str):
-                raise self.error(f"keys must be text, found {found(key)}")
+                raise self.error(f"keys must be text, found {found(key, not self.quiet)}")
             if key not in allowed:
                 keys = ", ".join(allowed)
-                raise (self / key).error(f"unknown key {key!r}{suggest(key, allowed)} (allowed here: {keys})")
+                tip = "" if self.quiet else suggest(key, allowed)
+                at = self if self.quiet else self / key
+                raise at.error(f"unknown key {self.show(key)}{tip} (allowed here: {keys})")
         for key in required:
             if key not in value:
                 raise self.error(f"missing required key {key!r}")
@@ -96,8 +105,8 @@ class Where:
             raise self.expected(what, value)
         for key in value:
             if not isinstance(key, str):
-                raise self.error(f"names must be text, found {found(key)}")
-            (self / key).identifier(key)
+                raise self.error(f"names must be text, found {found(key, not self.quiet)}")
+            (self if self.quiet else self / key).identifier(key)
         return dict(value)
 
     def labels(self, value: Any, what: str = "a mapping of labels") -> dict[str, Any]:
@@ -123,7 +132,7 @@ class Where:
             if name not in known:
                 raise w.error(unknown(name))
             if name in out:
-                raise w.error(f"{name!r} is listed twice")
+                raise w.error(f"{w.show(name)} is listed twice")
             out.append(name)
         return out
 
@@ -135,15 +144,19 @@ class Where:
 
     def identifier(self, name: str) -> str:
         if not name.isidentifier() or not name.isascii() or keyword.iskeyword(name):
-            raise self.error(f"{name!r} is not a valid name (letters, digits and _, not starting with a digit)")
+            raise self.error(f"{self.show(name)} is not a valid name "
+                             "(letters, digits and _, not starting with a digit)")
         if name in RESERVED:
-            raise self.error(f"{name!r} is reserved (a function, a constant or the CSV time column)")
+            raise self.error(f"{self.show(name)} is reserved (a function, a constant or the CSV time column)")
         return name
 
     def number(self, value: Any, limit: float = MAX_MAGNITUDE) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise self.expected("a number", value)
-        v = float(value)
+        try:
+            v = float(value)
+        except OverflowError:
+            raise self.error(f"expected a number of magnitude at most {limit:g}, found a larger integer") from None
         if not math.isfinite(v):
             raise self.error(f"expected a finite number, found {value!r}")
         if abs(v) > limit:
@@ -159,8 +172,8 @@ class Where:
 
     def choice(self, value: Any, choices: Sequence[str]) -> str:
         if not isinstance(value, str) or value not in choices:
-            tip = suggest(value, choices) if isinstance(value, str) else ""
-            raise self.error(f"expected one of {', '.join(choices)}, found {found(value)}{tip}")
+            tip = suggest(value, choices) if isinstance(value, str) and not self.quiet else ""
+            raise self.error(f"expected one of {', '.join(choices)}, found {found(value, not self.quiet)}{tip}")
         return value
 
     # --- arrays ----------------------------------------------------------------------------------

@@ -7,6 +7,7 @@ MMPS expressions (with MMPS definitions substituted) to Kripfganz form over the 
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,10 +19,13 @@ from mmps.errors import ExprError
 from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
 from mmps.spec.check import MAX_MAGNITUDE, Where, found
 
-#: Budget of modes over all MMPS *expressions* of one spec (before pruning over the box, which solves
-#: one small LP per mode that a sample does not already prove alive). Mode matrices are not pruned and
-#: do not count.
-MAX_SPEC_MODES = 2000
+#: Budget of modes over all MMPS *expressions* of one spec, checked before each function is pruned over
+#: the box (one small LP per mode that a sample does not already prove alive, ~5 ms each: the budget keeps
+#: a spec's pruning under about a second). Mode matrices are not pruned and do not count.
+MAX_SPEC_MODES = 100
+
+#: environment variable listing (os.pathsep-separated) folders outside a spec's own that its references may use
+ALLOW_ENV = "MMPS_ALLOW_FILES"
 
 KIND_TEXT = {"state": "a state", "input": "an input", "parameter": "a parameter",
              "definition": "a definition", "output": "an output"}
@@ -32,6 +36,8 @@ class Scope:
     """Declared names (``name -> kind``) in declaration order, parameter values and the box."""
 
     base_dir: Path
+    #: folders beyond ``base_dir`` that ``file:`` / ``csv:`` references may point into
+    allowed: tuple[Path, ...] = ()
     kinds: dict[str, str] = field(default_factory=dict)
     parameters: dict[str, float] = field(default_factory=dict)
     definitions: dict[str, Expr] = field(default_factory=dict)
@@ -130,16 +136,32 @@ class Scope:
         return k.prune(self.lo, self.hi)
 
     def file(self, where: Where, value: Any) -> Path:
+        """A ``file:`` / ``csv:`` reference: a regular file inside the spec's folder or an allowed folder."""
         name = where.text(value)
-        if not name.strip():
+        if not name.strip() or "\0" in name:
             raise where.expected("a file path", value)
         path = Path(name)
         path = path if path.is_absolute() else self.base_dir / path
+        try:
+            real = path.resolve()
+        except (OSError, RuntimeError):
+            raise where.error(f"cannot resolve the path {name!r}") from None
+        roots = [self.base_dir.resolve(), *(Path(a).resolve() for a in self.allowed)]
+        if not any(real.is_relative_to(root) for root in roots):
+            raise where.error(f"{name!r} is outside the spec's folder {roots[0]}; move the file there, or allow its "
+                              f"folder with `mmps --allow-files DIR` (or {ALLOW_ENV}=DIR)")
         if not path.exists():
             raise where.error(f"file not found: {path}")
         if not path.is_file():
             raise where.error(f"not a regular file: {path}")
         return path
+
+
+def allowed_folders(allow: Iterable[str | Path] | None = None) -> tuple[Path, ...]:
+    """Folders beyond the spec's own that references may point into: ``allow``, else :data:`ALLOW_ENV`."""
+    if allow is None:
+        allow = [a for a in os.environ.get(ALLOW_ENV, "").split(os.pathsep) if a.strip()]
+    return tuple(Path(a) for a in allow)
 
 
 def _all_names(expr: Expr, definitions: dict[str, Expr]) -> set[str]:
@@ -156,4 +178,4 @@ def _all_names(expr: Expr, definitions: dict[str, Expr]) -> set[str]:
     return seen
 
 
-__all__ = ["Scope", "found"]
+__all__ = ["ALLOW_ENV", "Scope", "allowed_folders", "found"]

@@ -35,8 +35,8 @@ def _external(scope: Scope, where: Where, raw: dict) -> tuple[Any, Where, str]:
     path = scope.file(where / "file", raw["file"])
     data = load_yaml(path, str(path), scope.lines.setdefault(str(path), {}))
     if isinstance(data, dict) and "file" in data:
-        raise Where(str(path), "file").error("a referenced file cannot itself refer to another file")
-    return data, Where(str(path)), str(path)
+        raise Where(str(path), "file", quiet=True).error("a referenced file cannot itself refer to another file")
+    return data, Where(str(path), quiet=True), str(path)
 
 
 def _variables(scope: Scope, where: Where, value: Any) -> list[str]:
@@ -44,7 +44,8 @@ def _variables(scope: Scope, where: Where, value: Any) -> list[str]:
     if value is None:
         return names
     out = where.unique_names(value, names, "a list of variable names",
-                             lambda name: f"{name!r} is not a state or input{suggest(name, names)}")
+                             lambda name: f"{where.show(name)} is not a state or input"
+                             + ("" if where.quiet else suggest(name, names)))
     if not out:
         raise where.error("expected at least one variable, found an empty list")
     return out
@@ -115,8 +116,9 @@ def hybrid_constraint(scope: Scope, where: Where, name: str, raw: Any) -> Hybrid
                                                              "description"))
         function = _function(scope, where, {k: m[k] for k in ("plus", "minus", "variables") if k in m})
     else:
+        keys = f"{len(raw)} other key(s)" if where.quiet else f"keys {sorted(raw)}"
         raise where.error("expected one of the keys mmps (an MMPS expression), plus/minus (mode matrices) "
-                          f"or ellipsoids, found keys {sorted(raw)}")
+                          f"or ellipsoids, found {keys}")
     if "lo" not in m:
         warnings.warn(f"{where.file or '<spec>'}: {where.path}: lo not given; a hybrid constraint's lo defaults to 0 "
                       "(the paper's 0 <= g <= 1), unlike a true constraint's -inf: write lo explicitly",

@@ -7,6 +7,7 @@ constraints, hybrid, controllers, mpc), whatever their order in the file. Every 
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -16,8 +17,9 @@ from mmps.errors import ExprError, SpecError
 from mmps.expr import Expr, Space, evaluate, to_mmps
 from mmps.expr import substitute as _substitute
 from mmps.spec.check import Where, suggest
-from mmps.spec.context import Scope
+from mmps.spec.context import Scope, allowed_folders
 from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model, mpc_terms, soft_weight
+from mmps.spec.limits import MAX_HORIZON, check_horizon
 from mmps.spec.problem import (
     ControllerSpec,
     EllipsoidConstraint,
@@ -36,24 +38,24 @@ FORMAT_VERSION = 1
 TOP_KEYS = ("mmps", "name", "description", "states", "inputs", "parameters", "definitions", "model",
             "constraints", "outputs", "hybrid", "controllers", "mpc", "scenarios")
 MAX_VARIABLES = 1000
-MAX_HORIZON = 1000
 MAX_STEPS = 1_000_000
 TARGETS = ("milp", "miqcp", "nlp")
 #: the back ends that take each target (mmps.solvers)
 SOLVERS = {"milp": ("highs", "scip", "gurobi"), "miqcp": ("scip",), "nlp": ("ipopt",)}
 
 
-def load(path: str | Path) -> Problem:
-    """Read and check the spec file at ``path``."""
+def load(path: str | Path, allow: Iterable[str | Path] | None = None) -> Problem:
+    """Read and check the spec file at ``path``; ``allow``: folders beyond the spec's own that its
+    ``file:`` / ``csv:`` references may use (default: the ``MMPS_ALLOW_FILES`` environment variable)."""
     path = Path(path)
-    return loads(read_text(path, str(path)), file=path)
+    return loads(read_text(path, str(path)), file=path, allow=allow)
 
 
-def loads(text: str, file: str | Path | None = None) -> Problem:
+def loads(text: str, file: str | Path | None = None, allow: Iterable[str | Path] | None = None) -> Problem:
     """Check a spec given as text; ``file`` names it in errors and anchors relative paths."""
     name = str(file) if file is not None else None
     base = Path(file).resolve().parent if file is not None else Path.cwd()
-    scope = Scope(base)
+    scope = Scope(base, allowed_folders(allow))
     raw = loads_yaml(text, name, scope.lines.setdefault(name, {}))
     try:
         p = _Loader(Where(name), scope).problem(raw, Path(file) if file is not None else None)
@@ -122,6 +124,11 @@ class _Loader:
         p.controllers = self.controllers(_opt(top, "controllers"), p)
         if "mpc" in top:
             p.mpc = self.mpc(top["mpc"], p)
+            for key in p.controllers:
+                try:
+                    check_horizon(p, key, p.mpc.horizon)
+                except SpecError as exc:
+                    raise (w / "mpc" / "horizon").error(exc.detail) from None
         p.scenarios = self.scenarios(_opt(top, "scenarios"))
         return p
 
@@ -300,10 +307,11 @@ class _Loader:
                 raise (kw / "target").error("ellipsoid constraints need target miqcp (or nlp), found milp")
             solver = (kw / "solver").choice(m["solver"], SOLVERS[target]) if "solver" in m else None
             starts = (kw / "starts").integer(m["starts"], 1, 1000) if "starts" in m else 1
-            options = m.get("options", {})
-            if not isinstance(options, dict):
-                raise (kw / "options").expected("a mapping", options)
-            out[key] = ControllerSpec(key, model, tuple(names), target, solver, starts, dict(options))
+            if "options" in m:
+                raise (kw / "options").error("solver options are not read from a spec (no back end would see "
+                                             "them); remove the key, and set them in Python with SolveOptions("
+                                             "highs_options=..., scip_options=...)")
+            out[key] = ControllerSpec(key, model, tuple(names), target, solver, starts)
         return out
 
     # --- mpc ---------------------------------------------------------------------------------------

@@ -110,7 +110,6 @@ class ControllerSpec:
     target: Literal["milp", "miqcp", "nlp"]
     solver: str | None = None
     starts: int = 1
-    options: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

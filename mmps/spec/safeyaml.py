@@ -2,9 +2,9 @@
 
 - The file size is checked before it is read (:data:`MAX_FILE_BYTES`), and at most that many bytes are read.
 - Only the safe loader is used (libyaml's ``CSafeLoader`` when available, for speed); a first pass over
-  the parser's events (iterative) refuses explicit tags outside the YAML core schema (``!!python/...``,
-  ``!foo``), more than :data:`MAX_ALIASES` aliases and nesting deeper than :data:`MAX_DEPTH`, before
-  anything is composed or constructed.
+  the parser's events (iterative, lazy) refuses explicit tags outside the YAML core schema (``!!python/...``,
+  ``!foo``), more than :data:`MAX_ALIASES` aliases, more than :data:`MAX_EVENTS` values and nesting deeper
+  than :data:`MAX_DEPTH`, before anything is composed or constructed.
 - Aliases are limited (:data:`MAX_ALIASES`) and the size of the document *with aliases expanded* is
   computed on the composed graph (memoized, so linear in its size) and refused above
   :data:`MAX_NODES`: billion-laughs documents fail fast. Recursive aliases are refused.
@@ -24,11 +24,21 @@ from mmps.errors import SpecError
 
 MAX_FILE_BYTES = 5 * 1024 * 1024
 MAX_ALIASES = 100
-MAX_NODES = 1_000_000
+#: parser events (about the nodes written out) of one document: legit specs and fitted files have < 1000;
+#: refused in the first, lazy pass, so a large document costs at most this many events of parsing
+MAX_EVENTS = 50_000
+#: nodes with aliases expanded (what readers of the data iterate over)
+MAX_NODES = 200_000
 MAX_DEPTH = 100
+#: longest number literal (characters): a spec's numbers are at most 1e12 in magnitude
+MAX_NUMBER_CHARS = 100
 
 _CORE = "tag:yaml.org,2002:"
 ALLOWED_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
+_NUMBERS = (_CORE + "int", _CORE + "float")
+#: an explicit tag accepts the scalars the core schema would resolve to it (and an integer as a float)
+_TAG_ACCEPTS = {_CORE + "int": {_CORE + "int"}, _CORE + "float": {_CORE + "float", _CORE + "int"},
+                _CORE + "bool": {_CORE + "bool"}}
 
 
 _FastLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -36,10 +46,13 @@ _OPEN = (yaml.SequenceStartEvent, yaml.MappingStartEvent)
 _CLOSE = (yaml.SequenceEndEvent, yaml.MappingEndEvent)
 
 
-def _check_events(text: str, file: str | None) -> None:
+def _check_events(text: str, file: str | None, loader: type | None = None) -> None:
     """One pass over the parser's events (iterative, no recursion): depth, aliases and explicit tags."""
     depth = aliases = 0
-    for event in yaml.parse(text, Loader=_FastLoader):
+    for count, event in enumerate(yaml.parse(text, Loader=loader or _FastLoader)):
+        if count > MAX_EVENTS:
+            raise SpecError(f"the YAML document has more than {MAX_EVENTS} values (line {event.start_mark.line + 1}); "
+                            "a spec or fitted file is far smaller", file=file)
         if isinstance(event, yaml.AliasEvent):
             aliases += 1
             if aliases > MAX_ALIASES:
@@ -59,8 +72,21 @@ def _check_events(text: str, file: str | None) -> None:
             depth -= 1
 
 
-def _check_graph(root: yaml.Node, file: str | None) -> None:
-    """Expanded node count (aliases counted as often as they are used) and duplicate keys."""
+def _check_scalar(node: yaml.ScalarNode, loader: yaml.BaseResolver, file: str | None) -> None:
+    """Number literals are short, and a scalar with an explicit tag holds what that tag reads."""
+    line = node.start_mark.line + 1
+    if node.tag in _NUMBERS and len(node.value) > MAX_NUMBER_CHARS:
+        raise SpecError(f"line {line}: a number written with {len(node.value)} characters "
+                        f"(limit {MAX_NUMBER_CHARS})", file=file)
+    accepts = _TAG_ACCEPTS.get(node.tag)
+    if accepts is not None and loader.resolve(yaml.ScalarNode, node.value, (True, False)) not in accepts:
+        kind = node.tag[len(_CORE):]
+        raise SpecError(f"line {line}: the value tagged !!{kind} is not a valid {kind}; write a plain number "
+                        "or true/false without the tag", file=file)
+
+
+def _check_graph(root: yaml.Node, file: str | None, loader: yaml.BaseResolver) -> None:
+    """Expanded node count (aliases counted as often as they are used), duplicate keys, scalars."""
     sizes: dict[int, int] = {}
     active: set[int] = set()
 
@@ -72,7 +98,9 @@ def _check_graph(root: yaml.Node, file: str | None) -> None:
             raise SpecError("recursive YAML alias (a node contains itself)", file=file)
         active.add(key)
         total = 1
-        if isinstance(node, yaml.SequenceNode):
+        if isinstance(node, yaml.ScalarNode):
+            _check_scalar(node, loader, file)
+        elif isinstance(node, yaml.SequenceNode):
             for child in node.value:
                 total += size(child)
                 if total > MAX_NODES:
@@ -137,15 +165,25 @@ def loads_yaml(text: str, file: str | None = None, lines: dict[str, int] | None 
         raise SpecError(f"the text is {len(text)} characters long (limit {MAX_FILE_BYTES})", file=file)
     loader = None
     try:
-        _check_events(text, file)
+        try:
+            _check_events(text, file)
+        except yaml.YAMLError:
+            # libyaml may refuse a document (e.g. its own nesting limit, reached while scanning ahead) before
+            # it yields the event that breaks one of ours: the pure-Python parser, lazy and limit-free,
+            # finds our error first when there is one, else it raises the YAML error reported below
+            _check_events(text, file, yaml.SafeLoader)
         loader = _FastLoader(text)
         root = loader.get_single_node()
         if root is None:
             return None
-        _check_graph(root, file)
+        _check_graph(root, file, loader)
         if lines is not None:
             lines.update(_line_map(root))
-        return loader.construct_document(root)
+        try:
+            return loader.construct_document(root)
+        except (ValueError, OverflowError, KeyError, IndexError, TypeError):
+            raise SpecError("a value cannot be read as the YAML type it has (e.g. a date that does not exist); "
+                            "quote it to make it text", file=file) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
