@@ -114,3 +114,14 @@ def test_broken_pipe_is_silent():
     err = proc.stderr.read().decode()
     proc.wait(timeout=60)
     assert "Traceback" not in err and "BrokenPipe" not in err and err == ""
+
+
+def test_missing_optional_package_is_one_line(capsys, monkeypatch):
+    import mmps.cli.validate as validate
+
+    def needs_a_package(args):
+        raise ModuleNotFoundError("No module named 'gurobipy'", name="gurobipy")
+
+    monkeypatch.setattr(validate, "run", needs_a_package)
+    assert run(["validate", SCALAR]) == 2
+    assert "pip install gurobipy" in one_error_line(capsys)

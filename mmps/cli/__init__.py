@@ -56,6 +56,11 @@ def main(argv: list[str] | None = None) -> int:
         return code
     except MmpsError as exc:
         return fail(args.command, str(exc))
+    except ModuleNotFoundError as exc:  # an optional back end that is not installed (e.g. gurobipy)
+        if exc.name is None or exc.name.split(".")[0] == "mmps":
+            raise
+        return fail(args.command, f"this needs the package {exc.name!r}, which is not installed: "
+                                  f"pip install {exc.name}")
     except BrokenPipeError:  # the reader (e.g. `| head`) went away: stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
