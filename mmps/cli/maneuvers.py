@@ -7,6 +7,7 @@ import argparse
 import json
 from pathlib import Path
 
+from mmps.cli.common import output_dir
 from mmps.errors import MmpsError
 
 
@@ -30,6 +31,7 @@ def run(args: argparse.Namespace) -> int:
     from mmps.system import System
     from mmps.system.maneuvers import MANEUVERS, csv_metrics, maneuver_path, read_csv
 
+    folder = output_dir(args.plot, "--plot") if args.plot else None  # checked before any work
     problem = load(args.spec)
     system = System.from_problem(problem)
     missing = [o for o in ("gg_ratio", "beta_r", "kamm_f", "kamm_r", "a_x", "a_y", "beta", "F_yf", "F_yr")
@@ -66,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
                  **{k: U[:, i] for i, k in enumerate(system.input_names)},
                  **{k: Y[:, i] for i, k in enumerate(system.output_names)}}
             runs[n] = d
-        for path in plot_maneuvers(runs, Path(args.plot)):
-            print(f"wrote {path}")
+        before = {p for p in folder.iterdir() if p.is_file()}
+        for path in plot_maneuvers(runs, folder):
+            print(f"{'replaced' if path in before else 'wrote'} {path}")
     return 0
