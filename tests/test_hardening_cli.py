@@ -125,3 +125,12 @@ def test_missing_optional_package_is_one_line(capsys, monkeypatch):
     monkeypatch.setattr(validate, "run", needs_a_package)
     assert run(["validate", SCALAR]) == 2
     assert "pip install gurobipy" in one_error_line(capsys)
+
+
+def test_warnings_are_one_line_each(tmp_path, capsys):
+    spec = tmp_path / "s.yaml"
+    spec.write_text("mmps: 1\nname: t\nstates:\n  x: {bounds: [-2, 2]}\ninputs:\n  u: {bounds: [-1, 1]}\n"
+                    "hybrid:\n  constraints:\n    box: {mmps: 'max(x, -x)/2'}\n")
+    assert run(["validate", spec]) == 0
+    err = capsys.readouterr().err
+    assert err.startswith("mmps validate: warning: ") and err.count("\n") == 1

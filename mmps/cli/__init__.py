@@ -5,6 +5,7 @@ message and exit with code 2, never a traceback."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import os
 import sys
@@ -50,6 +51,20 @@ def main(argv: list[str] | None = None) -> int:
         from mmps.spec.context import ALLOW_ENV
 
         os.environ[ALLOW_ENV] = os.pathsep.join([*args.allow_files, os.environ.get(ALLOW_ENV, "")]).rstrip(os.pathsep)
+    import warnings
+
+    def one_line(message, category, filename, lineno, file=None, line=None) -> None:
+        print(f"mmps {args.command}: warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+    previous, warnings.showwarning = warnings.showwarning, one_line  # warnings too: one line each
+    try:
+        return _run(args)
+    finally:
+        warnings.showwarning = previous
+
+
+def _run(args: argparse.Namespace) -> int:
+    """Run the subcommand; every failure from the input or the environment becomes one line (:func:`fail`)."""
     try:
         code = int(args.run(args) or 0)
         sys.stdout.flush()
@@ -62,8 +77,8 @@ def main(argv: list[str] | None = None) -> int:
         return fail(args.command, f"this needs the package {exc.name!r}, which is not installed: "
                                   f"pip install {exc.name}")
     except BrokenPipeError:  # the reader (e.g. `| head`) went away: stop quietly
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        with contextlib.suppress(OSError, ValueError):  # and the interpreter's last flush with it
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     except OSError as exc:  # the file system or the environment (disk full, permissions)
         where = f" ({exc.filename})" if exc.filename else ""
