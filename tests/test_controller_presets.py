@@ -100,3 +100,12 @@ def test_rate_bounds_hold_in_a_plain_closed_loop(tmp_path, preset):
     u = np.array([r.u[0] for r in res.records])
     assert res.metrics["fallbacks"] == 0
     assert np.all(np.abs(np.diff(u)) <= 0.2 + 1e-7) and np.abs(np.diff(u)).max() > 0.1
+
+
+def test_an_unavailable_back_end_is_refused_when_the_controller_is_built():
+    from mmps.solvers.gurobi import available
+
+    if available():
+        pytest.skip("gurobipy is installed and licensed here")
+    with pytest.raises(MmpsError, match="gurobi back end needs gurobipy"):
+        make_controller(load(SCALAR), "exact-diamond", solver="gurobi")

@@ -134,10 +134,11 @@ class Store:
                 self._db.execute("INSERT OR REPLACE INTO meta VALUES ('write_probe', '1')")
                 self._db.rollback()
             got = self._db.execute("SELECT value FROM meta WHERE name = 'schema'").fetchone()
-            if got is None and not readonly:
-                self._db.execute("INSERT INTO meta VALUES ('schema', ?)", (str(SCHEMA_VERSION),))
+            if got is None and not readonly:  # OR IGNORE: another process may open a new store at once
+                self._db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (str(SCHEMA_VERSION),))
                 self._db.commit()
-            elif got is not None and got[0] != str(SCHEMA_VERSION):
+                got = self._db.execute("SELECT value FROM meta WHERE name = 'schema'").fetchone()
+            if got is not None and got[0] != str(SCHEMA_VERSION):
                 raise StoreError(f"{self.path}: results store has schema {got[0]}, this mmps writes "
                                  f"{SCHEMA_VERSION}; use another --out folder")
         except StoreError:

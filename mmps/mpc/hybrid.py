@@ -51,7 +51,11 @@ def _backend(name: str):
 
     if name not in BACKENDS:
         raise MmpsError(f"unknown solver {name!r} for a hybrid controller; expected one of {list(BACKENDS)}")
-    return backend(name)
+    mod = backend(name)
+    if name == "gurobi" and not mod.available():
+        raise MmpsError("the gurobi back end needs gurobipy with a licence (pip install 'mmps[gurobi]'); "
+                        "use --solver highs or scip")
+    return mod
 
 
 def check_solver_options(solver: str, options: SolveOptions) -> None:

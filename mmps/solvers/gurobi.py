@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 from mmps.encode.model import LinearModel
+from mmps.errors import SolverError
 from mmps.solvers.base import Capabilities, Solution, SolveOptions, check_capabilities, integrality_policy
 
 NAME = "gurobi"
@@ -26,6 +27,11 @@ def solve(model: LinearModel, options: SolveOptions | None = None, start: tuple 
     check_capabilities(NAME, CAPABILITIES, integer=model.num_integers > 0, quadratic=model.is_quadratic,
                        nonlinear=False, target=model.name)
     opts = options or SolveOptions()
+    try:
+        import gurobipy  # noqa: F401
+    except ImportError:
+        raise SolverError("the gurobi back end needs gurobipy: pip install 'mmps[gurobi]' (its pip build runs "
+                          "with a size-limited licence), or use --solver highs") from None
     model.freeze()
     session = model.cache.get(NAME)
     if session is None:
