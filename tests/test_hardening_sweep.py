@@ -85,7 +85,7 @@ def test_sigterm_stops_the_workers_and_keeps_the_store(tmp_path):
             time.sleep(0.02)
         assert proc.poll() is None, proc.stderr.read().decode()
         proc.send_signal(signal.SIGTERM)  # the driver only: it must stop its workers itself
-        assert proc.wait(timeout=30) == 143
+        assert proc.wait(timeout=90) == 143  # generous: a loaded 2-core machine took over 30 s once
         deadline = time.monotonic() + 10
         while time.monotonic() < deadline:
             try:
