@@ -1,0 +1,433 @@
+"""Exact branch and bound over the mode choices of an MMPS-MPC MILP (back end ``modebb``).
+
+The per-step MILP is given as data: an :class:`~mmps.encode.arrays.ArrayModel` (its current bounds,
+e.g. after the per-step tightening), the *groups* of one-hot mode binaries (``sum_i d_i = 1``; one
+group per max and step, e.g. ``enc.plus.d``) and an incumbent. A node is a partial mode assignment;
+its bound is the LP relaxation with the assigned groups fixed (``d = e_j``) and the others relaxed,
+solved on one persistent ``Highs`` LP modified in place (dual simplex from the last basis, no
+presolve). Exact by construction: every leaf fixes every group, so its LP is the MILP restricted to
+one mode combination, and a node is dropped only when its LP is infeasible or its bound reaches the
+incumbent within the gap ``max(abs_gap, mip_gap |J|)``. Levers (all exact):
+
+- groups whose binaries sit in no active row (a constraint side the tightening dropped) are fixed to
+  any allowed mode, and groups with one allowed mode are fixed: neither changes the optimum;
+- *reduced-cost fixing*: at a node with bound ``b`` and incumbent ``J``, a mode binary at 0 with
+  reduced cost ``r > J - b`` cannot be 1 in an improving point of the subtree (LP duality:
+  ``J' >= b + r``), so it is fixed to 0 there;
+- the dual simplex stops as soon as its objective passes the cutoff (HiGHS ``objective_bound``);
+- depth first, the incumbent's mode first, then by the LP's value of the binaries.
+
+Statuses as in :mod:`mmps.solvers.base`: ``optimal`` only when every node is closed (the bound met
+the incumbent), ``infeasible`` when the tree is exhausted without a feasible point, the
+``time_limit_*`` pair at the time or node limit.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mmps.errors import SolverError
+from mmps.solvers.base import Solution, SolveOptions
+
+NAME = "modebb"
+#: the node LPs: dual simplex from the last basis, no presolve
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False}
+#: a start is taken as the incumbent without an LP when its rows and bounds hold to this
+START_TOL = 1e-9
+#: how many solved nodes' duals :meth:`_Search.dual_bound` tries on an open node
+DUALS_KEPT = 6
+#: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
+INTEGRAL_TOL = 1e-9
+#: reduced costs are trusted to this (HiGHS's dual feasibility tolerance is 1e-7): a binary is fixed
+#: only when ``r > J - b + RC_MARGIN (1 + |J|)``
+RC_MARGIN = 1e-6
+
+
+@dataclass(frozen=True)
+class ModeBBOptions:
+    """``time_limit`` (s, wall), relative ``mip_gap`` and ``abs_gap`` (a node is closed when its bound
+    is within ``max(abs_gap, mip_gap |J|)`` of the incumbent ``J``), ``node_limit``, the levers
+    ``reduced_cost_fixing`` and ``branching`` (``"fractional"``: the least decided group,
+    ``"order"``: the first free group in the given order, i.e. the earliest step)."""
+
+    time_limit: float | None = None
+    mip_gap: float = 1e-9
+    abs_gap: float = 1e-9
+    node_limit: int | None = None
+    reduced_cost_fixing: bool = True
+    dual_bounds: bool = True
+    branching: str = "fractional"
+    threads: int = 1
+
+    def __post_init__(self) -> None:
+        if self.time_limit is not None and not self.time_limit > 0:
+            raise SolverError(f"modebb: time limit must be positive seconds, got {self.time_limit}")
+        if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
+            raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
+                              f"{self.abs_gap}")
+        if self.branching not in ("fractional", "order"):
+            raise SolverError(f"modebb: branching must be 'fractional' or 'order', got {self.branching!r}")
+
+    @classmethod
+    def from_solve_options(cls, options: SolveOptions | None, **levers) -> ModeBBOptions:
+        """The common :class:`SolveOptions` (time limit, gap, threads) with modebb's own levers."""
+        o = options or SolveOptions()
+        kw = dict(levers)
+        if o.time_limit is not None:
+            kw.setdefault("time_limit", o.time_limit)
+        if o.mip_gap is not None:
+            kw.setdefault("mip_gap", o.mip_gap)
+        if o.threads is not None:
+            kw.setdefault("threads", o.threads)
+        return cls(**kw)
+
+
+class ModeBB:
+    """A persistent mode branch and bound over one :class:`ArrayModel` and its mode groups: the LP is
+    loaded once; :meth:`solve` syncs it with the arrays' current data and searches (call it once per
+    control step)."""
+
+    def __init__(self, arrays, groups: Sequence[Sequence[int]], threads: int = 1):
+        self.a = arrays
+        self.groups = [np.asarray(g, np.int64) for g in groups]
+        if not self.groups:
+            raise SolverError("modebb: no mode groups given")
+        cols = np.concatenate(self.groups)
+        if np.unique(cols).size != cols.size:
+            raise SolverError("modebb: a binary column is in more than one mode group")
+        if not np.all(arrays.is_int[cols]):
+            raise SolverError("modebb: every column of a mode group must be an integer column of the model")
+        uncovered = np.setdiff1d(arrays.integer, cols)
+        if uncovered.size:
+            raise SolverError(f"modebb: integer columns {uncovered[:5].tolist()} are in no mode group; modebb "
+                              "branches on one-hot mode groups only")
+        self._lp = _NodeLp(arrays, threads)
+        self._group_rows = self._rows_of_groups()
+
+    def _rows_of_groups(self) -> list[np.ndarray]:
+        """Per group, the rows its binaries appear in other than their own ``sum d = 1`` row."""
+        a = self.a
+        row_of = np.repeat(np.arange(a.num_rows), np.diff(a.indptr))
+        in_group = np.full(a.num_cols, -1)
+        for g, cols in enumerate(self.groups):
+            in_group[cols] = g
+        out = []
+        for g, cols in enumerate(self.groups):
+            rows = np.unique(row_of[np.isin(a.indices, cols)])
+            keep = []
+            for r in rows:
+                s, e = a.indptr[r], a.indptr[r + 1]
+                idx = a.indices[s:e]
+                if set(idx.tolist()) == set(cols.tolist()) and np.all(a.data[s:e] == 1.0):
+                    continue  # the one-hot row
+                keep.append(r)
+            out.append(np.array(keep, np.int64))
+        return out
+
+    # --- one search ------------------------------------------------------------------------------
+    def solve(self, start=None, options: ModeBBOptions | None = None) -> Solution:
+        """Search from the incumbent ``start`` (a full vector, ``(index, values)`` or ``None``)."""
+        opt = options or ModeBBOptions()
+        t0 = time.perf_counter()
+        deadline = None if opt.time_limit is None else t0 + opt.time_limit
+        return _Search(self, opt, t0, deadline).run(start)
+
+
+def solve(arrays, groups: Sequence[Sequence[int]], start=None, options: ModeBBOptions | SolveOptions | None = None
+          ) -> Solution:
+    """One-shot :class:`ModeBB` search (builds the LP; a control loop keeps a :class:`ModeBB`)."""
+    if not isinstance(options, ModeBBOptions):
+        options = ModeBBOptions.from_solve_options(options)
+    return ModeBB(arrays, groups, options.threads).solve(start, options)
+
+
+class _Search:
+    """One branch and bound run (see the module docstring)."""
+
+    def __init__(self, bb: ModeBB, opt: ModeBBOptions, t0: float, deadline: float | None):
+        self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
+        self.a = bb.a
+        self.nodes = self.lps = self.dual_pruned = 0
+        self.duals: list[tuple[float, np.ndarray]] = []
+        self.best_x: np.ndarray | None = None
+        self.best = np.inf
+
+    def tol(self) -> float:
+        return max(self.opt.abs_gap, self.opt.mip_gap * abs(self.best)) if np.isfinite(self.best) else 0.0
+
+    def run(self, start) -> Solution:
+        a, bb = self.a, self.bb
+        lp = bb._lp
+        lp.sync()
+        lb, ub = a.lb, a.ub
+        # --- the groups of this step: fixed (inert or one allowed mode) or free --------------------
+        inert_rows = ~np.isfinite(a.row_lo) & ~np.isfinite(a.row_hi)
+        start_vec = _as_vector(start, a.num_cols)
+        fixed_mode: dict[int, int] = {}
+        free: list[int] = []
+        for g, cols in enumerate(bb.groups):
+            allowed = np.flatnonzero(ub[cols] > 0.5)
+            forced = np.flatnonzero(lb[cols] > 0.5)
+            if allowed.size == 0 or forced.size > 1 or (forced.size == 1 and forced[0] not in allowed):
+                return self.finish("infeasible", f"mode group {g} has no allowed mode")
+            if forced.size == 1:
+                fixed_mode[g] = int(forced[0])
+            elif allowed.size == 1:
+                fixed_mode[g] = int(allowed[0])
+            elif np.all(inert_rows[bb._group_rows[g]]) and not np.any(a.cost[cols]):
+                pick = int(np.argmax(start_vec[cols])) if start_vec is not None else -1
+                fixed_mode[g] = pick if pick in allowed else int(allowed[0])
+            else:
+                free.append(g)
+        self.free = free
+        self.fcols = [bb.groups[g] for g in free]
+        self.bcols = np.concatenate(self.fcols) if free else np.zeros(0, np.int64)
+        self.offsets = np.cumsum([0] + [c.size for c in self.fcols])
+        # columns of fixed groups: set once for the whole search
+        if fixed_mode:
+            fc = np.concatenate([bb.groups[g] for g in fixed_mode])
+            fv = np.concatenate([(np.arange(bb.groups[g].size) == j).astype(float) for g, j in fixed_mode.items()])
+            lp.set_bounds(fc, fv, fv)
+        self.fixed_cols = fc if fixed_mode else np.zeros(0, np.int64)
+        self.fixed_vals = fv if fixed_mode else np.zeros(0)
+        self.ub0 = ub[self.bcols].copy()
+        self.pref = None  # the incumbent's mode per free group (depth first toward it)
+        if start_vec is not None and free:
+            modes = np.array([int(np.argmax(start_vec[c])) for c in self.fcols])
+            self.pref = modes
+            if not self.take_start(start_vec, modes):
+                self.leaf(modes)
+        return self.search()
+
+    def take_start(self, v: np.ndarray, modes: np.ndarray) -> bool:
+        """Take ``v`` itself as the incumbent if its binaries are exactly its modes and it satisfies
+        every row and bound (saves the LP of its modes); else ``False``."""
+        w = np.array(v, float)
+        w[self.fixed_cols] = self.fixed_vals
+        for i, c in enumerate(self.fcols):
+            if np.any(np.abs(w[c] - (np.arange(c.size) == modes[i])) > 0.0):
+                return False
+        if self.a.violation(w) > START_TOL * (1.0 + np.abs(w).max()):
+            return False
+        self.best_x, self.best = w, self.a.objective(w)
+        return True
+
+    # --- nodes -----------------------------------------------------------------------------------
+    def node_bounds(self, assign: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        lo = np.zeros(self.bcols.size)
+        hi = np.where(off, 0.0, self.ub0)
+        for i in np.flatnonzero(assign >= 0):
+            s, e = self.offsets[i], self.offsets[i + 1]
+            hi[s:e] = 0.0
+            lo[s + assign[i]] = hi[s + assign[i]] = 1.0
+        return lo, hi
+
+    def solve_node(self, assign: np.ndarray, off: np.ndarray, cutoff: bool = True, bounds=None):
+        """``(status, bound, x, reduced costs)`` of the node's LP; status 'cut' when it passed the cutoff.
+        An optimal LP's duals are kept for :meth:`dual_bound`."""
+        lo, hi = self.node_bounds(assign, off) if bounds is None else bounds
+        lp = self.bb._lp
+        lp.set_bounds(self.bcols, lo, hi)
+        lp.cutoff(self.best - self.tol() if cutoff and np.isfinite(self.best) else np.inf)
+        self.lps += 1
+        out = lp.solve()
+        if out[0] == "optimal" and self.opt.dual_bounds:
+            r = out[3][self.bcols]
+            self.duals.append((out[1] - float(r @ out[2][self.bcols]), r))
+            del self.duals[:-DUALS_KEPT]
+        return out
+
+    def dual_bound(self, lo: np.ndarray, hi: np.ndarray) -> float:
+        """A lower bound on the LP of a node with binary bounds ``[lo, hi]`` from the kept duals of
+        solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
+        Lagrangian of a dual-feasible point; only the binaries' bounds differ between nodes."""
+        best = -np.inf
+        for base, r in self.duals:
+            best = max(best, base + float(np.minimum(r * lo, r * hi).sum()))
+        return best - RC_MARGIN * (1.0 + abs(self.best))
+
+    def leaf(self, modes: np.ndarray) -> None:
+        """Evaluate one full mode assignment (an incumbent candidate)."""
+        st, val, x, _ = self.solve_node(modes, np.zeros(self.bcols.size, bool), cutoff=True)
+        if st == "optimal" and val < self.best:
+            self.accept(x, modes)
+
+    def accept(self, x: np.ndarray, modes: np.ndarray) -> None:
+        x = np.array(x, float)
+        x[self.fixed_cols] = self.fixed_vals
+        for i, c in enumerate(self.fcols):
+            x[c] = 0.0
+            x[c[modes[i]]] = 1.0
+        self.best_x, self.best = x, self.a.objective(x)
+
+    def search(self) -> Solution:
+        n = len(self.free)
+        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf]]
+        opt = self.opt
+        while stack:
+            if (self.deadline is not None and time.perf_counter() > self.deadline) or \
+                    (opt.node_limit is not None and self.nodes >= opt.node_limit):
+                return self.finish("limit", bound=min(e[2] for e in stack))
+            assign, off, bound = stack.pop()
+            if bound >= self.best - self.tol():
+                continue
+            bounds = self.node_bounds(assign, off)
+            if self.duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
+                self.dual_pruned += 1
+                continue
+            self.nodes += 1
+            st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
+            if st in ("infeasible", "cut"):
+                continue
+            if st != "optimal":
+                return self.finish("error", f"node LP: {st}")
+            if val >= self.best - self.tol():
+                continue
+            free = np.flatnonzero(assign < 0)
+            if free.size == 0:  # a leaf: every group fixed, the LP is exact
+                self.accept(x, assign)
+                continue
+            xb = x[self.bcols]
+            if opt.reduced_cost_fixing and np.isfinite(self.best):
+                gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
+                off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
+            # per free group: the LP's binaries, the modes still allowed
+            best_frac, pick, pick_vals, worst = -1.0, -1, None, 0.0
+            rounded = assign.copy()
+            for i in free:
+                s, e = self.offsets[i], self.offsets[i + 1]
+                v = np.where(off[s:e] | (self.ub0[s:e] < 0.5), -1.0, xb[s:e])
+                allowed = np.flatnonzero(v > -0.5)
+                if allowed.size == 0:
+                    break
+                j = int(np.argmax(v))
+                rounded[i] = j
+                frac = 1.0 - v[j]
+                worst = max(worst, frac)
+                if allowed.size == 1:
+                    assign = assign.copy()
+                    assign[i] = int(allowed[0])
+                    continue
+                if pick < 0 or (opt.branching == "fractional" and frac > best_frac + 1e-12):
+                    best_frac, pick, pick_vals = frac, i, v
+            else:
+                if pick < 0:  # every free group down to one mode: one child, the leaf
+                    stack.append([assign, off, val])
+                    continue
+                if worst <= INTEGRAL_TOL:
+                    self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
+                    if val >= self.best - self.tol():
+                        continue
+                order = [j for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
+                if self.pref is not None and self.pref[pick] in order:
+                    order.remove(self.pref[pick])
+                    order.insert(0, int(self.pref[pick]))
+                for j in reversed(order):  # the first child is explored first
+                    child = assign.copy()
+                    child[pick] = int(j)
+                    stack.append([child, off, val])
+        return self.finish("done")
+
+    def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
+        t = time.perf_counter() - self.t0
+        info = {"lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned}
+        if how == "error":
+            return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
+        if how == "infeasible" or (how == "done" and self.best_x is None):
+            return Solution("infeasible", time=t, nodes=self.nodes, solver=NAME,
+                            message=message or "every mode combination infeasible", info=info)
+        if how == "done":
+            return Solution("optimal", x=self.best_x, objective=self.best, gap=0.0, time=t, nodes=self.nodes,
+                            solver=NAME, message="every node closed", info=info)
+        if self.best_x is None:
+            return Solution("time_limit_infeasible", time=t, nodes=self.nodes, solver=NAME, message="limit",
+                            info=info)
+        gap = (self.best - bound) / max(abs(self.best), 1e-12) if np.isfinite(bound) else float("inf")
+        return Solution("time_limit_feasible", x=self.best_x, objective=self.best, gap=max(gap, 0.0), time=t,
+                        nodes=self.nodes, solver=NAME, message="limit", info=info)
+
+
+def _as_vector(start, n: int) -> np.ndarray | None:
+    if start is None:
+        return None
+    if isinstance(start, tuple):
+        idx, vals = start
+        v = np.zeros(n)
+        v[np.asarray(idx, np.int64)] = vals
+        return v
+    v = np.asarray(start, float)
+    if v.shape != (n,):
+        raise SolverError(f"modebb: the start must be a vector of {n} values or (index, values), got shape {v.shape}")
+    return v
+
+
+class _NodeLp:
+    """One ``Highs`` LP (the relaxation of the arrays) kept in step with them by :meth:`sync` and
+    solved with changed column bounds; after an infeasible or cut-off LP the last optimal basis is
+    restored (HiGHS keeps a basis of the aborted solve)."""
+
+    def __init__(self, arrays, threads: int = 1):
+        from mmps.solvers.highs import new_highs
+
+        self.a = arrays
+        self.h = new_highs(SolveOptions(threads=threads))
+        for key, value in LP_OPTIONS.items():
+            self.h.setOptionValue(key, value)
+        self.h.passModel(arrays.highs_lp(integer=False))
+        self.data, self.cost = arrays.data.copy(), arrays.cost.copy()
+        self.cols = np.arange(arrays.num_cols, dtype=np.int32)
+        self.rows = np.arange(arrays.num_rows, dtype=np.int32)
+        self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
+        self.basis, self.last_ok, self.bound = None, True, np.inf
+
+    def sync(self) -> None:
+        a, h = self.a, self.h
+        h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
+        h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
+        for p in np.flatnonzero(a.data != self.data):
+            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
+        self.data[:] = a.data
+        changed = np.flatnonzero(a.cost != self.cost)
+        if changed.size:
+            h.changeColsCost(changed.size, changed.astype(np.int32), a.cost[changed])
+            self.cost[:] = a.cost
+
+    def set_bounds(self, cols: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+        if cols.size:
+            self.h.changeColsBounds(cols.size, np.asarray(cols, np.int32), np.asarray(lo, float),
+                                    np.asarray(hi, float))
+
+    def cutoff(self, value: float) -> None:
+        """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
+        if value != self.bound:
+            self.h.setOptionValue("objective_bound", float(value))
+            self.bound = value
+
+    def solve(self, retry: bool = True):
+        import highspy
+
+        h = self.h
+        if self.basis is not None and not self.last_ok:
+            h.setBasis(self.basis)
+        h.run()
+        ms = h.getModelStatus()
+        M = highspy.HighsModelStatus
+        self.last_ok = ms == M.kOptimal
+        if ms == M.kOptimal:
+            self.basis = h.getBasis()
+            sol = h.getSolution()
+            return ("optimal", float(h.getInfo().objective_function_value), np.array(sol.col_value),
+                    np.array(sol.col_dual))
+        if ms == M.kInfeasible:
+            return "infeasible", np.inf, None, None
+        if ms == M.kObjectiveBound:
+            return "cut", np.inf, None, None
+        if retry:  # numerical trouble from a warm basis: once more from scratch
+            h.clearSolver()
+            self.basis, self.last_ok = None, True
+            return self.solve(retry=False)
+        return h.modelStatusToString(ms), np.nan, None, None
