@@ -112,11 +112,8 @@ class ModeBB:
         """Per group, the rows its binaries appear in other than their own ``sum d = 1`` row."""
         a = self.a
         row_of = np.repeat(np.arange(a.num_rows), np.diff(a.indptr))
-        in_group = np.full(a.num_cols, -1)
-        for g, cols in enumerate(self.groups):
-            in_group[cols] = g
         out = []
-        for g, cols in enumerate(self.groups):
+        for cols in self.groups:
             rows = np.unique(row_of[np.isin(a.indices, cols)])
             keep = []
             for r in rows:
@@ -135,6 +132,23 @@ class ModeBB:
         t0 = time.perf_counter()
         deadline = None if opt.time_limit is None else t0 + opt.time_limit
         return _Search(self, opt, t0, deadline).run(start)
+
+
+def mode_groups(mpc) -> list[np.ndarray]:
+    """The one-hot groups of an :class:`~mmps.encode.mpc.MpcModel`: the binaries ``d`` of every max
+    (plus and minus side of the dynamics and of the MMPS constraints) at every step, in step order."""
+    out = []
+    for step in mpc.encodings:
+        for enc in step.values():
+            if not hasattr(enc, "plus"):
+                raise SolverError("modebb: the model has an encoding without mode maxes (e.g. ellipsoids); "
+                                  "modebb takes MILPs of MMPS dynamics and MMPS constraints")
+            for side in (enc.plus, enc.minus):
+                if hasattr(side, "codes"):
+                    raise SolverError("modebb branches on one-hot mode binaries; build the model with "
+                                      "encoding='onehot'")
+                out.append(np.asarray(side.d, np.int64))
+    return out
 
 
 def solve(arrays, groups: Sequence[Sequence[int]], start=None, options: ModeBBOptions | SolveOptions | None = None

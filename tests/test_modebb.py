@@ -1,0 +1,220 @@
+"""The mode branch and bound (mmps.solvers.modebb) returns the optimum of brute-force mode enumeration
+and of HiGHS on random MMPS-MPC problems (feasible and infeasible) and on recorded vehicle states,
+says 'optimal' only when the bound meets the incumbent, and its warm start never changes the optimum."""
+
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mmps.encode.arrays import ArrayModel
+from mmps.encode.mpc import build_mpc
+from mmps.encode.synthetic import random_mmps_constraint, random_model, variables
+from mmps.errors import SolverError
+from mmps.expr import Space
+from mmps.solvers.base import SolveOptions
+from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups, solve
+
+REL = 1e-9
+#: the references' LPs solved to 1e-10 (HiGHS's default 1e-7 feasibility tolerance moves a vehicle
+#: optimum of 0.0065 by 1.4e-9)
+TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
+    """A random MMPS-MPC problem as arrays; ``squeeze``: the last state pinned to a narrow random
+    interval (often infeasible)."""
+    rng = np.random.default_rng(seed)
+    states, inputs = variables(nx, 1)
+    space = Space.of([v.name for v in states + inputs])
+    model = random_model(space, nx, modes, rng)
+    cons = [random_mmps_constraint(space, cmodes, rng)] if cmodes else []
+    mpc = build_mpc(states, inputs, model, cons, horizon, x0=rng.uniform(-2, 2, nx),
+                    xref=rng.uniform(-3, 3, (horizon, nx)))
+    a = ArrayModel(mpc.model)
+    if squeeze:
+        c = rng.uniform(-4, 4, nx)
+        a.lb[mpc.x_cols[horizon]] = c
+        a.ub[mpc.x_cols[horizon]] = c + 0.02
+    return mpc, a, mode_groups(mpc)
+
+
+def _fixed_lp(a, cols, vals):
+    import highspy
+
+    from mmps.solvers.highs import new_highs
+
+    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
+    h.passModel(a.highs_lp(integer=False, fixed=(cols, vals)))
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    return np.array(h.getSolution().col_value)
+
+
+def _brute_force(a, groups):
+    """Every combination of the groups' allowed modes, each an LP on a fresh HiGHS object."""
+    cols = np.concatenate(groups)
+    choices = [[j for j in range(g.size) if a.ub[g[j]] > 0.5] for g in groups]
+    best, best_x = np.inf, None
+    for combo in itertools.product(*choices):
+        vals = np.concatenate([(np.arange(g.size) == j).astype(float) for g, j in zip(groups, combo, strict=True)])
+        x = _fixed_lp(a, cols, vals)
+        if x is not None and a.objective(x) < best:
+            best, best_x = a.objective(x), x
+    return best, best_x
+
+
+def _highs_milp(a):
+    from mmps.solvers.highs import new_highs, solve_loaded, with_true_objective
+
+    h = new_highs(SolveOptions(threads=1, mip_gap=0.0, highs_options={
+        "mip_abs_gap": 0.0, "mip_feasibility_tolerance": 1e-9, **TIGHT}))
+    h.passModel(a.highs_lp())
+    return with_true_objective(solve_loaded(h, True), a.objective)
+
+
+def _close(x, y) -> bool:
+    return abs(x - y) <= REL * max(1.0, abs(y))
+
+
+def _combos(groups) -> int:
+    return int(np.prod([g.size for g in groups]))
+
+
+problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled_from([(2, 1), (2, 2), (3, 1)]),
+                     st.sampled_from([None, (2, 1)]), st.sampled_from([1, 2, 3]), st.booleans())
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(problems)
+def test_optimum_is_the_brute_force_and_highs_optimum(case):
+    seed, nx, modes, cmodes, horizon, squeeze = case
+    mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
+    if _combos(groups) > 64:
+        horizon = 1
+        mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
+    sol = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+    best, _ = _brute_force(a, groups)
+    ref = _highs_milp(a)
+    if not np.isfinite(best):
+        assert sol.status == "infeasible" and ref.status == "infeasible"
+        return
+    assert sol.status == "optimal" and ref.status == "optimal"
+    assert _close(sol.objective, best), (sol.objective, best)
+    assert _close(ref.objective, best), (ref.objective, best)
+    x = sol.x
+    assert a.violation(x) <= 1e-7
+    cols = np.concatenate(groups)
+    assert np.array_equal(x[cols], np.round(x[cols]))  # exactly integral
+    assert sol.objective == pytest.approx(a.objective(x), abs=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(problems, st.integers(0, 2**31 - 1), st.sampled_from(["combination", "garbage", "optimum"]))
+def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
+    seed, nx, modes, cmodes, horizon, squeeze = case
+    mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
+    bb = ModeBB(a, groups)
+    cold = bb.solve(None, ModeBBOptions(time_limit=60.0))
+    rng = np.random.default_rng(start_seed)
+    cols = np.concatenate(groups)
+    if kind == "garbage":
+        start = rng.uniform(-5, 5, a.num_cols)
+    elif kind == "optimum" and cold.x is not None:
+        start = cold.x
+    else:  # the LP point of a random combination of modes (feasible or not)
+        vals = np.concatenate([(np.arange(g.size) == rng.integers(g.size)).astype(float) for g in groups])
+        start = _fixed_lp(a, cols, vals)
+        if start is None:
+            start = np.zeros(a.num_cols)
+            start[cols] = vals
+    warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
+    assert warm.status == cold.status
+    if cold.status == "optimal":
+        assert _close(warm.objective, cold.objective)
+    # a second problem on the same persistent object (new x0 and reference): same as a fresh object
+    upd = mpc.set_initial_state(rng.uniform(-2, 2, nx))
+    upd.extend(mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx))))
+    a.apply(upd)
+    again = bb.solve(warm.x if warm.x is not None else None, ModeBBOptions(time_limit=60.0))
+    fresh = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+    assert again.status == fresh.status
+    if fresh.status == "optimal":
+        assert _close(again.objective, fresh.objective)
+
+
+@settings(max_examples=40, deadline=None)
+@given(problems, st.integers(1, 6))
+def test_optimal_only_when_the_bound_meets_the_incumbent(case, node_limit):
+    seed, nx, modes, cmodes, horizon, squeeze = case
+    mpc, a, groups = _small(seed, 1, (2, 2), (2, 1), 2, squeeze)
+    best, _ = _brute_force(a, groups)
+    sol = solve(a, groups, None, ModeBBOptions(node_limit=node_limit))
+    assert sol.status in ("optimal", "infeasible", "time_limit_feasible", "time_limit_infeasible")
+    if sol.status == "optimal":
+        assert _close(sol.objective, best)
+    elif sol.status == "infeasible":
+        assert not np.isfinite(best)
+    elif sol.status == "time_limit_feasible":
+        assert sol.objective >= best - REL * max(1.0, abs(best))
+        assert a.violation(sol.x) <= 1e-7
+        assert sol.gap >= 0.0
+    assert sol.nodes <= node_limit
+
+
+def test_bad_groups_are_refused_with_a_clear_message():
+    mpc, a, groups = _small(0, 2, (2, 2), (2, 1), 2, False)
+    with pytest.raises(SolverError, match="more than one mode group"):
+        ModeBB(a, groups + [groups[0]])
+    with pytest.raises(SolverError, match="in no mode group"):
+        ModeBB(a, groups[1:])
+    with pytest.raises(SolverError, match="start must be a vector"):
+        ModeBB(a, groups).solve(np.zeros(3))
+
+
+def _vehicle():
+    from pathlib import Path
+
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+
+    spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
+    problem, _ = _problem_and_system(spec)
+    return problem, maneuver_reference(spec, 2)
+
+
+@pytest.mark.parametrize("controller", ["T-BMP", "R-BMP"])
+def test_recorded_vehicle_states(controller):
+    """The tightened per-step MILPs of the real-time path at recorded states of maneuver 2 (Np = 3):
+    modebb from the controller's incumbent, modebb cold, HiGHS and brute force agree."""
+    from mmps.mpc.realtime import RealtimeController
+
+    problem, ref = _vehicle()
+    Np = 3
+    ctrl = RealtimeController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9)
+    shots = []
+    milp = ctrl._solve_milp
+
+    def record(limit, start):
+        shots.append((ctrl.arrays.lb.copy(), ctrl.arrays.ub.copy(), ctrl.arrays.row_lo.copy(),
+                      ctrl.arrays.row_hi.copy(), ctrl.arrays.data.copy(), None if start is None else start[1].copy()))
+        return milp(limit, start)
+
+    ctrl._solve_milp = record
+    groups = mode_groups(ctrl.mpc)
+    bb = ModeBB(ctrl.arrays, groups)
+    a = ctrl.arrays
+    for k in (0, 12, 25, 33):
+        ctrl.step(k, ref.states[k], ref.window(k, Np))
+        lb, ub, rlo, rhi, data, start = shots[-1]
+        a.lb[:], a.ub[:], a.row_lo[:], a.row_hi[:], a.data[:] = lb, ub, rlo, rhi, data
+        warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
+        cold = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+        best, _ = _brute_force(a, groups)
+        ref_milp = _highs_milp(a)
+        assert warm.status == cold.status == ref_milp.status == "optimal"
+        assert _close(warm.objective, cold.objective)
+        assert _close(warm.objective, ref_milp.objective)
+        assert _close(warm.objective, best), (k, warm.objective, best)
