@@ -60,6 +60,7 @@ class ModeBBOptions:
     node_limit: int | None = None
     reduced_cost_fixing: bool = True
     dual_bounds: bool = True
+    root_basis: bool = True
     branching: str = "fractional"
     threads: int = 1
 
@@ -107,6 +108,7 @@ class ModeBB:
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(arrays, threads)
         self._group_rows = self._rows_of_groups()
+        self.root_basis = None  # the last search's root LP basis (warm start of the next root)
 
     def _rows_of_groups(self) -> list[np.ndarray]:
         """Per group, the rows its binaries appear in other than their own ``sum d = 1`` row."""
@@ -165,7 +167,7 @@ class _Search:
     def __init__(self, bb: ModeBB, opt: ModeBBOptions, t0: float, deadline: float | None):
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
-        self.nodes = self.lps = self.dual_pruned = 0
+        self.nodes = self.lps = self.dual_pruned = self.root_iterations = 0
         self.duals: list[tuple[float, np.ndarray]] = []
         self.best_x: np.ndarray | None = None
         self.best = np.inf
@@ -294,7 +296,13 @@ class _Search:
                 self.dual_pruned += 1
                 continue
             self.nodes += 1
+            root = self.nodes == 1
+            if root and opt.root_basis and self.bb.root_basis is not None:
+                self.bb._lp.h.setBasis(self.bb.root_basis)  # the previous search's root: a near basis
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
+            if root and st == "optimal":
+                self.bb.root_basis = self.bb._lp.basis
+                self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
             if st in ("infeasible", "cut"):
                 continue
             if st != "optimal":
@@ -348,7 +356,8 @@ class _Search:
 
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
-        info = {"lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned}
+        info = {"lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
+                "root_iterations": self.root_iterations}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
