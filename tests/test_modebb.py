@@ -89,14 +89,15 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
-@given(problems)
-def test_optimum_is_the_brute_force_and_highs_optimum(case):
+@given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
+                                  {"reduced_cost_fixing": False, "root_basis": False}]))
+def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
     if _combos(groups) > 64:
         horizon = 1
         mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
-    sol = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+    sol = solve(a, groups, None, ModeBBOptions(time_limit=60.0, **levers))
     best, _ = _brute_force(a, groups)
     ref = _highs_milp(a)
     if not np.isfinite(best):
@@ -118,7 +119,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
     bb = ModeBB(a, groups)
-    cold = bb.solve(None, ModeBBOptions(time_limit=60.0))
+    cold = bb.solve(None, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     rng = np.random.default_rng(start_seed)
     cols = np.concatenate(groups)
     if kind == "garbage":
@@ -131,7 +132,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
         if start is None:
             start = np.zeros(a.num_cols)
             start[cols] = vals
-    warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
+    warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     assert warm.status == cold.status
     if cold.status == "optimal":
         assert _close(warm.objective, cold.objective)

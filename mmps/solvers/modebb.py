@@ -32,14 +32,19 @@ import numpy as np
 
 from mmps.errors import SolverError
 from mmps.solvers.base import Solution, SolveOptions
+from mmps.solvers.propagate import RowPropagator
 
 NAME = "modebb"
-#: the node LPs: dual simplex from the last basis, no presolve
-LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False}
+#: the node LPs: dual simplex from the last basis, no presolve, feasibility to 1e-9 (objectives exact to
+#: ~1e-9 relative; the default 1e-7 lets a vertex sit 1e-9 below the optimum)
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False,
+              "primal_feasibility_tolerance": 1e-9, "dual_feasibility_tolerance": 1e-9}
 #: a start is taken as the incumbent without an LP when its rows and bounds hold to this
 START_TOL = 1e-9
 #: how many solved nodes' duals :meth:`_Search.dual_bound` tries on an open node
 DUALS_KEPT = 6
+#: reduced costs this small are taken as 0 in the Lagrangian bound (columns without finite bounds)
+ZERO_RC = 1e-12
 #: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
 INTEGRAL_TOL = 1e-9
 #: reduced costs are trusted to this (HiGHS's dual feasibility tolerance is 1e-7): a binary is fixed
@@ -50,9 +55,13 @@ RC_MARGIN = 1e-6
 @dataclass(frozen=True)
 class ModeBBOptions:
     """``time_limit`` (s, wall), relative ``mip_gap`` and ``abs_gap`` (a node is closed when its bound
-    is within ``max(abs_gap, mip_gap |J|)`` of the incumbent ``J``), ``node_limit``, the levers
-    ``reduced_cost_fixing`` and ``branching`` (``"fractional"``: the least decided group,
-    ``"order"``: the first free group in the given order, i.e. the earliest step)."""
+    is within ``max(abs_gap, mip_gap |J|)`` of the incumbent ``J``), ``node_limit``; the levers:
+    ``reduced_cost_fixing``; ``dual_bounds`` (open nodes closed by the Lagrangian bound of the last
+    solved nodes' duals, no LP); ``root_basis`` (the previous search's root basis starts the root LP);
+    ``propagate`` (rounds of row bound propagation with the objective cutoff per node, 0 = off:
+    T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
+    ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
+    the given order, i.e. the earliest step)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -61,6 +70,7 @@ class ModeBBOptions:
     reduced_cost_fixing: bool = True
     dual_bounds: bool = True
     root_basis: bool = True
+    propagate: int = 0
     branching: str = "fractional"
     threads: int = 1
 
@@ -107,6 +117,7 @@ class ModeBB:
             raise SolverError(f"modebb: integer columns {uncovered[:5].tolist()} are in no mode group; modebb "
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(arrays, threads)
+        self._prop = RowPropagator(arrays)
         self._group_rows = self._rows_of_groups()
         self.root_basis = None  # the last search's root LP basis (warm start of the next root)
 
@@ -167,7 +178,7 @@ class _Search:
     def __init__(self, bb: ModeBB, opt: ModeBBOptions, t0: float, deadline: float | None):
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
-        self.nodes = self.lps = self.dual_pruned = self.root_iterations = 0
+        self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
         self.duals: list[tuple[float, np.ndarray]] = []
         self.best_x: np.ndarray | None = None
         self.best = np.inf
@@ -211,6 +222,10 @@ class _Search:
         self.fixed_cols = fc if fixed_mode else np.zeros(0, np.int64)
         self.fixed_vals = fv if fixed_mode else np.zeros(0)
         self.ub0 = ub[self.bcols].copy()
+        self.base_lo, self.base_hi = lb.copy(), ub.copy()
+        self.base_lo[self.fixed_cols] = self.base_hi[self.fixed_cols] = self.fixed_vals
+        if self.opt.propagate:
+            bb._prop.refresh()
         self.pref = None  # the incumbent's mode per free group (depth first toward it)
         if start_vec is not None and free:
             modes = np.array([int(np.argmax(start_vec[c])) for c in self.fcols])
@@ -234,36 +249,41 @@ class _Search:
 
     # --- nodes -----------------------------------------------------------------------------------
     def node_bounds(self, assign: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of every column at the node: the step's, with the node's mode binaries set."""
         lo = np.zeros(self.bcols.size)
         hi = np.where(off, 0.0, self.ub0)
         for i in np.flatnonzero(assign >= 0):
             s, e = self.offsets[i], self.offsets[i + 1]
             hi[s:e] = 0.0
             lo[s + assign[i]] = hi[s + assign[i]] = 1.0
-        return lo, hi
+        LO, HI = self.base_lo.copy(), self.base_hi.copy()
+        LO[self.bcols], HI[self.bcols] = lo, hi
+        return LO, HI
 
     def solve_node(self, assign: np.ndarray, off: np.ndarray, cutoff: bool = True, bounds=None):
         """``(status, bound, x, reduced costs)`` of the node's LP; status 'cut' when it passed the cutoff.
         An optimal LP's duals are kept for :meth:`dual_bound`."""
         lo, hi = self.node_bounds(assign, off) if bounds is None else bounds
         lp = self.bb._lp
-        lp.set_bounds(self.bcols, lo, hi)
+        lp.set_bounds(lp.cols, lo, hi)
         lp.cutoff(self.best - self.tol() if cutoff and np.isfinite(self.best) else np.inf)
         self.lps += 1
         out = lp.solve()
         if out[0] == "optimal" and self.opt.dual_bounds:
-            r = out[3][self.bcols]
-            self.duals.append((out[1] - float(r @ out[2][self.bcols]), r))
+            r = np.where(np.abs(out[3]) <= ZERO_RC, 0.0, out[3])
+            self.duals.append((out[1] - float(r @ out[2]), r))
             del self.duals[:-DUALS_KEPT]
         return out
 
     def dual_bound(self, lo: np.ndarray, hi: np.ndarray) -> float:
-        """A lower bound on the LP of a node with binary bounds ``[lo, hi]`` from the kept duals of
+        """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
         solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
-        Lagrangian of a dual-feasible point; only the binaries' bounds differ between nodes."""
+        Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
         best = -np.inf
         for base, r in self.duals:
-            best = max(best, base + float(np.minimum(r * lo, r * hi).sum()))
+            with np.errstate(invalid="ignore"):
+                term = np.where(r == 0.0, 0.0, np.minimum(r * lo, r * hi))
+            best = max(best, base + float(term.sum()))
         return best - RC_MARGIN * (1.0 + abs(self.best))
 
     def leaf(self, modes: np.ndarray) -> None:
@@ -292,6 +312,14 @@ class _Search:
             if bound >= self.best - self.tol():
                 continue
             bounds = self.node_bounds(assign, off)
+            if opt.propagate:
+                ok, plo, phi = self.bb._prop.run(*bounds, cutoff=self.best - self.tol() if np.isfinite(self.best)
+                                                  else None, rounds=opt.propagate)
+                if not ok:
+                    self.propagated += 1
+                    continue
+                bounds = (plo, phi)
+                off = off | (phi[self.bcols] < 0.5)
             if self.duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
                 self.dual_pruned += 1
                 continue
@@ -357,7 +385,8 @@ class _Search:
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
         info = {"lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
-                "root_iterations": self.root_iterations}
+                "root_iterations": self.root_iterations,
+                "propagated": self.propagated}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):

@@ -1,0 +1,180 @@
+"""The mode branch and bound (``mmps.solvers.modebb``) against HiGHS on the same per-step MILPs (issue 16).
+
+Per case, path ``a``'s closed loop (``RealtimeController``: tightening, fixed-mode LP incumbent, local
+search, cutoff boxes) is run once and every step's tightened MILP and MIP start recorded; then each
+recorded step is solved by both back ends, interleaved, from the same start: HiGHS as the controller
+calls it (a fresh ``Highs``, ``REALTIME_HIGHS``, the start as a full MIP start) and modebb (one
+persistent ``ModeBB``, synced with the step's arrays). Printed per case and back end: step median /
+p95 (ms), steps proven optimal, median nodes, and the largest objective difference on steps both proved::
+
+    python benchmarks/modebb.py                                  # T-BMP Np 10 and 20, hard synthetic case
+    python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
+    python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
+
+``--closed-loop`` runs ``ModeBBController`` (below: ``RealtimeController`` with its MILP stage
+replaced by modebb, the prototype of the ``modebb`` MIP-session back end) and path ``a`` in closed
+loop, interleaved per step on the same state (the states of path ``a``'s loop), and prints both
+step-time rows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from mmps.mpc.realtime import RealtimeController  # noqa: E402
+from mmps.solvers.base import Solution  # noqa: E402
+from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups  # noqa: E402
+
+KEYS = ("cost", "lb", "ub", "row_lo", "row_hi", "data")
+
+
+class ModeBBController(RealtimeController):
+    """Path ``a`` with modebb as its MILP stage (the prototype of the MIP-session back end)."""
+
+    def _solve_milp(self, limit, start) -> Solution:
+        if getattr(self, "_bb", None) is None:
+            self._bb = ModeBB(self.arrays, mode_groups(self.mpc), self.options.threads or 1)
+        gap = self.options.mip_gap
+        return self._bb.solve(start, ModeBBOptions(time_limit=limit, **({} if gap is None else {"mip_gap": gap})))
+
+
+def case(name: str, steps: int):
+    """``(problem, controller spec, horizon, reference, plant, x0, steps)`` of a named case."""
+    if name == "syn":
+        from mmps.mpc import HybridPlant
+        from mmps.mpc.synthetic import synthetic_problem
+
+        p = synthetic_problem(modes=(4, 4), constraint_modes=(2, 2), seed=1, steps=min(steps, 10))
+        plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
+        return p, p.controllers["SYN"], 10, p.mpc.reference, plant, p.mpc.initial_state, min(steps, 10)
+    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.mpc import SystemPlant
+
+    spec = str(ROOT / "specs" / "vehicle.yaml")
+    problem, system = _problem_and_system(spec)
+    ref = maneuver_reference(spec, 2)
+    horizon = int(name.removeprefix("tbmp"))
+    return problem, problem.controllers["T-BMP"], horizon, ref, SystemPlant(system), ref.states[0], steps
+
+
+def capture(problem, ctrl, ref, plant, x0, steps):
+    """Path ``a``'s closed loop; per step the tightened arrays and the MIP start."""
+    from mmps.mpc import closed_loop
+
+    shots = []
+    milp = ctrl._solve_milp
+
+    def record(limit, start):
+        shots.append({**{k: getattr(ctrl.arrays, k).copy() for k in KEYS}, "start": start})
+        return milp(limit, start)
+
+    ctrl._solve_milp = record
+    closed_loop(problem, ctrl, plant, ref, steps, x0=x0)
+    ctrl._solve_milp = milp
+    return shots
+
+
+def replay(ctrl, shots, time_limit: float, rounds: int):
+    """Both back ends on every recorded step, interleaved; ``{path: [(seconds, Solution), ...]}``."""
+    a = ctrl.arrays
+    bb = ModeBB(a, mode_groups(ctrl.mpc))
+    out = {"highs": [], "modebb": []}
+    for _ in range(rounds):
+        for shot in shots:
+            for k in KEYS:
+                getattr(a, k)[:] = shot[k]
+            t0 = time.perf_counter()
+            h = ctrl._solve_milp(time_limit, shot["start"])
+            out["highs"].append((time.perf_counter() - t0, h))
+            t0 = time.perf_counter()
+            m = bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit))
+            out["modebb"].append((time.perf_counter() - t0, m))
+    return out
+
+
+def rows(name: str, res) -> list[str]:
+    lines = []
+    both = [(h, m) for (_, h), (_, m) in zip(res["highs"], res["modebb"], strict=True)
+            if h.status == m.status == "optimal"]
+    diff = max((abs(h.objective - m.objective) / max(1.0, abs(h.objective)) for h, m in both), default=float("nan"))
+    for path, runs in res.items():
+        t = 1e3 * np.array([s for s, _ in runs])
+        proven = sum(sol.status == "optimal" for _, sol in runs)
+        nodes = np.median([sol.nodes for _, sol in runs])
+        lines.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | "
+                     f"{proven}/{len(runs)} | {nodes:.0f} | {diff:.1e} |")
+    return lines
+
+
+def closed_loop_rows(name: str, problem, spec, horizon, ref, plant, x0, steps, time_limit) -> list[str]:
+    """Path ``a`` and ``ModeBBController`` stepped on the same states (path ``a``'s loop), interleaved."""
+    a = RealtimeController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
+    b = ModeBBController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
+    ta, tb, sa, sb, diff = [], [], [], [], 0.0
+    x = np.asarray(x0, float)
+    for k in range(steps):
+        w = ref.window(k, horizon)
+        t0 = time.perf_counter()
+        ra = a.step(k, x, w)
+        ta.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        rb = b.step(k, x, w)
+        tb.append(time.perf_counter() - t0)
+        sa.append(ra.status)
+        sb.append(rb.status)
+        if ra.status == rb.status == "optimal":
+            diff = max(diff, abs(ra.objective - rb.objective) / max(1.0, abs(ra.objective)))
+        if not ra.u.size:
+            break
+        x = plant.step(k, x, ra.u)
+    out = []
+    for path, t, s in (("a (HiGHS)", ta, sa), ("a + modebb", tb, sb)):
+        t = 1e3 * np.array(t)
+        out.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | "
+                   f"{s.count('optimal')}/{len(s)} | - | {diff:.1e} |")
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cases", default="tbmp10,tbmp20,syn", help="tbmp<Np> (T-BMP, maneuver 2) and/or syn")
+    ap.add_argument("--steps", type=int, default=40)
+    ap.add_argument("--rounds", type=int, default=1, help="replays of the recorded steps")
+    ap.add_argument("--time-limit", type=float, default=5.0, help="per step and back end (s)")
+    ap.add_argument("--closed-loop", action="store_true")
+    args = ap.parse_args(argv)
+    from importlib.metadata import version
+
+    print(f"# modebb vs HiGHS on the same per-step MILPs: maneuver 2, time limit {args.time_limit} s per step, "
+          f"1 thread, HiGHS {version('highspy')}\n")
+    print("| case | back end | median ms | p95 ms | max ms | proven | nodes (median) | max rel. objective diff |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name in [c for c in args.cases.split(",") if c]:
+        problem, spec, horizon, ref, plant, x0, steps = case(name, args.steps)
+        label = f"{'SYN 4+4' if name == 'syn' else 'T-BMP'} Np={horizon}"
+        ctrl = RealtimeController(problem, spec, horizon, time_limit=args.time_limit, mip_gap=1e-9)
+        shots = capture(problem, ctrl, ref, plant, x0, steps)
+        for line in rows(label, replay(ctrl, shots, args.time_limit, args.rounds)):
+            print(line, flush=True)
+        if args.closed_loop:
+            for line in closed_loop_rows(label + " loop", problem, spec, horizon, ref, plant, x0, steps,
+                                         args.time_limit):
+                print(line, flush=True)
+    load = os.getloadavg()
+    print(f"\nload average {load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
