@@ -71,6 +71,7 @@ class ModeBBOptions:
     dual_bounds: bool = True
     root_basis: bool = True
     propagate: int = 0
+    parent_basis: bool = True
     branching: str = "fractional"
     threads: int = 1
 
@@ -179,6 +180,7 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
+        self.it0 = bb._lp.iterations
         self.duals: list[tuple[float, np.ndarray]] = []
         self.best_x: np.ndarray | None = None
         self.best = np.inf
@@ -302,13 +304,14 @@ class _Search:
 
     def search(self) -> Solution:
         n = len(self.free)
-        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf]]
+        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf, None]]
+        last = None  # the basis the LP holds now (that of the last optimal node)
         opt = self.opt
         while stack:
             if (self.deadline is not None and time.perf_counter() > self.deadline) or \
                     (opt.node_limit is not None and self.nodes >= opt.node_limit):
                 return self.finish("limit", bound=min(e[2] for e in stack))
-            assign, off, bound = stack.pop()
+            assign, off, bound, parent = stack.pop()
             if bound >= self.best - self.tol():
                 continue
             bounds = self.node_bounds(assign, off)
@@ -327,7 +330,10 @@ class _Search:
             root = self.nodes == 1
             if root and opt.root_basis and self.bb.root_basis is not None:
                 self.bb._lp.h.setBasis(self.bb.root_basis)  # the previous search's root: a near basis
+            if opt.parent_basis and parent is not None and parent is not last:
+                self.bb._lp.h.setBasis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
+            last = self.bb._lp.basis if st == "optimal" else None
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.basis
                 self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
@@ -366,7 +372,7 @@ class _Search:
                     best_frac, pick, pick_vals = frac, i, v
             else:
                 if pick < 0:  # every free group down to one mode: one child, the leaf
-                    stack.append([assign, off, val])
+                    stack.append([assign, off, val, last])
                     continue
                 if worst <= INTEGRAL_TOL:
                     self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
@@ -379,12 +385,12 @@ class _Search:
                 for j in reversed(order):  # the first child is explored first
                     child = assign.copy()
                     child[pick] = int(j)
-                    stack.append([child, off, val])
+                    stack.append([child, off, val, last])
         return self.finish("done")
 
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
-        info = {"lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
+        info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
                 "propagated": self.propagated}
         if how == "error":
@@ -435,6 +441,7 @@ class _NodeLp:
         self.rows = np.arange(arrays.num_rows, dtype=np.int32)
         self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
+        self.iterations = 0
 
     def sync(self) -> None:
         a, h = self.a, self.h
@@ -467,6 +474,7 @@ class _NodeLp:
             h.setBasis(self.basis)
         h.run()
         ms = h.getModelStatus()
+        self.iterations += int(h.getInfo().simplex_iteration_count)
         M = highspy.HighsModelStatus
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
