@@ -90,7 +90,9 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
-                                  {"reduced_cost_fixing": False, "root_basis": False}]))
+                                  {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
+                                  {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
+                                  {"probe_after": None}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)

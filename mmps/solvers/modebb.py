@@ -41,6 +41,8 @@ LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_conditi
               "primal_feasibility_tolerance": 1e-9, "dual_feasibility_tolerance": 1e-9}
 #: a start is taken as the incumbent without an LP when its rows and bounds hold to this
 START_TOL = 1e-9
+#: rounds of root probing (each over every free group's other modes)
+PROBE_PASSES = 2
 #: how many solved nodes' duals :meth:`_Search.dual_bound` tries on an open node
 DUALS_KEPT = 6
 #: reduced costs this small are taken as 0 in the Lagrangian bound (columns without finite bounds)
@@ -72,6 +74,7 @@ class ModeBBOptions:
     root_basis: bool = True
     propagate: int = 0
     parent_basis: bool = True
+    probe_after: int | None = 50
     branching: str = "fractional"
     threads: int = 1
 
@@ -81,8 +84,9 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
-        if self.branching not in ("fractional", "order"):
-            raise SolverError(f"modebb: branching must be 'fractional' or 'order', got {self.branching!r}")
+        if self.branching not in ("fractional", "order", "pseudocost"):
+            raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
+                              f"{self.branching!r}")
 
     @classmethod
     def from_solve_options(cls, options: SolveOptions | None, **levers) -> ModeBBOptions:
@@ -121,6 +125,9 @@ class ModeBB:
         self._prop = RowPropagator(arrays)
         self._group_rows = self._rows_of_groups()
         self.root_basis = None  # the last search's root LP basis (warm start of the next root)
+        width = max(g.size for g in self.groups)
+        self.pc_sum = np.zeros((len(self.groups), width))  # pseudocosts, kept from step to step
+        self.pc_cnt = np.zeros((len(self.groups), width))
 
     def _rows_of_groups(self) -> list[np.ndarray]:
         """Per group, the rows its binaries appear in other than their own ``sum d = 1`` row."""
@@ -180,6 +187,7 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
+        self.probed = self.probe_passes = 0
         self.it0 = bb._lp.iterations
         self.duals: list[tuple[float, np.ndarray]] = []
         self.best_x: np.ndarray | None = None
@@ -304,14 +312,14 @@ class _Search:
 
     def search(self) -> Solution:
         n = len(self.free)
-        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf, None]]
+        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf, None, None]]
         last = None  # the basis the LP holds now (that of the last optimal node)
         opt = self.opt
         while stack:
             if (self.deadline is not None and time.perf_counter() > self.deadline) or \
                     (opt.node_limit is not None and self.nodes >= opt.node_limit):
                 return self.finish("limit", bound=min(e[2] for e in stack))
-            assign, off, bound, parent = stack.pop()
+            assign, off, bound, parent, branch = stack.pop()
             if bound >= self.best - self.tol():
                 continue
             bounds = self.node_bounds(assign, off)
@@ -326,6 +334,14 @@ class _Search:
             if self.duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
                 self.dual_pruned += 1
                 continue
+            if opt.probe_after is not None and self.nodes == opt.probe_after and not self.probe_passes:
+                for _ in range(PROBE_PASSES):
+                    if not self.probe():
+                        break
+                stack.append([assign, off, bound, None, None])  # bounds again, with the new fixings
+                continue
+            if self.probed and np.any(self.ub0[self.bcols_of(assign)] < 0.5):
+                continue  # a mode probing proved worse than the incumbent
             self.nodes += 1
             root = self.nodes == 1
             if root and opt.root_basis and self.bb.root_basis is not None:
@@ -334,6 +350,11 @@ class _Search:
                 self.bb._lp.h.setBasis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
             last = self.bb._lp.basis if st == "optimal" else None
+            if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
+                g, j, pval, dist = branch
+                gain = (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval
+                self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
+                self.bb.pc_cnt[g, j] += 1
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.basis
                 self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
@@ -352,7 +373,7 @@ class _Search:
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
                 off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
             # per free group: the LP's binaries, the modes still allowed
-            best_frac, pick, pick_vals, worst = -1.0, -1, None, 0.0
+            best_frac, pick, pick_vals, worst = -np.inf, -1, None, 0.0
             rounded = assign.copy()
             for i in free:
                 s, e = self.offsets[i], self.offsets[i + 1]
@@ -368,13 +389,14 @@ class _Search:
                     assign = assign.copy()
                     assign[i] = int(allowed[0])
                     continue
-                if pick < 0 or (opt.branching == "fractional" and frac > best_frac + 1e-12):
-                    best_frac, pick, pick_vals = frac, i, v
+                score = frac if opt.branching == "fractional" else self.pc_score(i, v) if frac > INTEGRAL_TOL else -1.0
+                if pick < 0 or (opt.branching != "order" and score > best_frac + 1e-12):
+                    best_frac, pick, pick_vals = score, i, v
             else:
                 if pick < 0:  # every free group down to one mode: one child, the leaf
-                    stack.append([assign, off, val, last])
+                    stack.append([assign, off, val, last, None])
                     continue
-                if worst <= INTEGRAL_TOL:
+                if worst <= INTEGRAL_TOL or best_frac < 0:
                     self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
                     if val >= self.best - self.tol():
                         continue
@@ -382,17 +404,69 @@ class _Search:
                 if self.pref is not None and self.pref[pick] in order:
                     order.remove(self.pref[pick])
                     order.insert(0, int(self.pref[pick]))
+                g = self.free[pick]
                 for j in reversed(order):  # the first child is explored first
                     child = assign.copy()
                     child[pick] = int(j)
-                    stack.append([child, off, val, last])
+                    stack.append([child, off, val, last, (g, int(j), val, 1.0 - pick_vals[j])])
         return self.finish("done")
+
+    def bcols_of(self, assign: np.ndarray) -> np.ndarray:
+        """Positions in ``bcols`` of the assigned modes' binaries."""
+        i = np.flatnonzero(assign >= 0)
+        return self.offsets[i] + assign[i]
+
+    def probe(self) -> bool:
+        """Root probing: each mode ``j`` of a free group that is not the incumbent's, fixed alone at the
+        root (the other groups free, the modes probed off before excluded); if that LP is infeasible or
+        reaches the cutoff, no improving point has mode ``j``: it is off for the rest of the search.
+        Returns whether some mode went off."""
+        self.probe_passes += 1
+        if not np.isfinite(self.best):
+            return False
+        n = len(self.free)
+        none = np.zeros(self.bcols.size, bool)
+        found = False
+        for i in range(n):
+            s, e = self.offsets[i], self.offsets[i + 1]
+            for j in range(e - s):
+                if self.ub0[s + j] < 0.5 or (self.pref is not None and j == self.pref[i]):
+                    continue
+                if np.count_nonzero(self.ub0[s:e] > 0.5) < 2:
+                    break
+                if self.deadline is not None and time.perf_counter() > self.deadline:
+                    return False
+                assign = np.full(n, -1)
+                assign[i] = j
+                if self.bb.root_basis is not None:
+                    self.bb._lp.h.setBasis(self.bb.root_basis)
+                st, val, _, _ = self.solve_node(assign, none)
+                if st in ("infeasible", "cut") or (st == "optimal" and val >= self.best - self.tol()):
+                    self.ub0[s + j] = 0.0
+                    self.probed += 1
+                    found = True
+        return found
+
+    def pc_score(self, i: int, v: np.ndarray) -> float:
+        """Pseudocost score of branching on free group ``i`` with LP values ``v`` (-1: mode not
+        allowed): the product of the two smallest estimated bound gains ``pc_j (1 - v_j)`` of its
+        children; a mode without history gets the mean pseudocost."""
+        bb = self.bb
+        g = self.free[i]
+        known = bb.pc_cnt > 0
+        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
+        est = []
+        for j in np.flatnonzero(v > -0.5):
+            pc = bb.pc_sum[g, j] / bb.pc_cnt[g, j] if bb.pc_cnt[g, j] else mean
+            est.append(max(pc * (1.0 - v[j]), 1e-9))
+        est.sort()
+        return est[0] * est[1] if len(est) > 1 else est[0]
 
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
         info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
-                "propagated": self.propagated}
+                "propagated": self.propagated, "probed": self.probed}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
