@@ -44,7 +44,8 @@ class ModeBBController(RealtimeController):
 
     def _solve_milp(self, limit, start) -> Solution:
         if getattr(self, "_bb", None) is None:
-            self._bb = ModeBB(self.arrays, mode_groups(self.mpc), self.options.threads or 1)
+            groups = mode_groups(self.mpc)
+            self._bb = ModeBB(self.arrays, groups, self.options.threads or 1, len(groups) // self.mpc.horizon)
         gap = self.options.mip_gap
         return self._bb.solve(start, ModeBBOptions(time_limit=limit, **({} if gap is None else {"mip_gap": gap})))
 
@@ -86,34 +87,37 @@ def capture(problem, ctrl, ref, plant, x0, steps):
 
 
 def replay(ctrl, shots, time_limit: float, rounds: int):
-    """Both back ends on every recorded step, interleaved; ``{path: [(seconds, Solution), ...]}``."""
+    """Both back ends on every recorded step, interleaved; ``{path: [(wall s, CPU s, Solution), ...]}``."""
     a = ctrl.arrays
-    bb = ModeBB(a, mode_groups(ctrl.mpc))
+    groups = mode_groups(ctrl.mpc)
+    bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon)
     out = {"highs": [], "modebb": []}
     for _ in range(rounds):
         for shot in shots:
             for k in KEYS:
                 getattr(a, k)[:] = shot[k]
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             h = ctrl._solve_milp(time_limit, shot["start"])
-            out["highs"].append((time.perf_counter() - t0, h))
-            t0 = time.perf_counter()
+            out["highs"].append((time.perf_counter() - t0, time.process_time() - c0, h))
+            t0, c0 = time.perf_counter(), time.process_time()
             m = bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit))
-            out["modebb"].append((time.perf_counter() - t0, m))
+            out["modebb"].append((time.perf_counter() - t0, time.process_time() - c0, m))
     return out
 
 
 def rows(name: str, res) -> list[str]:
     lines = []
-    both = [(h, m) for (_, h), (_, m) in zip(res["highs"], res["modebb"], strict=True)
+    both = [(h, m) for (_, _, h), (_, _, m) in zip(res["highs"], res["modebb"], strict=True)
             if h.status == m.status == "optimal"]
     diff = max((abs(h.objective - m.objective) / max(1.0, abs(h.objective)) for h, m in both), default=float("nan"))
     for path, runs in res.items():
-        t = 1e3 * np.array([s for s, _ in runs])
-        proven = sum(sol.status == "optimal" for _, sol in runs)
-        nodes = np.median([sol.nodes for _, sol in runs])
+        t = 1e3 * np.array([s for s, _, _ in runs])
+        c = 1e3 * np.array([s for _, s, _ in runs])
+        proven = sum(sol.status == "optimal" for _, _, sol in runs)
+        nodes = np.median([sol.nodes for _, _, sol in runs])
         lines.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | "
-                     f"{proven}/{len(runs)} | {nodes:.0f} | {diff:.1e} |")
+                     f"{np.median(c):.1f} | {np.percentile(c, 95):.1f} | {proven}/{len(runs)} | {nodes:.0f} | "
+                     f"{diff:.1e} |")
     return lines
 
 
@@ -141,7 +145,7 @@ def closed_loop_rows(name: str, problem, spec, horizon, ref, plant, x0, steps, t
     out = []
     for path, t, s in (("a (HiGHS)", ta, sa), ("a + modebb", tb, sb)):
         t = 1e3 * np.array(t)
-        out.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | "
+        out.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | - | - | "
                    f"{s.count('optimal')}/{len(s)} | - | {diff:.1e} |")
     return out
 
@@ -158,8 +162,9 @@ def main(argv=None) -> int:
 
     print(f"# modebb vs HiGHS on the same per-step MILPs: maneuver 2, time limit {args.time_limit} s per step, "
           f"1 thread, HiGHS {version('highspy')}\n")
-    print("| case | back end | median ms | p95 ms | max ms | proven | nodes (median) | max rel. objective diff |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| case | back end | median ms | p95 ms | max ms | CPU median ms | CPU p95 ms | proven | nodes (median) | "
+          "max rel. objective diff |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name in [c for c in args.cases.split(",") if c]:
         problem, spec, horizon, ref, plant, x0, steps = case(name, args.steps)
         label = f"{'SYN 4+4' if name == 'syn' else 'T-BMP'} Np={horizon}"

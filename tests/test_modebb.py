@@ -120,7 +120,7 @@ def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
 def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
-    bb = ModeBB(a, groups)
+    bb = ModeBB(a, groups, shift=len(groups) // mpc.horizon)  # pseudocosts follow the shifted horizon
     cold = bb.solve(None, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     rng = np.random.default_rng(start_seed)
     cols = np.concatenate(groups)
@@ -207,7 +207,7 @@ def test_recorded_vehicle_states(controller):
 
     ctrl._solve_milp = record
     groups = mode_groups(ctrl.mpc)
-    bb = ModeBB(ctrl.arrays, groups)
+    bb = ModeBB(ctrl.arrays, groups, shift=len(groups) // Np)
     a = ctrl.arrays
     for k in (0, 12, 25, 33):
         ctrl.step(k, ref.states[k], ref.window(k, Np))

@@ -75,7 +75,8 @@ class ModeBBOptions:
     propagate: int = 0
     parent_basis: bool = True
     probe_after: int | None = 50
-    branching: str = "fractional"
+    probe_iterations: int | None = 30
+    branching: str = "pseudocost"
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -105,10 +106,13 @@ class ModeBBOptions:
 class ModeBB:
     """A persistent mode branch and bound over one :class:`ArrayModel` and its mode groups: the LP is
     loaded once; :meth:`solve` syncs it with the arrays' current data and searches (call it once per
-    control step)."""
+    control step). Kept from one search to the next, none of which changes an optimum: the LP basis,
+    the root basis and the pseudocosts, moved by ``shift`` groups (the groups of one control step,
+    when the groups are in step order) so that they follow the shifted horizon."""
 
-    def __init__(self, arrays, groups: Sequence[Sequence[int]], threads: int = 1):
+    def __init__(self, arrays, groups: Sequence[Sequence[int]], threads: int = 1, shift: int = 0):
         self.a = arrays
+        self.shift = int(shift)  # groups per control step: the pseudocosts move this far after a search
         self.groups = [np.asarray(g, np.int64) for g in groups]
         if not self.groups:
             raise SolverError("modebb: no mode groups given")
@@ -152,7 +156,11 @@ class ModeBB:
         opt = options or ModeBBOptions()
         t0 = time.perf_counter()
         deadline = None if opt.time_limit is None else t0 + opt.time_limit
-        return _Search(self, opt, t0, deadline).run(start)
+        sol = _Search(self, opt, t0, deadline).run(start)
+        if self.shift:  # the next step's group g is this step's g + shift (the MPC's shifted horizon)
+            for pc in (self.pc_sum, self.pc_cnt):
+                pc[:-self.shift] = pc[self.shift:].copy()
+        return sol
 
 
 def mode_groups(mpc) -> list[np.ndarray]:
@@ -345,9 +353,9 @@ class _Search:
             self.nodes += 1
             root = self.nodes == 1
             if root and opt.root_basis and self.bb.root_basis is not None:
-                self.bb._lp.h.setBasis(self.bb.root_basis)  # the previous search's root: a near basis
+                self.bb._lp.use_basis(self.bb.root_basis)  # the previous search's root: a near basis
             if opt.parent_basis and parent is not None and parent is not last:
-                self.bb._lp.h.setBasis(parent)  # the parent's optimum is a few pivots from the child's
+                self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
             last = self.bb._lp.basis if st == "optimal" else None
             if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
@@ -439,8 +447,10 @@ class _Search:
                 assign = np.full(n, -1)
                 assign[i] = j
                 if self.bb.root_basis is not None:
-                    self.bb._lp.h.setBasis(self.bb.root_basis)
+                    self.bb._lp.use_basis(self.bb.root_basis)
+                self.bb._lp.iteration_limit(self.opt.probe_iterations)
                 st, val, _, _ = self.solve_node(assign, none)
+                self.bb._lp.iteration_limit(None)
                 if st in ("infeasible", "cut") or (st == "optimal" and val >= self.best - self.tol()):
                     self.ub0[s + j] = 0.0
                     self.probed += 1
@@ -516,6 +526,7 @@ class _NodeLp:
         self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
         self.iterations = 0
+        self.limit = 2**31 - 1
 
     def sync(self) -> None:
         a, h = self.a, self.h
@@ -540,6 +551,17 @@ class _NodeLp:
             self.h.setOptionValue("objective_bound", float(value))
             self.bound = value
 
+    def use_basis(self, basis) -> None:
+        """Start the next solve from ``basis`` (a ``HighsBasis`` of this LP)."""
+        self.h.setBasis(basis)
+        self.last_ok = True
+
+    def iteration_limit(self, limit: int | None) -> None:
+        value = int(limit) if limit is not None else 2**31 - 1
+        if value != self.limit:
+            self.h.setOptionValue("simplex_iteration_limit", value)
+            self.limit = value
+
     def solve(self, retry: bool = True):
         import highspy
 
@@ -560,6 +582,8 @@ class _NodeLp:
             return "infeasible", np.inf, None, None
         if ms == M.kObjectiveBound:
             return "cut", np.inf, None, None
+        if ms == M.kIterationLimit and self.limit < 2**31 - 1:
+            return "limit", np.nan, None, None
         if retry:  # numerical trouble from a warm basis: once more from scratch
             h.clearSolver()
             self.basis, self.last_ok = None, True
