@@ -74,7 +74,7 @@ class ModeBBOptions:
     root_basis: bool = True
     propagate: int = 0
     parent_basis: bool = True
-    probe_after: int | None = 50
+    probe_after: int | None = None
     probe_iterations: int | None = 30
     branching: str = "pseudocost"
     threads: int = 1
