@@ -10,6 +10,7 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py                                  # T-BMP Np 10 and 20, hard synthetic case
     python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
+    python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
 
 ``--closed-loop`` runs ``ModeBBController`` (below: ``RealtimeController`` with its MILP stage
 replaced by modebb, the prototype of the ``modebb`` MIP-session back end) and path ``a`` in closed
@@ -121,6 +122,36 @@ def rows(name: str, res) -> list[str]:
     return lines
 
 
+#: one-lever changes against the defaults (``--ablation``)
+ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
+            "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
+            "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
+            "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
+            "root probing after 50 nodes": {"probe_after": 50}}
+
+
+def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
+    """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` each, steps in order);
+    nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed)."""
+    groups = mode_groups(ctrl.mpc)
+    a = ctrl.arrays
+    out = []
+    for name, levers in ABLATION.items():
+        bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon)
+        t, sols = [], []
+        for shot in shots:
+            for k in KEYS:
+                getattr(a, k)[:] = shot[k]
+            c0 = time.process_time()
+            sols.append(bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit, **levers)))
+            t.append(time.process_time() - c0)
+        t = 1e3 * np.array(t)
+        out.append(f"| {label} | {name} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | "
+                   f"{sum(s.status == 'optimal' for s in sols)}/{len(sols)} | {sum(s.nodes for s in sols)} | "
+                   f"{sum(s.info['lps'] for s in sols)} | {sum(s.info['iterations'] for s in sols)} |")
+    return out
+
+
 def closed_loop_rows(name: str, problem, spec, horizon, ref, plant, x0, steps, time_limit) -> list[str]:
     """Path ``a`` and ``ModeBBController`` stepped on the same states (path ``a``'s loop), interleaved."""
     a = RealtimeController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
@@ -157,6 +188,7 @@ def main(argv=None) -> int:
     ap.add_argument("--rounds", type=int, default=1, help="replays of the recorded steps")
     ap.add_argument("--time-limit", type=float, default=5.0, help="per step and back end (s)")
     ap.add_argument("--closed-loop", action="store_true")
+    ap.add_argument("--ablation", action="store_true", help="modebb's levers one at a time on the recorded steps")
     args = ap.parse_args(argv)
     from importlib.metadata import version
 
@@ -165,16 +197,25 @@ def main(argv=None) -> int:
     print("| case | back end | median ms | p95 ms | max ms | CPU median ms | CPU p95 ms | proven | nodes (median) | "
           "max rel. objective diff |")
     print("|---|---|---|---|---|---|---|---|---|---|")
+    recorded = []
     for name in [c for c in args.cases.split(",") if c]:
         problem, spec, horizon, ref, plant, x0, steps = case(name, args.steps)
         label = f"{'SYN 4+4' if name == 'syn' else 'T-BMP'} Np={horizon}"
         ctrl = RealtimeController(problem, spec, horizon, time_limit=args.time_limit, mip_gap=1e-9)
         shots = capture(problem, ctrl, ref, plant, x0, steps)
+        recorded.append((label, ctrl, shots))
         for line in rows(label, replay(ctrl, shots, args.time_limit, args.rounds)):
             print(line, flush=True)
         if args.closed_loop:
             for line in closed_loop_rows(label + " loop", problem, spec, horizon, ref, plant, x0, steps,
                                          args.time_limit):
+                print(line, flush=True)
+    if args.ablation:
+        print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations summed over the steps)\n")
+        print("| case | levers | CPU median ms | CPU p95 ms | proven | nodes | LPs | simplex iterations |")
+        print("|---|---|---|---|---|---|---|---|")
+        for label, ctrl, shots in recorded:
+            for line in ablation_rows(label, ctrl, shots, args.time_limit):
                 print(line, flush=True)
     load = os.getloadavg()
     print(f"\nload average {load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end")

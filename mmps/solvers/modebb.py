@@ -232,6 +232,10 @@ class _Search:
         self.fcols = [bb.groups[g] for g in free]
         self.bcols = np.concatenate(self.fcols) if free else np.zeros(0, np.int64)
         self.offsets = np.cumsum([0] + [c.size for c in self.fcols])
+        sizes = np.diff(self.offsets)
+        self.gid = np.repeat(np.arange(len(free)), sizes)  # per entry of bcols: its free group, its mode
+        self.loc = np.arange(self.bcols.size) - np.repeat(self.offsets[:-1], sizes)
+        self.free_arr = np.array(free, np.int64)
         # columns of fixed groups: set once for the whole search
         if fixed_mode:
             fc = np.concatenate([bb.groups[g] for g in fixed_mode])
@@ -297,11 +301,10 @@ class _Search:
         """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
         solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
         Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
-        best = -np.inf
-        for base, r in self.duals:
-            with np.errstate(invalid="ignore"):
-                term = np.where(r == 0.0, 0.0, np.minimum(r * lo, r * hi))
-            best = max(best, base + float(term.sum()))
+        R = np.array([r for _, r in self.duals])
+        with np.errstate(invalid="ignore"):
+            term = np.where(R == 0.0, 0.0, np.minimum(R * lo, R * hi))
+        best = float((np.array([b for b, _ in self.duals]) + term.sum(axis=1)).max())
         return best - RC_MARGIN * (1.0 + abs(self.best))
 
     def leaf(self, modes: np.ndarray) -> None:
@@ -381,43 +384,82 @@ class _Search:
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
                 off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
             # per free group: the LP's binaries, the modes still allowed
-            best_frac, pick, pick_vals, worst = -np.inf, -1, None, 0.0
-            rounded = assign.copy()
-            for i in free:
-                s, e = self.offsets[i], self.offsets[i + 1]
-                v = np.where(off[s:e] | (self.ub0[s:e] < 0.5), -1.0, xb[s:e])
-                allowed = np.flatnonzero(v > -0.5)
-                if allowed.size == 0:
-                    break
-                j = int(np.argmax(v))
-                rounded[i] = j
-                frac = 1.0 - v[j]
-                worst = max(worst, frac)
-                if allowed.size == 1:
-                    assign = assign.copy()
-                    assign[i] = int(allowed[0])
+            step = self.group_step(assign, off, xb)
+            if step is None:  # a group without an allowed mode
+                continue
+            assign, rounded, pick, best_frac, worst = step
+            if pick < 0:  # every free group down to one mode: one child, the leaf
+                stack.append([assign, off, val, last, None])
+                continue
+            if worst <= INTEGRAL_TOL or best_frac < 0:
+                self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
+                if val >= self.best - self.tol():
                     continue
-                score = frac if opt.branching == "fractional" else self.pc_score(i, v) if frac > INTEGRAL_TOL else -1.0
-                if pick < 0 or (opt.branching != "order" and score > best_frac + 1e-12):
-                    best_frac, pick, pick_vals = score, i, v
-            else:
-                if pick < 0:  # every free group down to one mode: one child, the leaf
-                    stack.append([assign, off, val, last, None])
-                    continue
-                if worst <= INTEGRAL_TOL or best_frac < 0:
-                    self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
-                    if val >= self.best - self.tol():
-                        continue
-                order = [j for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
-                if self.pref is not None and self.pref[pick] in order:
-                    order.remove(self.pref[pick])
-                    order.insert(0, int(self.pref[pick]))
-                g = self.free[pick]
-                for j in reversed(order):  # the first child is explored first
-                    child = assign.copy()
-                    child[pick] = int(j)
-                    stack.append([child, off, val, last, (g, int(j), val, 1.0 - pick_vals[j])])
+            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
+            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
+            order = [int(j) for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
+            if self.pref is not None and self.pref[pick] in order:
+                order.remove(self.pref[pick])
+                order.insert(0, int(self.pref[pick]))
+            g = self.free[pick]
+            for j in reversed(order):  # the first child is explored first
+                child = assign.copy()
+                child[pick] = j
+                stack.append([child, off, val, last, (g, j, val, 1.0 - pick_vals[j])])
         return self.finish("done")
+
+    def group_step(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray):
+        """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
+        modes, the group to branch on (``-1``: none) and its score, the largest fractionality; ``None``
+        when some free group has no allowed mode."""
+        opt, starts, gid, loc = self.opt, self.offsets[:-1], self.gid, self.loc
+        v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
+        allowed = v > -0.5
+        count = np.add.reduceat(allowed.astype(np.int64), starts)
+        free = assign < 0
+        if np.any(free & (count == 0)):
+            return None
+        vmax = np.maximum.reduceat(v, starts)
+        first = np.flatnonzero(allowed & (v == vmax[gid]))
+        first = first[np.unique(gid[first], return_index=True)[1]]
+        rounded = assign.copy()
+        rounded[gid[first]] = np.where(free[gid[first]], loc[first], rounded[gid[first]])
+        single = free & (count == 1)
+        if single.any():
+            assign = assign.copy()
+            assign[single] = rounded[single]
+        frac = 1.0 - vmax
+        worst = float(frac[free].max()) if free.any() else 0.0
+        cand = np.flatnonzero(free & (count >= 2))
+        if cand.size == 0:
+            return assign, rounded, -1, -np.inf, worst
+        if opt.branching == "order":
+            return assign, rounded, int(cand[0]), float(frac[cand[0]]), worst
+        if opt.branching == "fractional":
+            score = frac[cand]
+        else:
+            score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
+        k = int(np.argmax(score))
+        return assign, rounded, int(cand[k]), float(score[k]), worst
+
+    def pc_scores(self, v: np.ndarray, allowed: np.ndarray) -> np.ndarray:
+        """Pseudocost score of every free group: the product of the two smallest estimated bound gains
+        ``pc_j (1 - v_j)`` of its children (a mode without history gets the mean pseudocost)."""
+        bb = self.bb
+        known = bb.pc_cnt > 0
+        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
+        g = self.free_arr[self.gid]
+        cnt = bb.pc_cnt[g, self.loc]
+        pc = np.where(cnt > 0, bb.pc_sum[g, self.loc] / np.maximum(cnt, 1), mean)
+        est = np.where(allowed, np.maximum(pc * (1.0 - v), 1e-9), np.inf)
+        starts = self.offsets[:-1]
+        m1 = np.minimum.reduceat(est, starts)
+        first = np.flatnonzero(est == m1[self.gid])
+        first = first[np.unique(self.gid[first], return_index=True)[1]]
+        rest = est.copy()
+        rest[first] = np.inf
+        m2 = np.minimum.reduceat(rest, starts)
+        return np.where(np.isfinite(m2), m1 * m2, m1)
 
     def bcols_of(self, assign: np.ndarray) -> np.ndarray:
         """Positions in ``bcols`` of the assigned modes' binaries."""
@@ -457,24 +499,10 @@ class _Search:
                     found = True
         return found
 
-    def pc_score(self, i: int, v: np.ndarray) -> float:
-        """Pseudocost score of branching on free group ``i`` with LP values ``v`` (-1: mode not
-        allowed): the product of the two smallest estimated bound gains ``pc_j (1 - v_j)`` of its
-        children; a mode without history gets the mean pseudocost."""
-        bb = self.bb
-        g = self.free[i]
-        known = bb.pc_cnt > 0
-        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
-        est = []
-        for j in np.flatnonzero(v > -0.5):
-            pc = bb.pc_sum[g, j] / bb.pc_cnt[g, j] if bb.pc_cnt[g, j] else mean
-            est.append(max(pc * (1.0 - v[j]), 1e-9))
-        est.sort()
-        return est[0] * est[1] if len(est) > 1 else est[0]
-
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
-        info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps, "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
+        info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps,
+                "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
                 "propagated": self.propagated, "probed": self.probed}
         if how == "error":
@@ -525,12 +553,14 @@ class _NodeLp:
         self.rows = np.arange(arrays.num_rows, dtype=np.int32)
         self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
+        self.lo, self.hi = arrays.lb.copy(), arrays.ub.copy()  # the bounds the LP holds
         self.iterations = 0
         self.limit = 2**31 - 1
 
     def sync(self) -> None:
         a, h = self.a, self.h
         h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
+        self.lo, self.hi = a.lb.copy(), a.ub.copy()
         h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
         for p in np.flatnonzero(a.data != self.data):
             h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
@@ -541,9 +571,13 @@ class _NodeLp:
             self.cost[:] = a.cost
 
     def set_bounds(self, cols: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
-        if cols.size:
-            self.h.changeColsBounds(cols.size, np.asarray(cols, np.int32), np.asarray(lo, float),
-                                    np.asarray(hi, float))
+        """Change the bounds of ``cols`` to ``[lo, hi]``, passing HiGHS only those that differ."""
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        moved = (lo != self.lo[cols]) | (hi != self.hi[cols])
+        if moved.any():
+            c = np.asarray(cols, np.int32)[moved]
+            self.h.changeColsBounds(c.size, c, lo[moved], hi[moved])
+            self.lo[c], self.hi[c] = lo[moved], hi[moved]
 
     def cutoff(self, value: float) -> None:
         """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
