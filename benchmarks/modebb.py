@@ -1,10 +1,11 @@
 """The mode branch and bound (``mmps.solvers.modebb``) against HiGHS on the same per-step MILPs (issue 16).
 
-Per case, path ``a``'s closed loop (``RealtimeController``: tightening, fixed-mode LP incumbent, local
-search, cutoff boxes) is run once and every step's tightened MILP and MIP start recorded; then each
-recorded step is solved by both back ends, interleaved, from the same start: HiGHS as the controller
-calls it (a fresh ``Highs``, ``REALTIME_HIGHS``, the start as a full MIP start) and modebb (one
-persistent ``ModeBB``, synced with the step's arrays). Printed per case and back end: step median /
+Per case, the fast preset's closed loop (``HybridController``: tightening, fixed-mode LP incumbent,
+local search, cutoff boxes) is run once and every step's tightened MILP, MIP start and solver
+options recorded (a recording back end in ``ctrl.backend``); then each recorded step is solved by
+both back ends, interleaved, from the same start: HiGHS as the controller calls it
+(``mmps.solvers.highs.solve`` with the recorded options) and modebb (one persistent ``ModeBB``,
+synced with the step's data). Printed per case and back end: step median /
 p95 (ms), steps proven optimal, median nodes, and the largest objective difference on steps both proved::
 
     python benchmarks/modebb.py                                  # T-BMP Np 10 and 20, hard synthetic case
@@ -12,10 +13,9 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
     python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
 
-``--closed-loop`` runs ``ModeBBController`` (below: ``RealtimeController`` with its MILP stage
-replaced by modebb, the prototype of the ``modebb`` MIP-session back end) and path ``a`` in closed
-loop, interleaved per step on the same state (the states of path ``a``'s loop), and prints both
-step-time rows.
+``--closed-loop`` runs the fast preset with HiGHS and with ``ModeBBBackend`` as ``ctrl.backend``
+(the MIP session's back-end hook) on the same states (those of the HiGHS loop), interleaved per
+step, and prints both step-time rows.
 """
 
 from __future__ import annotations
@@ -33,22 +33,32 @@ import numpy as np  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mmps.mpc.realtime import RealtimeController  # noqa: E402
-from mmps.solvers.base import Solution  # noqa: E402
-from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups  # noqa: E402
+from dataclasses import replace  # noqa: E402
+
+from mmps.mpc.hybrid import HybridController  # noqa: E402
+from mmps.solvers import highs  # noqa: E402
+from mmps.solvers.modebb import ModeBB, ModeBBBackend, ModeBBOptions, mode_groups  # noqa: E402
 
 KEYS = ("cost", "lb", "ub", "row_lo", "row_hi", "data")
 
 
-class ModeBBController(RealtimeController):
-    """Path ``a`` with modebb as its MILP stage (the prototype of the MIP-session back end)."""
+class Recorder:
+    """A back end that records each step's model data, start and options, then solves with HiGHS."""
 
-    def _solve_milp(self, limit, start) -> Solution:
-        if getattr(self, "_bb", None) is None:
-            groups = mode_groups(self.mpc)
-            self._bb = ModeBB(self.arrays, groups, self.options.threads or 1, len(groups) // self.mpc.horizon)
-        gap = self.options.mip_gap
-        return self._bb.solve(start, ModeBBOptions(time_limit=limit, **({} if gap is None else {"mip_gap": gap})))
+    CAPABILITIES = highs.CAPABILITIES
+
+    def __init__(self):
+        self.shots = []
+
+    def solve(self, model, options, start):
+        self.shots.append({**{k: np.array(getattr(model, k), float) for k in KEYS}, "start": start,
+                           "options": options})
+        return highs.solve(model, options, start)
+
+
+def modebb_backend(ctrl) -> ModeBBBackend:
+    """modebb for ``ctrl``'s model, the pseudocosts following the shifted horizon."""
+    return ModeBBBackend(shift=len(mode_groups(ctrl.mpc)) // ctrl.mpc.horizon)
 
 
 def case(name: str, steps: int):
@@ -71,25 +81,19 @@ def case(name: str, steps: int):
 
 
 def capture(problem, ctrl, ref, plant, x0, steps):
-    """Path ``a``'s closed loop; per step the tightened arrays and the MIP start."""
+    """The fast preset's closed loop; per step the tightened model data, the MIP start, the options."""
     from mmps.mpc import closed_loop
 
-    shots = []
-    milp = ctrl._solve_milp
-
-    def record(limit, start):
-        shots.append({**{k: getattr(ctrl.arrays, k).copy() for k in KEYS}, "start": start})
-        return milp(limit, start)
-
-    ctrl._solve_milp = record
+    backend, rec = ctrl.backend, Recorder()
+    ctrl.backend = rec
     closed_loop(problem, ctrl, plant, ref, steps, x0=x0)
-    ctrl._solve_milp = milp
-    return shots
+    ctrl.backend = backend
+    return rec.shots
 
 
 def replay(ctrl, shots, time_limit: float, rounds: int):
     """Both back ends on every recorded step, interleaved; ``{path: [(wall s, CPU s, Solution), ...]}``."""
-    a = ctrl.arrays
+    a = ctrl.model
     groups = mode_groups(ctrl.mpc)
     bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon)
     out = {"highs": [], "modebb": []}
@@ -98,7 +102,7 @@ def replay(ctrl, shots, time_limit: float, rounds: int):
             for k in KEYS:
                 getattr(a, k)[:] = shot[k]
             t0, c0 = time.perf_counter(), time.process_time()
-            h = ctrl._solve_milp(time_limit, shot["start"])
+            h = highs.solve(a, replace(shot["options"], time_limit=time_limit), shot["start"])
             out["highs"].append((time.perf_counter() - t0, time.process_time() - c0, h))
             t0, c0 = time.perf_counter(), time.process_time()
             m = bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit))
@@ -134,7 +138,7 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
     """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` each, steps in order);
     nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed)."""
     groups = mode_groups(ctrl.mpc)
-    a = ctrl.arrays
+    a = ctrl.model
     out = []
     for name, levers in ABLATION.items():
         bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon)
@@ -153,9 +157,11 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
 
 
 def closed_loop_rows(name: str, problem, spec, horizon, ref, plant, x0, steps, time_limit) -> list[str]:
-    """Path ``a`` and ``ModeBBController`` stepped on the same states (path ``a``'s loop), interleaved."""
-    a = RealtimeController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
-    b = ModeBBController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
+    """The fast preset with HiGHS and with modebb as its back end, stepped on the same states (the HiGHS
+    loop's), interleaved."""
+    a = HybridController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
+    b = HybridController(problem, spec, horizon, time_limit=time_limit, mip_gap=1e-9)
+    b.backend = modebb_backend(b)
     ta, tb, sa, sb, diff = [], [], [], [], 0.0
     x = np.asarray(x0, float)
     for k in range(steps):
@@ -174,7 +180,7 @@ def closed_loop_rows(name: str, problem, spec, horizon, ref, plant, x0, steps, t
             break
         x = plant.step(k, x, ra.u)
     out = []
-    for path, t, s in (("a (HiGHS)", ta, sa), ("a + modebb", tb, sb)):
+    for path, t, s in (("fast (HiGHS)", ta, sa), ("fast + modebb", tb, sb)):
         t = 1e3 * np.array(t)
         out.append(f"| {name} | {path} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | {t.max():.1f} | - | - | "
                    f"{s.count('optimal')}/{len(s)} | - | {diff:.1e} |")
@@ -201,7 +207,7 @@ def main(argv=None) -> int:
     for name in [c for c in args.cases.split(",") if c]:
         problem, spec, horizon, ref, plant, x0, steps = case(name, args.steps)
         label = f"{'SYN 4+4' if name == 'syn' else 'T-BMP'} Np={horizon}"
-        ctrl = RealtimeController(problem, spec, horizon, time_limit=args.time_limit, mip_gap=1e-9)
+        ctrl = HybridController(problem, spec, horizon, time_limit=args.time_limit, mip_gap=1e-9)
         shots = capture(problem, ctrl, ref, plant, x0, steps)
         recorded.append((label, ctrl, shots))
         for line in rows(label, replay(ctrl, shots, args.time_limit, args.rounds)):

@@ -9,13 +9,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mmps.encode.arrays import ArrayModel
 from mmps.encode.mpc import build_mpc
 from mmps.encode.synthetic import random_mmps_constraint, random_model, variables
 from mmps.errors import SolverError
 from mmps.expr import Space
 from mmps.solvers.base import SolveOptions
-from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups, solve
+from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups, one_hot_groups, solve
 
 REL = 1e-9
 #: the references' LPs solved to 1e-10 (HiGHS's default 1e-7 feasibility tolerance moves a vehicle
@@ -24,8 +23,8 @@ TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e
 
 
 def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
-    """A random MMPS-MPC problem as arrays; ``squeeze``: the last state pinned to a narrow random
-    interval (often infeasible)."""
+    """A random MMPS-MPC problem (its frozen model); ``squeeze``: the last state pinned to a narrow
+    random interval (often infeasible)."""
     rng = np.random.default_rng(seed)
     states, inputs = variables(nx, 1)
     space = Space.of([v.name for v in states + inputs])
@@ -33,7 +32,7 @@ def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
     cons = [random_mmps_constraint(space, cmodes, rng)] if cmodes else []
     mpc = build_mpc(states, inputs, model, cons, horizon, x0=rng.uniform(-2, 2, nx),
                     xref=rng.uniform(-3, 3, (horizon, nx)))
-    a = ArrayModel(mpc.model)
+    a = mpc.model
     if squeeze:
         c = rng.uniform(-4, 4, nx)
         a.lb[mpc.x_cols[horizon]] = c
@@ -44,10 +43,14 @@ def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
 def _fixed_lp(a, cols, vals):
     import highspy
 
-    from mmps.solvers.highs import new_highs
+    from mmps.solvers.highs import lp_of, new_highs
 
     h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
-    h.passModel(a.highs_lp(integer=False, fixed=(cols, vals)))
+    lp = lp_of(a, integer=False)
+    lb, ub = np.array(a.lb, float), np.array(a.ub, float)
+    lb[cols] = ub[cols] = vals
+    lp.col_lower_, lp.col_upper_ = lb, ub
+    h.passModel(lp)
     h.run()
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
@@ -68,12 +71,24 @@ def _brute_force(a, groups):
 
 
 def _highs_milp(a):
-    from mmps.solvers.highs import new_highs, solve_loaded, with_true_objective
+    """HiGHS's MILP (gaps 0), its objective replaced by the exact LP of its rounded binaries: what its
+    mode choice is worth. (With ``mip_feasibility_tolerance`` 1e-9 HiGHS 1.16 returned, on R-BMP
+    maneuver 2 step 12, Np = 3, 'optimal' 0.0697564 for binaries whose LP is worth 0.0697471.)"""
+    from mmps.solvers.highs import lp_of, new_highs, solve_loaded, with_true_objective
 
-    h = new_highs(SolveOptions(threads=1, mip_gap=0.0, highs_options={
-        "mip_abs_gap": 0.0, "mip_feasibility_tolerance": 1e-9, **TIGHT}))
-    h.passModel(a.highs_lp())
-    return with_true_objective(solve_loaded(h, True), a.objective)
+    h = new_highs(SolveOptions(threads=1, mip_gap=0.0, highs_options={"mip_abs_gap": 0.0, **TIGHT}))
+    h.passModel(lp_of(a))
+    sol = with_true_objective(solve_loaded(h, True), a.objective)
+    if sol.x is not None:
+        idx = np.asarray(a.integer)
+        x = _fixed_lp(a, idx, np.round(sol.x[idx]))
+        assert x is not None
+        sol.objective = a.objective(x)
+    return sol
+
+
+def _modebb(a, groups, options):
+    return ModeBB(a, groups).solve(None, options)
 
 
 def _close(x, y) -> bool:
@@ -99,7 +114,7 @@ def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     if _combos(groups) > 64:
         horizon = 1
         mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
-    sol = solve(a, groups, None, ModeBBOptions(time_limit=60.0, **levers))
+    sol = _modebb(a, groups, ModeBBOptions(time_limit=60.0, **levers))
     best, _ = _brute_force(a, groups)
     ref = _highs_milp(a)
     if not np.isfinite(best):
@@ -139,11 +154,10 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     if cold.status == "optimal":
         assert _close(warm.objective, cold.objective)
     # a second problem on the same persistent object (new x0 and reference): same as a fresh object
-    upd = mpc.set_initial_state(rng.uniform(-2, 2, nx))
-    upd.extend(mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx))))
-    a.apply(upd)
+    mpc.set_initial_state(rng.uniform(-2, 2, nx))  # written into the model in place
+    mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx)))
     again = bb.solve(warm.x if warm.x is not None else None, ModeBBOptions(time_limit=60.0))
-    fresh = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+    fresh = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
     assert again.status == fresh.status
     if fresh.status == "optimal":
         assert _close(again.objective, fresh.objective)
@@ -155,7 +169,7 @@ def test_optimal_only_when_the_bound_meets_the_incumbent(case, node_limit):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, 1, (2, 2), (2, 1), 2, squeeze)
     best, _ = _brute_force(a, groups)
-    sol = solve(a, groups, None, ModeBBOptions(node_limit=node_limit))
+    sol = _modebb(a, groups, ModeBBOptions(node_limit=node_limit))
     assert sol.status in ("optimal", "infeasible", "time_limit_feasible", "time_limit_infeasible")
     if sol.status == "optimal":
         assert _close(sol.objective, best)
@@ -188,36 +202,50 @@ def _vehicle():
     return problem, maneuver_reference(spec, 2)
 
 
+class _Recorder:
+    """A back end that records the model data and start of every step, then solves with HiGHS."""
+
+    def __init__(self):
+        from mmps.solvers import highs
+
+        self.highs, self.CAPABILITIES, self.shots = highs, highs.CAPABILITIES, []
+
+    def solve(self, model, options, start):
+        self.shots.append(tuple(np.array(getattr(model, k), float).copy() for k in KEYS)
+                          + (None if start is None else np.asarray(start[1], float).copy(),))
+        return self.highs.solve(model, options, start)
+
+
+KEYS = ("lb", "ub", "row_lo", "row_hi", "data")
+
+
 @pytest.mark.parametrize("controller", ["T-BMP", "R-BMP"])
 def test_recorded_vehicle_states(controller):
-    """The tightened per-step MILPs of the real-time path at recorded states of maneuver 2 (Np = 3):
-    modebb from the controller's incumbent, modebb cold, HiGHS and brute force agree."""
-    from mmps.mpc.realtime import RealtimeController
+    """The tightened per-step MILPs of the fast preset at recorded states of maneuver 2 (Np = 3):
+    modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold, the
+    back-end entry point, HiGHS and brute force agree."""
+    from mmps.mpc.hybrid import HybridController
 
     problem, ref = _vehicle()
     Np = 3
-    ctrl = RealtimeController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9)
-    shots = []
-    milp = ctrl._solve_milp
-
-    def record(limit, start):
-        shots.append((ctrl.arrays.lb.copy(), ctrl.arrays.ub.copy(), ctrl.arrays.row_lo.copy(),
-                      ctrl.arrays.row_hi.copy(), ctrl.arrays.data.copy(), None if start is None else start[1].copy()))
-        return milp(limit, start)
-
-    ctrl._solve_milp = record
+    ctrl = HybridController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9)
+    rec = _Recorder()
+    ctrl.backend = rec
     groups = mode_groups(ctrl.mpc)
-    bb = ModeBB(ctrl.arrays, groups, shift=len(groups) // Np)
-    a = ctrl.arrays
+    a = ctrl.model
+    assert sorted(map(tuple, one_hot_groups(a))) == sorted(map(tuple, groups))
+    bb = ModeBB(a, groups, shift=len(groups) // Np)
     for k in (0, 12, 25, 33):
         ctrl.step(k, ref.states[k], ref.window(k, Np))
-        lb, ub, rlo, rhi, data, start = shots[-1]
-        a.lb[:], a.ub[:], a.row_lo[:], a.row_hi[:], a.data[:] = lb, ub, rlo, rhi, data
+        *data, start = rec.shots[-1]
+        for key, value in zip(KEYS, data, strict=True):
+            getattr(a, key)[:] = value
         warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
-        cold = solve(a, groups, None, ModeBBOptions(time_limit=60.0))
+        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
+        entry = solve(a, SolveOptions(time_limit=60.0, mip_gap=1e-9), (np.arange(a.num_cols), start))
         best, _ = _brute_force(a, groups)
         ref_milp = _highs_milp(a)
-        assert warm.status == cold.status == ref_milp.status == "optimal"
-        assert _close(warm.objective, cold.objective)
+        assert warm.status == cold.status == entry.status == ref_milp.status == "optimal"
+        assert _close(warm.objective, cold.objective) and _close(warm.objective, entry.objective)
         assert _close(warm.objective, ref_milp.objective)
         assert _close(warm.objective, best), (k, warm.objective, best)

@@ -1,6 +1,6 @@
 """Exact branch and bound over the mode choices of an MMPS-MPC MILP (back end ``modebb``).
 
-The per-step MILP is given as data: an :class:`~mmps.encode.arrays.ArrayModel` (its current bounds,
+The per-step MILP is given as data: an :class:`~mmps.encode.model.ArrayModel` (its current bounds,
 e.g. after the per-step tightening), the *groups* of one-hot mode binaries (``sum_i d_i = 1``; one
 group per max and step, e.g. ``enc.plus.d``) and an incumbent. A node is a partial mode assignment;
 its bound is the LP relaxation with the assigned groups fixed (``d = e_j``) and the others relaxed,
@@ -31,10 +31,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from mmps.errors import SolverError
-from mmps.solvers.base import Solution, SolveOptions
+from mmps.solvers.base import Capabilities, Solution, SolveOptions
 from mmps.solvers.propagate import RowPropagator
 
 NAME = "modebb"
+CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
 #: the node LPs: dual simplex from the last basis, no presolve, feasibility to 1e-9 (objectives exact to
 #: ~1e-9 relative; the default 1e-7 lets a vertex sit 1e-9 below the optimum)
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False,
@@ -104,14 +105,14 @@ class ModeBBOptions:
 
 
 class ModeBB:
-    """A persistent mode branch and bound over one :class:`ArrayModel` and its mode groups: the LP is
-    loaded once; :meth:`solve` syncs it with the arrays' current data and searches (call it once per
+    """A persistent mode branch and bound over one frozen :class:`LinearModel` and its mode groups: the LP is
+    loaded once; :meth:`solve` syncs it with the model's current data and searches (call it once per
     control step). Kept from one search to the next, none of which changes an optimum: the LP basis,
     the root basis and the pseudocosts, moved by ``shift`` groups (the groups of one control step,
     when the groups are in step order) so that they follow the shifted horizon."""
 
-    def __init__(self, arrays, groups: Sequence[Sequence[int]], threads: int = 1, shift: int = 0):
-        self.a = arrays
+    def __init__(self, model, groups: Sequence[Sequence[int]], threads: int = 1, shift: int = 0):
+        self.a = model
         self.shift = int(shift)  # groups per control step: the pseudocosts move this far after a search
         self.groups = [np.asarray(g, np.int64) for g in groups]
         if not self.groups:
@@ -119,14 +120,14 @@ class ModeBB:
         cols = np.concatenate(self.groups)
         if np.unique(cols).size != cols.size:
             raise SolverError("modebb: a binary column is in more than one mode group")
-        if not np.all(arrays.is_int[cols]):
+        if not np.all(np.asarray(model.is_int, bool)[cols]):
             raise SolverError("modebb: every column of a mode group must be an integer column of the model")
-        uncovered = np.setdiff1d(arrays.integer, cols)
+        uncovered = np.setdiff1d(model.integer, cols)
         if uncovered.size:
             raise SolverError(f"modebb: integer columns {uncovered[:5].tolist()} are in no mode group; modebb "
                               "branches on one-hot mode groups only")
-        self._lp = _NodeLp(arrays, threads)
-        self._prop = RowPropagator(arrays)
+        self._lp = _NodeLp(model, threads)
+        self._prop = RowPropagator(model)
         self._group_rows = self._rows_of_groups()
         self.root_basis = None  # the last search's root LP basis (warm start of the next root)
         width = max(g.size for g in self.groups)
@@ -180,12 +181,51 @@ def mode_groups(mpc) -> list[np.ndarray]:
     return out
 
 
-def solve(arrays, groups: Sequence[Sequence[int]], start=None, options: ModeBBOptions | SolveOptions | None = None
-          ) -> Solution:
-    """One-shot :class:`ModeBB` search (builds the LP; a control loop keeps a :class:`ModeBB`)."""
-    if not isinstance(options, ModeBBOptions):
-        options = ModeBBOptions.from_solve_options(options)
-    return ModeBB(arrays, groups, options.threads).solve(start, options)
+def one_hot_groups(model) -> list[np.ndarray]:
+    """The mode groups of a model read off its rows: every ``sum_i d_i = 1`` row over integer columns
+    with bounds in ``[0, 1]`` and coefficients 1 (the one-hot encoding's ``<max>.one`` rows)."""
+    lb, ub, is_int = np.asarray(model.lb), np.asarray(model.ub), np.asarray(model.is_int, bool)
+    indptr, indices, data = model.indptr, model.indices, model.data
+    out = []
+    for r in np.flatnonzero((np.asarray(model.row_lo) == 1.0) & (np.asarray(model.row_hi) == 1.0)):
+        cols = indices[indptr[r]:indptr[r + 1]].astype(np.int64)
+        if cols.size and np.all(data[indptr[r]:indptr[r + 1]] == 1.0) and np.all(is_int[cols]) and \
+                np.all(lb[cols] >= 0.0) and np.all(ub[cols] <= 1.0):
+            out.append(cols)
+    return out
+
+
+class ModeBBBackend:
+    """A back end for a control loop (``CAPABILITIES``, ``solve(model, options, start) -> Solution``):
+    one :class:`ModeBB` per model, its groups read off the model's one-hot rows, the pseudocosts
+    moved by ``shift`` groups (one control step's) between searches. ``levers``: :class:`ModeBBOptions`
+    fields other than the time limit, gap and threads, which come from the ``SolveOptions``."""
+
+    CAPABILITIES = CAPABILITIES
+
+    def __init__(self, shift: int = 0, **levers):
+        self.shift, self.levers = int(shift), levers
+        self.bb: ModeBB | None = None
+
+    def solve(self, model, options: ModeBBOptions | SolveOptions | None = None, start=None) -> Solution:
+        if not isinstance(options, ModeBBOptions):
+            options = ModeBBOptions.from_solve_options(options, **self.levers)
+        if self.bb is None or self.bb.a is not model:
+            self.bb = ModeBB(model, one_hot_groups(model), options.threads, self.shift)
+        return self.bb.solve(start, options)
+
+
+def solve(model, options: ModeBBOptions | SolveOptions | None = None, start=None) -> Solution:
+    """The back-end contract (``solve(model, options, start) -> Solution``, as :mod:`mmps.solvers.highs`):
+    the groups from the model's one-hot rows (:func:`one_hot_groups`); one :class:`ModeBBBackend` per
+    model, kept in ``model.cache`` so that a control loop's searches share the LP, bases and pseudocosts."""
+    cache = getattr(model, "cache", None)
+    backend = cache.get(NAME) if cache is not None else None
+    if backend is None:
+        backend = ModeBBBackend()
+        if cache is not None:
+            cache[NAME] = backend
+    return backend.solve(model, options, start)
 
 
 class _Search:
@@ -536,24 +576,24 @@ def _as_vector(start, n: int) -> np.ndarray | None:
 
 
 class _NodeLp:
-    """One ``Highs`` LP (the relaxation of the arrays) kept in step with them by :meth:`sync` and
+    """One ``Highs`` LP (the relaxation of the model) kept in step with them by :meth:`sync` and
     solved with changed column bounds; after an infeasible or cut-off LP the last optimal basis is
     restored (HiGHS keeps a basis of the aborted solve)."""
 
-    def __init__(self, arrays, threads: int = 1):
-        from mmps.solvers.highs import new_highs
+    def __init__(self, model, threads: int = 1):
+        from mmps.solvers.highs import lp_of, new_highs
 
-        self.a = arrays
+        self.a = model
         self.h = new_highs(SolveOptions(threads=threads))
         for key, value in LP_OPTIONS.items():
             self.h.setOptionValue(key, value)
-        self.h.passModel(arrays.highs_lp(integer=False))
-        self.data, self.cost = arrays.data.copy(), arrays.cost.copy()
-        self.cols = np.arange(arrays.num_cols, dtype=np.int32)
-        self.rows = np.arange(arrays.num_rows, dtype=np.int32)
-        self.row_of = np.repeat(np.arange(arrays.num_rows), np.diff(arrays.indptr)).astype(np.int32)
+        self.h.passModel(lp_of(model, integer=False))
+        self.data, self.cost = model.data.copy(), model.cost.copy()
+        self.cols = np.arange(model.num_cols, dtype=np.int32)
+        self.rows = np.arange(model.num_rows, dtype=np.int32)
+        self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.lo, self.hi = arrays.lb.copy(), arrays.ub.copy()  # the bounds the LP holds
+        self.lo, self.hi = model.lb.copy(), model.ub.copy()  # the bounds the LP holds
         self.iterations = 0
         self.limit = 2**31 - 1
 

@@ -1,4 +1,4 @@
-"""Bound propagation on the rows of an :class:`~mmps.encode.arrays.ArrayModel` (domain propagation).
+"""Bound propagation on the rows of a frozen :class:`~mmps.encode.model.LinearModel` (domain propagation).
 
 For a row ``lo <= sum_j a_j x_j <= hi`` and column bounds ``[l, u]``, every column's term is bounded by
 the row side minus the other terms' extreme activity::
@@ -31,24 +31,24 @@ INT_TOL = 1e-6
 
 
 class RowPropagator:
-    """Propagation over the rows of ``arrays`` (their current ``data`` at :meth:`refresh`) and,
+    """Propagation over the rows of ``model`` (their current ``data`` at :meth:`refresh`) and,
     with a cutoff, the objective row."""
 
-    def __init__(self, arrays):
-        self.a = arrays
-        n_rows = arrays.num_rows
-        self.row_of = np.repeat(np.arange(n_rows + 1), np.append(np.diff(arrays.indptr), arrays.num_cols))
-        self.cols = np.concatenate([arrays.indices, np.arange(arrays.num_cols)]).astype(np.int64)
-        self.starts = np.append(arrays.indptr[:-1], arrays.indptr[-1]).astype(np.int64)  # objective row last
-        self.empty = np.append(np.diff(arrays.indptr) == 0, arrays.num_cols == 0)
+    def __init__(self, model):
+        self.a = model
+        n_rows = model.num_rows
+        self.row_of = np.repeat(np.arange(n_rows + 1), np.append(np.diff(model.indptr), model.num_cols))
+        self.cols = np.concatenate([model.indices, np.arange(model.num_cols)]).astype(np.int64)
+        self.starts = np.append(model.indptr[:-1], model.indptr[-1]).astype(np.int64)  # objective row last
+        self.empty = np.append(np.diff(model.indptr) == 0, model.num_cols == 0)
         order = np.argsort(self.cols, kind="stable")  # entries grouped by column, for the reductions
-        self.by_col, self.col_starts = order, np.searchsorted(self.cols[order], np.arange(arrays.num_cols))
-        self.has_entry = np.zeros(arrays.num_cols, bool)
+        self.by_col, self.col_starts = order, np.searchsorted(self.cols[order], np.arange(model.num_cols))
+        self.has_entry = np.zeros(model.num_cols, bool)
         self.has_entry[self.cols] = True
         self.refresh()
 
     def refresh(self) -> None:
-        """Take the arrays' current coefficients and costs (e.g. new per-step M values)."""
+        """Take the model's current coefficients and costs (e.g. new per-step M values)."""
         a = self.a
         self.vals = np.concatenate([a.data, a.cost])
         self.usable = np.abs(self.vals) >= MIN_COEF
@@ -63,7 +63,7 @@ class RowPropagator:
         row_hi = np.append(a.row_hi, np.inf if cutoff is None or not np.isfinite(cutoff) else cutoff - a.offset)
         v, cols, rows = self.vals, self.cols, self.row_of
         pos = v > 0
-        is_int = a.is_int
+        is_int = np.asarray(a.is_int, bool)
         for _ in range(rounds):
             lc, uc = lb[cols], ub[cols]
             with np.errstate(invalid="ignore"):
