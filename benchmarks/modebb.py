@@ -57,9 +57,8 @@ class Recorder:
 
 
 def modebb_backend(ctrl) -> ModeBBBackend:
-    """modebb as ``ctrl``'s back end (pseudocosts kept by position: shifting them by one control step
-    measured worse, docs/modebb.md)."""
-    return ModeBBBackend()
+    """modebb as ``ctrl``'s back end, the pseudocosts following the shifted horizon (docs/modebb.md)."""
+    return ModeBBBackend(shift=len(mode_groups(ctrl.mpc)) // ctrl.mpc.horizon)
 
 
 def case(name: str, steps: int):
@@ -95,7 +94,8 @@ def capture(problem, ctrl, ref, plant, x0, steps):
 def replay(ctrl, shots, time_limit: float, rounds: int):
     """Both back ends on every recorded step, interleaved; ``{path: [(wall s, CPU s, Solution), ...]}``."""
     a = ctrl.model
-    bb = ModeBB(a, mode_groups(ctrl.mpc))
+    groups = mode_groups(ctrl.mpc)
+    bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon)
     out = {"highs": [], "modebb": []}
     for _ in range(rounds):
         for shot in shots:
@@ -131,7 +131,7 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
-            "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts shifted by a step": {"shift": "step"}}
+            "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
@@ -142,7 +142,7 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
     out = []
     for name, levers in ABLATION.items():
         levers = dict(levers)
-        bb = ModeBB(a, groups, 1, len(groups) // ctrl.mpc.horizon if levers.pop("shift", 0) else 0)
+        bb = ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
         t, sols = [], []
         for shot in shots:
             for k in KEYS:
