@@ -51,6 +51,17 @@ def register(subparsers) -> None:
     p.add_argument("--sweep", action="store_true", help="with --model: report accuracy against mode count instead")
     p.add_argument("--plot", metavar="DIR", default=None, help="write figures into DIR")
     p.add_argument("--json", action="store_true", help="print the reports as JSON")
+    d = p.add_argument_group("error budget (--diagnose, mmps.bench.budget; docs/hybridization.md)")
+    d.add_argument("--diagnose", default=None, metavar="CTRL,..",
+                   help="instead of fitting: the error budget of these controllers along their closed loops "
+                   "(floor + constraint + model = measured tracking error; prediction errors; conservatism)")
+    d.add_argument("--maneuver", default="1,2,3,4,5", help="maneuvers of --diagnose (default 1,2,3,4,5)")
+    d.add_argument("--mu", default="none", help="plant frictions of --diagnose, comma-separated, 'none' = the "
+                   "spec's mu0 (default none)")
+    d.add_argument("--horizon", type=int, default=None, help="Np of --diagnose (default: the spec's)")
+    d.add_argument("--steps", type=int, default=None, help="closed-loop steps of --diagnose (default: the spec's)")
+    d.add_argument("--plant", default="nonlinear",
+                   help="plant of --diagnose: 'nonlinear' or a hybrid model name (an exact MMPS plant)")
     p.set_defaults(run=run)
 
 
@@ -100,6 +111,8 @@ def _mirror(text: str | None) -> tuple[str, ...] | None:
 def run(args: argparse.Namespace) -> int:
     from mmps.fit.pipeline import CONSTRAINTS, GRIDS, FitSettings
 
+    if args.diagnose:
+        return _diagnose(args)
     grids = _names(args.model, GRIDS, "model")
     kinds = _names(args.constraints, CONSTRAINTS, "constraints")
     if not grids and not kinds:
@@ -247,3 +260,74 @@ def _sweep(ctx, grids: list[str], args) -> int:
             print(f"  {row['state']:<4} {row['modes']:<5} T {row['T_rmse_pct']:7.3f} /{row['T_max_pct']:6.2f}   "
                   f"man {row['man_rmse_pct']:7.3f} /{row['man_max_pct']:6.2f}   {row['seconds']:6.1f} s")
     return 0
+
+
+def _numbers(text: str, option: str, kind=int) -> list:
+    out = []
+    for item in text.split(","):
+        item = item.strip()
+        if kind is float and item.lower() == "none":
+            out.append(None)
+            continue
+        try:
+            out.append(kind(item))
+        except ValueError:
+            raise MmpsError(f"{option}: expected comma-separated {'numbers or none' if kind is float else 'integers'}"
+                            f", got {item!r}") from None
+    return out
+
+
+def _diagnose(args: argparse.Namespace) -> int:
+    """The error budget of each controller on each maneuver and friction (mmps.bench.budget)."""
+    from mmps.bench.budget import PlantSetup, error_budget
+    from mmps.cli.simulate import load_reference
+    from mmps.spec import load
+
+    spec = Path(args.spec)
+    problem = load(spec)
+    names = [c.strip() for c in args.diagnose.split(",") if c.strip()]
+    for c in names:
+        if c not in problem.controllers:
+            from mmps.mpc.factory import controller_names, unknown
+
+            raise unknown("controller", c, controller_names(problem))
+    maneuvers = _numbers(args.maneuver, "--maneuver")
+    mus = _numbers(args.mu, "--mu", float)
+    rows = []
+    for mu in mus:
+        for m in maneuvers:
+            ref = load_reference(problem, spec, m)
+            for c in names:
+                b = error_budget(problem, c, ref, steps=args.steps, horizon=args.horizon,
+                                 plant=PlantSetup(args.plant, mu), realtime=problem.controllers[c].target == "milp")
+                rows.append({"maneuver": m} | b.as_dict())
+                if not args.json:
+                    _print_budget(rows[-1])
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    return 0
+
+
+def _print_budget(r: dict) -> None:
+    mu = "mu0" if r["mu"] is None else f"mu {r['mu']:g}"
+    t, mx = r["mean"], r["max"]
+    print(f"{r['controller']} maneuver {r['maneuver']} {mu} Np={r['horizon']} ({r['plant']} plant): tracking error "
+          f"mean {t['total']:.2f} % = floor {t['floor']:.2f} + constraint {t['constraint']:+.2f} + model "
+          f"{t['model']:+.2f}  (max {mx['total']:.2f} = {mx['floor']:.2f} {mx['constraint']:+.2f} "
+          f"{mx['model']:+.2f}); dominant: {r['dominant']}")
+    p = r.get("prediction")
+    if p:
+        one = ", ".join(f"{s} {v:.2f}" for s, v in p["one_step_rmse_pct"].items())
+        hor = ", ".join(f"{s} {v:.2f}" for s, v in p["horizon_rmse_pct"].items())
+        by = p["tracking_metric_by_step"]
+        print(f"  prediction along the loop, RMSE % of range: one step {one}; at Np {hor}; in the tracking metric "
+              f"{by[0]:.2f} (j=1) .. {by[-1]:.2f} (j=Np)")
+    c = r.get("conservatism")
+    if c:
+        print(f"  constraint along the loop: accepts {100 * c['coverage_mean']:.1f} % of the true feasible inputs "
+              f"(min {100 * c['coverage_min']:.1f} %), {100 * c['false_feasible_mean']:.1f} % of its accepted are "
+              f"infeasible; applied input on its boundary at {c['steps_on_A_boundary']} steps (true distance "
+              f"there {c['true_distance_when_on_A_median']:.3f}), true violations {c['violations']}")
+    runs = r["runs"]
+    print("  runs: " + ", ".join(f"{k} {v['error_mean']:.2f} / {v['error_max']:.2f} % ({v['time_median_ms']:.0f} ms)"
+                                 for k, v in runs.items()))

@@ -4,6 +4,8 @@
 - **S** (trajectory-based, steady-state initiated): trajectories of ``F`` started at steady-state
   driving states (``x0 = steady(v)`` for random speeds ``v``) and driven by random input sequences.
 - **T** (trajectory-based, randomly initiated): trajectories from random initial states in the box.
+- **C** (closed-loop): short trajectories around the states and inputs of given closed loops (where the
+  controllers actually drive), see :func:`grid_c`.
 
 Random input sequences are piecewise constant: every ``hold`` control steps a new input is drawn,
 uniform in the input box (or a sub-box ``input_box = (ulo, uhi)``). A
@@ -45,24 +47,31 @@ def grid_r(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed:
 
 def trajectories(step: StepMap, X0: np.ndarray, lo: np.ndarray, hi: np.ndarray, length: int,
                  rng: np.random.Generator, hold: int = 4, input_box: tuple[np.ndarray, np.ndarray] | None = None,
-                 accept: Callable[[np.ndarray], np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+                 accept: Callable[[np.ndarray], np.ndarray] | None = None,
+                 u_centre: np.ndarray | None = None, u_spread: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """Simulate ``len(X0)`` trajectories of ``length`` steps with random piecewise-constant inputs.
 
-    Returns ``(Z, Xn)`` of the samples whose state and successor stay inside the state box (and, if
-    given, inside the operating domain ``accept(X)``).
+    Inputs are uniform in the input box, or, with ``u_centre`` (one row per trajectory), uniform within
+    ``u_spread`` half-ranges of that row, clipped to the box. Returns ``(Z, Xn)`` of the samples whose
+    state and successor stay inside the state box (and, if given, inside the operating domain ``accept(X)``).
     """
     nx = X0.shape[1]
     ulo, uhi = lo[nx:], hi[nx:]
     if input_box is not None:
         ulo, uhi = np.asarray(input_box[0], float), np.asarray(input_box[1], float)
     mid, half = 0.5 * (ulo + uhi), 0.5 * (uhi - ulo)
+    if u_centre is not None:
+        mid, half = np.asarray(u_centre, float), u_spread * half
+
+    def draw() -> np.ndarray:
+        return np.clip(rng.uniform(mid - half, mid + half, size=(len(X0), len(ulo))), ulo, uhi)
     X = X0.copy()
     alive = np.ones(len(X0), dtype=bool)
     Zs, Ns = [], []
-    U = rng.uniform(mid - half, mid + half, size=(len(X0), len(mid)))
+    U = draw()
     for k in range(length):
         if k % hold == 0 and k > 0:
-            U = rng.uniform(mid - half, mid + half, size=U.shape)
+            U = draw()
         Xn = step(X, U)
         ok = alive & np.all(np.isfinite(Xn), axis=1) & np.all((Xn >= lo[:nx]) & (Xn <= hi[:nx]), axis=1)
         if accept is not None:
@@ -96,6 +105,35 @@ def grid_t(step: StepMap, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed:
             X0 = X0[domain(X0)]
         return X0[:m]
     return _collect(init, step, lo, hi, n, seed, 2, length, hold, input_box, domain, "T")
+
+
+def grid_c(step: StepMap, anchors: np.ndarray, lo: np.ndarray, hi: np.ndarray, nx: int, n: int, seed: int = 0,
+           length: int = 10, hold: int = 4, x_noise: float = 0.03, u_spread: float = 0.3,
+           domain: Callable[[np.ndarray], np.ndarray] | None = None) -> Samples:
+    """C (closed-loop): short trajectories around the rows ``(x_k, u_k)`` of ``anchors`` (states and applied
+    inputs of closed loops): start at ``x_k`` plus Gaussian noise of ``x_noise`` state ranges, inputs
+    uniform within ``u_spread`` input half-ranges of ``u_k``; ``length`` is about the MPC horizon."""
+    anchors = np.asarray(anchors, float)
+    if anchors.ndim != 2 or anchors.shape[1] != len(lo) or len(anchors) == 0:
+        raise MmpsError(f"grid C needs anchor rows (x, u) of {len(lo)} values; got shape {anchors.shape}")
+    rng = np.random.default_rng([seed, 3])
+    span = hi[:nx] - lo[:nx]
+    Zs, Ns, total = [], [], 0
+    for _ in range(1000):
+        A = anchors[rng.integers(len(anchors), size=max(8, n // length))]
+        X0 = np.clip(A[:, :nx] + rng.normal(size=(len(A), nx)) * x_noise * span, lo[:nx], hi[:nx])
+        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, accept=domain, u_centre=A[:, nx:],
+                             u_spread=u_spread)
+        Zs.append(Z)
+        Ns.append(Xn)
+        total += len(Z)
+        if total >= n:
+            break
+    else:
+        raise MmpsError(f"grid C: trajectories left the box too soon; got {total} of {n} samples")
+    Z, Xn = np.vstack(Zs), np.vstack(Ns)
+    idx = np.sort(rng.choice(len(Z), size=n, replace=False))
+    return Samples(Z[idx], Xn[idx], "C")
 
 
 def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_box, domain, name) -> Samples:

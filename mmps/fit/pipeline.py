@@ -29,12 +29,14 @@ from mmps.fit.constraints import (
     fit_mmps_constraint,
     rates,
 )
-from mmps.fit.grids import Samples, grid_r, grid_s, grid_t
+from mmps.fit.grids import Samples, grid_c, grid_r, grid_s, grid_t
 from mmps.fit.model import fit_model, model_errors
 from mmps.fit.sampling import feasible
 from mmps.spec.problem import HybridConstraint, HybridModel, Problem
 
 GRIDS = ("R", "S", "T")
+#: grids that need closed-loop anchors (``FitContext.anchors``), so not part of ``--model all``
+ANCHORED_GRIDS = ("C",)
 CONSTRAINTS = ("RMP", "BMP", "REL", "BEL")
 
 #: Our chosen mode counts (docs/hybridization.md explains them); states not listed get (2, 2).
@@ -61,6 +63,12 @@ class FitSettings:
     trajectory_share: float = 0.5
     length: int = 40
     hold: int = 4
+    #: grid C: share of closed-loop samples (the rest T grid), trajectory length, state noise and input
+    #: spread around the anchors (docs/hybridization.md)
+    closed_loop_share: float = 0.5
+    closed_loop_length: int = 10
+    x_noise: float = 0.03
+    u_spread: float = 0.3
 
     def record(self) -> dict:
         d = asdict(self)
@@ -72,7 +80,8 @@ class FitSettings:
 class FitContext:
     """A problem with its compiled system, ready for sampling."""
 
-    def __init__(self, problem: Problem, settings: FitSettings, maneuver_dir: Path | None = None):
+    def __init__(self, problem: Problem, settings: FitSettings, maneuver_dir: Path | None = None,
+                 anchors: np.ndarray | None = None):
         from mmps.system import System
 
         if problem.model is None:
@@ -93,6 +102,8 @@ class FitContext:
         self.modes = modes
         self.maneuvers = self._maneuvers(maneuver_dir)
         self.mirror = self._mirror(settings.mirror)
+        #: rows (x, u) of closed loops around which grid C samples
+        self.anchors = None if anchors is None else np.asarray(anchors, float)
 
     # --- the problem's functions ------------------------------------------------------------------
     def step(self, X: np.ndarray, U: np.ndarray) -> np.ndarray:
@@ -189,7 +200,17 @@ class FitContext:
                           s.length, s.hold, domain=self.domain)
         if name == "T":
             return grid_t(self.step, self.lo, self.hi, self.nx, n, seed, s.length, s.hold, domain=self.domain)
-        raise MmpsError(f"unknown grid {name!r}; choose one of {', '.join(GRIDS)}")
+        if name == "C":
+            if self.anchors is None:
+                raise MmpsError("grid C samples around closed-loop trajectories; none were given (anchors)")
+            k = int(round(s.closed_loop_share * n))
+            c = grid_c(self.step, self.anchors, self.lo, self.hi, self.nx, k, seed, s.closed_loop_length, s.hold,
+                       s.x_noise, s.u_spread, domain=self.domain)
+            if k == n:
+                return c
+            t = grid_t(self.step, self.lo, self.hi, self.nx, n - k, seed, s.length, s.hold, domain=self.domain)
+            return Samples(np.vstack([c.Z, t.Z]), np.vstack([c.Xn, t.Xn]), "C")
+        raise MmpsError(f"unknown grid {name!r}; choose one of {', '.join(GRIDS + ANCHORED_GRIDS)}")
 
     def _steady(self, v: np.ndarray) -> np.ndarray:
         """Steady straight driving: the first state (speed) at ``v``, the others at 0 (or the box point nearest)."""

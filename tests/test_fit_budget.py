@@ -1,0 +1,102 @@
+"""The error budget (mmps.bench.budget): its terms add up to the measured closed-loop error, each is zero
+when its part is exact, and its diagnostics vanish on an exact plant; grid C and refits are deterministic."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mmps.bench.budget import ADD_TOL, TERMS, PlantSetup, error_budget
+from mmps.bench.runner import maneuver_reference
+from mmps.cli import main
+from mmps.errors import MmpsError
+from mmps.fit.pipeline import FitContext, FitSettings, fit_hybrid_model, load_for_fit
+from mmps.mpc import closed_loop
+from mmps.mpc.factory import make_controller, make_plant
+from mmps.spec import load
+
+SPEC = Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml"
+STEPS = 6
+#: two closed loops of the same deterministic controller agree to this (percentage points)
+RUN_TOL = 1e-6
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return load(SPEC)
+
+
+@pytest.fixture(scope="module")
+def ref():
+    return maneuver_reference(str(SPEC), 3)
+
+
+def _sum(b):
+    return sum(b.mean[t] for t in TERMS)
+
+
+def test_terms_add_up_to_a_separately_measured_closed_loop(problem, ref):
+    b = error_budget(problem, "T-BMP", ref, steps=STEPS, realtime=True, n_inputs=50, n_dirs=8)
+    assert abs(_sum(b) - b.mean["total"]) <= ADD_TOL
+    assert abs(sum(b.max[t] for t in TERMS) - b.max["total"]) <= ADD_TOL
+    again = closed_loop(problem, make_controller(problem, "T-BMP", 10, realtime=True), make_plant(problem), ref,
+                        STEPS, x0=ref.states[0])
+    assert abs(again.metrics["error_mean"] - _sum(b)) <= RUN_TOL
+    # on the nonlinear plant the MMPS model is not exact: its term is not zero
+    assert b.mean["model"] > 0.01
+    assert b.prediction["one_step_rmse_pct"]["r"] > 0.01
+
+
+def test_constraint_term_is_zero_with_the_true_constraint(problem, ref):
+    """NL-1 uses the true constraints and the true model: both terms vanish, the floor is all."""
+    b = error_budget(problem, "NL-1", ref, steps=STEPS)
+    assert abs(b.mean["constraint"]) <= RUN_TOL and abs(b.mean["model"]) <= RUN_TOL
+    assert abs(b.mean["floor"] - b.measured["error_mean"]) <= RUN_TOL
+
+
+def test_model_and_constraint_terms_are_zero_on_an_exact_mmps_plant(problem, ref):
+    """The plant is T-BMP's own model with BMP as its true constraint: model and constraint are exact."""
+    b = error_budget(problem, "T-BMP", ref, steps=STEPS, plant=PlantSetup("T"), realtime=True, n_inputs=60,
+                     n_dirs=8)
+    assert abs(b.mean["model"]) <= RUN_TOL and abs(b.mean["constraint"]) <= RUN_TOL
+    assert max(b.prediction["one_step_rmse_pct"].values()) <= 1e-9
+    assert max(b.prediction["horizon_rmse_pct"].values()) <= 1e-9
+    c = b.conservatism
+    assert c["coverage_mean"] == 1.0 and c["false_feasible_mean"] == 0.0 and c["violations"] == 0
+
+
+def test_conservatism_sees_a_constraint_the_plant_does_not_have(problem, ref):
+    """On the nonlinear plant BMP accepts most but not all truly feasible inputs (a real approximation)."""
+    b = error_budget(problem, "T-BMP", ref, steps=3, realtime=True, n_inputs=200, n_dirs=8)
+    c = b.conservatism
+    assert 0.5 < c["coverage_mean"] < 1.0 or c["false_feasible_mean"] > 0.0
+
+
+def test_bad_plant_is_a_clear_error(problem, ref):
+    with pytest.raises(MmpsError, match="plant 'Q'"):
+        error_budget(problem, "T-BMP", ref, steps=2, plant=PlantSetup("Q"))
+
+
+def test_cli_diagnose(capsys):
+    assert main(["fit", str(SPEC), "--diagnose", "T-BMP", "--maneuver", "3", "--steps", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "floor" in out and "constraint" in out and "dominant" in out
+    assert main(["fit", str(SPEC), "--diagnose", "T-BMX", "--maneuver", "3"]) == 2
+    assert "T-BMP" in capsys.readouterr().err
+
+
+def test_grid_c_and_its_refit_are_deterministic_for_a_seed():
+    s = FitSettings(samples=400, test_samples=100, restarts=2, closed_loop_length=5)
+    rng = np.random.default_rng(0)
+    problem = load_for_fit(SPEC)
+    anchors = np.hstack([rng.uniform([15, -1, -0.1], [25, 1, 0.1], (30, 3)),
+                         rng.uniform([-1000, 0, -0.05], [0, 2000, 0.05], (30, 3))])
+    fits = []
+    for _ in range(2):
+        model, _ = fit_hybrid_model(FitContext(problem, s, anchors=anchors), "C")
+        fits.append(model)
+    for name in fits[0].outputs:
+        a, b = fits[0].outputs[name], fits[1].outputs[name]
+        assert np.array_equal(a.plus.A, b.plus.A) and np.array_equal(a.minus.b, b.minus.b)
+    with pytest.raises(MmpsError, match="grid C"):
+        FitContext(problem, s).grid("C", 100, 0)
