@@ -100,3 +100,17 @@ def test_grid_c_and_its_refit_are_deterministic_for_a_seed():
         assert np.array_equal(a.plus.A, b.plus.A) and np.array_equal(a.minus.b, b.minus.b)
     with pytest.raises(MmpsError, match="grid C"):
         FitContext(problem, s).grid("C", 100, 0)
+
+
+@pytest.mark.slow
+def test_cli_fits_a_named_grid_c_model_reproducibly(tmp_path):
+    args = ["fit", str(SPEC), "--model", "C", "--name", "C-test", "--anchors", "T-BMP", "--anchor-mu", "none",
+            "--anchor-maneuvers", "3", "--samples", "300", "--test-samples", "100", "--restarts", "1"]
+    texts = []
+    for d in ("a", "b"):
+        assert main([*args, "--out", str(tmp_path / d)]) == 0
+        text = (tmp_path / d / "model-C-test.yaml").read_text()
+        texts.append("\n".join(ln for ln in text.splitlines() if "seconds" not in ln and "--out" not in ln))
+    assert texts[0] == texts[1]
+    assert "anchor_runs: T-BMP on maneuvers 3 at mu mu0" in texts[0]
+    assert main(["fit", str(SPEC), "--model", "C,T", "--name", "X"]) == 2

@@ -202,6 +202,9 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
     out = Budget(name, plant.kind, plant.mu, horizon, steps, mean, mx, measured,
                  {k: _run_summary(v) for k, v in loops.items()})
     if diagnostics and spec.model in problem.hybrid_models:
+        if plant.kind == "nonlinear":  # cross-check, not a term: the controller on its own model as the plant
+            own = HybridPlant(problem, problem.hybrid_models[spec.model], cons)
+            out.runs["on_own_model"] = _run_summary(closed_loop(problem, ctrl, own, reference, steps, x0=x0))
         out.prediction = prediction_errors(problem, problem.hybrid_models[spec.model], P, loops["controller"])
         if cons:
             out.conservatism = conservatism(problem, cons, P, loops["controller"], n_inputs, n_dirs, seed)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from mmps.cli.common import output_dir
@@ -24,7 +25,18 @@ def register(subparsers) -> None:
                               "REL, BEL)", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("spec", help="the spec (e.g. specs/vehicle.yaml)")
     p.add_argument("--model", action="append", default=[], metavar="GRID",
-                   help="R, S or T (repeatable, or comma-separated, or 'all')")
+                   help="R, S or T (repeatable, or comma-separated, or 'all' for these three), or C: around the "
+                   "closed loops of --anchors")
+    p.add_argument("--name", default=None, help="name of the fitted model (and its file model-NAME.yaml); default: "
+                   "the grid's letter (one --model only)")
+    p.add_argument("--anchors", default="NL-1,T-BMP", metavar="CTRL,..",
+                   help="grid C: controllers whose closed loops (every maneuver, the plant frictions of --anchor-mu) "
+                   "give the anchors (default %(default)s; MILP ones on the realtime path)")
+    p.add_argument("--anchor-mu", default="none,0.7", help="grid C: plant frictions of the anchor loops (default "
+                   "%(default)s)")
+    p.add_argument("--anchor-maneuvers", default=None, help="grid C: maneuvers of the anchor loops (default: all)")
+    p.add_argument("--closed-loop-share", type=float, default=0.5,
+                   help="grid C: share of closed-loop samples, the rest from the T grid (default 0.5)")
     p.add_argument("--constraints", action="append", default=[], metavar="KIND",
                    help="RMP, BMP, REL or BEL (repeatable, or comma-separated, or 'all')")
     p.add_argument("--out", default=None, help="output directory (default: fitted/ next to the spec)")
@@ -65,7 +77,8 @@ def register(subparsers) -> None:
     p.set_defaults(run=run)
 
 
-def _names(values: list[str], allowed: tuple[str, ...], what: str) -> list[str]:
+def _names(values: list[str], allowed: tuple[str, ...], what: str, extra: tuple[str, ...] = ()) -> list[str]:
+    """The names in ``values``; ``all`` means every name of ``allowed`` (not the ``extra`` ones)."""
     out: list[str] = []
     for v in values:
         for name in v.split(","):
@@ -74,10 +87,10 @@ def _names(values: list[str], allowed: tuple[str, ...], what: str) -> list[str]:
                 continue
             if name.lower() == "all":
                 out.extend(allowed)
-            elif name.upper() in allowed:
+            elif name.upper() in allowed + extra:
                 out.append(name.upper())
             else:
-                raise MmpsError(f"--{what}: unknown {name!r}; choose from {', '.join(allowed)} or 'all'")
+                raise MmpsError(f"--{what}: unknown {name!r}; choose from {', '.join(allowed + extra)} or 'all'")
     return list(dict.fromkeys(out))
 
 
@@ -109,11 +122,11 @@ def _mirror(text: str | None) -> tuple[str, ...] | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from mmps.fit.pipeline import CONSTRAINTS, GRIDS, FitSettings
+    from mmps.fit.pipeline import ANCHORED_GRIDS, CONSTRAINTS, GRIDS, FitSettings
 
     if args.diagnose:
         return _diagnose(args)
-    grids = _names(args.model, GRIDS, "model")
+    grids = _names(args.model, GRIDS, "model", extra=ANCHORED_GRIDS)
     kinds = _names(args.constraints, CONSTRAINTS, "constraints")
     if not grids and not kinds:
         raise MmpsError("nothing to fit: give --model R|S|T and/or --constraints RMP|BMP|REL|BEL")
@@ -129,7 +142,13 @@ def run(args: argparse.Namespace) -> int:
                            test_samples=args.test_samples, seed=args.seed,
                            restarts=args.restarts, modes=modes, ff_target=args.ff_target,
                            domain=None if args.domain.lower() == "none" else args.domain,
-                           constraint=args.constraint_function, mirror=_mirror(args.mirror))
+                           constraint=args.constraint_function, mirror=_mirror(args.mirror),
+                           closed_loop_share=args.closed_loop_share)
+    if not 0 < args.closed_loop_share <= 1:
+        raise MmpsError(f"--closed-loop-share must be in (0, 1], got {args.closed_loop_share}")
+    if args.name is not None and (len(grids) != 1 or not args.name.replace("-", "").replace("_", "").isalnum()):
+        raise MmpsError("--name names one model (give exactly one --model) and must be letters, digits, - or _, "
+                        f"got {args.name!r}")
     settings.constraint_modes.update(_pairs(args.constraint_modes, "--constraint-modes"))
     for k in settings.constraint_modes:
         if k not in CONSTRAINTS:
@@ -140,10 +159,13 @@ def run(args: argparse.Namespace) -> int:
     unknown = [s for s in modes if s not in problem.state_names]
     if unknown:
         raise MmpsError(f"--modes: {unknown} are not states of {args.spec}; states are {problem.state_names}")
-    ctx = FitContext(problem, settings)
     out = output_dir(Path(args.out) if args.out else Path(args.spec).parent / "fitted")  # before minutes of fitting
     if args.plot:
         output_dir(args.plot, "--plot")
+    anchors = None
+    if any(g in ANCHORED_GRIDS for g in grids):
+        anchors = _anchors(args, settings)
+    ctx = FitContext(problem, settings, anchors=anchors)
     if args.sweep:
         return _sweep(ctx, grids or ["T"], args)
     reports = {}
@@ -154,6 +176,29 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(reports, indent=2))
     return 0
+
+
+def _anchors(args, settings):
+    """The closed-loop rows (x, u) grid C samples around: ``--anchors`` on every maneuver at ``--anchor-mu``."""
+    from mmps.bench.anchors import closed_loop_anchors
+    from mmps.mpc.factory import controller_names, unknown
+    from mmps.spec import load
+    from mmps.system.maneuvers import MANEUVERS
+
+    problem = load(args.spec)
+    names = [c.strip() for c in args.anchors.split(",") if c.strip()]
+    for c in names:
+        if c not in problem.controllers:
+            raise unknown("controller", c, controller_names(problem))
+    mus = _numbers(args.anchor_mu, "--anchor-mu", float)
+    maneuvers = _numbers(args.anchor_maneuvers, "--anchor-maneuvers") if args.anchor_maneuvers else list(MANEUVERS)
+    bad = [m for m in maneuvers if m not in MANEUVERS]
+    if bad:
+        raise MmpsError(f"--anchor-maneuvers: unknown maneuvers {bad} (valid: {', '.join(map(str, MANEUVERS))})")
+    runs = [(c, m, mu) for c in names for mu in mus for m in maneuvers]
+    settings.anchor_runs = f"{','.join(names)} on maneuvers {','.join(map(str, maneuvers))} at mu " + \
+        ",".join("mu0" if mu is None else f"{mu:g}" for mu in mus)
+    return closed_loop_anchors(args.spec, runs, problem=problem, realtime=True)
 
 
 def _progress(total: int, desc: str):
@@ -180,7 +225,10 @@ def _fit_model(ctx, grid: str, out: Path, args) -> dict:
     bar = _progress(len(ctx.states), f"model {grid}")
     model, report = fit_hybrid_model(ctx, grid, progress=lambda s: bar.update(1))
     bar.close()
-    _save(f"model-{grid}", dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid}",
+    if args.name:
+        model = replace(model, name=args.name)
+    stem = f"model-{args.name or grid}"
+    _save(stem, dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid}",
           report, _print_model, lambda path: plot_model(ctx, model, path), out, args)
     return report
 

@@ -69,6 +69,7 @@ class FitSettings:
     closed_loop_length: int = 10
     x_noise: float = 0.03
     u_spread: float = 0.3
+    anchor_runs: str | None = None
 
     def record(self) -> dict:
         d = asdict(self)

@@ -1,0 +1,105 @@
+"""Closed-loop tracking error of the hybrid MILP controllers against NL-1, in one run (issue 17).
+
+Runs every listed controller on maneuvers 3 and 5 at plant friction ``mu = 0.7`` (the offset case) and on
+every maneuver with the nominal friction (the ideal case), ``Np = 10``, 40 control steps, on the
+nonlinear plant. MILP controllers take mmps's fast path (``realtime``, or ``--budget S`` per step); NL-1 is
+compiled with ``--jit`` unless ``--no-jit``. Prints one row per (case, maneuver) with each controller's
+mean / max tracking error (%) and median step time (ms), the best hybrid's mean against NL-1's, and the
+issue's targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7; below 2 % mean in the ideal
+case on every maneuver); ``--json FILE`` keeps the raw numbers::
+
+    python benchmarks/model_accuracy.py                                   # T-BMP and the C models vs NL-1
+    python benchmarks/model_accuracy.py --controllers T-BMP,C-BMP --cases ideal
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+#: (case, plant mu, maneuvers)
+CASES = {"offset": (0.7, (3, 5)), "ideal": (None, (1, 2, 3, 4, 5))}
+TARGET_RATIO = 1.2
+TARGET_IDEAL = 2.0
+
+
+def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
+        spec: str) -> list[dict]:
+    from mmps.bench.runner import maneuver_reference
+    from mmps.mpc import closed_loop
+    from mmps.mpc.factory import make_controller, make_plant
+    from mmps.spec import load
+    from mmps.system import System
+
+    problem = load(spec)
+    system = System.from_problem(problem)
+    built = {}
+    for c in controllers:
+        if problem.controllers[c].target == "nlp":
+            built[c] = make_controller(problem, c, horizon, system=system, jit=jit)
+        else:
+            built[c] = make_controller(problem, c, horizon, **({"budget": budget} if budget else {"realtime": True}))
+    rows = []
+    for case in cases:
+        mu, maneuvers = CASES[case]
+        for m in maneuvers:
+            ref = maneuver_reference(spec, m)
+            row = {"case": case, "mu": mu, "maneuver": m, "results": {}}
+            for c, ctrl in built.items():
+                r = closed_loop(problem, ctrl, make_plant(problem, mu=mu, system=system), ref, steps, x0=ref.states[0])
+                row["results"][c] = {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
+                                     "median_ms": 1e3 * r.metrics["time_median"],
+                                     "p95_ms": 1e3 * r.metrics["time_p95"], "violations": r.metrics["violations"],
+                                     "fallbacks": r.metrics["fallbacks"]}
+            rows.append(row)
+            print(_line(row), flush=True)
+    return rows
+
+
+def _line(row: dict) -> str:
+    res = row["results"]
+    hyb = {c: v for c, v in res.items() if not c.startswith("NL")}
+    best = min(hyb, key=lambda c: hyb[c]["mean"]) if hyb else None
+    cells = "  ".join(f"{c} {v['mean']:6.2f} / {v['max']:6.2f} % {v['median_ms']:5.0f} ms" for c, v in res.items())
+    tail = ""
+    if best is not None:
+        b = hyb[best]["mean"]
+        if row["case"] == "offset" and "NL-1" in res:
+            ratio = b / res["NL-1"]["mean"]
+            tail = f"  best {best}: {ratio:.2f}x NL-1 ({'met' if ratio <= TARGET_RATIO else 'missed'} {TARGET_RATIO}x)"
+        elif row["case"] == "ideal":
+            tail = f"  best {best}: {b:.2f} % ({'met' if b < TARGET_IDEAL else 'missed'} < {TARGET_IDEAL} %)"
+    mu = "mu0" if row["mu"] is None else f"mu {row['mu']:g}"
+    return f"{row['case']:<7} m{row['maneuver']} {mu:<7} {cells}{tail}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--controllers", default="NL-1,T-BMP,C-BMP,C2-BMP", help="comma-separated (default %(default)s)")
+    p.add_argument("--cases", default="offset,ideal", help="offset and/or ideal (default %(default)s)")
+    p.add_argument("--budget", type=float, default=None, help="MILP time budget per step in s (default: realtime, "
+                   "no budget)")
+    p.add_argument("--no-jit", action="store_true", help="NL-1 without the C compilation")
+    p.add_argument("--steps", type=int, default=40)
+    p.add_argument("--horizon", type=int, default=10)
+    p.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
+    p.add_argument("--json", default=None, metavar="FILE", help="write the raw numbers here")
+    a = p.parse_args(argv)
+    rows = run([c.strip() for c in a.controllers.split(",") if c.strip()],
+               [c.strip() for c in a.cases.split(",") if c.strip()], a.budget, not a.no_jit, a.steps, a.horizon,
+               a.spec)
+    if a.json:
+        Path(a.json).write_text(json.dumps(rows, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
