@@ -42,6 +42,10 @@ def test_terms_add_up_to_a_separately_measured_closed_loop(problem, ref):
     again = closed_loop(problem, make_controller(problem, "T-BMP", 10, realtime=True), make_plant(problem), ref,
                         STEPS, x0=ref.states[0])
     assert abs(again.metrics["error_mean"] - _sum(b)) <= RUN_TOL
+    sp = b.split
+    assert abs(sp["plan_mean"] + sp["prediction_mean"] - b.measured["error_mean"]) <= ADD_TOL
+    steps = zip(sp["plan"], sp["prediction"], again.records, strict=True)
+    assert all(abs(p + q - r.error) <= 1e-9 for p, q, r in steps)
     # on the nonlinear plant the MMPS model is not exact: its term is not zero
     assert b.mean["model"] > 0.01
     assert b.prediction["one_step_rmse_pct"]["r"] > 0.01
@@ -61,6 +65,7 @@ def test_model_and_constraint_terms_are_zero_on_an_exact_mmps_plant(problem, ref
     assert abs(b.mean["model"]) <= RUN_TOL and abs(b.mean["constraint"]) <= RUN_TOL
     assert max(b.prediction["one_step_rmse_pct"].values()) <= 1e-9
     assert max(b.prediction["horizon_rmse_pct"].values()) <= 1e-9
+    assert max(abs(v) for v in b.split["prediction"]) <= 1e-9
     c = b.conservatism
     assert c["coverage_mean"] == 1.0 and c["false_feasible_mean"] == 0.0 and c["violations"] == 0
 

@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from mmps.errors import MmpsError
-from mmps.mpc.metrics import state_scaling
+from mmps.mpc.metrics import ZERO_REFERENCE, state_scaling
 from mmps.mpc.nonlinear import NonlinearController
 from mmps.mpc.plant import HybridPlant, Plant, SystemPlant, violated
 from mmps.mpc.result import LoopResult
@@ -115,6 +115,7 @@ class Budget:
     runs: dict[str, dict[str, Any]]
     prediction: dict[str, Any] = field(default_factory=dict)
     conservatism: dict[str, Any] = field(default_factory=dict)
+    split: dict[str, Any] = field(default_factory=dict)
 
     @property
     def dominant(self) -> str:
@@ -125,7 +126,8 @@ class Budget:
         return {"controller": self.controller, "plant": self.plant, "mu": self.mu, "horizon": self.horizon,
                 "steps": self.steps, "mean": self.mean, "max": self.max, "measured": self.measured,
                 "dominant": self.dominant, "runs": self.runs, "prediction": self.prediction,
-                "conservatism": self.conservatism}
+                "conservatism": self.conservatism,
+                "split": {k: v for k, v in self.split.items() if k.endswith("_mean")}}
 
 
 def _terms(floor: LoopResult, approx: LoopResult, full: LoopResult, key: str) -> dict[str, float]:
@@ -206,6 +208,7 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
             own = HybridPlant(problem, problem.hybrid_models[spec.model], cons)
             out.runs["on_own_model"] = _run_summary(closed_loop(problem, ctrl, own, reference, steps, x0=x0))
         out.prediction = prediction_errors(problem, problem.hybrid_models[spec.model], P, loops["controller"])
+        out.split = step_split(problem, problem.hybrid_models[spec.model], loops["controller"])
         if cons:
             out.conservatism = conservatism(problem, cons, P, loops["controller"], n_inputs, n_dirs, seed)
     return out
@@ -250,6 +253,32 @@ def prediction_errors(problem: Problem, model, plant: Plant, loop: LoopResult) -
             "horizon_rmse_pct": {s: float(rmse[-1, i]) for i, s in enumerate(names)},
             "tracking_metric_by_step": [float(v) for v in E.mean(axis=0)],
             "steps": int(len(D))}
+
+
+def step_split(problem: Problem, model, loop: LoopResult) -> dict[str, Any]:
+    """The per-step split of the tracking error along ``loop``: ``e(k+1) = e_plan + e_pred`` exactly.
+
+    With ``a = D (M(x_k, u_k) - x_ref(k+1))`` (where the model says the applied input leads) and
+    ``b = D (x(k+1) - M(x_k, u_k))`` (the one-step prediction error), ``e = 100 ||a + b|| / ||D x_ref||``
+    is split along the unit error direction ``w = (a + b)/||a + b||``: ``e_plan = 100 a.w / ||D x_ref||``,
+    ``e_pred = 100 b.w / ||D x_ref||`` (their sum is ``e``; ``e_pred = 0`` when the model is the plant).
+    """
+    n = len(problem.states)
+    scale = state_scaling(problem.lo[:n], problem.hi[:n])
+    M = HybridPlant(problem, model)
+    plan, pred, total = [], [], []
+    for rec in loop.records:
+        xm = M.step(rec.k, rec.x, rec.u)
+        a, b = (xm - rec.x_ref_next) * scale, (rec.x_next - xm) * scale
+        den = float(np.linalg.norm(rec.x_ref_next * scale))
+        den = den if den > ZERO_REFERENCE else 1.0
+        norm = float(np.linalg.norm(a + b))
+        w = (a + b) / norm if norm > 0 else np.zeros_like(a)
+        plan.append(100 * float(a @ w) / den)
+        pred.append(100 * float(b @ w) / den)
+        total.append(rec.error)
+    return {"plan_mean": float(np.mean(plan)), "prediction_mean": float(np.mean(pred)),
+            "error_mean": float(np.mean(total)), "plan": plan, "prediction": pred}
 
 
 def _true_ok(plant: Plant, k: int, x: np.ndarray, U: np.ndarray) -> np.ndarray:

@@ -370,6 +370,10 @@ def _print_budget(r: dict) -> None:
         by = p["tracking_metric_by_step"]
         print(f"  prediction along the loop, RMSE % of range: one step {one}; at Np {hor}; in the tracking metric "
               f"{by[0]:.2f} (j=1) .. {by[-1]:.2f} (j=Np)")
+    sp = r.get("split")
+    if sp:
+        print(f"  per step along the loop: error {sp['error_mean']:.2f} % = planned {sp['plan_mean']:.2f} + one-step "
+              f"prediction {sp['prediction_mean']:+.2f}")
     c = r.get("conservatism")
     if c:
         print(f"  constraint along the loop: accepts {100 * c['coverage_mean']:.1f} % of the true feasible inputs "

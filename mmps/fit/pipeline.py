@@ -70,11 +70,15 @@ class FitSettings:
     x_noise: float = 0.03
     u_spread: float = 0.3
     anchor_runs: str | None = None
+    #: grid C's T-grid share: trajectories kept inside this band of the first state, e.g. ``(14, 48)``
+    #: (the speeds the maneuvers drive at), or None for the whole box
+    band: tuple[float, float] | None = None
 
     def record(self) -> dict:
         d = asdict(self)
         d["modes"] = {k: list(v) for k, v in self.modes.items()}
         d["constraint_modes"] = {k: list(v) if isinstance(v, tuple) else v for k, v in self.constraint_modes.items()}
+        d["band"] = None if self.band is None else [float(v) for v in self.band]
         return d
 
 
@@ -209,7 +213,10 @@ class FitContext:
                        s.x_noise, s.u_spread, domain=self.domain)
             if k == n:
                 return c
-            t = grid_t(self.step, self.lo, self.hi, self.nx, n - k, seed, s.length, s.hold, domain=self.domain)
+            blo, bhi = self.lo.copy(), self.hi.copy()
+            if s.band is not None:
+                blo[0], bhi[0] = max(blo[0], s.band[0]), min(bhi[0], s.band[1])
+            t = grid_t(self.step, blo, bhi, self.nx, n - k, seed, s.length, s.hold, domain=self.domain)
             return Samples(np.vstack([c.Z, t.Z]), np.vstack([c.Xn, t.Xn]), "C")
         raise MmpsError(f"unknown grid {name!r}; choose one of {', '.join(GRIDS + ANCHORED_GRIDS)}")
 
