@@ -35,6 +35,9 @@ def register(subparsers) -> None:
     p.add_argument("--anchor-mu", default="none,0.7", help="grid C: plant frictions of the anchor loops (default "
                    "%(default)s)")
     p.add_argument("--anchor-maneuvers", default=None, help="grid C: maneuvers of the anchor loops (default: all)")
+    p.add_argument("--closed-loop-noise", default="0.03,0.3", metavar="X,U",
+                   help="grid C: state noise (state ranges) and input spread (input half-ranges) around the anchors "
+                   "(default %(default)s)")
     p.add_argument("--closed-loop-share", type=float, default=0.5,
                    help="grid C: share of closed-loop samples, the rest from the T grid (default 0.5)")
     p.add_argument("--constraints", action="append", default=[], metavar="KIND",
@@ -144,6 +147,10 @@ def run(args: argparse.Namespace) -> int:
                            domain=None if args.domain.lower() == "none" else args.domain,
                            constraint=args.constraint_function, mirror=_mirror(args.mirror),
                            closed_loop_share=args.closed_loop_share)
+    noise = _numbers(args.closed_loop_noise, "--closed-loop-noise", float)
+    if len(noise) != 2 or any(v is None or v < 0 for v in noise):
+        raise MmpsError(f"--closed-loop-noise: expected X,U (two numbers >= 0), got {args.closed_loop_noise!r}")
+    settings.x_noise, settings.u_spread = noise
     if not 0 < args.closed_loop_share <= 1:
         raise MmpsError(f"--closed-loop-share must be in (0, 1], got {args.closed_loop_share}")
     if args.name is not None and (len(grids) != 1 or not args.name.replace("-", "").replace("_", "").isalnum()):
