@@ -2,7 +2,7 @@
 
 Runs every listed controller on maneuvers 3 and 5 at plant friction ``mu = 0.7`` (the offset case) and on
 every maneuver with the nominal friction (the ideal case), ``Np = 10``, 40 control steps, on the
-nonlinear plant. MILP controllers take mmps's fast path (``realtime``, or ``--budget S`` per step); NL-1 is
+nonlinear plant. MILP controllers take the default preset (``fast``; ``--budget S`` per step to cap it); NL-1 is
 compiled with ``--jit`` unless ``--no-jit``. Prints one row per (case, maneuver) with each controller's
 mean / max tracking error (%) and median step time (ms), the best hybrid's mean against NL-1's, and the
 issue's targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7; below 2 % mean in the ideal
@@ -46,7 +46,7 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
         if problem.controllers[c].target == "nlp":
             built[c] = make_controller(problem, c, horizon, system=system, jit=jit)
         else:
-            built[c] = make_controller(problem, c, horizon, **({"budget": budget} if budget else {"realtime": True}))
+            built[c] = make_controller(problem, c, horizon, budget=budget)
     rows = []
     for case in cases:
         mu, maneuvers = CASES[case]
@@ -83,10 +83,9 @@ def _line(row: dict) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--controllers", default="NL-1,T-BMP,C-BMP,C2-BMP", help="comma-separated (default %(default)s)")
+    p.add_argument("--controllers", default="NL-1,T-BMP,C-BMP,C-RMP", help="comma-separated (default %(default)s)")
     p.add_argument("--cases", default="offset,ideal", help="offset and/or ideal (default %(default)s)")
-    p.add_argument("--budget", type=float, default=None, help="MILP time budget per step in s (default: realtime, "
-                   "no budget)")
+    p.add_argument("--budget", type=float, default=None, help="MILP time budget per step in s (default: none)")
     p.add_argument("--no-jit", action="store_true", help="NL-1 without the C compilation")
     p.add_argument("--steps", type=int, default=40)
     p.add_argument("--horizon", type=int, default=10)

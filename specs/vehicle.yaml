@@ -98,6 +98,7 @@ hybrid:
     R: {file: fitted/model-R.yaml}
     S: {file: fitted/model-S.yaml}
     T: {file: fitted/model-T.yaml}
+    C: {file: fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}
     BMP: {file: fitted/constraint-BMP.yaml}
@@ -119,6 +120,8 @@ controllers:
   T-BMP: {model: T, constraints: [BMP], target: milp, solver: highs}
   T-REL: {model: T, constraints: [REL], target: miqcp, solver: scip}
   T-BEL: {model: T, constraints: [BEL], target: miqcp, solver: scip}
+  C-RMP: {model: C, constraints: [RMP], target: milp, solver: highs}
+  C-BMP: {model: C, constraints: [BMP], target: milp, solver: highs}
 
 mpc:
   horizon: 10

@@ -36,10 +36,10 @@ def _sum(b):
 
 
 def test_terms_add_up_to_a_separately_measured_closed_loop(problem, ref):
-    b = error_budget(problem, "T-BMP", ref, steps=STEPS, realtime=True, n_inputs=50, n_dirs=8)
+    b = error_budget(problem, "T-BMP", ref, steps=STEPS, n_inputs=50, n_dirs=8)
     assert abs(_sum(b) - b.mean["total"]) <= ADD_TOL
     assert abs(sum(b.max[t] for t in TERMS) - b.max["total"]) <= ADD_TOL
-    again = closed_loop(problem, make_controller(problem, "T-BMP", 10, realtime=True), make_plant(problem), ref,
+    again = closed_loop(problem, make_controller(problem, "T-BMP", 10), make_plant(problem), ref,
                         STEPS, x0=ref.states[0])
     assert abs(again.metrics["error_mean"] - _sum(b)) <= RUN_TOL
     sp = b.split
@@ -60,7 +60,7 @@ def test_constraint_term_is_zero_with_the_true_constraint(problem, ref):
 
 def test_model_and_constraint_terms_are_zero_on_an_exact_mmps_plant(problem, ref):
     """The plant is T-BMP's own model with BMP as its true constraint: model and constraint are exact."""
-    b = error_budget(problem, "T-BMP", ref, steps=STEPS, plant=PlantSetup("T"), realtime=True, n_inputs=60,
+    b = error_budget(problem, "T-BMP", ref, steps=STEPS, plant=PlantSetup("T"), n_inputs=60,
                      n_dirs=8)
     assert abs(b.mean["model"]) <= RUN_TOL and abs(b.mean["constraint"]) <= RUN_TOL
     assert max(b.prediction["one_step_rmse_pct"].values()) <= 1e-9
@@ -72,7 +72,7 @@ def test_model_and_constraint_terms_are_zero_on_an_exact_mmps_plant(problem, ref
 
 def test_conservatism_sees_a_constraint_the_plant_does_not_have(problem, ref):
     """On the nonlinear plant BMP accepts most but not all truly feasible inputs (a real approximation)."""
-    b = error_budget(problem, "T-BMP", ref, steps=3, realtime=True, n_inputs=200, n_dirs=8)
+    b = error_budget(problem, "T-BMP", ref, steps=3, n_inputs=200, n_dirs=8)
     c = b.conservatism
     assert 0.5 < c["coverage_mean"] < 1.0 or c["false_feasible_mean"] > 0.0
 

@@ -170,7 +170,7 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
     """The error budget of controller ``name`` tracking ``reference`` (module docstring).
 
     ``options`` go to :func:`mmps.mpc.factory.make_controller` for ``name`` (and for the exact MILP of an
-    MMPS plant), e.g. ``realtime=True`` or ``budget=0.05``.
+    MMPS plant), e.g. ``preset="paper"`` or ``budget=0.05``.
     """
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller

@@ -31,7 +31,7 @@ def register(subparsers) -> None:
                    "the grid's letter (one --model only)")
     p.add_argument("--anchors", default="NL-1,T-BMP", metavar="CTRL,..",
                    help="grid C: controllers whose closed loops (every maneuver, the plant frictions of --anchor-mu) "
-                   "give the anchors (default %(default)s; MILP ones on the realtime path)")
+                   "give the anchors (default %(default)s; MILP ones with the default preset, no budget)")
     p.add_argument("--anchor-mu", default="none,0.7", help="grid C: plant frictions of the anchor loops (default "
                    "%(default)s)")
     p.add_argument("--anchor-maneuvers", default=None, help="grid C: maneuvers of the anchor loops (default: all)")
@@ -205,7 +205,7 @@ def _anchors(args, settings):
     runs = [(c, m, mu) for c in names for mu in mus for m in maneuvers]
     settings.anchor_runs = f"{','.join(names)} on maneuvers {','.join(map(str, maneuvers))} at mu " + \
         ",".join("mu0" if mu is None else f"{mu:g}" for mu in mus)
-    return closed_loop_anchors(args.spec, runs, problem=problem, realtime=True)
+    return closed_loop_anchors(args.spec, runs, problem=problem)
 
 
 def _progress(total: int, desc: str):
@@ -354,7 +354,7 @@ def _diagnose(args: argparse.Namespace) -> int:
             ref = load_reference(problem, spec, m)
             for c in names:
                 b = error_budget(problem, c, ref, steps=args.steps, horizon=args.horizon,
-                                 plant=PlantSetup(args.plant, mu), realtime=problem.controllers[c].target == "milp")
+                                 plant=PlantSetup(args.plant, mu))
                 rows.append({"maneuver": m} | b.as_dict())
                 if not args.json:
                     _print_budget(rows[-1])
