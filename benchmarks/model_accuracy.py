@@ -41,20 +41,22 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
 
     problem = load(spec)
     system = System.from_problem(problem)
-    built = {}
-    for c in controllers:
-        if problem.controllers[c].target == "nlp":
-            built[c] = make_controller(problem, c, horizon, system=system, jit=jit)
-        else:
-            built[c] = make_controller(problem, c, horizon, budget=budget)
+    # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
+    # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
+    nl = {c: make_controller(problem, c, horizon, system=system, jit=jit) for c in controllers
+          if problem.controllers[c].target == "nlp"}
+
+    def build(c: str):
+        return nl[c] if c in nl else make_controller(problem, c, horizon, budget=budget)
     rows = []
     for case in cases:
         mu, maneuvers = CASES[case]
         for m in maneuvers:
             ref = maneuver_reference(spec, m)
             row = {"case": case, "mu": mu, "maneuver": m, "results": {}}
-            for c, ctrl in built.items():
-                r = closed_loop(problem, ctrl, make_plant(problem, mu=mu, system=system), ref, steps, x0=ref.states[0])
+            for c in controllers:
+                plant = make_plant(problem, mu=mu, system=system)
+                r = closed_loop(problem, build(c), plant, ref, steps, x0=ref.states[0])
                 row["results"][c] = {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
                                      "median_ms": 1e3 * r.metrics["time_median"],
                                      "p95_ms": 1e3 * r.metrics["time_p95"], "violations": r.metrics["violations"],
