@@ -98,8 +98,9 @@ def test_bad_scenario_files(tmp_path, text, match):
 
 
 def test_the_vehicle_spec_declares_the_14_controllers(sf):
+    """The paper's 14 are declared (later issues add controllers, e.g. C-RMP, C-BMP); ``all`` takes every one."""
     from mmps.spec import load
 
     available = list(load(sf.spec).controllers)
-    assert sorted(available) == sorted(ALL14)
-    assert len(expand(sf.scenarios["ideal"], sf.spec, available=available)) == 420
+    assert set(ALL14) <= set(available)
+    assert len(expand(sf.scenarios["ideal"], sf.spec, available=available)) == len(available) * 5 * 6
