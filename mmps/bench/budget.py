@@ -291,14 +291,15 @@ def _true_ok(plant: Plant, k: int, x: np.ndarray, U: np.ndarray) -> np.ndarray:
     return np.array([not violated(plant.constraints(k, x, u), plant.constraint_lo, plant.constraint_hi) for u in U])
 
 
-def _approx_ok(cons: list[HybridConstraint], x: np.ndarray, U: np.ndarray) -> np.ndarray:
+def _approx_ok(problem: Problem, cons: list[HybridConstraint], x: np.ndarray, U: np.ndarray) -> np.ndarray:
+    """Whether each input row of ``U`` satisfies every hybrid constraint of ``cons`` at ``x``."""
     from mmps.fit.constraints import accepts
 
     Z = np.hstack([np.tile(x, (len(U), 1)), U])
     ok = np.ones(len(U), dtype=bool)
     for c in cons:
         space = c.function.space if isinstance(c, MmpsConstraint) else c.union.space
-        ok &= accepts(c, Z) if space.n == Z.shape[1] else accepts(c, Z[:, : space.n])
+        ok &= accepts(c, Z[:, [problem.space.index(v) for v in space.names]])
     return ok
 
 
@@ -332,12 +333,12 @@ def conservatism(problem: Problem, cons: list[HybridConstraint], plant: Plant, l
     cov, ff, d_true, d_app = [], [], [], []
     for rec in loop.records:
         x = rec.x
-        t_ok, a_ok = _true_ok(plant, rec.k, x, U), _approx_ok(cons, x, U)
+        t_ok, a_ok = _true_ok(plant, rec.k, x, U), _approx_ok(problem, cons, x, U)
         cov.append(float(a_ok[t_ok].mean()) if t_ok.any() else np.nan)
         ff.append(float((~t_ok[a_ok]).mean()) if a_ok.any() else 0.0)
         u = np.clip(rec.u, lo, hi)
         d_true.append(_ray_distance(lambda V, x=x, k=rec.k: _true_ok(plant, k, x, V), u, dirs, half, lo, hi, ts))
-        d_app.append(_ray_distance(lambda V, x=x: _approx_ok(cons, x, V), u, dirs, half, lo, hi, ts))
+        d_app.append(_ray_distance(lambda V, x=x: _approx_ok(problem, cons, x, V), u, dirs, half, lo, hi, ts))
     d_true, d_app = np.array(d_true), np.array(d_app)
     active = d_app <= ts[0]  # the applied input sits on A's boundary (within one ray step)
     return {"coverage_mean": float(np.nanmean(cov)), "coverage_min": float(np.nanmin(cov)),
