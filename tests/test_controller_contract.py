@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mmps.mpc.factory import make_controller
+from mmps.mpc import closed_loop
+from mmps.mpc.factory import make_controller, make_plant
 from mmps.solvers.base import STATUSES
 from mmps.spec import load
 
@@ -116,3 +117,14 @@ def test_per_step_m_never_exceeds_the_declared_box_m_and_provenance_is_the_solve
 
         assert scaling_report(fast.mpc)["big_m"]["max"] == pytest.approx(float(M.max()))
         assert np.array_equal(model.matrix().data, model.data)
+
+
+@pytest.mark.parametrize("spec,name", [(SCALAR, "exact-diamond"), (SCALAR, "PWL-ellipses"), (BM, "MMPS-box")])
+def test_a_reset_controller_steps_exactly_as_a_new_one(spec, name):
+    problem = load(spec)
+    used = make_controller(problem, name, 3)
+    closed_loop(problem, used, make_plant(problem), steps=6)
+    used.reset()
+    again = closed_loop(problem, used, make_plant(problem), steps=6)
+    fresh = closed_loop(problem, make_controller(problem, name, 3), make_plant(problem), steps=6)
+    assert [r.u.tolist() for r in again.records] == [r.u.tolist() for r in fresh.records]

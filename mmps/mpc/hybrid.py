@@ -139,9 +139,13 @@ class HybridController(PlanController):
         self.updates = 0
 
     def reset(self) -> None:
+        """Forget the previous plan and every warm start (the LP basis too), so a reset controller
+        steps exactly as a newly built one; the compiled model is kept."""
         super().reset()
         self.last_vector = None
         self._quiet = 0
+        if self.search is not None:
+            self.search.reset()
 
     # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:

@@ -32,6 +32,10 @@ class ModeSearch:
         self._lp = None
         self._synced = False
 
+    def reset(self) -> None:
+        """Drop the persistent LP and its basis (a new closed loop starts cold, as a new controller)."""
+        self._lp, self._synced = None, False
+
     def new_step(self) -> None:
         """The model changed (a new step, or a re-tightening): the LP syncs before its next solve."""
         self._synced = False
