@@ -62,6 +62,9 @@ definitions:
   q_gg: "(ax**2 + ay**2)/(min(mu_f, mu_r)*g)**2"
   q_kf: "(Fxf**2 + Fyf**2)/(mu_f*Fzf)**2"
   q_kr: "(Fxr**2 + Fyr**2)/(mu_r*Fzr)**2"
+  # the g-g ratio against each axle's friction on its own: q_gg <= 1 iff both are (where mu_f, mu_r > 0)
+  q_gg_f: "(ax**2 + ay**2)/(mu_f*g)**2"
+  q_gg_r: "(ax**2 + ay**2)/(mu_r*g)**2"
 
 model:
   kind: continuous
@@ -105,8 +108,13 @@ hybrid:
     BEL: {file: fitted/constraint-BEL.yaml}
 
 controllers:
-  NL-1: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 1}
-  NL-5: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 5}
+  # NL controllers bound each ratio on its own (options.bounds: named quantities <= value), the same
+  # feasible set as the constraints g_g, kamm_*, G up to G's eps_G, without max/min (docs/vehicle.md)
+  NL-1: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 1,
+         options: {bounds: &ratios {q_gg_f: 1, q_gg_r: 1, q_kf: 1, q_kr: 1}}}
+  NL-5: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 5, options: {bounds: *ratios}}
+  # beyond the paper: the real-time iteration, one SQP step per control step
+  NL-RTI: {model: nonlinear, constraints: [nonlinear], target: nlp, options: {method: rti, bounds: *ratios}}
   R-RMP: {model: R, constraints: [RMP], target: milp, solver: highs}
   R-BMP: {model: R, constraints: [BMP], target: milp, solver: highs}
   R-REL: {model: R, constraints: [REL], target: miqcp, solver: scip}

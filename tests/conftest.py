@@ -46,3 +46,14 @@ def output_range(model, col: int) -> list[float]:
         assert sol.status == "optimal"
         out.append(sol.x[col])
     return out
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _jit_cache(tmp_path_factory):
+    """Compiled NLP code goes to a temporary cache; automatic jit is off (one test turns it on), so the
+    suite does not spend minutes compiling every NLP it builds."""
+    mp = pytest.MonkeyPatch()
+    mp.setenv("MMPS_CACHE_DIR", str(tmp_path_factory.mktemp("mmps-cache")))
+    mp.setenv("MMPS_JIT", "0")
+    yield
+    mp.undo()

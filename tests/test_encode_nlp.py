@@ -15,6 +15,7 @@ from mmps.encode.synthetic import random_ellipsoids, random_mmps_constraint, ran
 from mmps.errors import EncodeError
 from mmps.expr import Space
 from mmps.solvers import highs
+from mmps.solvers.ipopt import NlpSolver
 
 
 @settings(max_examples=200, deadline=None)
@@ -77,7 +78,7 @@ def test_nlp_of_a_smooth_problem_equals_the_milp():
     assert milp.status == "optimal"
     nlp = build_nlp(smooth_model(hm, sp, 2, 0.01), None, Np, x_bounds=(-5, 5), u_bounds=(-1, 1),
                     theta_x=[1, 1], theta_u=[0.1])
-    sol = nlp.solve(x0, xref)
+    sol = NlpSolver(nlp).solve(x0, xref)
     assert sol.status == "locally_optimal"
     assert sol.objective == pytest.approx(milp.objective, abs=1e-5)
     np.testing.assert_allclose(nlp.inputs_of(sol.x), mpc.inputs_of(milp.x), atol=1e-4)
@@ -98,7 +99,7 @@ def test_nlp_of_the_hybrid_problem_agrees_with_the_milp_within_the_smoothing_bou
     nlp = build_nlp(smooth_model(hm, sp, 1, T), None, Np, x_bounds=(-5, 5), u_bounds=(-1, 1),
                     theta_x=[1], theta_u=[0.1])
     # started from the MILP plan (the NLP is nonconvex; IPOPT finds a local optimum near it)
-    sol = nlp.solve(x0, xref, start=nlp.guess(mpc.states_of(milp.x)[1:], mpc.inputs_of(milp.x), xref))
+    sol = NlpSolver(nlp).solve(x0, xref, start=nlp.guess(mpc.states_of(milp.x)[1:], mpc.inputs_of(milp.x), xref))
     assert sol.status == "locally_optimal"
     X, U = nlp.states_of(sol.x, x0), nlp.inputs_of(sol.x)
     bound = lse_bound(2, T)
@@ -113,10 +114,11 @@ def test_build_nlp_is_built_once_and_reused_with_new_parameters():
     S, I, sp, hm, rng = _affine_problem()
     nlp = build_nlp(smooth_model(hm, sp, 2, 0.01), None, 3, x_bounds=(-5, 5), u_bounds=(-1, 1),
                     theta_x=[1, 1], theta_u=[0.0])
-    solver = nlp.solver
-    a = nlp.solve([1.0, 1.0], np.zeros((3, 2)))
-    b = nlp.solve([-2.0, 0.5], np.zeros((3, 2)), start=nlp.shifted_start(a.x, np.zeros((3, 2))))
-    assert nlp.solver is solver
+    ipopt = NlpSolver(nlp)
+    solver = ipopt.solver
+    a = ipopt.solve([1.0, 1.0], np.zeros((3, 2)))
+    b = ipopt.solve([-2.0, 0.5], np.zeros((3, 2)), start=nlp.shifted_start(a.x, np.zeros((3, 2))))
+    assert ipopt.solver is solver
     assert a.status == b.status == "locally_optimal"
     assert not np.allclose(nlp.inputs_of(a.x), nlp.inputs_of(b.x))
     for kind in ("lower", "upper", "center", "random"):
@@ -129,7 +131,7 @@ def test_build_nlp_with_a_constraint_function_respects_it():
     F = ca.Function("F", [x, u], [0.9 * x + u])
     G = ca.Function("G", [x, u], [x + u])  # x(k) + u(k) <= 0.5
     nlp = build_nlp(F, G, 3, x_bounds=(-10, 10), u_bounds=(-1, 1), theta_x=[1], theta_u=[0], g_bounds=(-np.inf, 0.5))
-    sol = nlp.solve([0.0], np.full((3, 1), 5.0))
+    sol = NlpSolver(nlp).solve([0.0], np.full((3, 1), 5.0))
     X, U = nlp.states_of(sol.x, [0.0]), nlp.inputs_of(sol.x)
     assert np.all(X[:-1, 0] + U[:, 0] <= 0.5 + 1e-6)
     np.testing.assert_allclose(X[1:, 0], 0.9 * X[:-1, 0] + U[:, 0], atol=1e-7)

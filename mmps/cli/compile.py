@@ -58,6 +58,13 @@ def build(args: argparse.Namespace, x0=None):
     if args.horizon is not None:
         check_horizon(problem, first.controller, args.horizon, "--horizon")
     if target == "nlp":
+        sel = select(problem, "nlp", args.controller)
+        if sel.nonlinear:  # NL-1 / NL-5 / NL-RTI: the controller builds its NLP and keeps its solvers
+            from mmps.mpc.factory import make_controller
+
+            ctrl = make_controller(problem, args.controller, args.horizon, jit=None)
+            ctrl.nlp.info["controller"] = ctrl
+            return problem, ctrl.nlp, sel, ctrl.nlp.horizon
         T = DEFAULT_TEMPERATURE if args.temperature is None else args.temperature
         compiled, sel = compile_nlp(problem, args.horizon, args.controller, temperature=T)
         return problem, compiled, sel, compiled.horizon

@@ -122,11 +122,11 @@ def run(args: argparse.Namespace) -> int:
                 step = ctrl.solve(0, x0v, xref, None)
                 ok = step.u_plan.size > 0
                 sol = Solution(status=step.status, x=np.zeros(0) if ok else None, objective=step.objective,
-                               time=step.solve_time, solver="ipopt", message=step.message)
+                               time=step.solve_time, solver=ctrl.method, message=step.message)
                 X = np.vstack([x0v[None], step.x_plan]) if ok else None
                 U = step.u_plan if ok else None
             else:
-                sol = compiled.solve(x0v, xref)
+                sol = mod.solve(compiled, x0v, xref, time_limit=args.time_limit)
                 X = compiled.states_of(sol.x, x0v) if sol.x is not None else None
                 U = compiled.inputs_of(sol.x) if sol.x is not None else None
             modes = None

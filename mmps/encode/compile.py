@@ -117,19 +117,17 @@ def compile_mpc(problem: Problem, target: str | None = None, horizon: int | None
 
 
 def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | None = None,
-                temperature: float = DEFAULT_TEMPERATURE, time_limit: float | None = None):
-    """The smoothed hybrid MPC problem as an NLP (:func:`mmps.encode.nlp.build_nlp`)."""
+                temperature: float = DEFAULT_TEMPERATURE):
+    """The smoothed hybrid MPC problem as an NLP (:func:`mmps.encode.nlp.build_nlp`); a nonlinear-model
+    controller's NLP is built by its controller (:class:`mmps.mpc.nonlinear.NonlinearController`)."""
     from mmps.encode.nlp import build_nlp
     from mmps.encode.smooth import smooth_constraints, smooth_model
 
     sel = select(problem, "nlp", controller)
     Np = _horizon(problem, horizon)
-    if sel.nonlinear:  # the spec's nonlinear model: the NL controllers build it (mmps.mpc.nonlinear)
-        from mmps.mpc.nonlinear import NonlinearController
-
-        ctrl = NonlinearController(problem, problem.controllers[controller], Np, time_limit=time_limit)
-        ctrl.nlp.info["controller"] = ctrl
-        return ctrl.nlp, sel
+    if sel.nonlinear:
+        raise EncodeError(f"controller {controller!r} uses the spec's nonlinear model; its NLP is built by "
+                          "mmps.mpc.nonlinear.NonlinearController")
     full, nx = problem.space, len(problem.states)
     F = smooth_model(sel.model, full, nx, temperature)
     G, glo, ghi = smooth_constraints(sel.constraints, full, nx, temperature)
@@ -138,7 +136,7 @@ def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | 
     tu = np.zeros(len(problem.inputs)) if tu is None else tu
     lo, hi = problem.lo, problem.hi
     nlp = build_nlp(F, G, Np, x_bounds=(lo[:nx], hi[:nx]), u_bounds=(lo[nx:], hi[nx:]), theta_x=tx, theta_u=tu,
-                    g_bounds=(glo, ghi) if G is not None else None, time_limit=time_limit)
+                    g_bounds=(glo, ghi) if G is not None else None)
     nlp.info["T"] = temperature
     return nlp, sel
 

@@ -1,4 +1,4 @@
-"""A generic multiple-shooting NLP of the paper's MPC problem, built once with CasADi + IPOPT.
+"""A generic multiple-shooting NLP of the paper's MPC problem, built once with CasADi (symbols only).
 
 Decision vector ``w = (x(1..Np), u(0..Np-1), e_x(1..Np), e_u(0..Np-1))`` (each block row-major by
 step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))``::
@@ -6,39 +6,47 @@ step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))``::
     min   sum_k Theta_x e_x(k) + Theta_u e_u(k)
     s.t.  x(k+1) = F(x(k), u(k)),                    k = 0..Np-1, x(0) = x0   (multiple shooting)
           g_lo <= G(x(k), u(k)) <= g_hi,             k = 0..Np-1              (if G is given)
-          -e_x <= x - x_ref <= e_x,  -e_u <= u - u_ref <= e_u,  bounds on x, u, e >= 0
+          -e_x <= x - x_ref <= e_x,  -e_u <= u - u_ref <= e_u,  bounds on x, u
 
 ``F`` and ``G`` are ``casadi.Function`` objects ``(x, u) -> ...``; both are mapped over the horizon
-(``Function.map``) and the solver is created once (``nlpsol('ipopt')``); a solve only passes ``p``,
-the start and the bounds. The same builder serves the nonlinear model (NL-1, NL-5) and the smoothed
-hybrid model (:mod:`mmps.encode.smooth`).
+(``Function.map``). The lean form (default) has a slack only for a state or input whose weight is
+nonzero and no ``e >= 0`` bounds (implied by ``-e <= v - v_ref <= e``); ``lean=False`` keeps a slack for
+every variable with ``e >= 0``, the paper's literal form, for ablation. The solver is built from
+:attr:`NlpProblem.nlp` by :mod:`mmps.solvers.ipopt`; this module also gives the start vectors and the
+shift of a previous solution (primal and multipliers) by one step. The same builder serves the
+nonlinear model (NL-1, NL-5, NL-RTI) and the smoothed hybrid model (:mod:`mmps.encode.smooth`).
 """
 
 from __future__ import annotations
 
-import time
+import hashlib
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from mmps.errors import EncodeError
-from mmps.solvers.base import Solution
 
-#: options that go to ``nlpsol`` itself, not to IPOPT (e.g. ``jit=True, compiler="shell"`` to compile
-#: the derivative functions with the system's C compiler)
-_NLPSOL_KEYS = ("print_time", "jit", "compiler", "jit_options", "expand")
-#: IPOPT return statuses by our vocabulary
-_LOCAL = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
-_INFEASIBLE = ("Infeasible_Problem_Detected",)
-_LIMIT = ("Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Maximum_WallTime_Exceeded")
+
+def shift_blocks(v, blocks: list[np.ndarray]) -> np.ndarray:
+    """``v`` with every block (an ``(Np, n)`` index array by step) moved one step earlier, its last step
+    repeated; entries outside the blocks are kept."""
+    v = np.asarray(v, float).reshape(-1)
+    out = v.copy()
+    for b in blocks:
+        if len(b) > 1:
+            out[b[:-1]] = v[b[1:]]
+            out[b[-1]] = v[b[-1]]
+    return out
 
 
 @dataclass
-class NlpModel:
-    """The built NLP; index arrays ``x_idx (Np, nx)`` (for ``x(1..Np)``), ``u_idx``, ``ex_idx``, ``eu_idx``
-    into ``w``; ``lbw``/``ubw`` and ``lbg``/``ubg`` are the bounds passed to every solve."""
+class NlpProblem:
+    """The built NLP: ``nlp`` (the CasADi dict ``x, p, f, g``), index arrays ``x_idx (Np, nx)`` (for
+    ``x(1..Np)``), ``u_idx (Np, nu)``, ``ex_idx`` / ``eu_idx`` (``(Np, len(ex_cols))``: slacks of the
+    weighted states ``ex_cols`` / inputs ``eu_cols``) into ``w``; the bounds ``lbw``/``ubw``, ``lbg``/``ubg``
+    of every solve; ``w_blocks`` / ``g_blocks`` group ``w`` and ``g`` by step (for shifting)."""
 
-    solver: object
+    nlp: dict
     horizon: int
     nx: int
     nu: int
@@ -46,10 +54,15 @@ class NlpModel:
     u_idx: np.ndarray
     ex_idx: np.ndarray
     eu_idx: np.ndarray
+    ex_cols: np.ndarray
+    eu_cols: np.ndarray
     lbw: np.ndarray
     ubw: np.ndarray
     lbg: np.ndarray
     ubg: np.ndarray
+    w_blocks: list[np.ndarray]
+    g_blocks: list[np.ndarray]
+    name: str = "mpc_nlp"
     feas_tol: float = 1e-6
     g_fun: object = None
     info: dict = field(default_factory=dict)
@@ -57,6 +70,17 @@ class NlpModel:
     @property
     def num_w(self) -> int:
         return self.lbw.size
+
+    @property
+    def num_g(self) -> int:
+        return self.lbg.size
+
+    def digest(self) -> str:
+        """SHA-256 of the serialized NLP functions ``(w, p) -> (f, g)``: equal NLPs, equal digest."""
+        import casadi as ca
+
+        fn = ca.Function("nlp", [self.nlp["x"], self.nlp["p"]], [self.nlp["f"], self.nlp["g"]])
+        return hashlib.sha256(fn.serialize().encode()).hexdigest()
 
     def parameters(self, x0, xref, uref=None) -> np.ndarray:
         x0 = np.asarray(x0, float).reshape(-1)
@@ -78,11 +102,12 @@ class NlpModel:
     def guess(self, X, U, xref, uref=None) -> np.ndarray:
         """A full start vector from state and input trajectories, slacks made consistent."""
         uref = np.zeros((self.horizon, self.nu)) if uref is None else np.asarray(uref, float)
+        X, U = np.asarray(X, float), np.asarray(U, float)
         w = np.zeros(self.num_w)
         w[self.x_idx] = X
         w[self.u_idx] = U
-        w[self.ex_idx] = np.abs(np.asarray(X) - xref)
-        w[self.eu_idx] = np.abs(np.asarray(U) - uref)
+        w[self.ex_idx] = np.abs(X - np.asarray(xref, float))[:, self.ex_cols]
+        w[self.eu_idx] = np.abs(U - uref)[:, self.eu_cols]
         return np.clip(w, self.lbw, self.ubw)
 
     def initial_guess(self, kind: str, xref, rng: np.random.Generator | None = None) -> np.ndarray:
@@ -108,43 +133,22 @@ class NlpModel:
         U = np.vstack([U[1:], U[-1:]])
         return self.guess(X, U, np.asarray(xref, float), uref)
 
-    def solve(self, x0, xref, uref=None, start=None, lam_g=None) -> Solution:
-        """One IPOPT solve; ``start`` defaults to the box centre. ``info['lam_g']`` holds the duals."""
-        p = self.parameters(x0, xref, uref)
-        w0 = self.initial_guess("center", xref) if start is None else np.asarray(start, float)
-        args = dict(x0=w0, p=p, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg)
-        if lam_g is not None:
-            args["lam_g0"] = lam_g
-        t0 = time.perf_counter()
-        res = self.solver(**args)
-        elapsed = time.perf_counter() - t0
-        stats = self.solver.stats()
-        ret = stats.get("return_status", "")
-        w = np.array(res["x"], float).reshape(-1)
-        g = np.array(res["g"], float).reshape(-1)
-        viol = float(max(np.max(self.lbg - g, initial=0.0), np.max(g - self.ubg, initial=0.0)))
-        if ret in _LOCAL:
-            status = "locally_optimal"
-        elif ret in _INFEASIBLE:
-            status = "infeasible"
-        elif ret in _LIMIT:
-            status = "time_limit_feasible" if viol <= self.feas_tol else "time_limit_infeasible"
-        else:
-            status = "error"
-        ok = status in ("locally_optimal", "time_limit_feasible")
-        return Solution(status=status, x=w if ok else None, objective=float(res["f"]) if ok else float("nan"),
-                        gap=float("nan"), time=elapsed, nodes=0, solver="ipopt", message=ret,
-                        info={"iterations": stats.get("iter_count", 0), "violation": viol,
-                              "lam_g": np.array(res["lam_g"], float).reshape(-1), "w": w})
+    def shifted_multipliers(self, lam_x, lam_g) -> tuple[np.ndarray, np.ndarray]:
+        """The previous solution's bound and constraint multipliers shifted by one step, as the primal."""
+        return shift_blocks(lam_x, self.w_blocks), shift_blocks(lam_g, self.g_blocks)
+
+    def violation(self, g) -> float:
+        """The largest bound violation of constraint values ``g``."""
+        g = np.asarray(g, float).reshape(-1)
+        return float(max(np.max(self.lbg - g, initial=0.0), np.max(g - self.ubg, initial=0.0)))
 
 
 def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, theta_u, g_bounds=None,
-              ipopt_options: dict | None = None, time_limit: float | None = None, name: str = "mpc_nlp") -> NlpModel:
+              lean: bool = True, name: str = "mpc_nlp") -> NlpProblem:
     """Build the multiple-shooting NLP once (see the module docstring).
 
     ``x_bounds = (lo, hi)`` over the states (applied to ``x(1..Np)``), ``u_bounds = (lo, hi)`` over the
     inputs, ``g_bounds = (lo, hi)`` over ``G``'s outputs, ``theta_x``/``theta_u`` the diagonal weights.
-    ``ipopt_options`` are passed as ``ipopt.<key>``; output is silenced by default.
     """
     import casadi as ca
 
@@ -160,13 +164,15 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     ulo, uhi = (np.broadcast_to(np.asarray(b, float), (nu,)) for b in u_bounds)
     theta_x = np.broadcast_to(np.asarray(theta_x, float), (nx,))
     theta_u = np.broadcast_to(np.asarray(theta_u, float), (nu,))
+    ex_cols = np.flatnonzero(theta_x != 0) if lean else np.arange(nx)
+    eu_cols = np.flatnonzero(theta_u != 0) if lean else np.arange(nu)
 
     X, U = ca.MX.sym("x", nx, Np), ca.MX.sym("u", nu, Np)
-    EX, EU = ca.MX.sym("e_x", nx, Np), ca.MX.sym("e_u", nu, Np)
+    EX, EU = ca.MX.sym("e_x", ex_cols.size, Np), ca.MX.sym("e_u", eu_cols.size, Np)
     x0, XR, UR = ca.MX.sym("x0", nx), ca.MX.sym("xref", nx, Np), ca.MX.sym("uref", nu, Np)
     Xprev = ca.horzcat(x0, X[:, : Np - 1]) if Np > 1 else x0
-    g = [ca.vec(X - F.map(Np)(Xprev, U))]
-    lbg, ubg = [np.zeros(nx * Np)], [np.zeros(nx * Np)]
+    rows: list[tuple[object, np.ndarray, np.ndarray]] = [  # (values (n, Np), lo (n,), hi (n,)) per row block
+        (X - F.map(Np)(Xprev, U), np.zeros(nx), np.zeros(nx))]
     if G is not None:
         if not isinstance(G, ca.Function) or G.n_in() != 2:
             raise EncodeError("build_nlp: G must be a casadi.Function (x, u) -> constraint values")
@@ -174,36 +180,39 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
         if g_bounds is None:
             raise EncodeError("build_nlp: G needs g_bounds=(lo, hi)")
         glo, ghi = (np.broadcast_to(np.asarray(b, float), (ng,)) for b in g_bounds)
-        g.append(ca.vec(G.map(Np)(Xprev, U)))
-        lbg.append(np.tile(glo, Np))
-        ubg.append(np.tile(ghi, Np))
+        rows.append((G.map(Np)(Xprev, U), glo, ghi))
     inf = np.inf
-    for V, E, R in ((X, EX, XR), (U, EU, UR)):
-        n = V.shape[0] * Np
-        g += [ca.vec(V - R - E), ca.vec(V - R + E)]
-        lbg += [np.full(n, -inf), np.zeros(n)]
-        ubg += [np.zeros(n), np.full(n, inf)]
-    w = ca.vertcat(ca.vec(X), ca.vec(U), ca.vec(EX), ca.vec(EU))  # column-major vec: index k*n + s
-    f = ca.dot(ca.DM(np.tile(theta_x, Np)), ca.vec(EX)) + ca.dot(ca.DM(np.tile(theta_u, Np)), ca.vec(EU))
+    for V, E, R, cols in ((X, EX, XR, ex_cols), (U, EU, UR, eu_cols)):
+        if cols.size:
+            D = V[cols.tolist(), :] - R[cols.tolist(), :]
+            rows += [(D - E, np.full(cols.size, -inf), np.zeros(cols.size)),
+                     (D + E, np.zeros(cols.size), np.full(cols.size, inf))]
+    g_parts, lbg, ubg, g_blocks, off = [], [], [], [], 0
+    for values, lo, hi in rows:  # column-major vec of (n, Np): index k*n + s
+        n = lo.size
+        g_parts.append(ca.vec(values))
+        lbg.append(np.tile(lo, Np))
+        ubg.append(np.tile(hi, Np))
+        g_blocks.append(off + np.arange(Np * n).reshape(Np, n))
+        off += Np * n
+    w = ca.vertcat(ca.vec(X), ca.vec(U), ca.vec(EX), ca.vec(EU))
+    f = ca.dot(ca.DM(np.tile(theta_x[ex_cols], Np)), ca.vec(EX)) + ca.dot(ca.DM(np.tile(theta_u[eu_cols], Np)),
+                                                                         ca.vec(EU))
     p = ca.vertcat(x0, ca.vec(XR), ca.vec(UR))
-    opts = {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False}
-    if time_limit is not None:
-        opts["ipopt.max_wall_time"] = float(time_limit)
-    for k, v in (ipopt_options or {}).items():
-        opts[k if "." in k or k in _NLPSOL_KEYS else f"ipopt.{k}"] = v
-    from mmps.solvers.quiet import silence_stdout
-
-    with silence_stdout():
-        solver = ca.nlpsol(name, "ipopt", {"x": w, "p": p, "f": f, "g": ca.vertcat(*g)}, opts)
+    g = ca.vertcat(*g_parts)
 
     def idx(offset: int, n: int) -> np.ndarray:
         return offset + np.arange(Np * n).reshape(Np, n)
 
     x_idx = idx(0, nx)
     u_idx = idx(nx * Np, nu)
-    ex_idx = idx((nx + nu) * Np, nx)
-    eu_idx = idx((2 * nx + nu) * Np, nu)
-    lbw = np.concatenate([np.tile(xlo, Np), np.tile(ulo, Np), np.zeros((nx + nu) * Np)])
-    ubw = np.concatenate([np.tile(xhi, Np), np.tile(uhi, Np), np.full((nx + nu) * Np, inf)])
-    return NlpModel(solver, Np, nx, nu, x_idx, u_idx, ex_idx, eu_idx, lbw, ubw, np.concatenate(lbg),
-                    np.concatenate(ubg), g_fun=ca.Function("g", [w, p], [ca.vertcat(*g)]))
+    ex_idx = idx((nx + nu) * Np, ex_cols.size)
+    eu_idx = idx((nx + nu + ex_cols.size) * Np, eu_cols.size)
+    e_lo = -inf if lean else 0.0
+    n_e = (ex_cols.size + eu_cols.size) * Np
+    lbw = np.concatenate([np.tile(xlo, Np), np.tile(ulo, Np), np.full(n_e, e_lo)])
+    ubw = np.concatenate([np.tile(xhi, Np), np.tile(uhi, Np), np.full(n_e, inf)])
+    blocks = [b for b in (x_idx, u_idx, ex_idx, eu_idx) if b.size]
+    return NlpProblem({"x": w, "p": p, "f": f, "g": g}, Np, nx, nu, x_idx, u_idx, ex_idx, eu_idx, ex_cols, eu_cols,
+                      lbw, ubw, np.concatenate(lbg), np.concatenate(ubg), blocks, g_blocks, name=name,
+                      g_fun=ca.Function("g", [w, p], [g]), info={"lean": lean})

@@ -1,17 +1,22 @@
-"""Nonlinear MPC controllers NL-1 and NL-5 (CasADi multiple shooting + IPOPT, paper section III).
+"""Nonlinear MPC controllers NL-1, NL-5 (paper section III) and NL-RTI (ours): CasADi multiple shooting.
 
-The NLP (:func:`mmps.encode.nlp.build_nlp`) uses the spec's one-control-step map ``F(x, u)`` (RK4
-substeps, input held) and its nonlinear constraints ``lo <= G(x, u) <= hi`` with the nominal
-parameters (the prediction model keeps ``mu0``), the paper's l1 objective through slacks. It is built
-once (``nlpsol`` reused); a step only passes ``x0``, the reference window and the start.
+The NLP (:func:`mmps.encode.nlp.build_nlp`, lean form) uses the spec's one-control-step map ``F(x, u)``
+(RK4 substeps, input held) with the nominal parameters (the prediction model keeps ``mu0``) and the
+paper's l1 objective through slacks. Its path constraints are the controller's ``options.bounds``
+(named spec quantities, each ``<= bound``: e.g. every friction ratio on its own, without ``max`` /
+``min``) if it declares them, else the spec's nonlinear constraints it names. It is built once; a step
+only passes ``x0``, the reference window and the start.
 
-- ``NL-1`` (``starts=1``): one solve from the shifted previous solution.
+- ``NL-1`` (``starts=1``): one IPOPT solve from the shifted previous solution, primal and multipliers.
 - ``NL-5`` (``starts=5``): five solves, from the shifted previous solution, a random point in the box,
   the lower bounds, the upper bounds and the box centre; the best feasible (lowest objective) wins.
+  The box starts run IPOPT with its cold-start options (:data:`~mmps.solvers.ipopt.IPOPT_COLD`).
+- ``NL-RTI`` (``options.method: rti``): one SQP step per control step from the shifted previous
+  solution (the real-time iteration); the first step, which has none, is solved to convergence by IPOPT.
 
 At the first step there is no previous solution: the "shifted previous" start is then the reference
-window for the states and the hold input (0 clipped to the box) for the inputs (ours; the paper does
-not say).
+window for the states and the hold input (0 clipped to the box) for the inputs, solved with the cold
+IPOPT options (ours; the paper does not say).
 """
 
 from __future__ import annotations
@@ -26,38 +31,27 @@ from mmps.mpc.controller import Plan, PlanController
 from mmps.mpc.result import USABLE, StepResult
 from mmps.spec.problem import ControllerSpec, Problem
 
-#: IPOPT settings for a warm-started MPC (ours, measured on the vehicle, maneuver 2): with IPOPT's
-#: defaults the solve pushes the shifted plan (often with inputs on their bounds) off by ``bound_push``
-#: and ends in restoration failures even from the exact optimum; with these it converges from there
-#: in ~10-40 iterations. Overridden by ``ipopt_options``.
-IPOPT_WARM = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9,
-              "mu_init": 1e-6, "bound_push": 1e-9, "bound_frac": 1e-9, "max_iter": 1000}
 #: the order of NL-5's starts (the first is NL-1's)
 START_KINDS = ("shifted", "random", "lower", "upper", "center")
 
 
-def _jit_options() -> dict[str, Any]:
-    """``nlpsol`` options compiling the NLP's functions with the system C compiler (CasADi ``jit``).
-
-    Measured on the vehicle at ``Np = 10``: the exact Hessian of the Lagrangian drops from ~3.2 ms
-    to ~0.23 ms per evaluation, a solve from ~60 ms to ~28 ms; the build takes ~10 s longer."""
-    import shutil
-
-    if not (shutil.which("gcc") or shutil.which("cc")):
-        raise MmpsError("jit needs a C compiler (gcc or cc) on the PATH; install one or run without jit")
-    return {"jit": True, "compiler": "shell", "jit_options": {"flags": ["-O1"], "verbose": False}}
-
-
 class NonlinearController(PlanController):
-    """NL-``starts`` over horizon ``Np``; ``time_limit`` is IPOPT's wall-time limit per solve (s);
-    ``jit`` compiles the NLP's derivative functions with the C compiler (faster steps, slower build)."""
+    """NL-``starts`` (or the RTI) over horizon ``Np``; ``time_limit`` is IPOPT's wall-time limit per solve
+    (s); ``jit`` compiles the NLP's derivatives (``None``: when a C compiler is on the PATH).
+
+    Ablation switches, each default the measured better choice (docs/realtime.md): ``warm_multipliers``
+    (pass the shifted multipliers with the shifted primal start), ``lean`` (no slacks for zero weights,
+    no ``e >= 0``), ``split`` (``options.bounds`` instead of the spec's constraints), ``cold_box``
+    (cold-start IPOPT options for NL-5's box starts), ``method`` (``ipopt`` or ``rti``)."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
-                 jit: bool = False):
+                 jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
+                 lean: bool = True, split: bool = True, cold_box: bool = True):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
+        from mmps.solvers.ipopt import IPOPT_COLD, IPOPT_WARM, METHODS, NlpSolver
 
         if spec.target != "nlp":
             raise MmpsError(f"controller {spec.name!r} has target {spec.target!r}; NL controllers need nlp")
@@ -71,48 +65,69 @@ class NonlinearController(PlanController):
         self.starts = int(starts if starts is not None else spec.starts)
         if not 1 <= self.starts <= len(START_KINDS):
             raise MmpsError(f"controller {spec.name!r}: starts must be 1..{len(START_KINDS)}, got {self.starts}")
+        self.method = str(method or spec.options.get("method", "ipopt"))
+        if self.method not in METHODS:
+            raise MmpsError(f"controller {spec.name!r}: options.method must be one of {list(METHODS)}, "
+                            f"got {self.method!r}")
         n = len(problem.states)
         super().__init__(spec.name, horizon, np.clip(np.zeros(len(problem.inputs)), problem.lo[n:], problem.hi[n:]))
         self.system = system
-        idx = self._constraint_index(spec, system)
         x = ca.MX.sym("x", system.nx)
         u = ca.MX.sym("u", system.nu)
         p0 = ca.DM(system.p0)
         # SX-expanded: the NLP's map over the horizon then evaluates scalar code (much faster than MX calls)
         F = ca.Function("F", [x, u], [system.casadi_step(x, u, p0)]).expand()
-        G, g_bounds = None, None
-        if idx:
-            G = ca.Function("G", [x, u], [system.casadi_constraints(x, u, p0)[idx]]).expand()
-            g_bounds = (system.constraint_lo[idx], system.constraint_hi[idx])
+        G, g_bounds, self.constraint_names = self._path_constraints(spec, system, split, x, u, p0)
         mpc = problem.mpc
         theta_x = mpc.theta_x if mpc is not None else np.ones(n)
         theta_u = mpc.theta_u if mpc is not None else np.zeros(len(problem.inputs))
-        self.constraint_names = [system.constraint_names[i] for i in idx]
         self.nlp = build_nlp(F, G, int(horizon), x_bounds=(problem.lo[:n], problem.hi[:n]),
                              u_bounds=(problem.lo[n:], problem.hi[n:]), theta_x=theta_x, theta_u=theta_u,
-                             g_bounds=g_bounds, time_limit=time_limit,
-                             ipopt_options={**IPOPT_WARM, **(_jit_options() if jit else {}), **(ipopt_options or {})},
-                             name=spec.name.replace("-", "_"))
+                             g_bounds=g_bounds, lean=lean, name=spec.name.replace("-", "_"))
+        extra = dict(ipopt_options or {})
+        common = dict(time_limit=time_limit, jit=jit)
+        self.warm = NlpSolver(self.nlp, options={**IPOPT_WARM, **extra}, **common)
+        self.cold = NlpSolver(self.nlp, options={**IPOPT_COLD, **extra}, **common) if cold_box else self.warm
+        self.rti = NlpSolver(self.nlp, method="rti", **common) if self.method == "rti" else None
+        self.jit = self.warm.jit
+        self.warm_multipliers = warm_multipliers
         self.builds += 1
         self.rng = np.random.default_rng(seed)
         self.seed = seed
         self.last_w: np.ndarray | None = None
+        self.last_lam: tuple[np.ndarray, np.ndarray] | None = None
 
     @staticmethod
-    def _constraint_index(spec: ControllerSpec, system) -> list[int]:
-        """``[nonlinear]``: every nonlinear constraint; otherwise the named ones."""
+    def _path_constraints(spec: ControllerSpec, system, split: bool, x, u, p0):
+        """``(G, (lo, hi), names)`` of the NLP's path constraints (``G`` None when there are none)."""
+        import casadi as ca
+
+        bounds = spec.options.get("bounds")
+        if split and bounds:
+            if not isinstance(bounds, dict) or not all(isinstance(v, (int, float)) for v in bounds.values()):
+                raise MmpsError(f"controller {spec.name!r}: options.bounds must map spec quantities to numbers, "
+                                f"got {bounds!r}")
+            names = list(bounds)
+            G = ca.Function("G", [x, u], [system.casadi_named(names)(x, u, p0)]).expand()
+            return G, (np.full(len(names), -np.inf), np.array([float(bounds[k]) for k in names])), names
         names = list(spec.constraints)
         if names == ["nonlinear"]:
-            return list(range(len(system.constraint_names)))
-        bad = [c for c in names if c not in system.constraint_names]
-        if bad:
-            raise MmpsError(f"controller {spec.name!r} names constraints {bad}; the nonlinear constraints are "
-                            f"{system.constraint_names} (or write [nonlinear] for all)")
-        return [system.constraint_names.index(c) for c in names]
+            idx = list(range(len(system.constraint_names)))
+        else:
+            bad = [c for c in names if c not in system.constraint_names]
+            if bad:
+                raise MmpsError(f"controller {spec.name!r} names constraints {bad}; the nonlinear constraints are "
+                                f"{system.constraint_names} (or write [nonlinear] for all)")
+            idx = [system.constraint_names.index(c) for c in names]
+        if not idx:
+            return None, None, []
+        G = ca.Function("G", [x, u], [system.casadi_constraints(x, u, p0)[idx]]).expand()
+        return G, (system.constraint_lo[idx], system.constraint_hi[idx]), [system.constraint_names[i] for i in idx]
 
     def reset(self) -> None:
         super().reset()
         self.last_w = None
+        self.last_lam = None
         self.rng = np.random.default_rng(self.seed)
 
     def start_vector(self, kind: str, x0: np.ndarray, ref_window: np.ndarray) -> np.ndarray:
@@ -123,19 +138,28 @@ class NonlinearController(PlanController):
             return nlp.shifted_start(self.last_w, ref_window)
         return nlp.guess(ref_window, np.tile(self.u_hold, (self.horizon, 1)), ref_window)
 
+    def _solve_start(self, kind: str, x0, ref_window):
+        start = self.start_vector(kind, x0, ref_window)
+        if kind != "shifted" or self.last_w is None:
+            return self.cold.solve(x0, ref_window, start=start)
+        lam = self.nlp.shifted_multipliers(*self.last_lam) if self.warm_multipliers and self.last_lam else (None, None)
+        solver = self.rti if self.rti is not None else self.warm
+        return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1])
+
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         best = None
         tried: list[dict[str, Any]] = []
         total = 0.0
         for kind in START_KINDS[: self.starts]:
             t0 = time.perf_counter()
-            sol = self.nlp.solve(x0, ref_window, start=self.start_vector(kind, x0, ref_window))
+            sol = self._solve_start(kind, x0, ref_window)
             total += time.perf_counter() - t0
             tried.append({"start": kind, "status": sol.status, "objective": sol.objective,
-                          "iterations": sol.info.get("iterations", 0), "message": sol.message})
+                          "iterations": sol.info.get("iterations", 0), "method": sol.solver,
+                          "message": sol.message})
             if sol.status in USABLE and sol.x is not None and (best is None or sol.objective < best[1].objective):
                 best = (kind, sol)
-        info: dict[str, Any] = {"starts": tried}
+        info: dict[str, Any] = {"starts": tried, "iterations": sum(t["iterations"] for t in tried)}
         if best is None:
             status = tried[0]["status"] if len(tried) == 1 else _worst(tried)
             return StepResult(np.empty((0, 0)), np.empty((0, 0)), status, solve_time=total,
@@ -143,12 +167,14 @@ class NonlinearController(PlanController):
         kind, sol = best
         info["best_start"] = kind
         self.last_w = np.asarray(sol.x, float)
+        self.last_lam = (sol.info["lam_x"], sol.info["lam_g"])
         return StepResult(self.nlp.inputs_of(sol.x), self.nlp.states_of(sol.x), sol.status, objective=sol.objective,
                           solve_time=total, message=sol.message, info=info)
 
     def _fallback(self, failed, x0, warm):
         if self.last_w is not None and warm is not None:
             self.last_w = self.nlp.guess(warm.x, warm.u, warm.x)
+            self.last_lam = None
         return super()._fallback(failed, x0, warm)
 
 

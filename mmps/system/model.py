@@ -244,11 +244,13 @@ class System:
             return ca.vertcat(*[evaluate(e, env, backend) for e in exprs]) if exprs else ca.SX(0, 1)
 
         xyz = ["x", "u", "p"]
+        out_env = {"env": env, "x": x, "u": u, "p": p}
         rhs = ca.Function("f", [x, u, p], [vec(self.equations)], xyz, ["f"])
         out = {
             "rhs": rhs,
             "constraints": ca.Function("g", [x, u, p], [vec(self.constraint_exprs)], xyz, ["g"]),
             "outputs": ca.Function("y", [x, u, p], [vec(self.output_exprs)], xyz, ["y"]),
+            "symbols": out_env,
         }
         if self.kind == "discrete":
             out["step"] = ca.Function("F", [x, u, p], [rhs(x, u, p)], xyz, ["x_next"])
@@ -290,6 +292,17 @@ class System:
     def casadi_outputs(self):
         """``casadi.Function y(x, u, p) -> y`` in :attr:`output_names` order."""
         return self._ca("outputs")
+
+    def casadi_named(self, names: list[str]):
+        """``casadi.Function q(x, u, p) -> q``: named definitions, outputs, states or inputs, in order."""
+        import casadi as ca
+
+        sym = self._ca("symbols")
+        unknown = [n for n in names if n not in sym["env"]]
+        if unknown:
+            raise MmpsError(f"unknown name(s) {unknown}; expected definitions, outputs, states or inputs of the spec")
+        return ca.Function("q", [sym["x"], sym["u"], sym["p"]], [ca.vertcat(*[sym["env"][n] for n in names])],
+                           ["x", "u", "p"], ["q"])
 
     # ------------------------------------------------------------------ single points (convenience)
     def rhs(self, x, u, p=None) -> np.ndarray:
