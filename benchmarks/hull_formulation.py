@@ -178,11 +178,11 @@ def main(argv=None) -> int:
     ap.add_argument("--maneuver", type=int, default=2)
     ap.add_argument("--steps", type=int, default=40)
     args = ap.parse_args(argv)
-    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.bench.runner import problem_and_system, maneuver_reference
     from mmps.mpc import SystemPlant
 
     spec = str(Path(args.spec).resolve())
-    problem, system = _problem_and_system(spec)
+    problem, system = problem_and_system(spec)
     ref = maneuver_reference(spec, args.maneuver)
     ctrl, shots = capture(problem, problem.controllers[args.controller], args.horizon, ref, SystemPlant(system),
                           args.steps)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from mmps.bench.runner import (
-    _problem_and_system,
+    problem_and_system,
     _schedule,
     maneuver_reference,
     peak_acceleration,
@@ -31,7 +31,7 @@ def test_schedule_windows_are_fractions_of_the_maneuver():
 
 
 def test_scaled_reference_hits_the_target_and_scale_one_is_the_shipped_maneuver():
-    _, system = _problem_and_system(SPEC)
+    _, system = problem_and_system(SPEC)
     ref = maneuver_reference(SPEC, 1)
     peak = peak_acceleration(system, ref.states, ref.inputs)
     same, scale, got = scaled_reference(SPEC, 1, peak)

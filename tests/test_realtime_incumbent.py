@@ -101,10 +101,10 @@ def test_reported_objective_is_the_value_of_the_applied_vector():
     the objective is recomputed from the vector (mmps.solvers.highs.with_true_objective)."""
     from pathlib import Path
 
-    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.bench.runner import problem_and_system, maneuver_reference
 
     spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
-    problem, _ = _problem_and_system(spec)
+    problem, _ = problem_and_system(spec)
     ref = maneuver_reference(spec, 1)
     ctrl = problem.controllers["R-BMP"]
     fast = HybridController(problem, ctrl, 5, time_limit=60.0, mip_gap=1e-9)

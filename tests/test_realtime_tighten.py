@@ -127,10 +127,10 @@ def test_tightened_milp_has_the_declared_box_optimum(seed):
 def _vehicle(controller="T-BMP"):
     from pathlib import Path
 
-    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.bench.runner import problem_and_system, maneuver_reference
 
     spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
-    problem, _ = _problem_and_system(spec)
+    problem, _ = problem_and_system(spec)
     return problem, problem.controllers[controller], maneuver_reference(spec, 2)
 
 

@@ -32,12 +32,16 @@ from mmps.system.maneuvers import STEPS as MANEUVER_STEPS
 STEERING, ACCEL_OUTPUTS = "delta", ("a_x", "a_y")
 
 
-def _problem_and_system(spec: str):
+def problem_and_system(spec: str):
     """The spec's problem and compiled system, cached per worker process and keyed by the spec's hash
     (a long-lived cluster worker reloads a spec that changed between sweeps)."""
     from mmps.bench.versions import spec_hash
 
     return _load(spec, spec_hash(spec))
+
+
+#: the former name, for benchmarks/realtime.py until it imports the public one
+_problem_and_system = problem_and_system
 
 
 @lru_cache(maxsize=4)
@@ -65,7 +69,7 @@ def _maneuver(spec: str, maneuver: int, digest: str):
     from mmps.spec.check import Where
     from mmps.spec.reference import read_csv_reference
 
-    problem, system = _problem_and_system(spec)
+    problem, system = problem_and_system(spec)
     path = maneuver_path(spec, maneuver)
     if not path.is_file():
         raise MmpsError(f"maneuver {maneuver}: no reference file {path} (expected maneuvers/maneuver-<k>.csv "
@@ -97,7 +101,7 @@ def _scaled(spec: str, maneuver: int, target: float, digest: str):
     from mmps.spec.problem import Reference
     from mmps.system import simulate
 
-    problem, system = _problem_and_system(spec)
+    problem, system = problem_and_system(spec)
     ref = maneuver_reference(spec, maneuver)
     if ref.inputs is None:
         raise MmpsError(f"maneuver {maneuver}: the reference file has no input columns, so its steering "
@@ -157,7 +161,7 @@ def run_one(config: dict[str, Any] | RunConfig) -> dict[str, Any]:
     from mmps.mpc.factory import make_controller
 
     cfg = config if isinstance(config, RunConfig) else RunConfig.from_dict(config)
-    problem, system = _problem_and_system(cfg.spec)
+    problem, system = problem_and_system(cfg.spec)
     scale = None
     if cfg.peak_acceleration is not None:
         ref, scale, _ = scaled_reference(cfg.spec, cfg.maneuver, float(cfg.peak_acceleration))

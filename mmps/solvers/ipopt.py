@@ -7,7 +7,8 @@ optionally, start multipliers. Methods:
 - ``ipopt``: interior point to a local optimum (``tol`` 1e-6);
 - ``rti``: the real-time iteration, one SQP step (``sqpmethod``, exact Hessian, ``max_iter = 1``, QP by
   qpOASES): a limit by design, so its status is ``time_limit_feasible`` when the step lands within
-  ``feas_tol`` (:data:`RTI_FEAS_TOL`) of the constraints, ``time_limit_infeasible`` otherwise.
+  ``feas_tol`` (:data:`RTI_FEAS_TOL`) of the constraints, ``time_limit_infeasible`` otherwise
+  (``locally_optimal`` when the start already met SQP's optimality test).
 
 Statuses follow :mod:`mmps.solvers.base`.
 """
@@ -115,6 +116,8 @@ class NlpSolver:
         finite = bool(np.all(np.isfinite(w)))
         if not finite:
             status = "error"
+        elif ret in _LOCAL and viol <= self.feas_tol:
+            status = "locally_optimal"
         elif self.method == "rti":
             status = "time_limit_feasible" if viol <= self.feas_tol else "time_limit_infeasible"
         elif ret in _LOCAL:
