@@ -2,6 +2,11 @@
 
     python scripts/make_maneuvers.py [--spec specs/vehicle.yaml] [--out specs/maneuvers]
     python scripts/make_maneuvers.py --tune 3     # re-run the offline search for maneuver 3's numbers
+    python scripts/make_maneuvers.py --plant high-fidelity   # specs/maneuvers-hf/: no controller's model
+
+The default (``--plant single-track``) drives the single-track model every prediction model is built
+from: the "own-model" references. ``--plant high-fidelity`` drives the higher-fidelity plant
+(``specs/highfidelity.yaml``) with the same input profiles (mmps.system.highfidelity.generate_reference).
 
 The profiles and their numbers live in :data:`mmps.system.maneuvers.MANEUVERS`; generating drives the
 plant with them (no randomness). ``--tune`` is how those numbers were found: a Nelder-Mead search over
@@ -21,6 +26,7 @@ import numpy as np
 
 from mmps.spec import loads
 from mmps.system import System
+from mmps.system.highfidelity import REFERENCE_DIR, generate_reference, make_plant
 from mmps.system.maneuvers import MANEUVERS, generate, maneuver_path, write_csv
 
 #: profile numbers the search may move, per maneuver
@@ -100,16 +106,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None, help="directory of the CSVs (default: maneuvers/ next to the spec)")
     ap.add_argument("--tune", type=int, choices=sorted(MANEUVERS), help="search the profile numbers of one maneuver")
     ap.add_argument("--start", nargs="*", default=[], metavar="NAME=VALUE", help="start the search here (with --tune)")
+    ap.add_argument("--plant", choices=["single-track", "high-fidelity"], default="single-track",
+                    help="the model that generates the references (default: %(default)s, the own-model case)")
     args = ap.parse_args(argv)
     system = System.from_problem(_load_without_reference(args.spec))
     if args.tune:
         tune(system, args.tune, {k: float(v) for k, v in (s.split("=", 1) for s in args.start)})
         return 0
-    out = Path(args.out) if args.out else Path(args.spec).parent / "maneuvers"
+    hf = args.plant == "high-fidelity"
+    default = REFERENCE_DIR if hf else "maneuvers"
+    out = Path(args.out) if args.out else Path(args.spec).parent / default
     out.mkdir(parents=True, exist_ok=True)
+    plant = make_plant(args.spec, system.problem) if hf else None
     for n, m in MANEUVERS.items():
         path = maneuver_path(out, n)
-        write_csv(path, generate(system, m).trajectory)
+        own = generate(system, m).trajectory
+        write_csv(path, generate_reference(plant, m, own.states[0]) if hf else own)
         print(f"wrote {path}")
     return 0
 

@@ -1,8 +1,9 @@
 """The paper's driving scenarios and their expansion into closed-loop runs.
 
 A scenario file (``specs/scenarios.yaml``) names the spec and, per scenario, the lists to sweep:
-controllers, maneuvers, horizons ``Np``, the plant's road friction ``mu`` (``null`` = the spec's
-``mu0``), an optional friction disturbance ``{mu, window: [f0, f1]}`` (``mu`` holds for
+controllers, maneuvers, horizons ``Np``, the ``plant`` (``single-track``: the spec's nonlinear model
+tracking its own-model references; ``high-fidelity``: :mod:`mmps.system.highfidelity` tracking the
+references generated on it), the plant's road friction ``mu`` (``null`` = the spec's ``mu0``), an optional friction disturbance ``{mu, window: [f0, f1]}`` (``mu`` holds for
 ``f0*T <= t < f1*T`` of the maneuver's duration ``T``) and optional reference peak accelerations
 (handling limits). :func:`expand` is the cross product, in a fixed order; it reads no other file.
 """
@@ -23,12 +24,15 @@ from mmps.errors import SpecError
 
 #: the keys a scenario (and ``defaults``) may set
 SCENARIO_KEYS = (
-    "description", "controllers", "maneuvers", "horizons", "mu", "disturbance", "peak_acceleration",
+    "description", "controllers", "maneuvers", "horizons", "plant", "mu", "disturbance", "peak_acceleration",
     "steps", "time_limit", "time_limits",
 )
 QUICK_KEYS = ("horizons", "maneuvers", "controllers", "time_limit", "time_limits", "steps", "scenarios")
 #: what ``quick.scenarios.<name>`` may replace
-QUICK_SCENARIO_KEYS = ("horizons", "maneuvers", "controllers", "mu", "peak_acceleration", "time_limit", "steps")
+QUICK_SCENARIO_KEYS = ("horizons", "maneuvers", "controllers", "plant", "mu", "peak_acceleration", "time_limit",
+                       "steps")
+#: the plants a scenario may name (the first is the default, left out of a run's identity)
+PLANTS = ("single-track", "high-fidelity")
 #: ``--scenario all`` runs these, in this order
 SCENARIO_ORDER = ("ideal", "offset", "disturbance", "limits")
 
@@ -44,7 +48,9 @@ class RunConfig:
     ``preset``: the hybrid controllers' preset (``fast`` or ``paper``, :mod:`mmps.mpc.stages`; ``None``
     for NL controllers, which have none). Stores written before presets existed are read as
     ``paper`` (their plain runs) and ``fast`` (their ``realtime`` runs); their keys are not rewritten
-    (a key also hashes the code version, so new code reruns them anyway).
+    (a key also hashes the code version, so new code reruns them anyway); ``plant``: :data:`PLANTS`,
+    left out of the run's identity when it is the default ``single-track``, so single-track runs keep
+    their keys.
     """
 
     scenario: str
@@ -58,11 +64,14 @@ class RunConfig:
     steps: int | None = None
     time_limit: float | None = None
     preset: str | None = None
+    plant: str = PLANTS[0]
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         if d["disturbance"] is not None:
             d["disturbance"] = list(d["disturbance"])
+        if d["plant"] == PLANTS[0]:
+            del d["plant"]
         return d
 
     @classmethod
@@ -80,6 +89,8 @@ class RunConfig:
 
     def label(self) -> str:
         parts = [self.scenario, self.controller, f"M{self.maneuver}", f"Np={self.horizon}"]
+        if self.plant != PLANTS[0]:
+            parts.append(self.plant)
         if self.mu is not None:
             parts.append(f"mu={self.mu:g}")
         if self.disturbance is not None:
@@ -102,6 +113,7 @@ class Scenario:
     controllers: tuple[str, ...]
     maneuvers: tuple[int, ...]
     horizons: tuple[int, ...]
+    plant: tuple[str, ...] = (PLANTS[0],)
     mu: tuple[float | None, ...] = (None,)
     disturbance: tuple[float, float, float] | None = None
     peak_acceleration: tuple[float | None, ...] = (None,)
@@ -180,6 +192,7 @@ def _scenario(name: str, d: dict, file: Path) -> Scenario:
         controllers=_list(d["controllers"], str, file, f"{path}.controllers"),
         maneuvers=_list(d["maneuvers"], int, file, f"{path}.maneuvers"),
         horizons=_list(d["horizons"], int, file, f"{path}.horizons"),
+        plant=_plants(d.get("plant", PLANTS[0]), file, f"{path}.plant"),
         mu=_list(d.get("mu"), float, file, f"{path}.mu", allow_none=True),
         disturbance=dist,
         peak_acceleration=_list(d.get("peak_acceleration"), float, file, f"{path}.peak_acceleration",
@@ -188,6 +201,16 @@ def _scenario(name: str, d: dict, file: Path) -> Scenario:
         time_limit=None if tl is None else float(tl),
         time_limits=_limits(d.get("time_limits"), file, f"{path}.time_limits"),
     )
+
+
+def _plants(raw: Any, file: Path, path: str) -> tuple[str, ...]:
+    names = _list(raw, str, file, path)
+    for i, n in enumerate(names):
+        if n not in PLANTS:
+            close = get_close_matches(n, PLANTS, n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else ""
+            raise _err(file, f"{path}[{i}]", f"unknown plant '{n}'{hint} (expected one of {', '.join(PLANTS)})")
+    return names
 
 
 def _limits(raw: Any, file: Path, path: str) -> tuple[tuple[str, float], ...]:
@@ -270,7 +293,7 @@ def quick_variant(scenario: Scenario, quick: dict[str, Any]) -> Scenario:
 
 def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | None = None,
            available: list[str] | None = None, hybrid: Collection[str] = (), preset: str = "fast") -> list[RunConfig]:
-    """The scenario's runs: the product controllers x maneuvers x horizons x mu x peak accelerations.
+    """The scenario's runs: the product controllers x maneuvers x horizons x plants x mu x peak accelerations.
 
     ``controllers`` overrides the scenario's list; ``available`` (the spec's controller names, in
     order) resolves ``all`` and rejects unknown names with a close-match hint; the controllers named
@@ -290,9 +313,9 @@ def expand(scenario: Scenario, spec: str | Path, *, controllers: list[str] | Non
     return [
         RunConfig(scenario=scenario.name, spec=str(spec), controller=c, maneuver=m, horizon=h, mu=mu,
                   disturbance=scenario.disturbance, peak_acceleration=a, steps=scenario.steps,
-                  time_limit=scenario.limit_for(c), preset=preset if c in hybrid else None)
-        for c, m, h, mu, a in product(names, scenario.maneuvers, scenario.horizons, scenario.mu,
-                                      scenario.peak_acceleration)
+                  time_limit=scenario.limit_for(c), preset=preset if c in hybrid else None, plant=pl)
+        for c, m, h, pl, mu, a in product(names, scenario.maneuvers, scenario.horizons, scenario.plant, scenario.mu,
+                                          scenario.peak_acceleration)
     ]
 
 

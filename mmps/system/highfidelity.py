@@ -116,3 +116,38 @@ class HighFidelityPlant:
 def make_plant(spec: str | Path, problem, friction=None) -> HighFidelityPlant:
     """The higher-fidelity plant of ``spec`` for ``problem``'s states and inputs, with a friction schedule."""
     return HighFidelityPlant(load_system(spec), problem.state_names, problem.input_names, friction)
+
+
+#: the directory of the references generated on the higher-fidelity plant, beside the spec
+REFERENCE_DIR = "maneuvers-hf"
+#: seconds of held first input before a cornering maneuver starts (reaches the plant's own steady state)
+PREROLL = 3.0
+
+
+def generate_reference(plant: HighFidelityPlant, maneuver, x0_single_track: np.ndarray):
+    """Drive the plant with the maneuver's input profile (nominal friction) over ``STEPS + EXTENSION``
+    control steps, as the own-model references drive the single-track model. A cornering maneuver first
+    holds its first input for :data:`PREROLL` s from the single-track model's quasi-steady state and
+    restarts from the state reached with ``vx`` reset to the maneuver's speed."""
+    from mmps.system.maneuvers import EXTENSION, STEPS
+    from mmps.system.simulate import Trajectory
+
+    dt = plant.t_sc
+    t = np.arange(STEPS + EXTENSION) * dt
+    U = maneuver.inputs(t)
+    x = np.asarray(x0_single_track, float).copy()
+    plant.reset()
+    if maneuver.steady:
+        for k in range(int(round(PREROLL / dt))):
+            x = plant.step(k, x, U[0])
+        x[0] = maneuver.vx0
+        hidden = plant.full.copy()
+        plant.reset()
+        plant.full = hidden
+    X = [x.copy()]
+    for k, u in enumerate(U):
+        x = plant.step(k, x, u)
+        X.append(x.copy())
+    return Trajectory(times=np.arange(len(U) + 1) * dt, states=np.array(X), inputs=U, friction=np.full(len(U), np.nan),
+                      constraints=np.zeros((len(U), 0)), outputs=np.zeros((len(U), 0)), constraint_names=[],
+                      output_names=[])
