@@ -178,7 +178,7 @@ def main(argv=None) -> int:
     ap.add_argument("--maneuver", type=int, default=2)
     ap.add_argument("--steps", type=int, default=40)
     args = ap.parse_args(argv)
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
     from mmps.mpc import SystemPlant
 
     spec = str(Path(args.spec).resolve())

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from mmps.bench.runner import (
-    problem_and_system,
     _schedule,
     maneuver_reference,
     peak_acceleration,
+    problem_and_system,
     run_one,
     scaled_reference,
 )

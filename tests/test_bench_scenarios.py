@@ -12,6 +12,7 @@ from mmps.errors import SpecError
 ROOT = Path(__file__).resolve().parents[1]
 SCEN = ROOT / "specs" / "scenarios.yaml"
 ALL14 = ["NL-1", "NL-5"] + [f"{m}-{c}" for c in ("RMP", "BMP", "REL", "BEL") for m in "RST"]
+ALL = ALL14 + ["NL-RTI"]  # the paper's 14 and our real-time iteration
 SIX = ["NL-1", "NL-5", "R-RMP", "R-BMP", "T-RMP", "T-BMP"]
 
 
@@ -33,12 +34,14 @@ def test_paper_scenarios(sf):
     assert a[0] == pytest.approx(0.5 * 9.81) and max(a) <= 0.85 * 9.81 and list(a) == sorted(a)
     for s in (offset, dist, lim):
         assert list(s.controllers) == SIX
+        assert s.plant == ("single-track", "high-fidelity")
+    assert ideal.plant == ("single-track",)
 
 
 def test_expand_counts_and_order(sf):
     runs = {s.name: expand(s, sf.spec, available=ALL14) for s in select(sf, "all")}
-    assert {k: len(v) for k, v in runs.items()} == {"ideal": 14 * 5 * 6, "offset": 6 * 3 * 7,
-                                                     "disturbance": 6 * 5, "limits": 6 * 5}
+    assert {k: len(v) for k, v in runs.items()} == {"ideal": 14 * 5 * 6, "offset": 6 * 3 * 2 * 7,
+                                                     "disturbance": 6 * 5 * 2, "limits": 6 * 5 * 2}
     ideal = runs["ideal"]
     assert len({r.canonical() for r in ideal}) == len(ideal)
     assert [r.controller for r in ideal[:30]] == ["NL-1"] * 30 and ideal[0].horizon == 5 and ideal[1].horizon == 10
@@ -49,7 +52,7 @@ def test_expand_counts_and_order(sf):
 
 def test_controller_override_and_unknown(sf):
     runs = expand(sf.scenarios["offset"], sf.spec, controllers=["T-BEL"], available=ALL14)
-    assert {r.controller for r in runs} == {"T-BEL"} and len(runs) == 21
+    assert {r.controller for r in runs} == {"T-BEL"} and len(runs) == 42
     with pytest.raises(SpecError, match="unknown controller 'T-BPM'.*'T-BMP'"):
         expand(sf.scenarios["offset"], sf.spec, controllers=["T-BPM"], available=ALL14)
     with pytest.raises(SpecError, match="unknown scenario 'ofset'.*'offset'"):
@@ -63,7 +66,7 @@ def test_quick_variant(sf):
     assert q["limits"].maneuvers == (1,) and q["limits"].peak_acceleration == (8.21,) and q["limits"].mu == (0.85,)
     assert q["disturbance"].disturbance == (0.25, 0.5, 0.4)
     assert all(s.time_limit == sf.quick["time_limit"] for s in q.values())
-    assert [len(expand(s, sf.spec, available=ALL14)) for s in q.values()] == [12, 6, 12, 6]
+    assert [len(expand(s, sf.spec, available=ALL14)) for s in q.values()] == [12, 12, 24, 12]
     limits = {(r.controller, r.time_limit) for r in expand(q["ideal"], sf.spec, available=ALL14)}
     nl = dict(sf.quick["time_limits"])
     assert limits == {(c, nl.get(c, sf.quick["time_limit"])) for c in SIX} and nl["NL-5"] > sf.quick["time_limit"]
@@ -97,9 +100,24 @@ def test_bad_scenario_files(tmp_path, text, match):
         load_scenarios(p)
 
 
-def test_the_vehicle_spec_declares_the_14_controllers(sf):
+def test_the_vehicle_spec_declares_the_14_controllers_and_nl_rti(sf):
     from mmps.spec import load
 
     available = list(load(sf.spec).controllers)
-    assert sorted(available) == sorted(ALL14)
-    assert len(expand(sf.scenarios["ideal"], sf.spec, available=available)) == 420
+    assert sorted(available) == sorted(ALL)
+    assert len(expand(sf.scenarios["ideal"], sf.spec, available=available)) == 450
+
+
+def test_the_plant_axis_keeps_old_store_keys_and_names_a_bad_plant(sf, tmp_path):
+    runs = expand(sf.scenarios["limits"], sf.spec, available=ALL14)
+    single = [r for r in runs if r.plant == "single-track"]
+    high = [r for r in runs if r.plant == "high-fidelity"]
+    assert len(single) == len(high) == 30
+    assert all('"plant"' not in r.canonical() for r in single)  # the key a store made before the axis existed
+    assert all('"plant":"high-fidelity"' in r.canonical() and "high-fidelity" in r.label() for r in high)
+    assert RunConfig.from_dict(high[0].to_dict()) == high[0]
+    p = tmp_path / "s.yaml"
+    p.write_text("mmps-scenarios: 1\nspec: v.yaml\ndefaults: {controllers: [x], maneuvers: [1], horizons: [5]}\n"
+                 "scenarios: {a: {plant: [high-fidelty]}}")
+    with pytest.raises(SpecError, match=r"a.plant\[0\]: unknown plant 'high-fidelty'; did you mean 'high-fidelity'"):
+        load_scenarios(p)

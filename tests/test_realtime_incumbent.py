@@ -101,7 +101,7 @@ def test_reported_objective_is_the_value_of_the_applied_vector():
     the objective is recomputed from the vector (mmps.solvers.highs.with_true_objective)."""
     from pathlib import Path
 
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
 
     spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
     problem, _ = problem_and_system(spec)

@@ -127,7 +127,7 @@ def test_tightened_milp_has_the_declared_box_optimum(seed):
 def _vehicle(controller="T-BMP"):
     from pathlib import Path
 
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
 
     spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
     problem, _ = problem_and_system(spec)

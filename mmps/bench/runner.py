@@ -96,10 +96,8 @@ def make_run_plant(spec: str, plant: str, friction=None):
 
         return SystemPlant(system, friction)
     if plant == "high-fidelity":
-        from mmps.system.highfidelity import HighFidelityPlant
-
         from mmps.bench.versions import spec_hash
-        from mmps.system.highfidelity import spec_path
+        from mmps.system.highfidelity import HighFidelityPlant, spec_path
 
         hf = _high_fidelity(spec, spec_hash(str(spec_path(spec))))
         return HighFidelityPlant(hf, problem.state_names, problem.input_names, friction)

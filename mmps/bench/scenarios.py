@@ -3,9 +3,10 @@
 A scenario file (``specs/scenarios.yaml``) names the spec and, per scenario, the lists to sweep:
 controllers, maneuvers, horizons ``Np``, the ``plant`` (``single-track``: the spec's nonlinear model
 tracking its own-model references; ``high-fidelity``: :mod:`mmps.system.highfidelity` tracking the
-references generated on it), the plant's road friction ``mu`` (``null`` = the spec's ``mu0``), an optional friction disturbance ``{mu, window: [f0, f1]}`` (``mu`` holds for
-``f0*T <= t < f1*T`` of the maneuver's duration ``T``) and optional reference peak accelerations
-(handling limits). :func:`expand` is the cross product, in a fixed order; it reads no other file.
+references generated on it), the plant's road friction ``mu`` (``null`` = the spec's ``mu0``), an
+optional friction disturbance ``{mu, window: [f0, f1]}`` (``mu`` holds for ``f0*T <= t < f1*T`` of
+the maneuver's duration ``T``) and optional reference peak accelerations (handling limits).
+:func:`expand` is the cross product, in a fixed order; it reads no other file.
 """
 
 from __future__ import annotations

@@ -100,8 +100,8 @@ class HighFidelityPlant:
     def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """The plant's constraints at the state it had at the start of step ``k`` (or would have now)."""
         z = self.history[k][: self.system.nx] if k < len(self.history) else self.full_state(x, u)
-        return np.asarray(self.system.constraints_np(z[None], np.asarray(u, float)[None], self.params_at(k * self.t_sc)),
-                          float).ravel()
+        p = self.params_at(k * self.t_sc)
+        return np.asarray(self.system.constraints_np(z[None], np.asarray(u, float)[None], p), float).ravel()
 
     def outputs(self) -> tuple[list[str], np.ndarray]:
         """The plant's outputs along the steps taken so far: ``(names, (K, n_y))``."""
