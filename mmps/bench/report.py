@@ -11,7 +11,7 @@ from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
-from mmps.bench import figures, paper
+from mmps.bench import claims, figures, paper
 from mmps.bench.scenarios import SCENARIO_ORDER
 from mmps.bench.store import Row, Store
 from mmps.bench.tables import (
@@ -50,8 +50,8 @@ def build_report(folder: str | Path, counts: dict[str, int] | None = None) -> li
     figdir.mkdir(exist_ok=True)
     written: list[Path] = [write_csv(folder / "runs.csv", (flat(r) for r in rows), RUN_COLUMNS)]
     by: dict[str, list[Row]] = defaultdict(list)
-    for r in rows:
-        by[r.config.scenario].append(r)
+    for r in rows:  # runs on the higher-fidelity plant get their own sections ("offset-hf", ...)
+        by[r.config.scenario + ("" if r.config.plant == "single-track" else "-hf")].append(r)
     n_ok = sum(r.status == "ok" for r in rows)
     md = ["# mmps benchmark report", "",
           f"Store `{folder / 'results.sqlite'}`: {len(rows)} runs, {n_ok} ok, {len(rows) - n_ok} failed. "
@@ -74,10 +74,15 @@ def build_report(folder: str | Path, counts: dict[str, int] | None = None) -> li
         if not ok_rows(rs):
             continue
         written.append(write_csv(folder / f"{scen}.csv", (flat(r) for r in rs), RUN_COLUMNS))
-        md += [f"## {TITLES.get(scen, scen)}", "", f"Runs: [{scen}.csv]({scen}.csv).", ""]
-        section = _SECTIONS.get(scen, _generic)
-        md += section(rs, scen, folder, figdir, written)
+        base = rs[0].config.scenario
+        title = TITLES.get(base, base) + (", high-fidelity plant" if scen != base else "")
+        md += [f"## {title}", "", f"Runs: [{scen}.csv]({scen}.csv).", ""]
+        section = _SECTIONS.get(base, _generic)
+        sub = figdir if scen == base else figdir / "high-fidelity"
+        sub.mkdir(exist_ok=True)
+        md += section(rs, scen, folder, sub, written)
         md += _outcomes(rs)
+    md += claims.section(rows)
     failed = [r for r in rows if r.status != "ok"]
     if failed:
         md += ["## Failed runs", "", markdown(["run", "error"], [[r.config.label(), (r.error or "").splitlines()[0]]

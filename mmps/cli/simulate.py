@@ -62,12 +62,16 @@ def register(subparsers) -> None:
     fr.add_argument("--mu", type=positive, help="road friction of the plant (the prediction model keeps mu0)")
     fr.add_argument("--disturbance", action="store_true",
                     help="friction disturbance: mu = 0.4 during the second quarter of the maneuver")
+    p.add_argument("--plant", choices=["single-track", "high-fidelity"], default="single-track",
+                   help="the plant: the spec's model (default) or highfidelity.yaml beside it, which then also "
+                        "gives the maneuvers (maneuvers-hf/)")
     p.add_argument("--steps", type=count, help="control steps (default: the spec's mpc.steps, or the reference)")
     p.add_argument("--time-limit", type=seconds, help="solver time limit per control step in seconds")
     p.add_argument("--mip-gap", type=gap, help="relative MIP gap of the hybrid controllers")
     p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi), overriding the spec")
-    p.add_argument("--jit", action="store_true",
-                   help="NL controllers: compile the NLP's functions with the C compiler (faster steps, ~10 s build)")
+    p.add_argument("--jit", action=argparse.BooleanOptionalAction, default=None,
+                   help="NL controllers: compile the NLP's derivatives with the C compiler (default: when one is "
+                        "on the PATH; built once per machine, cached by the NLP's hash)")
     add_preset_arguments(p)
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
@@ -77,23 +81,23 @@ def register(subparsers) -> None:
     p.set_defaults(run=run)
 
 
-def maneuver_files(spec: Path) -> dict[int, Path]:
-    """``{N: path}`` of ``<spec dir>/maneuvers/maneuver-N.csv``."""
+def maneuver_files(spec: Path, folder: str = "maneuvers") -> dict[int, Path]:
+    """``{N: path}`` of ``<spec dir>/<folder>/maneuver-N.csv``."""
     out = {}
-    for f in sorted((spec.parent / "maneuvers").glob("maneuver-*.csv")):
+    for f in sorted((spec.parent / folder).glob("maneuver-*.csv")):
         tail = f.stem.split("-", 1)[1]
         if tail.isdigit():
             out[int(tail)] = f
     return dict(sorted(out.items()))
 
 
-def load_reference(problem, spec: Path, maneuver: int):
+def load_reference(problem, spec: Path, maneuver: int, folder: str = "maneuvers"):
     from mmps.spec.check import Where
     from mmps.spec.reference import read_csv_reference
 
-    files = maneuver_files(spec)
+    files = maneuver_files(spec, folder)
     if maneuver not in files:
-        valid = ", ".join(str(k) for k in files) or f"none (no {spec.parent / 'maneuvers'}/maneuver-N.csv)"
+        valid = ", ".join(str(k) for k in files) or f"none (no {spec.parent / folder}/maneuver-N.csv)"
         raise MmpsError(f"unknown maneuver {maneuver} for {spec} (valid: {valid})")
     dt = problem.model.sample_time if problem.model is not None else None
     return read_csv_reference(files[maneuver], problem.state_names, problem.input_names, dt,
@@ -114,8 +118,11 @@ def run(args: argparse.Namespace) -> int:
     refuse_flags(args, "NL" if problem.controllers[args.controller].target == "nlp" else "hybrid", APPLIES)
     if args.mu is not None and not 0 < args.mu <= 2:
         raise MmpsError(f"--mu must be in (0, 2], got {args.mu}")
+    hf = args.plant == "high-fidelity"
     if args.maneuver is not None:
-        reference = load_reference(problem, spec, args.maneuver)
+        from mmps.system.highfidelity import REFERENCE_DIR
+
+        reference = load_reference(problem, spec, args.maneuver, REFERENCE_DIR if hf else "maneuvers")
     elif problem.mpc is not None:
         reference = problem.mpc.reference
     else:
@@ -145,13 +152,18 @@ def run(args: argparse.Namespace) -> int:
     # the disturbance window is a quarter of the whole maneuver (mpc.steps), whatever --steps says
     duration = (problem.mpc.steps if problem.mpc is not None and problem.mpc.steps else steps) * dt
     plant = make_plant(problem, mu=args.mu, disturbance=args.disturbance, duration=duration, system=system)
+    model_view = plant
+    if hf:
+        from mmps.system.highfidelity import make_plant as high_fidelity_plant
+
+        plant = high_fidelity_plant(spec, problem, plant.schedule)  # the same friction schedule
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
                                  mip_gap=args.mip_gap, solver=args.solver, system=system, jit=args.jit,
                                  preset=args.preset, budget=args.budget)
     x0 = reference.states[0] if args.maneuver is not None else None
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
                 "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit,
-                "preset": args.preset, "budget": args.budget}
+                "preset": args.preset, "budget": args.budget, "plant": args.plant}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     paths = [write_csv(result, files[".csv"]), write_json(result, files[".json"])]
@@ -160,7 +172,7 @@ def run(args: argparse.Namespace) -> int:
 
         paths.append(plot_time(result, files["-time.png"]))
         if system is not None:
-            paths.extend(plot_vehicle(result, system, plant, out, stem))
+            paths.extend(plot_vehicle(result, system, model_view, out, stem))
     if args.json:
         json.dump(summary(result) | {"files": [str(p) for p in paths]}, sys.stdout, indent=2)
         print()
@@ -180,6 +192,8 @@ def _stem(name: str, args) -> str:
     parts = [name, args.controller, f"Np{args.horizon}" if args.horizon else "", ]
     if args.maneuver is not None:
         parts.append(f"m{args.maneuver}")
+    if args.plant != "single-track":
+        parts.append("hf")
     if args.mu is not None:
         parts.append(f"mu{args.mu:g}")
     if args.disturbance:
