@@ -232,7 +232,8 @@ def _tbmp_summary(rows):
     if not out:
         return None
     ok = all(ta <= 0.1 * tb and ea <= eb + 1.5 for _, ea, eb, ta, tb, _ in out)
-    ours = "; ".join(f"{s}: NL-5 {eb:.2f} % / {tb:.3f} s, T-BMP {ea:.2f} % / {ta:.3f} s" for s, ea, eb, ta, tb, _ in out)
+    ours = "; ".join(f"{s}: NL-5 {eb:.2f} % / {tb:.3f} s, T-BMP {ea:.2f} % / {ta:.3f} s"
+                     for s, ea, eb, ta, tb, _ in out)
     return (_ok(ok), ours, "offset 8.7 -> 9.7 %, 10.2 -> 0.3 s; disturbance 9.5 -> 8.7 %, 8.3 -> 0.4 s",
             "in each scenario T-BMP takes at most 10 % of NL-5's time with at most 1.5 points more error",
             _runs([r for o in out for r in o[5]]))
