@@ -4,7 +4,8 @@
 (every ``.py`` under ``mmps/`` except the CLI and, of ``mmps/bench``, all but ``runner.py``), so
 editing a figure or the sweep machinery never invalidates stored runs while editing a controller does.
 ``spec_hash(path)``: a hash of the spec file and of every file it references (``file:``/``csv:``
-values) plus the maneuver data shipped beside it.
+values) plus the maneuver data shipped beside it and the higher-fidelity plant's spec and references
+(``highfidelity.yaml``, ``maneuvers-hf/``) when they are there.
 """
 
 from __future__ import annotations
@@ -49,7 +50,8 @@ def _referenced(data: object) -> list[str]:
 
 
 def spec_hash(path: str | Path) -> str:
-    """16 hex digits over the spec's bytes, its referenced files and ``<spec dir>/maneuvers/*``."""
+    """16 hex digits over the spec's bytes, its referenced files, ``<spec dir>/maneuvers/*`` and the
+    higher-fidelity plant's ``highfidelity.yaml`` and ``maneuvers-hf/*`` beside it."""
     spec = Path(path)
     h = hashlib.sha256(spec.read_bytes())
     try:
@@ -57,7 +59,8 @@ def spec_hash(path: str | Path) -> str:
     except yaml.YAMLError:
         data = None
     files = {(spec.parent / f).resolve() for f in _referenced(data)}
-    files |= {p.resolve() for p in (spec.parent / "maneuvers").glob("*") if p.is_file()}
+    files |= {p.resolve() for d in ("maneuvers", "maneuvers-hf") for p in (spec.parent / d).glob("*") if p.is_file()}
+    files.add((spec.parent / "highfidelity.yaml").resolve())
     for f in sorted(files):
         if f.is_file():
             h.update(str(f.name).encode() + b"\0" + f.read_bytes())
