@@ -12,8 +12,9 @@ iterations, mean / max tracking error (%), fallbacks. The variants add the lever
 - ``+mult``        the shifted multipliers with the shifted primal start;
 - ``+tol``         tol 1e-6;
 - ``NL-1``         + jit (the default NL-1);
-- ``NL-5-paper``/``NL-5``: NL-5 in the paper form / with every lever (box starts with cold options);
-- ``NL-RTI``, ``NL-RTI-qrqp``: one SQP step per control step, QP by qpOASES / by qrqp.
+- ``NL-5-paper``, ``NL-5-warmbox``, ``NL-5``: NL-5 in the paper form / with every lever but the box
+  starts on the warm options / with every lever (box starts with IPOPT's cold-start options);
+- ``NL-RTI``, ``NL-RTI-qpoases``: one SQP step per control step, QP by qrqp / by qpOASES.
 
 Usage: ``python benchmarks/nonlinear.py [--maneuver 2] [--horizon 10] [--steps 40] [--variants ...]
 [--hybrid T-BMP] [--plant single-track|high-fidelity]``.
@@ -41,9 +42,10 @@ VARIANTS = {
     "+tol": ("NL-1", {"jit": False}),
     "NL-1": ("NL-1", {}),
     "NL-5-paper": ("NL-5", PAPER),
+    "NL-5-warmbox": ("NL-5", {"cold_box": False}),
     "NL-5": ("NL-5", {}),
     "NL-RTI": ("NL-RTI", {}),
-    "NL-RTI-qrqp": ("NL-RTI", {"rti_options": "qrqp"}),
+    "NL-RTI-qpoases": ("NL-RTI", {"rti_options": "qpoases"}),
 }
 
 
@@ -56,10 +58,10 @@ def build(problem, system, name: str, horizon: int, time_limit: float | None):
         qp = opts.pop("rti_options", None)
         opts.setdefault("jit", None)
         ctrl = make_controller(problem, ctrl_name, horizon, time_limit=time_limit, system=system, **opts)
-        if qp == "qrqp":
-            from mmps.solvers.ipopt import RTI_QRQP, NlpSolver
+        if qp == "qpoases":
+            from mmps.solvers.ipopt import RTI_QPOASES, NlpSolver
 
-            ctrl.rti = NlpSolver(ctrl.nlp, method="rti", options=RTI_QRQP, jit=ctrl.jit)
+            ctrl.rti = NlpSolver(ctrl.nlp, method="rti", options=RTI_QPOASES, jit=ctrl.jit)
         return ctrl
     return make_controller(problem, name, horizon, time_limit=time_limit, system=system, realtime=True)
 

@@ -6,7 +6,7 @@ optionally, start multipliers. Methods:
 
 - ``ipopt``: interior point to a local optimum (``tol`` 1e-6);
 - ``rti``: the real-time iteration, one SQP step (``sqpmethod``, exact Hessian, ``max_iter = 1``, QP by
-  qpOASES): a limit by design, so its status is ``time_limit_feasible`` when the step lands within
+  qrqp): a limit by design, so its status is ``time_limit_feasible`` when the step lands within
   ``feas_tol`` (:data:`RTI_FEAS_TOL`) of the constraints, ``time_limit_infeasible`` otherwise
   (``locally_optimal`` when the start already met SQP's optimality test).
 
@@ -34,13 +34,14 @@ IPOPT_COLD: dict[str, Any] = {"tol": 1e-6, "max_iter": 1000}
 IPOPT_WARM: dict[str, Any] = {**IPOPT_COLD, "warm_start_init_point": "yes", "warm_start_bound_push": 1e-9,
                               "warm_start_mult_bound_push": 1e-9, "mu_init": 1e-6, "bound_push": 1e-9,
                               "bound_frac": 1e-9}
-#: the real-time iteration's SQP step; its QP by qpOASES (qrqp, CasADi's own, gave the same step ~6x
-#: slower on the vehicle: docs/realtime.md; ``RTI_QRQP`` keeps it for ablation)
-RTI: dict[str, Any] = {"qpsol": "qpoases", "max_iter": 1, "print_header": False, "print_iteration": False,
+#: the real-time iteration's SQP step, its QP by qrqp (CasADi's active-set QP; qpOASES, kept as
+#: ``RTI_QPOASES`` for ablation, measured slower on the vehicle's closed loop: docs/realtime.md)
+RTI: dict[str, Any] = {"qpsol": "qrqp", "max_iter": 1, "print_header": False, "print_iteration": False,
                        "print_status": False, "error_on_fail": False,
-                       "qpsol_options": {"printLevel": "none", "error_on_fail": False}}
-RTI_QRQP: dict[str, Any] = {**RTI, "qpsol": "qrqp", "qpsol_options": {"print_iter": False, "print_header": False,
-                                                                      "print_info": False, "error_on_fail": False}}
+                       "qpsol_options": {"print_iter": False, "print_header": False, "print_info": False,
+                                         "error_on_fail": False}}
+RTI_QPOASES: dict[str, Any] = {**RTI, "qpsol": "qpoases", "qpsol_options": {"printLevel": "none",
+                                                                            "error_on_fail": False}}
 #: the constraint violation an RTI step may keep (its linearization error; the next step corrects it)
 RTI_FEAS_TOL = 1e-2
 #: options that go to ``nlpsol`` itself (not prefixed with ``ipopt.``)

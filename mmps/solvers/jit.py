@@ -64,7 +64,7 @@ def library(problem, plugin: str, plain_options: dict) -> Path:
 
     key = hashlib.sha256("|".join([problem.digest(), plugin, ca.__version__, *FLAGS]).encode()).hexdigest()[:20]
     root = cache_dir() / "jit"
-    path = root / f"{problem.name}-{plugin}-{key}.so"
+    path = root / f"nlp-{plugin}-{key}.so"  # by content only: NL-1, NL-5 and NL-RTI share their NLP's library
     if path.is_file():
         return path
     root.mkdir(parents=True, exist_ok=True)
