@@ -6,9 +6,10 @@ optionally, start multipliers. Methods:
 
 - ``ipopt``: interior point to a local optimum (``tol`` 1e-6);
 - ``rti``: the real-time iteration, one SQP step (``sqpmethod``, exact Hessian, ``max_iter = 1``, QP by
-  qrqp): a limit by design, so its status is ``time_limit_feasible`` when the step lands within
-  ``feas_tol`` (:data:`RTI_FEAS_TOL`) of the constraints, ``time_limit_infeasible`` otherwise
-  (``locally_optimal`` when the start already met SQP's optimality test).
+  qrqp): a limit by design, so its status is ``time_limit_feasible`` when the step is finite and lands
+  within ``feas_tol`` (:data:`RTI_FEAS_TOL`: any residual) of the constraints, ``time_limit_infeasible``
+  otherwise, ``locally_optimal`` when the start already met SQP's optimality test; ``info['violation']``
+  holds the residual, an ``error`` status a failed QP.
 
 Statuses follow :mod:`mmps.solvers.base`.
 """
@@ -42,8 +43,11 @@ RTI: dict[str, Any] = {"qpsol": "qrqp", "max_iter": 1, "print_header": False, "p
                                          "error_on_fail": False}}
 RTI_QPOASES: dict[str, Any] = {**RTI, "qpsol": "qpoases", "qpsol_options": {"printLevel": "none",
                                                                             "error_on_fail": False}}
-#: the constraint violation an RTI step may keep (its linearization error; the next step corrects it)
-RTI_FEAS_TOL = 1e-2
+#: the constraint violation an RTI step may keep: any. Its shooting gaps and constraint residuals are the
+#: iteration's linearization error, which the next steps close; the step is feasible for its QP. Measured
+#: (docs/realtime.md): at the handling limits on the higher-fidelity plant the gaps reach 0.4, and a
+#: tolerance of 1e-2 made 31 of 40 steps fall back (39 % error against 6 % accepting every step).
+RTI_FEAS_TOL = float("inf")
 #: options that go to ``nlpsol`` itself (not prefixed with ``ipopt.``)
 NLPSOL_KEYS = ("print_time", "expand", "error_on_fail")
 _LOCAL = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
@@ -119,7 +123,7 @@ class NlpSolver:
             status = "error"
         elif ret in _LOCAL and viol <= self.feas_tol:
             status = "locally_optimal"
-        elif self.method == "rti":
+        elif self.method == "rti" and ret in _LIMIT + _LOCAL:
             status = "time_limit_feasible" if viol <= self.feas_tol else "time_limit_infeasible"
         elif ret in _LOCAL:
             status = "locally_optimal"
