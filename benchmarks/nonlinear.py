@@ -10,14 +10,15 @@ iterations, mean / max tracking error (%), fallbacks. The variants add the lever
 - ``+split``       each friction ratio bounded on its own (``options.bounds``);
 - ``+lean``        no slacks for zero weights, no e >= 0 bounds;
 - ``+mult``        the shifted multipliers with the shifted primal start;
-- ``+tol``         tol 1e-6;
+- ``+tol``         tol 1e-6 (and NL-5's box starts on IPOPT's cold-start options);
 - ``NL-1``         + jit (the default NL-1);
 - ``NL-5-paper``, ``NL-5-warmbox``, ``NL-5``: NL-5 in the paper form / with every lever but the box
   starts on the warm options / with every lever (box starts with IPOPT's cold-start options);
 - ``NL-RTI``, ``NL-RTI-qpoases``: one SQP step per control step, QP by qrqp / by qpOASES.
 
 Usage: ``python benchmarks/nonlinear.py [--maneuver 2] [--horizon 10] [--steps 40] [--variants ...]
-[--hybrid T-BMP] [--plant single-track|high-fidelity]``.
+[--hybrid T-BMP] [--plant single-track|high-fidelity]``. Results: docs/realtime.md, "The nonlinear
+baselines at their best".
 """
 
 from __future__ import annotations
@@ -38,7 +39,6 @@ VARIANTS = {
     "+split": ("NL-1", {**PAPER, "split": True}),
     "+lean": ("NL-1", {**PAPER, "split": True, "lean": True}),
     "+mult": ("NL-1", {**PAPER, "split": True, "lean": True, "warm_multipliers": True}),
-    "+cold": ("NL-1", {**PAPER, "split": True, "lean": True, "warm_multipliers": True, "cold_box": True}),
     "+tol": ("NL-1", {"jit": False}),
     "NL-1": ("NL-1", {}),
     "NL-5-paper": ("NL-5", PAPER),

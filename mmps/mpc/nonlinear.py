@@ -15,8 +15,8 @@ only passes ``x0``, the reference window and the start.
   solution (the real-time iteration); the first step, which has none, is solved to convergence by IPOPT.
 
 At the first step there is no previous solution: the "shifted previous" start is then the reference
-window for the states and the hold input (0 clipped to the box) for the inputs, solved with the cold
-IPOPT options (ours; the paper does not say).
+window for the states and the hold input (0 clipped to the box) for the inputs, with the warm IPOPT
+options (ours; the paper does not say; the cold options took as many or more iterations there).
 """
 
 from __future__ import annotations
@@ -42,7 +42,8 @@ class NonlinearController(PlanController):
     Ablation switches, each default the measured better choice (docs/realtime.md): ``warm_multipliers``
     (pass the shifted multipliers with the shifted primal start), ``lean`` (no slacks for zero weights,
     no ``e >= 0``), ``split`` (``options.bounds`` instead of the spec's constraints), ``cold_box``
-    (cold-start IPOPT options for NL-5's box starts), ``method`` (``ipopt`` or ``rti``)."""
+    (IPOPT's cold-start options for NL-5's box starts; off: the warm ones), ``method`` (``ipopt`` or
+    ``rti``)."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
@@ -140,10 +141,10 @@ class NonlinearController(PlanController):
 
     def _solve_start(self, kind: str, x0, ref_window):
         start = self.start_vector(kind, x0, ref_window)
-        if kind != "shifted" or self.last_w is None:
+        if kind != "shifted":
             return self.cold.solve(x0, ref_window, start=start)
         lam = self.nlp.shifted_multipliers(*self.last_lam) if self.warm_multipliers and self.last_lam else (None, None)
-        solver = self.rti if self.rti is not None else self.warm
+        solver = self.rti if self.rti is not None and self.last_w is not None else self.warm
         return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1])
 
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
