@@ -279,7 +279,7 @@ def _boundary(rows):
     er = bm.metrics["error_mean"] / bn.metrics["error_mean"]
     tr = bm.metrics["time_mean"] / bn.metrics["time_mean"]
     return (_ok(er < 1 and tr < 0.1), f"at a={top:g}: best MILP {bm.config.controller} has {100 * er:.0f} % of best "
-            f"NLP {bn.config.controller}'s error with {100 * (1 - tr):.0f} % less time", "30 % of the error, 95 % "
+            f"NLP {bn.config.controller}'s error and {100 * tr:.0f} % of its time", "30 % of the error, 95 % "
             "less time", "the best MILP controller's mean error is below the best NLP's and its time below 10 % of "
             "it", _runs(at))
 
