@@ -63,7 +63,7 @@ def build(problem, system, name: str, horizon: int, time_limit: float | None):
 
             ctrl.rti = NlpSolver(ctrl.nlp, method="rti", options=RTI_QPOASES, jit=ctrl.jit)
         return ctrl
-    return make_controller(problem, name, horizon, time_limit=time_limit, system=system, realtime=True)
+    return make_controller(problem, name, horizon, time_limit=time_limit, system=system)  # the fast preset
 
 
 def main(argv=None) -> int:

@@ -8,7 +8,7 @@ limits scenario (maneuver 1 at mu = 0.85, steering scaled to the highest level) 
 with its RealTime tire. Here: the same maneuver and level, its reference generated on the
 higher-fidelity plant (``specs/highfidelity.yaml``, nominal friction) and scaled by
 :func:`mmps.bench.runner.scaled_reference`, the plant at ``--mu``; every controller keeps its own
-prediction model (nominal ``mu0``). MILP controllers take the fast exact path. Writes
+prediction model (nominal ``mu0``). Hybrid controllers run their default (``fast``) preset. Writes
 ``validation.md`` (a table of errors, times, violations and the largest g-g and Kamm ratios) and four
 figures: states vs reference, inputs, axle forces against their Kamm circles (normalized by
 ``mu Fz`` of the axle at each step), and the g-g diagram with the ``mu g`` circle.
@@ -37,26 +37,17 @@ def run(controllers: list[str], steps: int, mu: float, peak: float, horizon: int
     problem, system = problem_and_system(spec)
     ref, scale, achieved = scaled_reference(spec, 1, peak, "high-fidelity")
     out = {}
-    notes = {}
     for name in controllers:
-        fast = problem.controllers[name].target == "milp"
         plant = make_run_plant(spec, "high-fidelity", FrictionSchedule.constant(mu))
-        ctrl = make_controller(problem, name, horizon, time_limit=time_limit, system=system, jit=None, realtime=fast)
-        try:
-            res = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
-        except KeyError as exc:  # a fast-path failure: say so and drive the paper's plain MILP solve instead
-            notes[name] = f"fast path raised {exc}; plain MILP solve used"
-            print(f"{name}: {notes[name]}", file=sys.stderr)
-            plant = make_run_plant(spec, "high-fidelity", FrictionSchedule.constant(mu))
-            ctrl = make_controller(problem, name, horizon, time_limit=time_limit, system=system)
-            res = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
+        ctrl = make_controller(problem, name, horizon, time_limit=time_limit, system=system, jit=None)
+        res = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
         names, Y = plant.outputs()
         out[name] = (res, dict(zip(names, Y.T, strict=True)))
         m = res.metrics
         print(f"{name:<7} error mean {m['error_mean']:6.2f} % max {m['error_max']:6.2f} %  time mean "
               f"{m['time_mean'] * 1e3:7.1f} ms max {m['time_max'] * 1e3:7.1f} ms  fallbacks {m['fallbacks']}  "
               f"violations {m['violations']}", file=sys.stderr)
-    return ref, scale, achieved, out, notes
+    return ref, scale, achieved, out
 
 
 def figures(ref, out, mu: float, folder: Path) -> list[Path]:
@@ -140,8 +131,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     folder = Path(args.out)
     folder.mkdir(parents=True, exist_ok=True)
-    ref, scale, achieved, out, notes = run(args.controllers, args.steps, args.mu, args.peak, args.horizon,
-                                           args.time_limit)
+    ref, scale, achieved, out = run(args.controllers, args.steps, args.mu, args.peak, args.horizon, args.time_limit)
     paths = figures(ref, out, args.mu, folder)
     rows = []
     for name, (res, y) in out.items():
@@ -156,7 +146,6 @@ def main(argv=None) -> int:
           f"higher-fidelity plant, Np = {args.horizon}, {args.steps} steps", "",
           "| controller | error mean % | error max % | time mean ms | time max ms | fallbacks | violations | "
           "max g-g ratio | max Kamm ratio |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |", *rows, ""]
-    md += [f"- {k}: {v}" for k, v in notes.items()] + [""] if notes else []
     md += [f"![{p.stem}]({p.name})" for p in paths]
     (folder / "validation.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))

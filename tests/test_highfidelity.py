@@ -120,7 +120,7 @@ def test_a_short_closed_loop_on_the_high_fidelity_plant(setup, name):
 
     problem, hf = setup
     ref = maneuver_reference(str(SPEC), 2)
-    ctrl = make_controller(problem, name, 10, time_limit=2.0, jit=False, realtime=name == "T-BMP")
+    ctrl = make_controller(problem, name, 10, time_limit=2.0, jit=False)
     plant = HighFidelityPlant(hf, problem.state_names, problem.input_names)
     res = closed_loop(problem, ctrl, plant, ref, 12, x0=ref.states[0])
     assert res.builds == 1 and len(res.records) == 12

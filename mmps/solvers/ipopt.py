@@ -65,7 +65,7 @@ class NlpSolver:
         import casadi as ca
 
         from mmps.solvers import jit as jitlib
-        from mmps.solvers._quiet import silence_stdout
+        from mmps.solvers.quiet import silence_stdout
 
         if method not in METHODS:
             raise SolverError(f"unknown NLP method {method!r}; expected one of {list(METHODS)}")
@@ -97,7 +97,7 @@ class NlpSolver:
         """One solve for ``x0``, ``xref`` (``uref``) from ``start`` (default: the box centre) and the
         multipliers ``lam_x`` / ``lam_g`` if given; ``info`` holds ``iterations``, ``violation``, the
         point ``w`` and the multipliers ``lam_x``, ``lam_g``."""
-        from mmps.solvers._quiet import silence_stdout
+        from mmps.solvers.quiet import silence_stdout
 
         nlp = self.problem
         p = nlp.parameters(x0, xref, uref)
