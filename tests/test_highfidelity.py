@@ -127,3 +127,15 @@ def test_a_short_closed_loop_on_the_high_fidelity_plant(setup, name):
     assert np.all(np.isfinite(res.states))
     assert res.metrics["error_mean"] < 10.0  # model mismatch, still tracking
     assert res.metrics["fallbacks"] <= 2
+
+
+def test_simulate_cli_drives_the_high_fidelity_plant_on_its_own_references(tmp_path, capsys):
+    import json
+
+    from mmps.cli import main
+
+    assert main(["simulate", str(SPEC), "-c", "NL-1", "-m", "2", "--plant", "high-fidelity", "--steps", "3",
+                 "--no-jit", "--json", "--no-progress", "--out", str(tmp_path)]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["settings"]["plant"] == "high-fidelity" and out["metrics"]["steps"] == 3
+    assert any(f.endswith("-hf.csv") for f in out["files"])
