@@ -12,7 +12,10 @@ only passes ``x0``, the reference window and the start.
   the lower bounds, the upper bounds and the box centre; the best feasible (lowest objective) wins.
   The box starts run IPOPT with its cold-start options (:data:`~mmps.solvers.ipopt.IPOPT_COLD`).
 - ``NL-RTI`` (``options.method: rti``): one SQP step per control step from the shifted previous
-  solution (the real-time iteration); the first step, which has none, is solved to convergence by IPOPT.
+  solution (the real-time iteration); the first step, which has none, is solved to convergence by IPOPT
+  on its cold options (the iteration follows the branch its first solution picks: at the handling
+  limits on the higher-fidelity plant the warm-option first solution led it to 18 % tracking error,
+  the cold one to 6 %; NL-1 tracks the same from either, in fewer iterations from the warm one).
 
 At the first step there is no previous solution: the "shifted previous" start is then the reference
 window for the states and the hold input (0 clipped to the box) for the inputs, with the warm IPOPT
@@ -144,7 +147,10 @@ class NonlinearController(PlanController):
         if kind != "shifted":
             return self.cold.solve(x0, ref_window, start=start)
         lam = self.nlp.shifted_multipliers(*self.last_lam) if self.warm_multipliers and self.last_lam else (None, None)
-        solver = self.rti if self.rti is not None and self.last_w is not None else self.warm
+        if self.last_w is None:  # first step: IPOPT to convergence (the RTI's start: cold options, see module doc)
+            solver = self.cold if self.rti is not None else self.warm
+        else:
+            solver = self.rti if self.rti is not None else self.warm
         return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1])
 
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
