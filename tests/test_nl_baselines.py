@@ -99,3 +99,20 @@ def test_rti_takes_one_sqp_step_per_control_step_and_tracks_like_nl1(vehicle):
     assert steps[0]["method"] == "ipopt" and all(s["method"] == "rti" and s["iterations"] <= 1 for s in steps[1:])
     assert runs["NL-RTI"].metrics["fallbacks"] == 0
     assert runs["NL-RTI"].metrics["error_mean"] <= 2 * runs["NL-1"].metrics["error_mean"] + 0.05
+
+
+@pytest.mark.parametrize("options, match", [
+    ("{bounds: {qq: 1}}", r"controllers.A.options.bounds.qq: unknown quantity 'qq'; did you mean 'q'"),
+    ("{method: sqp}", r"controllers.A.options.method: expected one of ipopt, rti"),
+    ("{tol: 1}", r"controllers.A.options.tol: unknown key 'tol' \(allowed here: method, bounds\)"),
+])
+def test_nl_options_in_a_spec_are_checked(write, options, match):
+    from mmps.errors import SpecError
+    from mmps.spec import load
+
+    head = ("mmps: 1\nname: t\nstates:\n  x: {bounds: [-2, 2]}\ninputs:\n  u: {bounds: [-1, 1]}\n"
+            "definitions:\n  q: \"x**2\"\nmodel: {kind: discrete, equations: {x: \"x + u\"}}\n")
+    path = write("s.yaml", head + "controllers:\n  A: {model: nonlinear, constraints: [nonlinear], target: nlp, "
+                 f"options: {options}}}\n")
+    with pytest.raises(SpecError, match=match):
+        load(path)

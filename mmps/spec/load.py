@@ -307,11 +307,31 @@ class _Loader:
                 raise (kw / "target").error("ellipsoid constraints need target miqcp (or nlp), found milp")
             solver = (kw / "solver").choice(m["solver"], SOLVERS[target]) if "solver" in m else None
             starts = (kw / "starts").integer(m["starts"], 1, 1000) if "starts" in m else 1
-            if "options" in m:
+            options = {}
+            if "options" in m and target != "nlp":
                 raise (kw / "options").error("solver options are not read from a spec (no back end would see "
                                              "them); remove the key, and set them in Python with SolveOptions("
                                              "highs_options=..., scip_options=...)")
-            out[key] = ControllerSpec(key, model, tuple(names), target, solver, starts)
+            if "options" in m:
+                options = self.nl_options(kw / "options", m["options"], p)
+            out[key] = ControllerSpec(key, model, tuple(names), target, solver, starts, options)
+        return out
+
+    def nl_options(self, w, raw: Any, p: Problem) -> dict[str, Any]:
+        """An NL controller's ``options``: ``method`` (ipopt | rti), ``bounds`` ({quantity: number})."""
+        m = w.mapping(raw, optional=("method", "bounds"))
+        out: dict[str, Any] = {}
+        if "method" in m:
+            out["method"] = (w / "method").choice(m["method"], ("ipopt", "rti"))
+        if "bounds" in m:
+            known = list(p.definitions) + list(getattr(p, "outputs", None) or {})
+            bounds = {}
+            for name, value in (w / "bounds").named(m["bounds"], "a mapping of quantities to numbers").items():
+                if name not in known:
+                    raise (w / "bounds" / name).error(f"unknown quantity {name!r}{suggest(name, known)} "
+                                                      "(expected a definition or output of the spec)")
+                bounds[name] = (w / "bounds" / name).number(value)
+            out["bounds"] = bounds
         return out
 
     # --- mpc ---------------------------------------------------------------------------------------

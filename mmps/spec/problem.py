@@ -101,7 +101,10 @@ class ControllerSpec:
     """A named controller: a prediction model paired with constraints, and how to solve it.
 
     ``model`` is ``"nonlinear"`` or the name of a hybrid model; ``constraints`` names hybrid
-    constraints (or ``["nonlinear"]``); ``target`` is ``milp``, ``miqcp`` or ``nlp``.
+    constraints (or ``["nonlinear"]``); ``target`` is ``milp``, ``miqcp`` or ``nlp``. ``options``
+    (NL controllers only, read by :class:`mmps.mpc.nonlinear.NonlinearController`): ``method``
+    (``ipopt`` or ``rti``) and ``bounds`` (named spec quantities, each ``<= value``, as the NLP's path
+    constraints instead of ``constraints``).
     """
 
     name: str
@@ -110,6 +113,7 @@ class ControllerSpec:
     target: Literal["milp", "miqcp", "nlp"]
     solver: str | None = None
     starts: int = 1
+    options: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
