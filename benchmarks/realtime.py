@@ -105,11 +105,11 @@ def case(args):
         p = synthetic_problem(modes=modes, constraint_modes=cmodes, steps=args.steps, seed=args.seed)
         return p, p.mpc.reference, lambda: HybridPlant(p, p.hybrid_models["SYN"],
                                                        list(p.hybrid_constraints.values())), None, ["SYN"]
-    from mmps.bench.runner import _problem_and_system, maneuver_reference
+    from mmps.bench.runner import problem_and_system, maneuver_reference
     from mmps.mpc import SystemPlant
 
     spec = str(Path(args.spec).resolve())
-    problem, system = _problem_and_system(spec)
+    problem, system = problem_and_system(spec)
     names = [c for c in args.controllers.split(",") if c]
     missing = [c for c in names if c not in problem.controllers]
     if missing:

@@ -44,10 +44,6 @@ def problem_and_system(spec: str):
     return _load(spec, spec_hash(spec))
 
 
-#: the former name, for benchmarks/realtime.py until it imports the public one
-_problem_and_system = problem_and_system
-
-
 @lru_cache(maxsize=4)
 def _load(spec: str, digest: str):
     from mmps.spec import load

@@ -33,13 +33,14 @@ def unknown(kind: str, got: Any, valid: list[str]) -> MmpsError:
 
 def make_controller(problem: Problem, name: str, horizon: int | None = None, *, time_limit: float | None = None,
                     mip_gap: float | None = None, solver: str | None = None, system=None, seed: int = 0,
-                    jit: bool = False, preset: str = "fast", budget: float | None = None,
+                    jit: bool | None = None, preset: str = "fast", budget: float | None = None,
                     **options: Any) -> Controller:
     """The controller ``name`` of ``problem`` over horizon ``horizon`` (default: the spec's ``mpc.horizon``).
 
     Hybrid (MILP / MIQCP) controllers take ``preset`` (``fast``, default, or ``paper``), ``budget``
     (seconds per step) and stage options by name (:class:`~mmps.mpc.hybrid.HybridController`);
-    NL controllers take ``jit``, ``seed`` and their own options. An option that does not apply to the
+    NL controllers take ``jit`` (``None``: on when a C compiler is on the PATH), ``seed`` and their own
+    options. An option that does not apply to the
     controller's kind is refused with the reason."""
     if name not in problem.controllers:
         raise unknown("controller", name, controller_names(problem))
