@@ -70,7 +70,7 @@ def case(name: str, steps: int):
         p = synthetic_problem(modes=(4, 4), constraint_modes=(2, 2), seed=1, steps=min(steps, 10))
         plant = HybridPlant(p, p.hybrid_models["SYN"], list(p.hybrid_constraints.values()))
         return p, p.controllers["SYN"], 10, p.mpc.reference, plant, p.mpc.initial_state, min(steps, 10)
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
     from mmps.mpc import SystemPlant
 
     spec = str(ROOT / "specs" / "vehicle.yaml")

@@ -105,7 +105,7 @@ def case(args):
         p = synthetic_problem(modes=modes, constraint_modes=cmodes, steps=args.steps, seed=args.seed)
         return p, p.mpc.reference, lambda: HybridPlant(p, p.hybrid_models["SYN"],
                                                        list(p.hybrid_constraints.values())), None, ["SYN"]
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
     from mmps.mpc import SystemPlant
 
     spec = str(Path(args.spec).resolve())

@@ -195,7 +195,7 @@ def test_bad_groups_are_refused_with_a_clear_message():
 def _vehicle():
     from pathlib import Path
 
-    from mmps.bench.runner import problem_and_system, maneuver_reference
+    from mmps.bench.runner import maneuver_reference, problem_and_system
 
     spec = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
     problem, _ = problem_and_system(spec)
