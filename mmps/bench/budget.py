@@ -56,27 +56,13 @@ class ApproxConstrainedNL(NonlinearController):
     def __init__(self, problem: Problem, constraints: list[HybridConstraint], horizon: int, *, system=None,
                  name: str = "NL-A", time_limit: float | None = None, temperature: float = NLP_TEMPERATURE,
                  starts: int = 1):
-        import casadi as ca
-
-        from mmps.encode.nlp import build_nlp
         from mmps.encode.smooth import smooth_constraints
-        from mmps.mpc.nonlinear import IPOPT_WARM
 
-        spec = ControllerSpec(name, "nonlinear", (), "nlp", starts=starts)
-        super().__init__(problem, spec, horizon, time_limit=time_limit, system=system)
         n = len(problem.states)
-        sysm = self.system
-        x, u = ca.MX.sym("x", sysm.nx), ca.MX.sym("u", sysm.nu)
-        F = ca.Function("F", [x, u], [sysm.casadi_step(x, u, ca.DM(sysm.p0))]).expand()
         G, glo, ghi = smooth_constraints(constraints, problem.space, n, temperature)
-        mpc = problem.mpc
-        self.constraint_names = [c.name for c in constraints]
-        self.nlp = build_nlp(F, G, int(horizon), x_bounds=(problem.lo[:n], problem.hi[:n]),
-                             u_bounds=(problem.lo[n:], problem.hi[n:]),
-                             theta_x=mpc.theta_x if mpc else np.ones(n),
-                             theta_u=mpc.theta_u if mpc else np.zeros(len(problem.inputs)),
-                             g_bounds=(glo, ghi) if G is not None else None, time_limit=time_limit,
-                             ipopt_options=dict(IPOPT_WARM), name=name.replace("-", "_"))
+        path = (G, (glo, ghi) if G is not None else None, [c.name for c in constraints] if G is not None else [])
+        spec = ControllerSpec(name, "nonlinear", (), "nlp", starts=starts)
+        super().__init__(problem, spec, horizon, time_limit=time_limit, system=system, path_constraints=path)
 
 
 @dataclass

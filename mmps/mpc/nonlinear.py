@@ -46,12 +46,13 @@ class NonlinearController(PlanController):
     (pass the shifted multipliers with the shifted primal start), ``lean`` (no slacks for zero weights,
     no ``e >= 0``), ``split`` (``options.bounds`` instead of the spec's constraints), ``cold_box``
     (IPOPT's cold-start options for NL-5's box starts; off: the warm ones), ``method`` (``ipopt`` or
-    ``rti``)."""
+    ``rti``). ``path_constraints``: ``(G, (lo, hi), names)`` with ``G(x, u)`` a CasADi function, instead
+    of the spec's constraints (e.g. a hybrid constraint approximation, :mod:`mmps.bench.budget`)."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
-                 lean: bool = True, split: bool = True, cold_box: bool = True):
+                 lean: bool = True, split: bool = True, cold_box: bool = True, path_constraints=None):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
@@ -81,7 +82,9 @@ class NonlinearController(PlanController):
         p0 = ca.DM(system.p0)
         # SX-expanded: the NLP's map over the horizon then evaluates scalar code (much faster than MX calls)
         F = ca.Function("F", [x, u], [system.casadi_step(x, u, p0)]).expand()
-        G, g_bounds, self.constraint_names = self._path_constraints(spec, system, split, x, u, p0)
+        if path_constraints is None:
+            path_constraints = self._path_constraints(spec, system, split, x, u, p0)
+        G, g_bounds, self.constraint_names = path_constraints
         mpc = problem.mpc
         theta_x = mpc.theta_x if mpc is not None else np.ones(n)
         theta_u = mpc.theta_u if mpc is not None else np.zeros(len(problem.inputs))
