@@ -15,6 +15,7 @@ import concurrent.futures as cf
 import multiprocessing
 import os
 import socket
+import threading
 import traceback
 from collections import deque
 from collections.abc import Callable, Iterator
@@ -102,6 +103,12 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM reached the driver: stop like Ctrl-C (workers stopped, stored runs kept)."""
 
 
+#: set by the SIGTERM handler of :func:`open_executor`; :func:`run_sweep` raises :class:`Terminated`
+_TERMINATE = threading.Event()
+#: how often (s) a waiting sweep looks at that flag
+POLL = 0.2
+
+
 class LocalPool(cf.Executor):
     """A process pool that can be replaced when one of its workers dies (``renew``), so a killed worker
     does not take the rest of the sweep with it. ``workers``: how many runs are in flight at most."""
@@ -139,17 +146,18 @@ class LocalPool(cf.Executor):
 
 @contextmanager
 def _sigterm_stops() -> Iterator[None]:
-    """While inside: SIGTERM raises :class:`Terminated` in the main thread (so workers get stopped)."""
+    """While inside: SIGTERM makes :func:`run_sweep` raise :class:`Terminated` within :data:`POLL` seconds
+    (so the workers get stopped)."""
     import signal
-    import threading
 
     if threading.current_thread() is not threading.main_thread():
         yield
         return
 
-    def handler(signum, frame):
-        raise Terminated()
+    def handler(signum, frame):  # a flag, raised at a safe point of run_sweep: an exception raised here
+        _TERMINATE.set()           # could land inside the executor's own locks and hang its shutdown
 
+    _TERMINATE.clear()
     previous = signal.signal(signal.SIGTERM, handler)
     try:
         yield
@@ -303,7 +311,9 @@ def _sweep(configs, store, run_fn, code_version, spec_hashes, executor, force, p
         while not fill() and renew is not None:
             replace_pool()
         while inflight:
-            done, _ = cf.wait(inflight, return_when=cf.FIRST_COMPLETED)
+            done, _ = cf.wait(inflight, timeout=POLL, return_when=cf.FIRST_COMPLETED)
+            if _TERMINATE.is_set():
+                raise Terminated()
             broken = False
             for fut in done:
                 key, config = inflight.pop(fut)
