@@ -118,33 +118,34 @@ def grid_c(step: StepMap, anchors: np.ndarray, lo: np.ndarray, hi: np.ndarray, n
         raise MmpsError(f"grid C needs anchor rows (x, u) of {len(lo)} values; got shape {anchors.shape}")
     rng = np.random.default_rng([seed, 3])
     span = hi[:nx] - lo[:nx]
-    Zs, Ns, total = [], [], 0
-    for _ in range(1000):
+
+    def draw(rng):
         A = anchors[rng.integers(len(anchors), size=max(8, n // length))]
         X0 = np.clip(A[:, :nx] + rng.normal(size=(len(A), nx)) * x_noise * span, lo[:nx], hi[:nx])
-        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, accept=domain, u_centre=A[:, nx:],
-                             u_spread=u_spread)
-        Zs.append(Z)
-        Ns.append(Xn)
-        total += len(Z)
-        if total >= n:
-            break
-    else:
-        raise MmpsError(f"grid C: trajectories left the box too soon; got {total} of {n} samples")
-    Z, Xn = np.vstack(Zs), np.vstack(Ns)
-    idx = np.sort(rng.choice(len(Z), size=n, replace=False))
-    return Samples(Z[idx], Xn[idx], "C")
+        return trajectories(step, X0, lo, hi, length, rng, hold, accept=domain, u_centre=A[:, nx:],
+                            u_spread=u_spread)
+
+    return _gather(draw, n, rng, "C")
 
 
 def _collect(init, step, lo, hi, n, seed, stream, length, hold, input_box, domain, name) -> Samples:
-    rng = np.random.default_rng([seed, stream])
-    Zs, Ns, total = [], [], 0
     batch = max(8, n // max(1, length // 4))
-    for _ in range(1000):
+
+    def draw(rng):
         X0 = init(rng, batch)
-        if len(X0) == 0:
+        return trajectories(step, X0, lo, hi, length, rng, hold, input_box, domain) if len(X0) else ([], [])
+
+    return _gather(draw, n, np.random.default_rng([seed, stream]), name)
+
+
+def _gather(draw, n: int, rng, name: str) -> Samples:
+    """Batches ``draw(rng) -> (Z, X_next)`` of trajectory samples until there are ``n``, then ``n`` of
+    them drawn without replacement (in their original order)."""
+    Zs, Ns, total = [], [], 0
+    for _ in range(1000):
+        Z, Xn = draw(rng)
+        if len(Z) == 0:
             continue
-        Z, Xn = trajectories(step, X0, lo, hi, length, rng, hold, input_box, domain)
         Zs.append(Z)
         Ns.append(Xn)
         total += len(Z)
