@@ -12,6 +12,7 @@ the workers like Ctrl-C.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import multiprocessing
 import os
 import socket
@@ -138,7 +139,15 @@ class LocalPool(cf.Executor):
             proc.join(timeout=5)
             if proc.is_alive():
                 proc.kill()
-        self._pool.shutdown(wait=False, cancel_futures=True)
+        # a worker killed while writing its result leaves half a message in the result pipe, and the
+        # pool's manager thread (joined at exit) would wait for the rest forever: closing the parent's
+        # write end gives it end-of-file, so it sees a broken pool and ends
+        pool = self._pool
+        with contextlib.suppress(AttributeError, OSError):
+            pool._result_queue._writer.close()
+        with contextlib.suppress(AttributeError):
+            pool._call_queue.cancel_join_thread()
+        pool.shutdown(wait=False, cancel_futures=True)
 
     def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
         self._pool.shutdown(wait=wait, cancel_futures=cancel_futures)
