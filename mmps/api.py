@@ -29,13 +29,13 @@ from typing import Any
 
 import numpy as np
 
+import mmps.spec
 from mmps.encode.mpc import size_warning
 from mmps.errors import MmpsError, SpecWarning
+from mmps.mpc import loop
 from mmps.mpc.factory import make_controller
-from mmps.mpc.loop import closed_loop as _run_loop
 from mmps.mpc.plant import Plant
 from mmps.mpc.result import LoopResult, StepResult
-from mmps.spec import load as _load_spec
 from mmps.spec.problem import Problem, Reference
 
 ReferenceLike = Reference | np.ndarray | list | tuple | Callable[[int], Any] | None
@@ -48,7 +48,7 @@ def load(path: str | Path) -> Problem:
     >>> mmps.load("examples/scalar.yaml").state_names
     ['x']
     """
-    return _load_spec(path)
+    return mmps.spec.load(path)
 
 
 @dataclass
@@ -261,7 +261,7 @@ def closed_loop(ctrl: Controller, plant: Plant | None = None, steps: int | None 
     saved = ctrl.reference
     ctrl.reference = ref
     try:
-        return _run_loop(problem, ctrl, plant if plant is not None else problem.plant(), ref, n_steps, x0=x0,
+        return loop.closed_loop(problem, ctrl, plant if plant is not None else problem.plant(), ref, n_steps, x0=x0,
                          progress=progress)
     finally:
         ctrl.reference = saved

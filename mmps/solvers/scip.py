@@ -33,7 +33,7 @@ _FILE_CHARS = str.maketrans({"[": "(", "]": ")", "+": "p", "-": "m"})
 def to_scip(model: LinearModel, options: SolveOptions | None = None, names=str):
     """A ``pyscipopt.Model`` of ``model`` and its variables in column order (``names`` maps names)."""
     import pyscipopt as ps
-    from pyscipopt.scip import Expr, Term  # building Expr from terms is ~20x faster than operator chains
+    from pyscipopt.scip import Expr, Term  # Expr from a term dict: operator chains rebuild the sum at every +
 
     opts = options or SolveOptions()
     s = ps.Model(model.name)

@@ -20,8 +20,8 @@ from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, subst
 from mmps.spec.check import MAX_MAGNITUDE, Where, found
 
 #: Budget of modes over all MMPS *expressions* of one spec, checked before each function is pruned over
-#: the box (one small LP per mode that a sample does not already prove alive, ~5 ms each: the budget keeps
-#: a spec's pruning under about a second). Mode matrices are not pruned and do not count.
+#: the box (one small LP per mode that a sample does not already prove alive: the budget bounds a spec's
+#: pruning time; measured in docs/spec.md). Mode matrices are not pruned and do not count.
 MAX_SPEC_MODES = 100
 
 #: environment variable listing (os.pathsep-separated) folders outside a spec's own that its references may use

@@ -14,8 +14,7 @@ from typing import Any
 import numpy as np
 
 from mmps.errors import ExprError, SpecError
-from mmps.expr import Expr, Space, evaluate, to_mmps
-from mmps.expr import substitute as _substitute
+from mmps.expr import Expr, Space, evaluate, substitute, to_mmps
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope, allowed_folders
 from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model, mpc_terms, soft_weight
@@ -253,7 +252,7 @@ class _Loader:
         """The hybrid model ``exact`` when every equation of a discrete model is MMPS."""
         outputs = {}
         for s in states:
-            full = _substitute(model.equations[s], self.s.definitions)
+            full = substitute(model.equations[s], self.s.definitions)
             try:
                 tree = to_mmps(full, self.s.space, self.s.parameters)
             except ExprError:
