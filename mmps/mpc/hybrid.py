@@ -26,6 +26,7 @@ tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``, ``box_share``,
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from typing import Any
 
@@ -202,12 +203,12 @@ class HybridController(PlanController):
                           solve_time=sol.time + lp_time, message=sol.message, info=info)
 
     def _options(self, limit: float | None, presolve: bool = True) -> SolveOptions:
-        o = self.options
-        highs, scip = dict(o.highs_options or {}), dict(o.scip_options or {})
-        if not presolve:  # HiGHS without presolve; SCIP with its defaults (it crashes without presolve on MIQCPs)
-            highs["presolve"], scip = "off", {}
-        return SolveOptions(time_limit=limit, mip_gap=o.mip_gap, threads=o.threads, highs_options=highs or None,
-                            scip_options=scip or None)
+        """The built options with this step's time limit; ``presolve=False``: HiGHS without presolve,
+        SCIP with its defaults (it crashes without presolve on MIQCPs)."""
+        if presolve:
+            return dataclasses.replace(self.options, time_limit=limit)
+        return dataclasses.replace(self.options, time_limit=limit, scip_options=None,
+                                   highs_options={**(self.options.highs_options or {}), "presolve": "off"})
 
     def _refutes(self, start_vec: np.ndarray, sol: Solution) -> bool:
         """Whether the feasible start is better than the solver's point (so its bound cannot hold)."""
