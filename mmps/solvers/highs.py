@@ -81,16 +81,11 @@ def lp_of(model: LinearModel, integer: bool = True):
     import highspy
 
     check_capabilities(NAME, CAPABILITIES, integer=False, quadratic=model.is_quadratic, nonlinear=False)
-    a = model.arrays() if not model.frozen else None
     A = model.matrix()
     lp = highspy.HighsLp()
     lp.num_col_, lp.num_row_ = model.num_cols, model.num_rows
-    if a is None:
-        lp.col_cost_, lp.col_lower_, lp.col_upper_ = model.cost, model.lb, model.ub
-        lp.row_lower_, lp.row_upper_ = model.row_lo, model.row_hi
-    else:
-        lp.col_cost_, lp.col_lower_, lp.col_upper_ = a["cost"], a["lb"], a["ub"]
-        lp.row_lower_, lp.row_upper_ = a["row_lo"], a["row_hi"]
+    arr = [np.asarray(v, float) for v in (model.cost, model.lb, model.ub, model.row_lo, model.row_hi)]
+    lp.col_cost_, lp.col_lower_, lp.col_upper_, lp.row_lower_, lp.row_upper_ = arr  # a frozen model's: no copy
     lp.offset_ = float(model.offset)
     lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
     lp.a_matrix_.start_ = A.indptr.astype(np.int32, copy=False)
