@@ -66,15 +66,20 @@ def gap(text: str) -> float:
     return value
 
 
-def count(text: str) -> int:
-    """A whole number at least 1."""
+def count(text: str, least: int = 1) -> int:
+    """A whole number at least ``least`` (1)."""
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a whole number, found {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, found {text!r}")
+    if value < least:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= {least}, found {text!r}")
     return value
+
+
+def count_or_zero(text: str) -> int:
+    """A whole number at least 0."""
+    return count(text, 0)
 
 
 def horizon(text: str) -> int:

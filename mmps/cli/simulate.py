@@ -15,6 +15,7 @@ from mmps.cli.common import (
     check_controller,
     claim,
     count,
+    count_or_zero,
     gap,
     horizon,
     inside,
@@ -38,7 +39,8 @@ OUTPUTS = (".csv", ".json", "-time.png", "-gg.png", "-kamm.png")
 
 
 def add_preset_arguments(p) -> None:
-    """``--preset`` and ``--budget`` of the hybrid controllers (simulate, solve, bench)."""
+    """``--preset``, ``--budget`` and ``--integer-horizon`` of the hybrid controllers (simulate, solve; bench
+    takes the first two)."""
     from mmps.mpc.stages import PRESETS
 
     p.add_argument("--preset", default="fast", choices=PRESETS,
@@ -48,6 +50,15 @@ def add_preset_arguments(p) -> None:
     p.add_argument("--budget", type=positive, metavar="S",
                    help="hybrid controllers: a wall-time budget per step in seconds (e.g. 0.05); the best incumbent "
                         "is applied when it runs out")
+    p.add_argument("--integer-horizon", type=count_or_zero, metavar="Ni",
+                   help="hybrid controllers, inexact: optimise the modes of the first Ni steps only, the rest "
+                        "fixed to the incumbent's (docs/controller.md, 'Inexact levers')")
+
+
+def restriction_options(args) -> dict:
+    """The stage options of the inexact levers given on the command line (none: the exact problem)."""
+    ni = getattr(args, "integer_horizon", None)
+    return {} if ni is None else {"integer_horizon": ni}
 
 
 def register(subparsers) -> None:
@@ -159,11 +170,12 @@ def run(args: argparse.Namespace) -> int:
         plant = high_fidelity_plant(spec, problem, plant.schedule)  # the same friction schedule
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
                                  mip_gap=args.mip_gap, solver=args.solver, system=system, jit=args.jit,
-                                 preset=args.preset, budget=args.budget)
+                                 preset=args.preset, budget=args.budget, **restriction_options(args))
     x0 = reference.states[0] if args.maneuver is not None else None
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
                 "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit,
-                "preset": args.preset, "budget": args.budget, "plant": args.plant}
+                "preset": args.preset, "budget": args.budget, "plant": args.plant,
+                "integer_horizon": getattr(args, "integer_horizon", None)}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     paths = [write_csv(result, files[".csv"]), write_json(result, files[".json"])]
@@ -202,6 +214,8 @@ def _stem(name: str, args) -> str:
         parts.append(args.preset)
     if args.budget is not None:
         parts.append(f"rt{args.budget * 1e3:g}ms")
+    if getattr(args, "integer_horizon", None) is not None:
+        parts.append(f"ni{args.integer_horizon}")
     return "-".join(p for p in parts if p)
 
 

@@ -330,7 +330,7 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
               constraints: Sequence[HybridConstraint], horizon: int, *, theta_x=None, theta_u=None,
               target: str = "milp", x0=None, xref=None, name: str = "mpc", encoding: str = "onehot",
               uref=None, theta_du=None, du_max=None, theta_terminal=None, soft_states=None,
-              soft_margin: float = 0.1, objective: str = "l1") -> MpcModel:
+              soft_margin: float = 0.1, objective: str = "l1", move_blocking: int | None = None) -> MpcModel:
     """Compile the MPC problem once; see the module docstring. ``theta_x`` defaults to ones, ``theta_u``
     to zeros; ``x0`` to the box centre, ``xref`` to ``x0`` held over the horizon, ``uref`` to 0;
     ``encoding`` of the mode choices: ``"onehot"`` (the paper's, default) or ``"log"``
@@ -338,12 +338,16 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     (per input), ``theta_terminal`` (per state), ``soft_states`` (weight per state, hard box widened by
     ``soft_margin`` of its width); soft MMPS constraints come with the constraint (``soft``).
     ``objective="quadratic"``: the tracking and rate terms squared (``sum w e^2``, an epigraph quadratic
-    row: an MIQCP, for SCIP; the soft penalties stay l1, which keeps them exact)."""
+    row: an MIQCP, for SCIP; the soft penalties stay l1, which keeps them exact). ``move_blocking`` ``b``:
+    rows ``u(k) = u(k-1)`` for every ``k`` not a multiple of ``b`` (inputs held over blocks of ``b``
+    steps; a restriction of the problem, not an equivalent)."""
     states, inputs, constraints = list(states), list(inputs), list(constraints)
     if target not in ("milp", "miqcp"):
         raise EncodeError(f"build_mpc compiles milp or miqcp, got {target!r} (use mmps.encode.nlp for nlp)")
     if not isinstance(horizon, (int, np.integer)) or horizon < 1:
         raise EncodeError(f"the horizon must be a positive integer, got {horizon!r}")
+    if move_blocking is not None and (not isinstance(move_blocking, (int, np.integer)) or move_blocking < 1):
+        raise EncodeError(f"move_blocking must be a positive integer (steps per block), got {move_blocking!r}")
     nx, nu = len(states), len(inputs)
     full = Space.of([v.name for v in states + inputs])
     names = [v.name for v in states]
@@ -389,6 +393,10 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
         for i, v in enumerate(inputs):
             u_cols[k, i], eu_cols[k, i], eu_pos[k, i], eu_neg[k, i] = _tracked(m, k, "u", v, lin * theta_u[i])
             squares.append((int(eu_cols[k, i]), theta_u[i]))
+        if move_blocking is not None and k % move_blocking:
+            for i, v in enumerate(inputs):
+                m.add_row(f"t{k}.block[{v.name}]", {int(u_cols[k, i]): 1.0, int(u_cols[k - 1, i]): -1.0}, 0.0, 0.0,
+                          source=("block", k, v.name))
         if theta_du is not None or du_max is not None:
             rows, e_du = _rate_terms(m, k, inputs, u_cols, theta_du, None if theta_du is None else lin * theta_du,
                                      du_max)

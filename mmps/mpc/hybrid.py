@@ -112,7 +112,7 @@ class HybridController(PlanController):
         self.mpc = build_mpc(problem.states, problem.inputs, problem.hybrid_models[spec.model],
                              [problem.hybrid_constraints[c] for c in spec.constraints], int(horizon),
                              **mpc_terms(problem, int(horizon)), target=spec.target, name=spec.name,
-                             encoding=encoding)
+                             encoding=encoding, move_blocking=self.stages.restriction.move_blocking)
         self.builds += 1
         self.model = self.mpc.model
         check_capabilities(self.solver, self.backend.CAPABILITIES, integer=self.model.num_integers > 0,
@@ -135,6 +135,10 @@ class HybridController(PlanController):
         self.search = ModeSearch(self.mpc, self.tightener, inc, self.u_hold, ses.threads) if inc.incumbent == "lp" \
             else None
         self.encoding = encoding
+        ints = self.mpc.integer_cols
+        #: the binaries of each step, for the integer horizon
+        self.step_binaries = [np.intersect1d(block, ints).astype(np.int32) for block in self.mpc.blocks]
+        self._released: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # bounds before a restriction
         self.last_vector: np.ndarray | None = None
         self._quiet = 0  # consecutive steps whose first incumbent nothing improved
         self.updates = 0
@@ -143,6 +147,7 @@ class HybridController(PlanController):
         """Forget the previous plan and every warm start (the LP basis too), so a reset controller
         steps exactly as a newly built one; the compiled model is kept."""
         super().reset()
+        self._release()
         self.last_vector = None
         self._quiet = 0
         if self.search is not None:
@@ -151,6 +156,7 @@ class HybridController(PlanController):
     # --- one step --------------------------------------------------------------------------------
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         t0 = time.perf_counter()
+        self._release()
         self.mpc.set_previous_input(None if self.previous is None else self.previous.u[0])  # u(-1)
         upd = self.mpc.set_initial_state(x0)  # with the pending u(-1) update
         upd.extend(self.mpc.set_reference(ref_window))
@@ -161,12 +167,21 @@ class HybridController(PlanController):
             info.update(self.tightener.update(x0))
         start, start_vec, lp_time = self._incumbent(x0, t0, info)
         info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
+        info["exact"] = self._restrict(start, info) if self.stages.restriction.integer_horizon is not None \
+            else self.stages.restriction.exact
         limit = self.options.time_limit
         budget = self.stages.budget
         if budget.seconds is not None:  # the solver gets what is left, with a margin for its overshoot
             limit = max((1.0 - budget.margin) * (budget.seconds - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
         t_milp = time.perf_counter()
         sol = self.backend.solve(self.model, self._options(limit), start)
+        if sol.status == "infeasible" and self._released is not None:  # the fixed tail admits no plan
+            self._release()
+            info["exact"] = self.stages.restriction.exact
+            info["restriction"] = "released (the fixed modes admit no plan)"
+            again = self.backend.solve(self.model, self._options(limit), start)
+            again.time += sol.time
+            sol = again
         if start_vec is not None and sol.has_solution and self._refutes(start_vec, sol):
             # a feasible start below the solver's bound refutes its proof (seen with HiGHS 1.16's presolve
             # on tightened models, docs/controller.md): once more without presolve (HiGHS) or with the
@@ -178,6 +193,8 @@ class HybridController(PlanController):
             if sol.has_solution and self._refutes(start_vec, sol):
                 sol.x, sol.objective = start_vec, self.model.objective(start_vec)
                 sol.message += "; applied the start, which the solver's point does not beat"
+        if sol.has_solution:
+            self._polish(sol, start_vec, info)
         handover = time.perf_counter() - t_milp - sol.time
         if not sol.has_solution and start_vec is not None:  # the limit ran out before the solver kept the start
             sol = Solution("time_limit_feasible", x=start_vec, objective=self.model.objective(start_vec),
@@ -214,6 +231,25 @@ class HybridController(PlanController):
         """Whether the feasible start is better than the solver's point (so its bound cannot hold)."""
         return self.model.objective(start_vec) < sol.objective - 1e-9 * (1.0 + abs(sol.objective))
 
+    def _polish(self, sol: Solution, start_vec: np.ndarray | None, info: dict) -> None:
+        """Replace the solver's point by one exactly on the model's rows at no higher cost (1e-9 relative):
+        the start if it ties, else the fixed-mode LP of the solver's modes (lp incumbent only: its warm
+        LP). A MIP solver's point may violate rows by its feasibility tolerance (1e-7..1e-6 seen with
+        HiGHS 1.16.1), which the plant then sees as model error and the reported modes as non-maxima."""
+        tol = 1e-9 * (1.0 + abs(sol.objective))
+        if start_vec is not None and self.model.objective(start_vec) <= sol.objective + tol:
+            sol.x, sol.objective = start_vec, self.model.objective(start_vec)
+            info["polished"] = "start"
+            return
+        if self.search is None:
+            return
+        t = time.perf_counter()
+        x, _ = self.search.solve_fixed_lp(np.round(np.asarray(sol.x)[self.search.int_cols]))
+        info["polish_time"] = time.perf_counter() - t
+        if x is not None and self.model.objective(x) <= sol.objective + tol:
+            sol.x, sol.objective = x, self.model.objective(x)
+            info["polished"] = "fixed-mode LP"
+
     def _incumbent(self, x0: np.ndarray, t0: float, info: dict) -> tuple[tuple | None, np.ndarray | None, float]:
         """The incumbent stage: ``(MIP start, feasible start vector or None, LP seconds)``."""
         inc = self.stages.incumbent
@@ -247,6 +283,36 @@ class HybridController(PlanController):
             info["incumbent"] = "shifted full"
             return (np.arange(v.size, dtype=np.int32), v), None, 0.0
         return None, None, 0.0
+
+    def _restrict(self, start: tuple | None, info: dict) -> bool:
+        """The integer horizon: fix the binaries of steps ``>= Ni`` to the start's, else to the shifted
+        previous plan's (bounds kept for :meth:`_release`); whether the step stays exact (nothing to
+        fix them to, or ``Ni >= Np``)."""
+        ni = self.stages.restriction.integer_horizon
+        values = np.full(self.model.num_cols, np.nan)
+        if start is not None:
+            values[np.asarray(start[0])] = start[1]
+        elif self.last_vector is not None:
+            values = self.mpc.shifted_start(self.last_vector)
+        if np.isnan(values).all() or ni >= self.mpc.horizon:
+            info["restriction"] = "none (Ni >= Np)" if ni >= self.mpc.horizon else "none (no incumbent)"
+            return self.stages.restriction.move_blocking in (None, 1)
+        cols = np.concatenate(self.step_binaries[ni:])
+        fix = np.round(values[cols])
+        keep = np.isfinite(fix)
+        cols, fix = cols[keep], fix[keep]
+        lb, ub = self.model.lb, self.model.ub
+        self._released = (cols, lb[cols].copy(), ub[cols].copy())
+        lb[cols] = ub[cols] = np.clip(fix, lb[cols], ub[cols])
+        info["restriction"] = f"integer horizon {ni}: {cols.size} binaries fixed"
+        return False
+
+    def _release(self) -> None:
+        """Undo :meth:`_restrict`'s fixings (the bounds the tightening had set)."""
+        if self._released is not None:
+            cols, lo, hi = self._released
+            self.model.lb[cols], self.model.ub[cols] = lo, hi
+            self._released = None
 
     def _fallback(self, failed, x0, warm):
         # keep the MIP start in step with the applied (shifted) plan

@@ -8,9 +8,11 @@ A step of :class:`~mmps.mpc.hybrid.HybridController` runs, in order:
 2. :class:`Incumbent`: the MIP start: none, the shifted previous plan (its binaries or the whole
    vector), or the LP with the modes fixed (shifted plan's modes, else a rollout's) improved by a
    mode-switching local search (:mod:`mmps.mpc.search`);
-3. :class:`Budget`: an optional wall-time budget for the whole step; the solver gets what is left and
+3. :class:`Restriction`: inexact levers, off by default: the modes of the steps past an integer
+   horizon fixed to the incumbent's, blocked input moves; a restricted step reports ``exact: False``;
+4. :class:`Budget`: an optional wall-time budget for the whole step; the solver gets what is left and
    the best incumbent is applied when it runs out;
-4. :class:`Session`: the MIP back end (HiGHS, SCIP, Gurobi) with its options, through the one
+5. :class:`Session`: the MIP back end (HiGHS, SCIP, Gurobi) with its options, through the one
    back-end contract ``solve(model, options, start)`` (:mod:`mmps.solvers`).
 
 Presets (:data:`PRESETS`): ``fast`` (the default everywhere) and ``paper`` (the paper's plain solve:
@@ -81,6 +83,29 @@ class Incumbent:
 
 
 @dataclass(frozen=True)
+class Restriction:
+    """Inexact levers (``None``: off, the exact problem). ``integer_horizon`` ``Ni``: the binaries of
+    steps ``k >= Ni`` fixed to the incumbent's (the lp incumbent, else the shifted previous plan), so
+    only the first ``Ni`` steps' modes are optimised; ``move_blocking`` ``b``: ``u(k) = u(k-1)``
+    inside blocks of ``b`` steps (rows built with the model). Either gives an upper bound on the
+    exact optimum; ``benchmarks/restriction.py`` measures the suboptimality."""
+
+    integer_horizon: int | None = None
+    move_blocking: int | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("integer_horizon", "move_blocking"):
+            v = getattr(self, name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < (0 if name[0] == "i" else 1)):
+                low = "a nonnegative" if name[0] == "i" else "a positive"
+                raise MmpsError(f"{name} must be {low} integer or None, got {v!r}")
+
+    @property
+    def exact(self) -> bool:
+        return self.integer_horizon is None and self.move_blocking in (None, 1)
+
+
+@dataclass(frozen=True)
 class Budget:
     """``seconds`` of wall time per step (``None``: no budget, the solver's time limit only); the
     solver gets ``(1 - margin)`` of what is left after the incumbent stage (HiGHS overshoots)."""
@@ -115,6 +140,7 @@ class Stages:
 
     tightening: Tightening = Tightening()
     incumbent: Incumbent = Incumbent()
+    restriction: Restriction = Restriction()
     budget: Budget = Budget()
     session: Session = Session()
 
@@ -138,6 +164,12 @@ class Stages:
 
 
 PRESETS = ("fast", "paper")
+
+
+def stage_option_names() -> set[str]:
+    """Every stage field a hybrid controller takes by name."""
+    stages = Stages()
+    return {f.name for part in dataclasses.fields(stages) for f in dataclasses.fields(getattr(stages, part.name))}
 
 
 def preset_stages(name: str, target: str = "milp") -> Stages:
