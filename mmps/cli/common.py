@@ -193,12 +193,13 @@ def fail(command: str, message: str, code: int = 2) -> int:
     return code
 
 
-def check_model(mpc, what: str, command: str, warn: bool = True) -> dict:
+def check_model(mpc, what: str, command: str, warn: bool = True, solved=None) -> dict:
     """The scaling report of a built MPC model: refuse a big-M above :data:`MAX_BIG_M`, print each warning
-    as one ``warning:`` line on stderr unless ``warn`` is off (``what`` names the model, e.g. the controller)."""
+    as one ``warning:`` line on stderr unless ``warn`` is off (``what`` names the model, e.g. the controller).
+    ``solved``: the model as the solver sees it (an equilibrated view), whose coefficients are reported."""
     from mmps.encode.scaling import scaling_report
 
-    report = scaling_report(mpc.model, mpc.big_m_values())
+    report = scaling_report(mpc.model if solved is None else solved, mpc.big_m_values())
     big = report["big_m"]["max"]
     if big > MAX_BIG_M:
         raise MmpsError(f"{what}: the largest big-M is {big:.3g} (limit {MAX_BIG_M:g}: past it a nearly-zero binary "

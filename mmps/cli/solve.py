@@ -182,7 +182,8 @@ def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
         raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")
     ref = reference_window(problem, horizon)
     ctrl.mpc.set_initial_state(x0)
-    check_model(ctrl.mpc, f"controller {sel.controller}" if sel.controller else "the model", "solve")
+    check_model(ctrl.mpc, f"controller {sel.controller}" if sel.controller else "the model", "solve",
+                solved=None if ctrl.scaler is None else ctrl.scaler.refresh())
     declared = _m_range(ctrl.mpc.big_m_values())
     step = ctrl.solve(0, np.asarray(x0, float), np.tile(x0, (horizon, 1)) if ref is None else ref, None)
     ok = step.u_plan.size > 0

@@ -16,6 +16,8 @@ column in a linear or quadratic row that also has a continuous column.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from mmps.encode.model import LinearModel
@@ -96,3 +98,75 @@ def integrality_tolerance(model: LinearModel) -> float | None:
     (so ``1e-6 * M`` would exceed ``1e-2``), else ``None`` (keep the solver's default ``1e-6``)."""
     c = binary_coefficients(model)
     return TIGHT_INTEGRALITY if c.size and float(c.max()) > BIG_M_WARN else None
+
+
+class Equilibrated:
+    """A frozen linear model as a solver should see it: ``A~ = R A C``, ``c~ = C c``, column bounds
+    ``/ C``, row bounds ``R``-scaled, so ``x = C x~`` and the objective is unchanged.
+
+    ``R`` and ``C`` are powers of two (the scaling is exact in floating point) from a few rounds of
+    geometric-mean equilibration over the nonzeros, ``r_i = 1 / sqrt(max_j |a~_ij| min_j |a~_ij|)`` and
+    likewise per continuous column; integer columns keep ``C = 1`` (their bounds and integrality are
+    those of the model) and rows over integer columns only keep ``R = 1`` (one-hot rows stay
+    ``sum d = 1``). The pattern is fixed, so each step's :meth:`refresh` is a few vector
+    products over the source's current values (M written by the tightener, bounds, reference).
+
+    Rows are never scaled down (``R >= 1``), so a row the solver satisfies to its tolerance holds to
+    that tolerance in the model's units (a row scaled by ``R < 1`` would be held to only ``1 / R``
+    times it; docs/controller.md); a column scaled up by ``C`` has its bounds held to ``C`` times the tolerance,
+    which the large-unit columns (forces in N) it is made for can take."""
+
+    def __init__(self, source: LinearModel, rounds: int = 6):
+        if not source.frozen:
+            raise ValueError("internal: equilibrate a frozen model")
+        if source.quad_rows:
+            raise ValueError("internal: equilibration covers linear models (quadratic rows are not scaled)")
+        self.source = source
+        A = source.matrix()
+        self.row_of = np.repeat(np.arange(A.shape[0]), np.diff(A.indptr))
+        self.col, self.row = self._factors(A, np.asarray(source.is_int, bool), rounds)
+        self.model = dataclasses.replace(source, _csr=A.copy(), cache={})
+        self.refresh()
+
+    def _factors(self, A, is_int: np.ndarray, rounds: int) -> tuple[np.ndarray, np.ndarray]:
+        m, n = A.shape
+        rows, cols, mag = self.row_of, A.indices, np.abs(A.data)
+        keep = mag > 0
+        integer_rows = np.ones(m, bool)  # rows over integer columns only (one-hot rows) stay as they are
+        integer_rows[rows[~is_int[cols]]] = False
+        rows, cols, logs = rows[keep], cols[keep], np.log2(mag[keep])
+        lr, lc = np.zeros(m), np.zeros(n)
+        for _ in range(rounds):
+            v = logs + lr[rows] + lc[cols]
+            step = -0.5 * (_reduce(np.maximum, rows, v, m, -np.inf) + _reduce(np.minimum, rows, v, m, np.inf))
+            lr = np.maximum(lr + np.where(integer_rows, 0.0, step), 0.0)
+            v = logs + lr[rows] + lc[cols]
+            step = -0.5 * (_reduce(np.maximum, cols, v, n, -np.inf) + _reduce(np.minimum, cols, v, n, np.inf))
+            lc += np.where(is_int, 0.0, step)
+        return np.exp2(np.round(lc)), np.exp2(np.round(lr))
+
+    def refresh(self) -> LinearModel:
+        """The scaled model of the source's current values (in place; returned)."""
+        s, t, C, R = self.source, self.model, self.col, self.row
+        t.matrix().data[:] = s.data * R[self.row_of] * C[s.indices]
+        t.lb, t.ub, t.cost = s.lb / C, s.ub / C, s.cost * C
+        t.row_lo, t.row_hi = s.row_lo * R, s.row_hi * R
+        return t
+
+    def start(self, start: tuple | None) -> tuple | None:
+        """A MIP start ``(index, values)`` in the scaled columns."""
+        if start is None:
+            return None
+        idx = np.asarray(start[0])
+        return idx, np.asarray(start[1], float) / self.col[idx]
+
+    def unscale(self, x: np.ndarray | None) -> np.ndarray | None:
+        """A scaled solution vector in the model's columns (``x = C x~``)."""
+        return None if x is None else np.asarray(x, float) * self.col
+
+
+def _reduce(op, index: np.ndarray, values: np.ndarray, size: int, empty: float) -> np.ndarray:
+    """``op`` of ``values`` grouped by ``index`` (``0`` where a group is empty)."""
+    out = np.full(size, empty)
+    op.at(out, index, values)
+    return np.where(np.isfinite(out), out, 0.0)

@@ -129,6 +129,10 @@ class HybridController(PlanController):
                                     highs_options=dict(ses.highs_options) or None,
                                     scip_options=dict(ses.scip_options) or None)
         check_solver_options(self.solver, self.options)
+        from mmps.encode.scaling import Equilibrated
+
+        #: the model as the back end sees it (``None``: ``self.model`` itself)
+        self.scaler = Equilibrated(self.model) if ses.scale and not self.model.is_quadratic else None
         tg = self.stages.tightening
         self.tightener = None if tg.tighten == "none" else MpcTightener(self.mpc, tg.tighten, tg.fix_modes,
                                                                        relax_sides=tg.relax_sides)
@@ -174,12 +178,12 @@ class HybridController(PlanController):
         if budget.seconds is not None:  # the solver gets what is left, with a margin for its overshoot
             limit = max((1.0 - budget.margin) * (budget.seconds - (time.perf_counter() - t0)), MIN_SOLVER_TIME)
         t_milp = time.perf_counter()
-        sol = self.backend.solve(self.model, self._options(limit), start)
+        sol = self._solve(limit, start)
         if sol.status == "infeasible" and self._released is not None:  # the fixed tail admits no plan
             self._release()
             info["exact"] = self.stages.restriction.exact
             info["restriction"] = "released (the fixed modes admit no plan)"
-            again = self.backend.solve(self.model, self._options(limit), start)
+            again = self._solve(limit, start)
             again.time += sol.time
             sol = again
         if start_vec is not None and sol.has_solution and self._refutes(start_vec, sol):
@@ -187,7 +191,7 @@ class HybridController(PlanController):
             # on tightened models, docs/controller.md): once more without presolve (HiGHS) or with the
             # solver's defaults (SCIP), then the better point
             info["refuted_bound"] = sol.info.get("bound", sol.objective)
-            again = self.backend.solve(self.model, self._options(limit, presolve=False), start)
+            again = self._solve(limit, start, presolve=False)
             again.time += sol.time
             sol = again
             if sol.has_solution and self._refutes(start_vec, sol):
@@ -218,6 +222,16 @@ class HybridController(PlanController):
         return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
                           gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
                           solve_time=sol.time + lp_time, message=sol.message, info=info)
+
+    def _solve(self, limit: float | None, start: tuple | None, presolve: bool = True) -> Solution:
+        """The back end on the model (its equilibrated view with ``scale``), the point in model columns."""
+        if self.scaler is None:
+            return self.backend.solve(self.model, self._options(limit, presolve), start)
+        sol = self.backend.solve(self.scaler.refresh(), self._options(limit, presolve), self.scaler.start(start))
+        sol.x = self.scaler.unscale(sol.x)
+        if sol.x is not None:
+            sol.objective = self.model.objective(sol.x)
+        return sol
 
     def _options(self, limit: float | None, presolve: bool = True) -> SolveOptions:
         """The built options with this step's time limit; ``presolve=False``: HiGHS without presolve,

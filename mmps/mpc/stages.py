@@ -123,10 +123,12 @@ class Budget:
 @dataclass(frozen=True)
 class Session:
     """The MIP back end: ``solver`` (``None``: HiGHS for MILP, SCIP for MIQCP), ``time_limit`` (s per
-    step), relative ``mip_gap``, ``threads``, and verbatim ``highs_options`` / ``scip_options``
-    (validated when the controller is built)."""
+    step), relative ``mip_gap``, ``threads``, verbatim ``highs_options`` / ``scip_options``
+    (validated when the controller is built), and ``scale``: hand the back end the equilibrated model
+    (:class:`mmps.encode.scaling.Equilibrated`, power-of-two row and column factors; MILP only)."""
 
     solver: str | None = None
+    scale: bool = False
     time_limit: float | None = None
     mip_gap: float | None = None
     threads: int | None = 1
@@ -175,12 +177,13 @@ def stage_option_names() -> set[str]:
 def preset_stages(name: str, target: str = "milp") -> Stages:
     """The stages of preset ``name`` for ``target`` (``milp`` or ``miqcp``).
 
-    ``fast``: interval tightening with cutoff boxes, :data:`FAST_HIGHS` and :data:`FAST_SCIP`; for
+    ``fast``: interval tightening with cutoff boxes, :data:`FAST_HIGHS` and :data:`FAST_SCIP`, the
+    equilibrated model (MILP); for
     MILP the fixed-mode LP incumbent with the local search; for MIQCP no start (its fixed-mode
     problem is a QCP, not an LP, and SCIP completing a partial start cost more than it saved).
     ``paper``: no tightening, the shifted binaries, solver defaults."""
     if name == "fast":
-        session = Session(highs_options=dict(FAST_HIGHS), scip_options=dict(FAST_SCIP))
+        session = Session(highs_options=dict(FAST_HIGHS), scip_options=dict(FAST_SCIP), scale=True)
         return Stages(Tightening(), Incumbent(incumbent="none" if target == "miqcp" else "lp"), session=session)
     if name == "paper":
         return Stages(Tightening(tighten="none"), Incumbent(incumbent="shifted"))
