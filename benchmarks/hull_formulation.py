@@ -39,7 +39,7 @@ def capture(problem, spec, horizon, ref, plant, steps):
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller
 
-    ctrl = make_controller(problem, spec.name, horizon, time_limit=30.0)
+    ctrl = make_controller(problem, spec.name, horizon, time_limit=30.0, scale=False)  # hull rows in model units
     shots = []
     backend = ctrl.backend
 

@@ -19,7 +19,9 @@ Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.Hy
 - ``fast-nosides``, ``fast-nocut``, ``fast-nosearch``, ``fast-fullsearch``, ``fast-highs``: without the
   implied-side relaxation, the cutoff boxes, the local search, with the full search at every step,
   with HiGHS's default settings;
-- ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``;
+- ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``,
+  ``fast-noscale`` (the model as built, not equilibrated);
+- ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
 - ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
   budget (``rt-gurobi``: the same on Gurobi);
 - ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
@@ -67,6 +69,8 @@ HYBRID_PATHS = {
     "fast-log": {"encoding": "log"},
     "fast-scip": {"solver": "scip"},
     "fast-gurobi": {"solver": "gurobi"},
+    "fast-noscale": {"scale": False},
+    "fast-ni2": {"integer_horizon": 2},
     "rt": {"budget": None},
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
 }

@@ -121,11 +121,16 @@ def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
         assert sol.status == "infeasible" and ref.status == "infeasible"
         return
     assert sol.status == "optimal" and ref.status == "optimal"
-    assert _close(sol.objective, best), (sol.objective, best)
-    assert _close(ref.objective, best), (ref.objective, best)
     x = sol.x
-    assert a.violation(x) <= 1e-7
     cols = np.concatenate(groups)
+    # its modes are worth the optimum (their exact LP, the standard HiGHS is held to below); its own
+    # point may sit on the node LPs' 1e-9 tolerance (with row propagation, 1.5e-9 off a row and as
+    # much below the optimum: seed 4160 with HiGHS 1.16.1), so its value is held to that
+    exact = _fixed_lp(a, cols, np.round(x[cols]))
+    assert exact is not None and _close(a.objective(exact), best), (a.objective(exact), best)
+    assert abs(sol.objective - best) <= REL * max(1.0, abs(best)) + 10 * a.violation(x), (sol.objective, best)
+    assert _close(ref.objective, best), (ref.objective, best)
+    assert a.violation(x) <= 1e-7
     assert np.array_equal(x[cols], np.round(x[cols]))  # exactly integral
     assert sol.objective == pytest.approx(a.objective(x), abs=1e-12)
 
@@ -228,7 +233,8 @@ def test_recorded_vehicle_states(controller):
 
     problem, ref = _vehicle()
     Np = 3
-    ctrl = HybridController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9)
+    ctrl = HybridController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9,
+                            scale=False)  # the recorded data write into the model as built
     rec = _Recorder()
     ctrl.backend = rec
     groups = mode_groups(ctrl.mpc)
