@@ -30,11 +30,12 @@ from typing import Any
 
 from mmps.errors import MmpsError
 
-#: HiGHS options of the fast preset: with a good incumbent the primal heuristics, the restarts and
-#: the root reduced-cost heuristic only delay the proof (docs/controller.md)
+#: HiGHS options of the fast preset: with a good incumbent the primal heuristics, the restarts, the
+#: root reduced-cost heuristic and the analytic centre (an interior-point solve at the root, for the
+#: centring heuristics) only delay the proof (docs/controller.md)
 FAST_HIGHS = {"mip_heuristic_effort": 0.0, "mip_heuristic_run_rins": False, "mip_heuristic_run_rens": False,
               "mip_heuristic_run_feasibility_jump": False, "mip_heuristic_run_root_reduced_cost": False,
-              "mip_allow_restart": False}
+              "mip_allow_restart": False, "mip_find_analytic_centre": False}
 #: SCIP parameters of the fast preset: the MPEC heuristic (NLP solves on a complementarity
 #: reformulation) and root separation beyond 3 rounds cost more than they save here (docs/controller.md)
 FAST_SCIP = {"heuristics/mpec/freq": -1, "separating/maxroundsroot": 3}
