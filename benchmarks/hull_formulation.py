@@ -13,6 +13,11 @@ iterations and objective of both, with the same MIP start and the same HiGHS set
 
     python benchmarks/hull_formulation.py                       # T-BMP, Np = 10, maneuver 2
     python benchmarks/hull_formulation.py --controller T-RMP --horizon 5 --steps 20
+    python benchmarks/hull_formulation.py --form difference     # the hull of each f = max(P+) - max(P-)
+
+``--form difference`` (issue 16) takes the hull of the graph of each Kripfganz difference over the
+step's box instead: one piece per pair of plus and minus modes (both maximal), which the per-max
+hulls relax independently (:func:`hull_rows`).
 """
 
 from __future__ import annotations
@@ -63,63 +68,110 @@ def _z_boxes(t):
     return (np.hstack([t.X_lo[:Np], np.tile(t.u_lo, (Np, 1))]), np.hstack([t.X_hi[:Np], np.tile(t.u_hi, (Np, 1))]))
 
 
-def hull_rows(ctrl, shot):
-    """The hull rows and columns of every multi-mode max of the dynamics, as COO triplets over the
-    extended column space: ``(rows, cols, vals, row_lo, row_hi, n_new_cols)``."""
-    mpc, a = ctrl.mpc, ctrl.model
-    R, C, V, lo_r, hi_r = [], [], [], [], []
-    ncol = a.num_cols
-    row = 0
+class _Rows:
+    """COO triplets of rows over an extended column space (new columns numbered from ``ncol``)."""
 
-    def add(entries, lo, hi):
-        nonlocal row
+    def __init__(self, ncol: int):
+        self.R, self.C, self.V, self.lo, self.hi, self.ncol, self.first = [], [], [], [], [], ncol, ncol
+
+    def col(self) -> int:
+        self.ncol += 1
+        return self.ncol - 1
+
+    def add(self, entries: dict, lo: float, hi: float) -> None:
         for c, v in entries.items():
-            R.append(row)
-            C.append(c)
-            V.append(v)
-        lo_r.append(lo)
-        hi_r.append(hi)
-        row += 1
+            self.R.append(len(self.lo))
+            self.C.append(c)
+            self.V.append(v)
+        self.lo.append(lo)
+        self.hi.append(hi)
 
+    def disjunction(self, pieces, z_cols, used, lo, hi) -> list[int]:
+        """The hull of a union of polytopes over the box: per piece a weight ``l`` and a copy ``w`` of
+        ``z``, ``lo l <= w <= hi l``, ``z = sum w``, the piece's rows ``G w + g l >= 0``; the weights."""
+        lams, ws = [], []
+        for G, g in pieces:
+            lam = self.col()
+            self.add({lam: 1.0}, 0.0, np.inf)
+            w = {j: self.col() for j in used}
+            for j in used:
+                self.add({w[j]: 1.0, lam: -hi[j]}, -np.inf, 0.0)
+                self.add({w[j]: 1.0, lam: -lo[j]}, 0.0, np.inf)
+            for grow, gb in zip(G, g, strict=True):
+                entries = {w[j]: grow[j] for j in used if grow[j] != 0}
+                entries[lam] = gb
+                self.add(entries, 0.0, np.inf)
+            lams.append(lam)
+            ws.append(w)
+        for j in used:
+            entries = {w[j]: 1.0 for w in ws}
+            entries[int(z_cols[j])] = -1.0
+            self.add(entries, 0.0, 0.0)
+        self.ws = ws
+        return lams
+
+    def triplets(self):
+        return self.R, self.C, self.V, self.lo, self.hi, self.ncol - self.first
+
+
+def _dominates(modes, i) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``(a_i - a_l)' z + (b_i - b_l) >= 0`` over ``l != i``: mode ``i`` is the maximum."""
+    others = [l_ for l_ in range(modes.count) if l_ != i]
+    return modes.A[i] - modes.A[others], modes.b[i] - modes.b[others]
+
+
+def hull_rows(ctrl, shot, form: str = "max"):
+    """The hull rows and columns of the dynamics over the step's box, as COO triplets over the extended
+    column space ``(rows, cols, vals, row_lo, row_hi, n_new_cols)``. ``form="max"``: the hull of every
+    multi-mode max ``y = max_i phi_i`` on its own (pieces: mode ``i`` maximal, ``d_i = l_i``);
+    ``"difference"``: the hull of the graph of ``f = max(P+) - max(P-)`` (pieces: the pairs ``(i, j)``
+    with ``p_i`` and ``m_j`` maximal, ``d+_i = sum_j l_ij``, ``d-_j = sum_i l_ij``), which couples the
+    two maxes the big-M rows relax independently."""
+    mpc, a = ctrl.mpc, ctrl.model
+    rows = _Rows(a.num_cols)
     for k in range(mpc.horizon):
         for key, enc in mpc.encodings[k].items():
             if not key.startswith("f["):
                 continue
             zi = np.asarray(enc.z_index)
             lo, hi = shot["Zlo"][k][zi], shot["Zhi"][k][zi]
-            for side in (enc.plus, enc.minus):
-                m = side.modes
-                if m.count < 2:
-                    continue
-                used = np.flatnonzero(np.any(m.A != 0, axis=0))
-                w = {}
-                for i in range(m.count):
-                    for j in used:
-                        w[i, j] = ncol
-                        ncol += 1
-                        d = int(side.d[i])
-                        add({w[i, j]: 1.0, d: -hi[j]}, -np.inf, 0.0)
-                        add({w[i, j]: 1.0, d: -lo[j]}, 0.0, np.inf)
-                for j in used:
-                    entries = {w[i, j]: 1.0 for i in range(m.count)}
-                    entries[int(side.z_cols[j])] = -1.0
-                    add(entries, 0.0, 0.0)
-                entries = {side.y: 1.0}
-                for i in range(m.count):
-                    for j in used:
-                        entries[w[i, j]] = -m.A[i, j]
-                    entries[int(side.d[i])] = -m.b[i]
-                add(entries, 0.0, 0.0)
-                for i in range(m.count):
-                    for l_ in range(m.count):
-                        if l_ != i:
-                            entries = {w[i, j]: m.A[i, j] - m.A[l_, j] for j in used}
-                            entries[int(side.d[i])] = m.b[i] - m.b[l_]
-                            add(entries, 0.0, np.inf)
-    return R, C, V, lo_r, hi_r, ncol - a.num_cols
+            P, N = enc.plus, enc.minus
+            if form == "max":
+                for side in (P, N):
+                    m = side.modes
+                    if m.count < 2:
+                        continue
+                    used = np.flatnonzero(np.any(m.A != 0, axis=0))
+                    lams = rows.disjunction([_dominates(m, i) for i in range(m.count)], side.z_cols, used, lo, hi)
+                    entries = {side.y: 1.0}
+                    for i, (lam, w) in enumerate(zip(lams, rows.ws, strict=True)):
+                        entries.update({w[j]: -m.A[i, j] for j in used})
+                        entries[lam] = -m.b[i]
+                        rows.add({lam: 1.0, int(side.d[i]): -1.0}, 0.0, 0.0)
+                    rows.add(entries, 0.0, 0.0)
+                continue
+            if P.modes.count * N.modes.count < 2:
+                continue
+            pairs = [(i, j) for i in range(P.modes.count) for j in range(N.modes.count)]
+            used = np.flatnonzero(np.any(P.modes.A != 0, axis=0) | np.any(N.modes.A != 0, axis=0))
+            pieces = []
+            for i, j in pairs:
+                (Gp, gp), (Gm, gm) = _dominates(P.modes, i), _dominates(N.modes, j)
+                pieces.append((np.vstack([Gp, Gm]), np.concatenate([gp, gm])))
+            lams = rows.disjunction(pieces, P.z_cols, used, lo, hi)
+            entries = {int(P.y): 1.0, int(N.y): -1.0}
+            for (i, j), lam, w in zip(pairs, lams, rows.ws, strict=True):
+                entries.update({w[c]: -(P.modes.A[i, c] - N.modes.A[j, c]) for c in used})
+                entries[lam] = -(P.modes.b[i] - N.modes.b[j])
+            rows.add(entries, 0.0, 0.0)
+            for i in range(P.modes.count):
+                rows.add({**{lams[pairs.index((i, j))]: 1.0 for j in range(N.modes.count)}, int(P.d[i]): -1.0}, 0, 0)
+            for j in range(N.modes.count):
+                rows.add({**{lams[pairs.index((i, j))]: 1.0 for i in range(P.modes.count)}, int(N.d[j]): -1.0}, 0, 0)
+    return rows.triplets()
 
 
-def highs_model(ctrl, shot, hull: bool, integer: bool):
+def highs_model(ctrl, shot, hull: str | None, integer: bool):
     import highspy
 
     a = ctrl.model
@@ -127,7 +179,7 @@ def highs_model(ctrl, shot, hull: bool, integer: bool):
     cost, lb, ub, rlo, rhi = shot["cost"], shot["lb"], shot["ub"], shot["row_lo"], shot["row_hi"]
     is_int = a.is_int
     if hull:
-        R, C, V, lo_r, hi_r, extra = hull_rows(ctrl, shot)
+        R, C, V, lo_r, hi_r, extra = hull_rows(ctrl, shot, hull)
         n = a.num_cols + extra
         H = sp.csr_matrix((V, (R, C)), shape=(len(lo_r), n))
         A = sp.vstack([sp.hstack([A, sp.csr_matrix((a.num_rows, extra))]), H]).tocsr()
@@ -150,8 +202,8 @@ def highs_model(ctrl, shot, hull: bool, integer: bool):
     return lp
 
 
-def solve(ctrl, shot, hull: bool, integer: bool):
-    """``(seconds, objective, simplex iterations)``."""
+def solve(ctrl, shot, hull: str | None, integer: bool):
+    """``(seconds, objective, simplex iterations)``; ``hull``: None (big-M only) or a :func:`hull_rows` form."""
     from mmps.mpc.stages import FAST_HIGHS
     from mmps.solvers.base import SolveOptions
     from mmps.solvers.highs import new_highs
@@ -177,6 +229,8 @@ def main(argv=None) -> int:
     ap.add_argument("--horizon", type=int, default=10)
     ap.add_argument("--maneuver", type=int, default=2)
     ap.add_argument("--steps", type=int, default=40)
+    ap.add_argument("--form", choices=("max", "difference"), default="max",
+                    help="the hull of each max alone, or of each Kripfganz difference (both maxes jointly)")
     args = ap.parse_args(argv)
     from mmps.bench.runner import maneuver_reference, problem_and_system
     from mmps.mpc import SystemPlant
@@ -186,16 +240,16 @@ def main(argv=None) -> int:
     ref = maneuver_reference(spec, args.maneuver)
     ctrl, shots = capture(problem, problem.controllers[args.controller], args.horizon, ref, SystemPlant(system),
                           args.steps)
-    print(f"# convex hull vs big-M: {args.controller}, Np = {args.horizon}, maneuver {args.maneuver}, "
+    print(f"# convex hull ({args.form}) vs big-M: {args.controller}, Np = {args.horizon}, maneuver {args.maneuver}, "
           f"{len(shots)} steps, HiGHS on 1 thread with REALTIME_HIGHS and the same MIP start\n")
     print("| step | LP big-M | LP hull | MILP big-M ms | MILP hull ms | iters big-M | iters hull | "
           "J big-M | J hull |")
     print("|---|---|---|---|---|---|---|---|---|")
     rows = []
     for k, shot in enumerate(shots):
-        lp_b, lp_h = solve(ctrl, shot, False, False)[1], solve(ctrl, shot, True, False)[1]
-        tb, jb, ib = solve(ctrl, shot, False, True)
-        th, jh, ih = solve(ctrl, shot, True, True)
+        lp_b, lp_h = solve(ctrl, shot, None, False)[1], solve(ctrl, shot, args.form, False)[1]
+        tb, jb, ib = solve(ctrl, shot, None, True)
+        th, jh, ih = solve(ctrl, shot, args.form, True)
         rows.append((lp_b, lp_h, tb, th, ib, ih, jb, jh))
         print(f"| {k} | {lp_b:.4f} | {lp_h:.4f} | {1e3 * tb:.1f} | {1e3 * th:.1f} | {ib} | {ih} | {jb:.6f} | "
               f"{jh:.6f} |")
