@@ -3,14 +3,15 @@ when the two solvers' answers cannot be trusted)."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from mmps.cli import main
-from mmps.cli.common import MAX_BIG_M
 from mmps.cli.demo import verdict
+from mmps.encode.scaling import MAX_BIG_M
 from mmps.solvers.base import Solution
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -80,6 +81,14 @@ def test_big_m_limit_holds_wherever_a_model_is_built(fragile, tmp_path, capsys, 
     assert main([argv[0], str(fragile), *argv[1:], *extra]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and f"limit {MAX_BIG_M:g}" in err and "rescale the variables" in err
+
+
+def test_big_m_limit_holds_in_the_library_too(fragile):
+    import mmps
+    from mmps.errors import MmpsError
+
+    with pytest.raises(MmpsError, match=re.escape(f"limit {MAX_BIG_M:g}")):
+        mmps.Controller(mmps.load(fragile), "MMPS-box", horizon=3)
 
 
 @pytest.mark.parametrize("argv", [["solve", str(BM)], ["simulate", str(BM), "-c", "MMPS-box", "--steps", "1"]])

@@ -9,8 +9,9 @@ from conftest import MINIMAL as M
 from mmps.errors import SpecError
 from mmps.spec import loads
 
-#: messages pinned by their start only (an absolute path; libyaml and PyYAML word syntax errors differently)
-PREFIX_ONLY = {"hyb_file", "yaml_syntax"}
+#: messages pinned by their start only (an absolute path; libyaml and PyYAML word syntax errors differently;
+#: numpy words its floating-point errors)
+PREFIX_ONLY = {"hyb_file", "yaml_syntax", "eq_log0"}
 
 CASES = [
     ('version', M.replace("mmps: 1", "mmps: 2"),
@@ -39,6 +40,12 @@ CASES = [
      "spec.yaml: parameters.a: 'b' (a parameter) cannot be used here: only numbers and earlier parameters (line 7)"),
     ('param_div0', M + "parameters: {a: 0, b: '1/a'}\n",
      'spec.yaml: parameters.b: cannot evaluate to a number: float division by zero (line 7)'),
+    ('eq_div0', M + "parameters: {a: 0}\nmodel: {kind: discrete, equations: {x: 'x + 1/0 + u'}}\n",
+     'spec.yaml: model.equations.x: cannot evaluate to a number: float division by zero (line 8)'),
+    ('eq_div_param0', M + "parameters: {a: 0}\nmodel: {kind: discrete, equations: {x: 'x/a + u'}}\n",
+     'spec.yaml: model.equations.x: divides by a, which is 0 (line 8)'),
+    ('eq_log0', M + "model: {kind: discrete, equations: {x: 'x*log(0) + u'}}\n",
+     'spec.yaml: model.equations.x: cannot evaluate to a number: '),
     ('def_forward', M + "definitions: {d1: 'd2 + x', d2: 'x'}\n",
      "spec.yaml: definitions.d1: 'd2' (a definition) cannot be used here: only states, inputs, parameters and earlier definitions (line 7)"),
     ('eq_typo', M + "model: {kind: discrete, equations: {x: 'x + uu'}}\n",

@@ -22,10 +22,6 @@ from pathlib import Path
 
 from mmps.errors import MmpsError
 
-#: largest big-M a model may have: past it even the tightened integrality tolerance (1e-8) lets a nearly-zero
-#: binary relax a row by more than 1e-2, and the solvers disagree (SCIP "infeasible" where HiGHS finds the optimum)
-MAX_BIG_M = 1e6
-
 SAFE = re.compile(r"[^A-Za-z0-9._+=-]+")
 #: longest output name (characters); file systems allow 255 bytes per name, suffixes need room
 MAX_NAME = 100
@@ -194,17 +190,13 @@ def fail(command: str, message: str, code: int = 2) -> int:
 
 
 def check_model(mpc, what: str, command: str, warn: bool = True, solved=None) -> dict:
-    """The scaling report of a built MPC model: refuse a big-M above :data:`MAX_BIG_M`, print each warning
+    """The scaling report of a built MPC model: refuse a big-M above the limit (:func:`check_big_m`), print each warning
     as one ``warning:`` line on stderr unless ``warn`` is off (``what`` names the model, e.g. the controller).
     ``solved``: the model as the solver sees it (an equilibrated view), whose coefficients are reported."""
-    from mmps.encode.scaling import scaling_report
+    from mmps.encode.scaling import check_big_m, scaling_report
 
+    check_big_m(mpc.big_m_values(), what)
     report = scaling_report(mpc.model if solved is None else solved, mpc.big_m_values())
-    big = report["big_m"]["max"]
-    if big > MAX_BIG_M:
-        raise MmpsError(f"{what}: the largest big-M is {big:.3g} (limit {MAX_BIG_M:g}: past it a nearly-zero binary "
-                        "relaxes a row by more than 1e-2 even at integrality tolerance 1e-8, and the solvers' answers "
-                        "cannot be trusted); rescale the variables (units) or tighten the state and input bounds")
     for w in report["warnings"] if warn else ():
         print(f"mmps {command}: warning: {what}: {' '.join(w.split())}", file=sys.stderr)
     return report

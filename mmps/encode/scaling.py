@@ -30,6 +30,21 @@ COEF_RATIO_WARN = 1e7
 TIGHT_INTEGRALITY = 1e-8
 #: the solvers' default integrality tolerance (HiGHS and SCIP)
 DEFAULT_INTEGRALITY = 1e-6
+#: largest big-M a model may have: past it even the tightened integrality tolerance (1e-8) lets a nearly-zero
+#: binary relax a row by more than 1e-2, and the solvers disagree (SCIP "infeasible" where HiGHS finds the optimum)
+MAX_BIG_M = 1e6
+
+
+def check_big_m(big_m, what: str) -> None:
+    """Refuse M values above :data:`MAX_BIG_M` (``what`` names the model), wherever a model is built."""
+    from mmps.errors import MmpsError
+
+    M = np.asarray(big_m, float)
+    big = float(M.max()) if M.size else 0.0
+    if big > MAX_BIG_M:
+        raise MmpsError(f"{what}: the largest big-M is {big:.3g} (limit {MAX_BIG_M:g}: past it a nearly-zero binary "
+                        "relaxes a row by more than 1e-2 even at integrality tolerance 1e-8, and the solvers' answers "
+                        "cannot be trusted); rescale the variables (units) or tighten the state and input bounds")
 
 
 def _unwrap(model) -> tuple[LinearModel, np.ndarray | None]:

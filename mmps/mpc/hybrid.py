@@ -114,6 +114,9 @@ class HybridController(PlanController):
                              **mpc_terms(problem, int(horizon)), target=spec.target, name=spec.name,
                              encoding=encoding, move_blocking=self.stages.restriction.move_blocking)
         self.builds += 1
+        from mmps.encode.scaling import Equilibrated, check_big_m
+
+        check_big_m(self.mpc.big_m_values(), f"controller {spec.name}")
         self.model = self.mpc.model
         check_capabilities(self.solver, self.backend.CAPABILITIES, integer=self.model.num_integers > 0,
                            quadratic=self.model.is_quadratic, nonlinear=False, target=spec.target)
@@ -129,8 +132,6 @@ class HybridController(PlanController):
                                     highs_options=dict(ses.highs_options) or None,
                                     scip_options=dict(ses.scip_options) or None)
         check_solver_options(self.solver, self.options)
-        from mmps.encode.scaling import Equilibrated
-
         #: the model as the back end sees it (``None``: ``self.model`` itself)
         self.scaler = Equilibrated(self.model) if ses.scale and not self.model.is_quadratic else None
         tg = self.stages.tightening

@@ -17,6 +17,7 @@ import numpy as np
 
 from mmps.errors import ExprError
 from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
+from mmps.expr.parse import Op, to_text
 from mmps.spec.check import MAX_MAGNITUDE, Where, found
 
 #: Budget of modes over all MMPS *expressions* of one spec, checked before each function is pruned over
@@ -72,7 +73,23 @@ class Scope:
         if bad:
             kind = KIND_TEXT.get(self.kinds.get(bad[0], ""), "a name")
             raise where.error(f"{bad[0]!r} ({kind}) cannot be used here: only {what}")
+        self._finite_constants(where, expr)
         return expr
+
+    def _finite_constants(self, where: Where, expr: Expr) -> None:
+        """Refuse a part of ``expr`` made of numbers and parameters only that is not a finite number
+        (``1/0``, ``log(0)``), or a division by such a part equal to 0: no model, bound or solver could
+        use it, and it would otherwise surface far from the spec."""
+        env = {k: v for k, v in self.parameters.items() if isinstance(v, (int, float))}
+        if not isinstance(expr, Op):
+            return
+        if free_names(expr) <= set(env):
+            self.value(where, expr, env)  # refuses inf, nan and arithmetic errors, naming the key
+            return
+        if expr.name == "div" and free_names(expr.args[1]) <= set(env) and self.value(where, expr.args[1], env) == 0:
+            raise where.error(f"divides by {to_text(expr.args[1])}, which is 0")
+        for arg in expr.args:
+            self._finite_constants(where, arg)
 
     def constant(self, where: Where, value: Any) -> float:
         """A number, or an expression of the parameters evaluated to a finite number."""
