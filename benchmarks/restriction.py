@@ -12,7 +12,9 @@ interleaved with the exact controller state by state::
     python benchmarks/restriction.py --controllers T-BMP,R-BMP --horizons 10 --levers exact,ni1,ni2,mb2
     python benchmarks/restriction.py --backend modebb                  # modebb as the MIP back end
 
-Levers: ``exact``; ``niN`` the integer horizon ``Ni = N``; ``mbB`` move blocking in blocks of ``B``.
+Levers: ``exact``; ``niN`` the integer horizon ``Ni = N``; ``mbB`` move blocking in blocks of ``B``;
+each may add ``+nosearch`` (no local search after the first incumbent) and ``+nocut`` (no
+re-tightening at the incumbent's objective): ``ni2+nosearch+nocut``.
 """
 
 from __future__ import annotations
@@ -31,15 +33,25 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
+#: stage options a lever may add with ``+`` (``ni2+nosearch+nocut``): the incumbent stage's parts
+EXTRAS = {"nosearch": {"local_search": 0}, "nocut": {"cutoff": False}}
+
+
 def lever_options(lever: str) -> dict:
     """The :class:`~mmps.mpc.hybrid.HybridController` options of a lever name."""
-    if lever == "exact":
-        return {}
-    if lever.startswith("ni"):
-        return {"integer_horizon": int(lever[2:])}
-    if lever.startswith("mb"):
-        return {"move_blocking": int(lever[2:])}
-    raise SystemExit(f"unknown lever {lever!r}: exact, niN or mbB")
+    name, *extras = lever.split("+")
+    out: dict = {}
+    for extra in extras:
+        if extra not in EXTRAS:
+            raise SystemExit(f"unknown lever part {extra!r}: {', '.join(EXTRAS)}")
+        out.update(EXTRAS[extra])
+    if name == "exact":
+        return out
+    if name.startswith("ni"):
+        return {**out, "integer_horizon": int(name[2:])}
+    if name.startswith("mb"):
+        return {**out, "move_blocking": int(name[2:])}
+    raise SystemExit(f"unknown lever {lever!r}: exact, niN or mbB, each with +nosearch / +nocut")
 
 
 def controller(problem, name: str, horizon: int, lever: str, backend: str):

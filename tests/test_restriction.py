@@ -84,3 +84,30 @@ def test_move_blocking_holds_inputs_over_blocks_and_restricts_the_problem(exact_
 def test_bad_restriction_options_are_refused_by_name(options):
     with pytest.raises(MmpsError, match=next(iter(options))):
         make_controller(load(BM), "MMPS-box", NP, **options)
+
+
+def test_modebb_is_a_hybrid_back_end_by_name_with_the_same_optima(exact_loop):
+    problem, loop = exact_loop
+    ctrl, results = _replay(problem, loop, solver="modebb")
+    assert ctrl.solver == "modebb" and type(ctrl.backend).__name__ == "ModeBBBackend"
+    for rec, res in zip(loop.records, results, strict=True):
+        assert res.status == "optimal" and res.info["solver"] == "modebb"
+        assert res.objective == pytest.approx(rec.result.objective, rel=1e-7, abs=1e-9)
+
+
+def test_the_cli_takes_stage_options_by_name(tmp_path, capsys):
+    import json
+
+    from mmps.cli import main
+
+    argv = ["simulate", str(BM), "-c", "MMPS-box", "-N", str(NP), "--steps", "3", "--out", str(tmp_path),
+            "--no-progress", "--json", "--solver", "modebb", "--integer-horizon", "1",
+            "--stage", "local_search=0", "--stage", "cutoff=false"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["settings"]["stage_options"] == {"local_search": 0, "cutoff": False, "integer_horizon": 1}
+    with pytest.raises(SystemExit) as stop:  # argparse's own exit for a bad option value
+        main([*argv[:-2], "--stage", "cutof=false"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "did you mean 'cutoff'?" in err and "Traceback" not in err

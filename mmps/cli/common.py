@@ -110,7 +110,7 @@ def refuse_flags(args: argparse.Namespace, kind: str, applies: dict[str, tuple[s
     """Refuse a given flag that does not apply to ``kind``: ``applies[flag] = (kinds, reason)``."""
     for flag, (kinds, reason) in applies.items():
         value = getattr(args, flag.lstrip("-").replace("-", "_"), None)
-        if value not in (None, False) and kind not in kinds:
+        if value not in (None, False, []) and kind not in kinds:
             raise MmpsError(f"{flag} does not apply to {kind} controllers: {reason}")
 
 

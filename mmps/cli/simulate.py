@@ -7,6 +7,8 @@ Prints the metrics, writes the trajectory CSV and a JSON summary to ``--out`` (d
 from __future__ import annotations
 
 import argparse
+import difflib
+import hashlib
 import json
 import sys
 from pathlib import Path
@@ -32,6 +34,8 @@ APPLIES = {
     "--mip-gap": ({"hybrid"}, "an NLP has no MIP gap"),
     "--solver": ({"hybrid"}, "NL controllers always solve with IPOPT"),
     "--budget": ({"hybrid"}, "the per-step budget is a hybrid controller's"),
+    "--integer-horizon": ({"hybrid"}, "the integer horizon restricts a hybrid controller's mode choices"),
+    "--stage": ({"hybrid"}, "stage options are a hybrid controller's"),
     "--jit": ({"NL"}, "only the NLP's functions are compiled"),
 }
 #: the files one run writes, by suffix (plots only with --plot; g-g and Kamm only for a vehicle model)
@@ -39,8 +43,8 @@ OUTPUTS = (".csv", ".json", "-time.png", "-gg.png", "-kamm.png")
 
 
 def add_preset_arguments(p) -> None:
-    """``--preset``, ``--budget`` and ``--integer-horizon`` of the hybrid controllers (simulate, solve; bench
-    takes the first two)."""
+    """``--preset``, ``--budget``, ``--integer-horizon`` and ``--stage`` of the hybrid controllers (simulate,
+    solve; bench takes the first two)."""
     from mmps.mpc.stages import PRESETS
 
     p.add_argument("--preset", default="fast", choices=PRESETS,
@@ -53,12 +57,39 @@ def add_preset_arguments(p) -> None:
     p.add_argument("--integer-horizon", type=count_or_zero, metavar="Ni",
                    help="hybrid controllers, inexact: optimise the modes of the first Ni steps only, the rest "
                         "fixed to the incumbent's (docs/controller.md, 'Inexact levers')")
+    p.add_argument("--stage", action="append", type=stage_option, default=[], metavar="KEY=VALUE",
+                   help="hybrid controllers: any stage option by name (docs/controller.md), e.g. local_search=0, "
+                        "cutoff=false, tighten=lp; repeatable")
+
+
+def stage_option(text: str) -> tuple[str, object]:
+    """``KEY=VALUE`` of ``--stage``: a stage field and a number, ``true``/``false``, ``none`` or a word."""
+    from mmps.mpc.stages import stage_option_names
+
+    key, sep, raw = text.partition("=")
+    names = stage_option_names() - {"highs_options", "scip_options"}
+    if not sep or key not in names:
+        hint = difflib.get_close_matches(key, sorted(names), n=1)
+        more = f"; did you mean {hint[0]!r}?" if hint else ""
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE with a stage option as KEY, found {text!r}{more} "
+                                         f"(options: {', '.join(sorted(names))})")
+    word = raw.strip().lower()
+    if word in ("true", "false"):
+        return key, word == "true"
+    if word == "none":
+        return key, None
+    for kind in (int, float):
+        try:
+            return key, kind(raw)
+        except ValueError:
+            pass
+    return key, raw.strip()
 
 
 def restriction_options(args) -> dict:
-    """The stage options of the inexact levers given on the command line (none: the exact problem)."""
+    """The stage options given on the command line: ``--integer-horizon`` and every ``--stage``."""
     ni = getattr(args, "integer_horizon", None)
-    return {} if ni is None else {"integer_horizon": ni}
+    return dict(getattr(args, "stage", [])) | ({} if ni is None else {"integer_horizon": ni})
 
 
 def register(subparsers) -> None:
@@ -79,7 +110,8 @@ def register(subparsers) -> None:
     p.add_argument("--steps", type=count, help="control steps (default: the spec's mpc.steps, or the reference)")
     p.add_argument("--time-limit", type=seconds, help="solver time limit per control step in seconds")
     p.add_argument("--mip-gap", type=gap, help="relative MIP gap of the hybrid controllers")
-    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi), overriding the spec")
+    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi; modebb: the mode branch and "
+                        "bound, MILP only), overriding the spec")
     p.add_argument("--jit", action=argparse.BooleanOptionalAction, default=None,
                    help="NL controllers: compile the NLP's derivatives with the C compiler (default: when one is "
                         "on the PATH; built once per machine, cached by the NLP's hash)")
@@ -175,7 +207,7 @@ def run(args: argparse.Namespace) -> int:
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
                 "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit,
                 "preset": args.preset, "budget": args.budget, "plant": args.plant,
-                "integer_horizon": getattr(args, "integer_horizon", None)}
+                "stage_options": restriction_options(args)}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     paths = [write_csv(result, files[".csv"]), write_json(result, files[".json"])]
@@ -216,6 +248,8 @@ def _stem(name: str, args) -> str:
         parts.append(f"rt{args.budget * 1e3:g}ms")
     if getattr(args, "integer_horizon", None) is not None:
         parts.append(f"ni{args.integer_horizon}")
+    if getattr(args, "stage", None):  # a short digest: runs with other stage options keep their own files
+        parts.append("st" + hashlib.sha256(repr(sorted(args.stage)).encode()).hexdigest()[:6])
     return "-".join(p for p in parts if p)
 
 

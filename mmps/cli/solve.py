@@ -30,7 +30,7 @@ def register(subparsers) -> None:
                               description="Compile and solve the MPC problem at the spec's initial state "
                                           "(or --x0) and print the input sequence, objective, status, active modes.")
     add_selection_args(p)
-    p.add_argument("--solver", choices=["highs", "scip", "gurobi", "ipopt"], default=None,
+    p.add_argument("--solver", choices=["highs", "scip", "gurobi", "ipopt", "modebb"], default=None,
                    help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
     p.add_argument("--x0", nargs="+", default=None, metavar="V",
                    help="initial state: one number per state in order, or NAME=VALUE pairs")
@@ -105,6 +105,9 @@ def run(args: argparse.Namespace) -> int:
             hard = size_warning(sel.model, sel.constraints, horizon, args.encoding)
             if hard:
                 print(f"warning: {hard}", file=sys.stderr)
+        if sel.target == "nlp" and (args.budget is not None or restriction_options(args) or args.preset != "fast"):
+            raise MmpsError("--preset, --budget, --integer-horizon and --stage choose how a hybrid controller solves "
+                            "its MILP / MIQCP; this is an NLP")
         default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
         solver = args.solver or sel.solver or default
         mod = backend(solver)

@@ -43,8 +43,8 @@ from mmps.spec.problem import ControllerSpec, Problem
 DEFAULT_TIME_LIMIT = 60.0
 #: the smallest time limit handed to a solver (s)
 MIN_SOLVER_TIME = 1e-3
-#: MIP back ends of a hybrid controller
-BACKENDS = ("highs", "scip", "gurobi")
+#: MIP back ends of a hybrid controller (modebb: MILPs with one-hot mode binaries, docs/modebb.md)
+BACKENDS = ("highs", "scip", "gurobi", "modebb")
 
 
 def _backend(name: str):
@@ -114,6 +114,10 @@ class HybridController(PlanController):
                              **mpc_terms(problem, int(horizon)), target=spec.target, name=spec.name,
                              encoding=encoding, move_blocking=self.stages.restriction.move_blocking)
         self.builds += 1
+        if self.solver == "modebb":  # one ModeBB per controller, its pseudocosts shifted by one step's groups
+            from mmps.solvers.modebb import ModeBBBackend, mode_groups
+
+            self.backend = ModeBBBackend(shift=len(mode_groups(self.mpc)) // self.mpc.horizon)
         from mmps.encode.scaling import Equilibrated, check_big_m
 
         check_big_m(self.mpc.big_m_values(), f"controller {spec.name}")

@@ -12,9 +12,10 @@ from mmps.errors import SolverError
 from mmps.solvers.base import HAS_SOLUTION, STATUSES, Capabilities, Solution, SolveOptions, check_capabilities
 from mmps.solvers.pyomo_export import to_pyomo
 
-#: back ends for solver-neutral (linear / quadratic-row) models (gurobi only where gurobipy is licensed)
+#: back ends for solver-neutral (linear / quadratic-row) models (gurobi only where gurobipy is licensed); modebb,
+#: the mode branch and bound, takes MILPs of one-hot mode binaries only
 MIP_SOLVERS = ("highs", "scip", "gurobi")
-SOLVERS = ("highs", "scip", "gurobi", "ipopt")
+SOLVERS = ("highs", "scip", "gurobi", "ipopt", "modebb")
 
 
 def backend(name: str):
@@ -28,6 +29,8 @@ def backend(name: str):
         from mmps.solvers import gurobi as mod
     elif name == "ipopt":
         from mmps.solvers import ipopt as mod
+    elif name == "modebb":
+        from mmps.solvers import modebb as mod
     else:
         raise SolverError(f"unknown solver {name!r}; expected one of {list(SOLVERS)}")
     return mod

@@ -40,7 +40,7 @@ MAX_VARIABLES = 1000
 MAX_STEPS = 1_000_000
 TARGETS = ("milp", "miqcp", "nlp")
 #: the back ends that take each target (mmps.solvers)
-SOLVERS = {"milp": ("highs", "scip", "gurobi"), "miqcp": ("scip",), "nlp": ("ipopt",)}
+SOLVERS = {"milp": ("highs", "scip", "gurobi", "modebb"), "miqcp": ("scip",), "nlp": ("ipopt",)}
 
 
 def load(path: str | Path, allow: Iterable[str | Path] | None = None) -> Problem:
