@@ -386,15 +386,19 @@ class _Group:
             self.pos = arrays.position(self.hi_rows, self.d, True)
 
     def tighten(self, a, lo: np.ndarray, hi: np.ndarray, fix: bool) -> int:
-        lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
-        M = np.maximum(ubD.max(axis=-1), 0.0)
-        self.M = M
-        for e, m, l, h in zip(self.maxes, M, lo, hi, strict=True):
-            e.M, e.box_lo, e.box_hi, e.m_rule = m, l, h, "pairwise"
         b = self.modes.b
         lbm, ubm = box_range(self.modes.A, b, lo, hi)  # (Np, P)
         a.lb[self.y] = lbm.max(axis=-1)
         a.ub[self.y] = ubm.max(axis=-1)
+        for e, l, h in zip(self.maxes, lo, hi, strict=True):
+            e.box_lo, e.box_hi, e.m_rule = l, h, "pairwise"
+        if self.modes.count == 1:  # y = phi_0 exactly: M = 0 over any box, nothing to fix (as built)
+            return 0
+        lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
+        M = np.maximum(ubD.max(axis=-1), 0.0)
+        self.M = M
+        for e, m in zip(self.maxes, M, strict=True):
+            e.M = m
         # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
         if self.log:
             ok = self.pos >= 0
