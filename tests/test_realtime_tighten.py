@@ -211,3 +211,13 @@ def test_cutoff_boxes_contain_every_plan_at_least_as_good(seed):
     r2 = on.step(0, x0, ref.window(0, Np))
     assert r2.status == "optimal" and r2.objective == pytest.approx(r.objective, rel=1e-6, abs=1e-7)
     assert on.tightener.objective_boxes(r2.objective) is not None
+
+
+def test_single_mode_maxes_get_m_zero_and_the_m_sum_is_the_solved_models():
+    """A max with one mode needs no M over any box; the tightener's M sum is what the model holds."""
+    p = synthetic_problem(modes=(1, 2), constraint_modes=(2, 1), seed=2, steps=4)
+    ctrl = HybridController(p, p.controllers["SYN"], 4)
+    stats = ctrl.tightener.update(p.mpc.initial_state)
+    singles = [g for g in ctrl.tightener.groups if g.modes.count == 1]
+    assert singles and all(np.all(e.M == 0) for g in singles for e in g.maxes)
+    assert stats["m_ratio"] * ctrl.tightener.declared_m == pytest.approx(float(np.sum(ctrl.mpc.big_m_values())))

@@ -390,15 +390,15 @@ class _Group:
         lbm, ubm = box_range(self.modes.A, b, lo, hi)  # (Np, P)
         a.lb[self.y] = lbm.max(axis=-1)
         a.ub[self.y] = ubm.max(axis=-1)
-        for e, l, h in zip(self.maxes, lo, hi, strict=True):
-            e.box_lo, e.box_hi, e.m_rule = l, h, "pairwise"
-        if self.modes.count == 1:  # y = phi_0 exactly: M = 0 over any box, nothing to fix (as built)
-            return 0
-        lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
-        M = np.maximum(ubD.max(axis=-1), 0.0)
+        single = self.modes.count == 1  # y = phi_0 exactly: M = 0 over any box, no ranges needed
+        if single:
+            lbD, M = None, np.zeros((len(self.maxes), 1))
+        else:
+            lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
+            M = np.maximum(ubD.max(axis=-1), 0.0)
         self.M = M
-        for e, m in zip(self.maxes, M, strict=True):
-            e.M = m
+        for e, m, l, h in zip(self.maxes, M, lo, hi, strict=True):
+            e.M, e.box_lo, e.box_hi, e.m_rule = m, l, h, "pairwise"
         # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
         if self.log:
             ok = self.pos >= 0
@@ -408,7 +408,7 @@ class _Group:
         ok = self.pos >= 0
         a.data[self.pos[ok]] = M[ok]
         a.row_hi[self.hi_rows] = b + M
-        if not fix:
+        if not fix or single:
             return 0
         dom = (lbD > DOMINANCE_TOL).any(axis=-1)
         dom[dom.all(axis=-1)] = False
