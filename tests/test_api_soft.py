@@ -40,3 +40,16 @@ def test_the_fast_preset_keeps_the_soft_optimum(x0):
     fast = mmps.Controller(p, "MPC", preset="fast").make_step(x0)
     assert plain.status == fast.status == "optimal"
     assert fast.objective == pytest.approx(plain.objective, abs=1e-6)
+
+
+def test_the_closed_loop_csv_has_each_soft_terms_violation(tmp_path):
+    import csv
+
+    from mmps.mpc.io import write_csv
+
+    result = mmps.closed_loop(mmps.Controller(_tank(1e3), "MPC"), steps=4)
+    rows = list(csv.DictReader(write_csv(result, tmp_path / "run.csv").open()))
+    assert rows[-1]["soft_level"] == ""  # the last row has no step
+    for row, rec in zip(rows, result.records, strict=False):  # the constraint holds on z(0) = the measured state
+        assert float(row["soft_level"]) == pytest.approx(max(abs(rec.x[0] - 1) - 0.8, 0.0), abs=1e-7)
+    assert float(rows[0]["soft_level"]) == pytest.approx(0.1, abs=1e-7)

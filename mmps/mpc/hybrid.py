@@ -21,7 +21,9 @@ which is how benchmarks record the per-step problems.
 (fixed-mode LPs), ``model_time`` (writing ``x(0)``/reference and handing the model to the solver),
 ``prep_time`` (tightening, search, bookkeeping), ``nodes``, ``incumbent`` (where the start came
 from), ``first_incumbent``/``improved_incumbent``, ``mode_switches``, ``t_first``, and the
-tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``, ``box_share``, ``*_cutoff``).
+tightening statistics (``m_ratio``, ``fixed``, ``relaxed_sides``, ``box_share``, ``*_cutoff``),
+``exact`` (False for a restricted step), and with soft terms ``soft``: each one's l1 violation at
+the applied step.
 """
 
 from __future__ import annotations
@@ -219,6 +221,8 @@ class HybridController(PlanController):
         if self.search is not None:
             v = self.search.true_free_modes(v)
         self.last_vector = v
+        if self.mpc.soft_cols:  # the soft terms' l1 violation at the applied step (``x(1)``; ``z(0)``)
+            info["soft"] = {name: float(val[0]) for name, val in self.mpc.violations(v).items()}
         if "improved_incumbent" in info:  # did the search, or the solver after it, improve the start?
             first, found = info["first_incumbent"], info["improved_incumbent"]
             tol = 1e-6 * (1.0 + abs(first))

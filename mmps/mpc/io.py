@@ -3,8 +3,9 @@
 CSV: one row per time ``k = 0..K``: ``k, t``, the states ``x(k)``, the reference ``ref_<s> = x_ref(k)``,
 ``error`` (``e(k)`` in percent; ``e(0)`` is not part of the metrics), then for the step taken at ``k``
 (empty in the last row): inputs ``u(k)``, ``status``, ``fallback``, ``objective``, ``gap``,
-``solve_time``, ``step_time`` (s), the true constraint values ``c_<name>``, ``violated`` and the active
-modes of the applied first step (``modes``).
+``solve_time``, ``step_time`` (s), the true constraint values ``c_<name>``, ``violated``, the active
+modes of the applied first step (``modes``) and, for a controller with soft terms, each term's l1
+violation at that step in its plan (``soft_<name>``).
 """
 
 from __future__ import annotations
@@ -28,6 +29,8 @@ def write_csv(result: LoopResult, path: str | Path) -> Path:
     header = (["k", "t"] + sn + [f"ref_{s}" for s in sn] + ["error"] + un
               + ["status", "fallback", "objective", "gap", "solve_time", "step_time"]
               + [f"c_{c}" for c in cn] + ["violated", "modes"])
+    soft = list(dict.fromkeys(name for r in result.records for name in r.result.info.get("soft", {})))
+    header += [f"soft_{name}" for name in soft]
     errors = [result.initial_error] + [r.error for r in result.records]
     with path.open("w", newline="") as fh:
         w = csv.writer(fh)
@@ -41,8 +44,10 @@ def write_csv(result: LoopResult, path: str | Path) -> Path:
                 row += [_num(v) for v in r.u] + [s.status, int(s.fallback), _num(s.objective), _num(s.gap),
                                                  _num(s.solve_time), _num(r.step_time)]
                 row += [_num(v) for v in r.constraints] + [int(r.violated), _modes_text(s.modes)]
+                given = s.info.get("soft", {})
+                row += [_num(given[name]) if name in given else "" for name in soft]
             else:
-                row += [""] * (len(un) + 6 + len(cn) + 2)
+                row += [""] * (len(un) + 6 + len(cn) + 2 + len(soft))
             w.writerow(row)
     return path
 
