@@ -95,7 +95,8 @@ def plan(args: argparse.Namespace):
     if not runs:
         raise MmpsError("the selection holds no runs (check --maneuvers against the scenarios' maneuvers)")
     for name in dict.fromkeys(c.controller for c in runs):  # big-M limit and warnings, before any run
-        check_controller(problem, name, min(c.horizon for c in runs if c.controller == name), "bench")
+        check_controller(problem, name, min(c.horizon for c in runs if c.controller == name), "bench",
+                         getattr(args, "preset", "fast"))
     return sf, longest_first(runs, problem), {str(sf.spec): spec_hash(sf.spec)}
 
 

@@ -202,14 +202,20 @@ def check_model(mpc, what: str, command: str, warn: bool = True, solved=None) ->
     return report
 
 
-def check_controller(problem, controller: str, horizon: int, command: str) -> None:
-    """Build a hybrid controller's MPC model once and :func:`check_model` it (NL controllers: nothing)."""
+def check_controller(problem, controller: str, horizon: int, command: str, preset: str = "fast",
+                     options: dict | None = None) -> None:
+    """Build a hybrid controller's MPC model once and :func:`check_model` it as the ``preset`` with stage
+    ``options`` solves it (the equilibrated view where the session scales; NL controllers: nothing)."""
     spec = problem.controllers[controller]
     if spec.target == "nlp":
         return
     from mmps.encode.compile import compile_mpc
+    from mmps.encode.scaling import Equilibrated
+    from mmps.mpc.stages import preset_stages
     from mmps.solvers.quiet import silence_stdout
 
     with silence_stdout():
         mpc, _ = compile_mpc(problem, spec.target, horizon, controller)
-    check_model(mpc, f"controller {controller}", command)
+    scale = preset_stages(preset, spec.target).with_options(**(options or {})).session.scale
+    solved = Equilibrated(mpc.model.freeze()).refresh() if scale and not mpc.model.is_quadratic else None
+    check_model(mpc, f"controller {controller}", command, solved=solved)

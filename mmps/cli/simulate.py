@@ -181,7 +181,7 @@ def run(args: argparse.Namespace) -> int:
     if horizon is None:
         raise MmpsError(f"{spec} has no mpc.horizon; give --horizon")
     check_horizon(problem, args.controller, horizon, "--horizon")
-    check_controller(problem, args.controller, horizon, "simulate")
+    check_controller(problem, args.controller, horizon, "simulate", args.preset, restriction_options(args))
     out = output_dir(args.out)
     stem = safe_name(_stem(problem.name, args))
     files = {suffix: inside(out, stem + suffix) for suffix in OUTPUTS}
