@@ -43,7 +43,15 @@ VARIANTS = {
     "NL-1": ("NL-1", {}),
     "NL-5-paper": ("NL-5", PAPER),
     "NL-5-warmbox": ("NL-5", {"cold_box": False}),
+    "NL-5-vertex": ("NL-5", {"box": "vertex"}),
+    "NL-5-rollwarm": ("NL-5", {"cold_box": False}),
     "NL-5": ("NL-5", {}),
+    "NL-5-cap50": ("NL-5", {"box_options": {"max_iter": 50}}),
+    "NL-5-cap25": ("NL-5", {"box_options": {"max_iter": 25}}),
+    "NL-5-cap15": ("NL-5", {"box_options": {"max_iter": 15}}),
+    "NL-5-acc": ("NL-5", {"box_options": {"acceptable_tol": 1e-4, "acceptable_iter": 3}}),
+    "NL-5-cap25acc": ("NL-5", {"box_options": {"max_iter": 25, "acceptable_tol": 1e-4, "acceptable_iter": 3}}),
+    "NL-5-rollwarm-cap25": ("NL-5", {"cold_box": False, "box_options": {"max_iter": 25}}),
     "NL-RTI": ("NL-RTI", {}),
     "NL-RTI-qpoases": ("NL-RTI", {"rti_options": "qpoases"}),
 }
@@ -95,27 +103,35 @@ def main(argv=None) -> int:
     x = {n: np.asarray(ref.states[0], float).copy() for n in names}
     nx = len(problem.states)
     scale = state_scaling(problem.lo[:nx], problem.hi[:nx])
-    rec = {n: {"t": [], "it": [], "err": [], "fb": 0} for n in names}
+    rec = {n: {"t": [], "cpu": [], "it": [], "box": [], "err": [], "fb": 0, "won": 0} for n in names}
     for k in range(args.steps):
         window = ref.window(k, args.horizon)
         for n in names:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             res = ctrls[n].step(k, x[n], window)
             rec[n]["t"].append(time.perf_counter() - t0)
-            rec[n]["it"].append(res.info.get("iterations", np.nan) if res.info else np.nan)
+            rec[n]["cpu"].append(time.process_time() - c0)
+            info = res.info or {}
+            rec[n]["it"].append(info.get("iterations", np.nan))
+            starts = info.get("starts", [])
+            rec[n]["box"].append(sum(s["iterations"] for s in starts[1:]) if len(starts) > 1 else np.nan)
+            rec[n]["won"] += info.get("best_start", "shifted") != "shifted"
             rec[n]["fb"] += bool(res.fallback)
             x[n] = plants[n].step(k, x[n], np.asarray(res.u_plan[0], float))
             rec[n]["err"].append(float(tracking_error(x[n], ref.states[min(k + 1, len(ref.states) - 1)], scale)[0]))
     print(f"maneuver {args.maneuver} ({ref.source}), Np = {args.horizon}, {args.steps} steps, plant {args.plant}, "
           "steps interleaved")
-    print(f"{'variant':<13} {'build s':>7} {'med ms':>7} {'p95 ms':>7} {'max ms':>7} {'it med':>6} {'it 1st':>6} "
-          f"{'err mean %':>10} {'err max %':>9} {'fb':>3}")
+    print(f"{'variant':<13} {'build s':>7} {'med ms':>7} {'p95 ms':>7} {'max ms':>7} {'cpu med':>7} {'it med':>6} "
+          f"{'it 1st':>6} {'box it':>6} {'box won':>7} {'err mean %':>10} {'err max %':>9} {'fb':>3}")
     for n in names:
         r = rec[n]
         t = np.array(r["t"]) * 1e3
         it = np.array(r["it"], float)
+        box = np.array(r["box"], float)
         print(f"{n:<13} {t_build[n]:7.2f} {np.median(t):7.2f} {np.percentile(t, 95):7.2f} {t.max():7.2f} "
+              f"{np.median(r['cpu']) * 1e3:7.2f} "
               f"{np.nanmedian(it) if np.isfinite(it).any() else float('nan'):6.0f} {it[0]:6.0f} "
+              f"{np.nanmedian(box) if np.isfinite(box).any() else float('nan'):6.0f} {r['won']:7d} "
               f"{np.mean(r['err']):10.4f} {np.max(r['err']):9.4f} {r['fb']:3d}")
     return 0
 

@@ -143,10 +143,12 @@ class Controller:
         """Set this step's input reference (when ``ref`` has inputs) and plan (the controller itself
         hands the previously applied input to the input-rate terms)."""
         mpc = self.mpc
-        if mpc is not None and not callable(ref):
+        if not callable(ref):
             uref = _input_window(self._reference(ref), k, self.horizon, len(self.problem.inputs))
-            if uref is not None:
+            if uref is not None and mpc is not None:
                 mpc.set_input_reference(uref)
+            elif uref is not None and hasattr(self.inner, "set_input_reference"):
+                self.inner.set_input_reference(uref)
         res = self.inner.step(k, np.asarray(x, float), np.asarray(window, float))
         self.k = k + 1
         return res
@@ -184,7 +186,7 @@ class Controller:
 
 def ignored_terms(problem: Problem, mpc, target: str) -> list[str]:
     """The optional MPC terms of the spec that the built controller does not contain (NLP controllers
-    have none of them yet; a hybrid controller has them when its builder passes
+    build all of them; a hybrid controller has them when its builder passes
     :func:`mmps.encode.mpc.mpc_terms`)."""
     s = problem.mpc
     if s is None:
@@ -194,9 +196,8 @@ def ignored_terms(problem: Problem, mpc, target: str) -> list[str]:
               "terminal weights": s.theta_terminal is not None,
               "soft state bounds": s.soft_states is not None and np.any(s.soft_states > 0),
               "quadratic objective": s.objective == "quadratic"}
-    if target == "nlp":
-        soft = [c for c in problem.constraints.values() if c.soft]
-        return [k for k, v in wanted.items() if v] + (["soft constraints (treated as hard)"] if soft else [])
+    if target == "nlp":  # the NLP builds every term (mmps.encode.nlp); options.bounds replace the constraints
+        return []
     if mpc is None:
         return []
     cols, rows = mpc.model.col_names, mpc.model.row_names

@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from mmps.encode.mpc import mpc_terms
 from mmps.errors import MmpsError
 from mmps.mpc.controller import Plan, PlanController
 from mmps.mpc.result import USABLE, StepResult
@@ -36,6 +37,9 @@ from mmps.spec.problem import ControllerSpec, Problem
 
 #: the order of NL-5's starts (the first is NL-1's)
 START_KINDS = ("shifted", "random", "lower", "upper", "center")
+#: how a box start is made: ``vertex`` (the point of the whole decision box: states too) or ``rollout``
+#: (the input at that point of its box, held, with the model's states from ``x0``)
+BOX_STARTS = ("vertex", "rollout")
 
 
 class NonlinearController(PlanController):
@@ -52,7 +56,8 @@ class NonlinearController(PlanController):
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
-                 lean: bool = True, split: bool = True, cold_box: bool = True, path_constraints=None):
+                 lean: bool = True, split: bool = True, cold_box: bool = True, box: str = "rollout",
+                 box_options: dict[str, Any] | None = None, path_constraints=None):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
@@ -82,19 +87,34 @@ class NonlinearController(PlanController):
         p0 = ca.DM(system.p0)
         # SX-expanded: the NLP's map over the horizon then evaluates scalar code (much faster than MX calls)
         F = ca.Function("F", [x, u], [system.casadi_step(x, u, p0)]).expand()
+        soft = None
         if path_constraints is None:
-            path_constraints = self._path_constraints(spec, system, split, x, u, p0)
+            path_constraints, soft = self._path_constraints(spec, problem, system, split, x, u, p0)
         G, g_bounds, self.constraint_names = path_constraints
         mpc = problem.mpc
         theta_x = mpc.theta_x if mpc is not None else np.ones(n)
         theta_u = mpc.theta_u if mpc is not None else np.zeros(len(problem.inputs))
+        terms = mpc_terms(problem, int(horizon))
+        #: the input reference ``u_ref(0..Np-1)`` (the spec's, as the hybrid controllers use it; moved
+        #: per step by :meth:`set_input_reference`)
+        self.uref = self.uref0 = terms.get("uref")
         self.nlp = build_nlp(F, G, int(horizon), x_bounds=(problem.lo[:n], problem.hi[:n]),
                              u_bounds=(problem.lo[n:], problem.hi[n:]), theta_x=theta_x, theta_u=theta_u,
-                             g_bounds=g_bounds, lean=lean, name=spec.name.replace("-", "_"))
+                             g_bounds=g_bounds, lean=lean, name=spec.name.replace("-", "_"),
+                             theta_du=terms.get("theta_du"), du_max=terms.get("du_max"),
+                             theta_terminal=terms.get("theta_terminal"), soft_states=terms.get("soft_states"),
+                             soft_margin=terms.get("soft_margin", 0.1), g_soft=soft,
+                             objective=terms.get("objective", "l1"))
         extra = dict(ipopt_options or {})
         common = dict(time_limit=time_limit, jit=jit)
         self.warm = NlpSolver(self.nlp, options={**IPOPT_WARM, **extra}, **common)
+        if box not in BOX_STARTS:
+            raise MmpsError(f"controller {spec.name!r}: box must be one of {list(BOX_STARTS)}, got {box!r}")
+        self.box = box
         self.cold = NlpSolver(self.nlp, options={**IPOPT_COLD, **extra}, **common) if cold_box else self.warm
+        base = IPOPT_COLD if cold_box else IPOPT_WARM
+        self.boxed = (NlpSolver(self.nlp, options={**base, **extra, **box_options}, **common)
+                      if box_options and self.starts > 1 else self.cold)
         self.rti = NlpSolver(self.nlp, method="rti", **common) if self.method == "rti" else None
         self.jit = self.warm.jit
         self.warm_multipliers = warm_multipliers
@@ -105,8 +125,9 @@ class NonlinearController(PlanController):
         self.last_lam: tuple[np.ndarray, np.ndarray] | None = None
 
     @staticmethod
-    def _path_constraints(spec: ControllerSpec, system, split: bool, x, u, p0):
-        """``(G, (lo, hi), names)`` of the NLP's path constraints (``G`` None when there are none)."""
+    def _path_constraints(spec: ControllerSpec, problem: Problem, system, split: bool, x, u, p0):
+        """``((G, (lo, hi), names), soft)`` of the NLP's path constraints (``G`` None when there are
+        none): ``soft`` the l1 weight of each output (0: hard; ``options.bounds`` are hard)."""
         import casadi as ca
 
         bounds = spec.options.get("bounds")
@@ -116,7 +137,7 @@ class NonlinearController(PlanController):
                                 f"got {bounds!r}")
             names = list(bounds)
             G = ca.Function("G", [x, u], [system.casadi_named(names)(x, u, p0)]).expand()
-            return G, (np.full(len(names), -np.inf), np.array([float(bounds[k]) for k in names])), names
+            return (G, (np.full(len(names), -np.inf), np.array([float(bounds[k]) for k in names])), names), None
         names = list(spec.constraints)
         if names == ["nonlinear"]:
             idx = list(range(len(system.constraint_names)))
@@ -127,34 +148,49 @@ class NonlinearController(PlanController):
                                 f"{system.constraint_names} (or write [nonlinear] for all)")
             idx = [system.constraint_names.index(c) for c in names]
         if not idx:
-            return None, None, []
+            return (None, None, []), None
         G = ca.Function("G", [x, u], [system.casadi_constraints(x, u, p0)[idx]]).expand()
-        return G, (system.constraint_lo[idx], system.constraint_hi[idx]), [system.constraint_names[i] for i in idx]
+        chosen = [system.constraint_names[i] for i in idx]
+        soft = [float(getattr(problem.constraints.get(c), "soft", 0.0) or 0.0) for c in chosen]
+        return (G, (system.constraint_lo[idx], system.constraint_hi[idx]), chosen), soft
 
     def reset(self) -> None:
         super().reset()
         self.last_w = None
         self.last_lam = None
+        self.uref = self.uref0
         self.rng = np.random.default_rng(self.seed)
+
+    def set_input_reference(self, uref) -> None:
+        """``u_ref(0..Np-1)`` ``(Np, nu)`` for the next steps (None: the spec's)."""
+        self.uref = None if uref is None else np.asarray(uref, float).reshape(self.horizon, -1)
+
+    def _u_prev(self) -> np.ndarray | None:
+        """``u(-1)``: the input applied at the previous step (None at the first)."""
+        return None if self.previous is None else np.asarray(self.previous.u[0], float)
 
     def start_vector(self, kind: str, x0: np.ndarray, ref_window: np.ndarray) -> np.ndarray:
         nlp = self.nlp
+        ctx = {"uref": self.uref, "u_prev": self._u_prev()}
         if kind != "shifted":
-            return nlp.initial_guess(kind, ref_window, self.rng)
+            if self.box == "rollout":
+                return nlp.rollout_guess(kind, x0, ref_window, self.rng, **ctx)
+            return nlp.initial_guess(kind, ref_window, self.rng, x0=x0, **ctx)
         if self.last_w is not None:
-            return nlp.shifted_start(self.last_w, ref_window)
-        return nlp.guess(ref_window, np.tile(self.u_hold, (self.horizon, 1)), ref_window)
+            return nlp.shifted_start(self.last_w, ref_window, x0=x0, **ctx)
+        return nlp.guess(ref_window, np.tile(self.u_hold, (self.horizon, 1)), ref_window, x0=x0, **ctx)
 
     def _solve_start(self, kind: str, x0, ref_window):
         start = self.start_vector(kind, x0, ref_window)
+        ctx = {"uref": self.uref, "u_prev": self._u_prev()}
         if kind != "shifted":
-            return self.cold.solve(x0, ref_window, start=start)
+            return self.boxed.solve(x0, ref_window, start=start, **ctx)
         lam = self.nlp.shifted_multipliers(*self.last_lam) if self.warm_multipliers and self.last_lam else (None, None)
         if self.last_w is None:  # first step: IPOPT to convergence (the RTI's start: cold options, see module doc)
             solver = self.cold if self.rti is not None else self.warm
         else:
             solver = self.rti if self.rti is not None else self.warm
-        return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1])
+        return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1], **ctx)
 
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         best = None
