@@ -88,4 +88,4 @@ def test_terms_a_controller_does_not_build_are_named():
     every = ["input-rate weights", "input-rate bounds", "terminal weights", "soft state bounds"]
     assert ignored_terms(p, plain, "milp") == every
     assert ignored_terms(p, full, "milp") == []
-    assert ignored_terms(p, None, "nlp") == every + ["soft constraints (treated as hard)"]
+    assert ignored_terms(p, None, "nlp") == []  # the NLP builds every term (tests/test_nl_terms.py)

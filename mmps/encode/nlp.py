@@ -1,12 +1,24 @@
 """A generic multiple-shooting NLP of the paper's MPC problem, built once with CasADi (symbols only).
 
-Decision vector ``w = (x(1..Np), u(0..Np-1), e_x(1..Np), e_u(0..Np-1))`` (each block row-major by
-step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))``::
+Decision vector ``w = (x(1..Np), u(0..Np-1), e_x, e_u, e_du, s_x, s_g)`` (each block row-major by
+step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))`` and, with input-rate terms,
+``(u(-1), known)``::
 
-    min   sum_k Theta_x e_x(k) + Theta_u e_u(k)
+    min   sum_k Theta_x(k) e_x(k) + Theta_u e_u(k) + Theta_du e_du(k) + W_x s_x(k) + W_g s_g(k)
     s.t.  x(k+1) = F(x(k), u(k)),                    k = 0..Np-1, x(0) = x0   (multiple shooting)
-          g_lo <= G(x(k), u(k)) <= g_hi,             k = 0..Np-1              (if G is given)
+          g_lo <= G(x(k), u(k)) <= g_hi,             k = 0..Np-1              (hard outputs of G)
+          G(x(k), u(k)) - s_g <= g_hi,  G + s_g >= g_lo,  s_g >= 0           (soft outputs)
           -e_x <= x - x_ref <= e_x,  -e_u <= u - u_ref <= e_u,  bounds on x, u
+          -e_du <= du(k) <= e_du,  |du(k)| <= du_max,  du(k) = u(k) - u(k-1)  (du(0) = 0 if u(-1) unknown)
+          x - s_x <= x_hi,  x + s_x >= x_lo,  s_x >= 0                        (soft state box)
+
+The optional terms are the hybrid path's (:func:`mmps.encode.mpc.build_mpc`, declared by the spec's
+``mpc:`` section, :func:`mmps.encode.mpc.mpc_terms`), so a spec gives NL and hybrid controllers the
+same optimisation problem: the terminal weight replaces ``Theta_x`` at ``k = Np``; a soft state box
+widens the hard box by ``soft_margin`` of its width and pays ``W_x`` per unit outside the declared
+one; a soft constraint pays ``W_g`` per unit outside its bounds (one slack: at most one side is
+violated, so this is the hybrid path's ``s_lo + s_hi``); ``objective="quadratic"`` squares the
+tracking and rate terms (``Theta (x - x_ref)^2``, no slacks) and keeps the soft penalties l1.
 
 ``F`` and ``G`` are ``casadi.Function`` objects ``(x, u) -> ...``; both are mapped over the horizon
 (``Function.map``). The lean form (default) has a slack only for a state or input whose weight is
@@ -331,8 +343,8 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     info = {"lean": lean, "objective": objective, "rates": rates}
     return NlpProblem({"x": w, "p": p, "f": f, "g": g}, Np, nx, nu, x_idx, u_idx, ex_idx, eu_idx, ex_cols, eu_cols,
                       lbw, ubw, np.concatenate(lbg), np.concatenate(ubg), blocks, g_blocks, name=name,
-                      g_fun=ca.Function("g", [w, p], [g]), f_fun=F, gpath_fun=G, info=info, edu_idx=edu_idx, du_cols=du_cols,
-                      sx_idx=sx_idx, sx_cols=sx_cols, sg_idx=sg_idx,
+                      g_fun=ca.Function("g", [w, p], [g]), f_fun=F, gpath_fun=G, info=info, edu_idx=edu_idx,
+                      du_cols=du_cols, sx_idx=sx_idx, sx_cols=sx_cols, sg_idx=sg_idx,
                       soft_box=(soft_lo, soft_hi) if wsx is not None else None,
                       soft_g=(glo, ghi) if n_gs else None, sg_cols=gs_cols if n_gs else np.arange(0))
 

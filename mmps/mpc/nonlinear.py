@@ -57,7 +57,7 @@ class NonlinearController(PlanController):
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
                  lean: bool = True, split: bool = True, cold_box: bool = True, box: str = "rollout",
-                 box_options: dict[str, Any] | None = None, path_constraints=None):
+                 box_options: dict[str, Any] | None = None, tie_rtol: float = 0.0, path_constraints=None):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
@@ -111,6 +111,7 @@ class NonlinearController(PlanController):
         if box not in BOX_STARTS:
             raise MmpsError(f"controller {spec.name!r}: box must be one of {list(BOX_STARTS)}, got {box!r}")
         self.box = box
+        self.tie_rtol = float(tie_rtol)
         self.cold = NlpSolver(self.nlp, options={**IPOPT_COLD, **extra}, **common) if cold_box else self.warm
         base = IPOPT_COLD if cold_box else IPOPT_WARM
         self.boxed = (NlpSolver(self.nlp, options={**base, **extra, **box_options}, **common)
@@ -203,7 +204,8 @@ class NonlinearController(PlanController):
             tried.append({"start": kind, "status": sol.status, "objective": sol.objective,
                           "iterations": sol.info.get("iterations", 0), "method": sol.solver,
                           "message": sol.message})
-            if sol.status in USABLE and sol.x is not None and (best is None or sol.objective < best[1].objective):
+            if sol.status in USABLE and sol.x is not None and (
+                    best is None or sol.objective < best[1].objective - self.tie_rtol * abs(best[1].objective)):
                 best = (kind, sol)
         info: dict[str, Any] = {"starts": tried, "iterations": sum(t["iterations"] for t in tried)}
         if best is None:
