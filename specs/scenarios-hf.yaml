@@ -1,7 +1,7 @@
 # The higher-fidelity claims run (issue 13): the offset, disturbance and limits scenarios of
 # scenarios.yaml on the high-fidelity plant only (highfidelity.yaml, references maneuvers-hf/), with
 # the NL baselines, the paper's selected MILP controllers, one S-model MILP and one MIQCP controller;
-# three of the seven friction offsets, so that the sweep fits about 1.5 h on one process here.
+# two of the seven friction offsets (the extremes), so that the sweep fits about 1.5 h on one process here.
 # Run: mmps bench --scenarios-file specs/scenarios-hf.yaml --scenario offset disturbance limits
 #      --workers 1 --out bench-results/hf   (docs/benchmark.md, "The higher-fidelity claims run")
 mmps-scenarios: 1
@@ -17,9 +17,9 @@ defaults:
 
 scenarios:
   offset:
-    description: road friction offset, the plant's mu in 0.70, 0.85, 1.00 (scenarios.yaml has 0.70, 0.75, ..., 1.00); the prediction model keeps mu0
+    description: road friction offset, the plant's mu 0.70 and 1.00 (scenarios.yaml has 0.70, 0.75, ..., 1.00); the prediction model keeps mu0
     maneuvers: [2, 3, 5]
-    mu: [0.70, 0.85, 1.00]
+    mu: [0.70, 1.00]
   disturbance:
     description: the plant's road friction drops to mu = 0.4 during the second quarter of each maneuver
     disturbance: {mu: 0.4, window: [0.25, 0.50]}
