@@ -2,8 +2,9 @@
 
 Every variant drives its own copy of the plant over the same maneuver; the control steps are
 interleaved (step k of every variant, then step k+1), so a load change on the machine hits all of
-them alike. Printed per variant: median / p95 / max ms per step, median and first-step IPOPT
-iterations, mean / max tracking error (%), fallbacks. The variants add the levers one at a time:
+them alike. Printed per variant: median / p95 / max ms per step (wall), median CPU ms per step,
+median and first-step IPOPT iterations, median iterations of the box starts and the steps a box
+start won (NL-5), mean / max tracking error (%), fallbacks. The variants add the levers one at a time:
 
 - ``paper``        the shipped form: max/min constraints, a slack for every variable with e >= 0, warm
                    IPOPT options at every start, primal start only, IPOPT's tol 1e-8, no jit;
@@ -14,6 +15,11 @@ iterations, mean / max tracking error (%), fallbacks. The variants add the lever
 - ``NL-1``         + jit (the default NL-1);
 - ``NL-5-paper``, ``NL-5-warmbox``, ``NL-5``: NL-5 in the paper form / with every lever but the box
   starts on the warm options / with every lever (box starts with IPOPT's cold-start options);
+- NL-5's box-start levers, each on top of ``NL-5``: ``NL-5-vertex`` (the box starts at the vertices of
+  the whole decision box, states too, instead of rollouts of a held box input), ``NL-5-rollwarm``
+  (the rollouts on the warm options), ``NL-5-cap50`` / ``-cap25`` / ``-cap15`` (an IPOPT iteration cap
+  per box start), ``NL-5-acc`` (acceptable tolerance 1e-4 after 3 iterations), ``NL-5-cap25acc``,
+  ``NL-5-rollwarm-cap25`` (two levers together);
 - ``NL-RTI``, ``NL-RTI-qpoases``: one SQP step per control step, QP by qrqp / by qpOASES.
 
 Usage: ``python benchmarks/nonlinear.py [--maneuver 2] [--horizon 10] [--steps 40] [--variants ...]
@@ -46,10 +52,6 @@ VARIANTS = {
     "NL-5-vertex": ("NL-5", {"box": "vertex"}),
     "NL-5-rollwarm": ("NL-5", {"cold_box": False}),
     "NL-5": ("NL-5", {}),
-    "NL-5-vertex-tie3": ("NL-5", {"box": "vertex", "tie_rtol": 1e-3}),
-    "NL-5-tie4": ("NL-5", {"tie_rtol": 1e-4}),
-    "NL-5-tie3": ("NL-5", {"tie_rtol": 1e-3}),
-    "NL-5-tie2": ("NL-5", {"tie_rtol": 1e-2}),
     "NL-5-cap50": ("NL-5", {"box_options": {"max_iter": 50}}),
     "NL-5-cap25": ("NL-5", {"box_options": {"max_iter": 25}}),
     "NL-5-cap15": ("NL-5", {"box_options": {"max_iter": 15}}),

@@ -116,3 +116,20 @@ def test_nl_options_in_a_spec_are_checked(write, options, match):
                  f"options: {options}}}\n")
     with pytest.raises(SpecError, match=match):
         load(path)
+
+
+def test_rollout_box_starts_meet_the_dynamics_and_hold_a_box_input():
+    nlp = _tiny()
+    x0, xref = np.array([0.5]), np.full((4, 1), 2.0)
+    p = nlp.parameters(x0, xref)
+    for kind, u in (("lower", -1.0), ("upper", 1.0), ("center", 0.0), ("random", None)):
+        w = nlp.rollout_guess(kind, x0, xref, np.random.default_rng(3))
+        U = nlp.inputs_of(w)
+        assert np.all(U[0] == U) and (u is None or U[0, 0] == u) and -1 <= U[0, 0] <= 1
+        g = np.asarray(nlp.g_fun(w, p), float).reshape(-1)
+        dyn = g[nlp.g_blocks[0].ravel()]  # x(k+1) - F(x(k), u(k)): zero where the state box does not clip
+        X = nlp.states_of(w)[:, 0]
+        assert np.all(np.abs(dyn[np.abs(X) < 5]) < 1e-12)
+        assert nlp.violation(g) < 1e-12 or np.any(np.abs(X) >= 5)
+    vertex = nlp.initial_guess("upper", xref)
+    assert nlp.violation(np.asarray(nlp.g_fun(vertex, p), float)) > 1  # the vertex start is far from feasible

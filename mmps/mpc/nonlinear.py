@@ -8,9 +8,14 @@ paper's l1 objective through slacks. Its path constraints are the controller's `
 only passes ``x0``, the reference window and the start.
 
 - ``NL-1`` (``starts=1``): one IPOPT solve from the shifted previous solution, primal and multipliers.
-- ``NL-5`` (``starts=5``): five solves, from the shifted previous solution, a random point in the box,
-  the lower bounds, the upper bounds and the box centre; the best feasible (lowest objective) wins.
-  The box starts run IPOPT with its cold-start options (:data:`~mmps.solvers.ipopt.IPOPT_COLD`).
+- ``NL-5`` (``starts=5``): five solves, from the shifted previous solution and from four box starts
+  (a random point of the input box, its lower bounds, its upper bounds, its centre); the best
+  feasible (lowest objective) wins. A box start holds that input over the horizon with the states of
+  the model's rollout from ``x0`` (``box="rollout"``: it meets the dynamics, so IPOPT starts near
+  feasibility; ``box="vertex"``, the point of the whole decision box, states too, is the ablation:
+  docs/realtime.md measures both). Every start runs to IPOPT's convergence on its cold-start options
+  (:data:`~mmps.solvers.ipopt.IPOPT_COLD`): a cap per start or a cutoff on its running objective
+  would drop starts that go on to win.
 - ``NL-RTI`` (``options.method: rti``): one SQP step per control step from the shifted previous
   solution (the real-time iteration); the first step, which has none, is solved to convergence by IPOPT
   on its cold options (the iteration follows the branch its first solution picks: at the handling
@@ -49,7 +54,8 @@ class NonlinearController(PlanController):
     Ablation switches, each default the measured better choice (docs/realtime.md): ``warm_multipliers``
     (pass the shifted multipliers with the shifted primal start), ``lean`` (no slacks for zero weights,
     no ``e >= 0``), ``split`` (``options.bounds`` instead of the spec's constraints), ``cold_box``
-    (IPOPT's cold-start options for NL-5's box starts; off: the warm ones), ``method`` (``ipopt`` or
+    (IPOPT's cold-start options for NL-5's box starts; off: the warm ones), ``box`` (:data:`BOX_STARTS`),
+    ``box_options`` (IPOPT options of the box starts only, e.g. ``max_iter``), ``method`` (``ipopt`` or
     ``rti``). ``path_constraints``: ``(G, (lo, hi), names)`` with ``G(x, u)`` a CasADi function, instead
     of the spec's constraints (e.g. a hybrid constraint approximation, :mod:`mmps.bench.budget`)."""
 
@@ -57,7 +63,7 @@ class NonlinearController(PlanController):
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
                  lean: bool = True, split: bool = True, cold_box: bool = True, box: str = "rollout",
-                 box_options: dict[str, Any] | None = None, tie_rtol: float = 0.0, path_constraints=None):
+                 box_options: dict[str, Any] | None = None, path_constraints=None):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
@@ -111,7 +117,6 @@ class NonlinearController(PlanController):
         if box not in BOX_STARTS:
             raise MmpsError(f"controller {spec.name!r}: box must be one of {list(BOX_STARTS)}, got {box!r}")
         self.box = box
-        self.tie_rtol = float(tie_rtol)
         self.cold = NlpSolver(self.nlp, options={**IPOPT_COLD, **extra}, **common) if cold_box else self.warm
         base = IPOPT_COLD if cold_box else IPOPT_WARM
         self.boxed = (NlpSolver(self.nlp, options={**base, **extra, **box_options}, **common)
@@ -204,8 +209,7 @@ class NonlinearController(PlanController):
             tried.append({"start": kind, "status": sol.status, "objective": sol.objective,
                           "iterations": sol.info.get("iterations", 0), "method": sol.solver,
                           "message": sol.message})
-            if sol.status in USABLE and sol.x is not None and (
-                    best is None or sol.objective < best[1].objective - self.tie_rtol * abs(best[1].objective)):
+            if sol.status in USABLE and sol.x is not None and (best is None or sol.objective < best[1].objective):
                 best = (kind, sol)
         info: dict[str, Any] = {"starts": tried, "iterations": sum(t["iterations"] for t in tried)}
         if best is None:
