@@ -101,3 +101,14 @@ def test_a_closed_loop_hands_u_prev_to_the_nl_rate_bounds():
     assert np.abs(np.diff(res.inputs[:, 0])).max() <= 0.05 + 1e-6
     free = mmps.closed_loop(mmps.Controller(_problem(terms={}), "NL", jit=False), p.plant(), steps=5)
     assert np.abs(np.diff(free.inputs[:, 0])).max() > 0.1  # without the bound the loop moves u1 faster
+
+
+def test_the_smoothed_hybrid_nlp_carries_the_terms_too():
+    from mmps.encode.compile import compile_nlp
+    from mmps.solvers.ipopt import NlpSolver
+
+    p = _problem(**CASES["everything"])
+    nlp, _ = compile_nlp(p, NP, "MPC")  # one mode per max: the smoothing is exact
+    uref = mpc_terms(p, NP)["uref"]
+    sol = NlpSolver(nlp, options={"tol": 1e-9}, jit=False).solve(X0, XREF, uref=uref, u_prev=U_PREV)
+    assert sol.objective == pytest.approx(_milp(p, U_PREV)[0], rel=1e-5, abs=1e-7)

@@ -135,8 +135,13 @@ def compile_nlp(problem: Problem, horizon: int | None = None, controller: str | 
     tx = np.ones(nx) if tx is None else tx
     tu = np.zeros(len(problem.inputs)) if tu is None else tu
     lo, hi = problem.lo, problem.hi
+    terms = mpc_terms(problem, Np)  # the optional terms, as the MILP / MIQCP and the NL controllers get them
     nlp = build_nlp(F, G, Np, x_bounds=(lo[:nx], hi[:nx]), u_bounds=(lo[nx:], hi[nx:]), theta_x=tx, theta_u=tu,
-                    g_bounds=(glo, ghi) if G is not None else None)
+                    g_bounds=(glo, ghi) if G is not None else None, theta_du=terms.get("theta_du"),
+                    du_max=terms.get("du_max"), theta_terminal=terms.get("theta_terminal"),
+                    soft_states=terms.get("soft_states"), soft_margin=terms.get("soft_margin", 0.1),
+                    g_soft=[float(getattr(c, "soft", 0.0) or 0.0) for c in sel.constraints] if G is not None else None,
+                    objective=terms.get("objective", "l1"))
     nlp.info["T"] = temperature
     return nlp, sel
 
