@@ -46,3 +46,14 @@ def test_claims_load_from_the_named_file(tmp_path, monkeypatch):
     assert load_claims() == ["one", "two"]
     monkeypatch.setenv("MMPS_PAPER_NUMBERS", str(tmp_path / "missing.yaml"))
     assert load_claims() == [] and "No claims file found" in "\n".join(section([], None))
+
+
+def test_the_nl5_time_claim_compares_with_the_papers_four_hybrid_controllers():
+    claim = ["Disturbance: NL-5 needs 10x the time of the slowest hybrid controller."]
+    rows = [_row("disturbance", "NL-5", 1, 1.0, 1.0, "nlp", disturbance=(0.25, 0.5, 0.4)),
+            _row("disturbance", "T-BMP", 1, 2.0, 0.08, "milp", disturbance=(0.25, 0.5, 0.4)),
+            _row("disturbance", "R-BMP", 1, 2.0, 0.05, "milp", disturbance=(0.25, 0.5, 0.4))]
+    assert check(claim, rows)[0].verdict == "confirmed"  # 12.5x the slowest of the four
+    slow_miqcp = _row("disturbance", "T-BEL", 1, 2.0, 0.9, "miqcp", disturbance=(0.25, 0.5, 0.4))
+    v = check(claim, rows + [slow_miqcp])[0]
+    assert v.verdict == "confirmed" and "12.5x" in v.ours and "T-BEL (slowest hybrid in the store) 1.1x" in v.ours

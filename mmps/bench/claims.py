@@ -25,6 +25,9 @@ from mmps.bench.tables import markdown, ok_rows
 #: the environment variable naming the paper-numbers file
 ENV = "MMPS_PAPER_NUMBERS"
 MODELS = ("R", "S", "T")
+#: the hybrid controllers the paper keeps after the ideal case (scenarios.yaml ``selected``): its claims
+#: on "the hybrid controllers" of the disturbance and limits scenarios are about these four
+SELECTED = ("R-RMP", "R-BMP", "T-RMP", "T-BMP")
 
 
 @dataclass
@@ -213,13 +216,19 @@ def _recovery(rows):
 def _nl5_vs_hybrid(rows):
     rs = _sel(rows, "disturbance")
     nl5 = [r for r in rs if r.config.controller == "NL-5"]
-    hyb = _by([r for r in rs if _hybrid(r.config.controller)], lambda r: r.config.controller)
+    every = _by([r for r in rs if _hybrid(r.config.controller)], lambda r: r.config.controller)
+    hyb = {c: v for c, v in every.items() if c in SELECTED}
     if not nl5 or not hyb:
         return None
+    t5 = _mean(nl5, "time_mean")
     slowest = max(hyb, key=lambda c: _mean(hyb[c], "time_mean"))
-    ratio = _mean(nl5, "time_mean") / _mean(hyb[slowest], "time_mean")
-    return (_ok(ratio >= 5), f"NL-5 / {slowest} (slowest hybrid) {ratio:.1f}x", "10x", "ratio of mean step times "
-            "at least 5", _runs(rs))
+    ratio = t5 / _mean(hyb[slowest], "time_mean")
+    ours = f"NL-5 / {slowest} (slowest of the paper's four) {ratio:.1f}x"
+    top = max(every, key=lambda c: _mean(every[c], "time_mean"))
+    if top != slowest:
+        ours += f"; NL-5 / {top} (slowest hybrid in the store) {t5 / _mean(every[top], 'time_mean'):.1f}x"
+    return (_ok(ratio >= 5), ours, "10x", "ratio of mean step times at least 5, against the slowest of "
+            + ", ".join(SELECTED), _runs(rs))
 
 
 def _tbmp_summary(rows):
@@ -285,7 +294,7 @@ def _boundary(rows):
 
 
 def _tbmp_best(rows):
-    rs = [r for r in _sel(rows, "limits") if _hybrid(r.config.controller)]
+    rs = [r for r in _sel(rows, "limits") if r.config.controller in SELECTED]
     by = _by(rs, lambda r: r.config.controller)
     if "T-BMP" not in by or len(by) < 2 or len({r.config.peak_acceleration for r in rs}) < 2:
         return None
@@ -298,7 +307,7 @@ def _tbmp_best(rows):
     return (_ok(ok), "time std " + ", ".join(f"{c} {s * 1e3:.1f} ms" for c, s in sorted(steady.items()))
             + "; error growth " + ", ".join(f"{c} {g:+.2f}" for c, g in sorted(growth.items())),
             "T-BMP steadiest, least error growth", "T-BMP has the smallest std of mean step time over the levels "
-            "and the smallest error growth from the lowest to the highest level among the hybrid controllers",
+            "and the smallest error growth from the lowest to the highest level among " + ", ".join(SELECTED),
             _runs(rs))
 
 
