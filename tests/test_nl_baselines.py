@@ -133,3 +133,19 @@ def test_rollout_box_starts_meet_the_dynamics_and_hold_a_box_input():
         assert nlp.violation(g) < 1e-12 or np.any(np.abs(X) >= 5)
     vertex = nlp.initial_guess("upper", xref)
     assert nlp.violation(np.asarray(nlp.g_fun(vertex, p), float)) > 1  # the vertex start is far from feasible
+
+
+def test_hard_bounds_over_a_soft_constraint_are_refused_by_name(write):
+    from mmps.errors import MmpsError
+    from mmps.spec import load
+
+    path = write("s.yaml", "mmps: 1\nname: t\nstates:\n  x: {bounds: [-2, 2]}\ninputs:\n  u: {bounds: [-1, 1]}\n"
+                 "definitions:\n  q: \"x**2\"\nmodel: {kind: discrete, equations: {x: \"x + u\"}}\n"
+                 "constraints:\n  c: {expr: \"x**2\", hi: 1, soft: 5}\n"
+                 "controllers:\n  A: {model: nonlinear, constraints: [nonlinear], target: nlp, "
+                 "options: {bounds: {q: 1}}}\n  B: {model: nonlinear, constraints: [nonlinear], target: nlp}\n"
+                 "mpc: {horizon: 3, weights: {states: {x: 1}}, reference: {x: 0}, steps: 2}\n")
+    problem = load(path)
+    with pytest.raises(MmpsError, match=r"controller 'A': options.bounds are hard, but constraints.c.soft"):
+        make_controller(problem, "A", 3, jit=False)
+    assert make_controller(problem, "B", 3, jit=False).nlp.sg_idx.shape == (3, 1)  # the soft penalty's slack

@@ -142,6 +142,11 @@ class NonlinearController(PlanController):
                 raise MmpsError(f"controller {spec.name!r}: options.bounds must map spec quantities to numbers, "
                                 f"got {bounds!r}")
             names = list(bounds)
+            named = system.constraint_names if list(spec.constraints) == ["nonlinear"] else spec.constraints
+            soft = [c for c in named if getattr(problem.constraints.get(c), "soft", 0)]
+            if soft:  # the bounds stand for the constraints, hard: a soft penalty would be silently lost
+                raise MmpsError(f"controller {spec.name!r}: options.bounds are hard, but constraints.{soft[0]}.soft "
+                                "asks for a penalty; drop options.bounds to get it")
             G = ca.Function("G", [x, u], [system.casadi_named(names)(x, u, p0)]).expand()
             return (G, (np.full(len(names), -np.inf), np.array([float(bounds[k]) for k in names])), names), None
         names = list(spec.constraints)
