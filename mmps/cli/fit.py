@@ -40,6 +40,11 @@ def register(subparsers) -> None:
                    "(default %(default)s)")
     p.add_argument("--closed-loop-share", type=float, default=0.5,
                    help="grid C: share of closed-loop samples, the rest from the T grid (default 0.5)")
+    p.add_argument("--multistep", type=int, default=0, metavar="H",
+                   help="after the one-step fit, fine-tune the model on its rollout error over H steps (the MPC "
+                   "horizon) along segments around the anchors (grid C) or the training grid (default 0: off)")
+    p.add_argument("--multistep-segments", type=int, default=4000, metavar="N",
+                   help="--multistep: training segments (and as many held out), before mirroring (default 4000)")
     p.add_argument("--constraints", action="append", default=[], metavar="KIND",
                    help="RMP, BMP, REL or BEL (repeatable, or comma-separated, or 'all')")
     p.add_argument("--out", default=None, help="output directory (default: fitted/ next to the spec)")
@@ -136,6 +141,9 @@ def run(args: argparse.Namespace) -> int:
     if min(args.samples, args.constraint_samples, args.test_samples) < 50:
         raise MmpsError("--samples, --constraint-samples and --test-samples must be at least 50, got "
                         f"{args.samples}, {args.constraint_samples}, {args.test_samples}")
+    if args.multistep < 0 or args.multistep_segments < 50:
+        raise MmpsError(f"--multistep must be >= 0 and --multistep-segments >= 50, got {args.multistep}, "
+                        f"{args.multistep_segments}")
     if args.restarts < 1:
         raise MmpsError(f"--restarts must be at least 1, got {args.restarts}")
     modes = _pairs(args.modes, "--modes")
@@ -146,7 +154,8 @@ def run(args: argparse.Namespace) -> int:
                            restarts=args.restarts, modes=modes, ff_target=args.ff_target,
                            domain=None if args.domain.lower() == "none" else args.domain,
                            constraint=args.constraint_function, mirror=_mirror(args.mirror),
-                           closed_loop_share=args.closed_loop_share)
+                           closed_loop_share=args.closed_loop_share, multistep=args.multistep,
+                           multistep_segments=args.multistep_segments)
     noise = _numbers(args.closed_loop_noise, "--closed-loop-noise", float)
     if len(noise) != 2 or any(v is None or v < 0 for v in noise):
         raise MmpsError(f"--closed-loop-noise: expected X,U (two numbers >= 0), got {args.closed_loop_noise!r}")
@@ -289,6 +298,15 @@ def _print_model(r: dict, path: Path) -> None:
     for label, e in rows:
         cells = "".join(f"{e[s]['rmse_pct']:>8.3f} /{e[s]['max_pct']:>6.2f}" for s in r["modes"])
         print(f"  {label + ' (RMSE / max)':<34}{cells}")
+    ms = r.get("multistep")
+    if ms:
+        h, t = ms["held_out"], ms["train_loss"]
+        print(f"  multi-step fit over H={ms['horizon']}: training loss {t['loss_before']:.3g} -> {t['loss_after']:.3g} "
+              f"({t['iterations']} iterations); held out {h['one_step_fit']['loss']:.3g} -> {h['tuned']['loss']:.3g}")
+        for label, e in (("held out, one-step fit", h["one_step_fit"]), ("held out, tuned", h["tuned"]),
+                         ("maneuvers, tuned", ms["maneuvers"])):
+            cells = "".join(f"{e['rmse_pct_j1'][s]:>8.3f} /{e['rmse_pct_jH'][s]:>6.2f}" for s in r["modes"])
+            print(f"  {label + ' (RMSE j=1 / j=H)':<34}{cells}")
 
 
 def _print_constraint(r: dict, path: Path) -> None:

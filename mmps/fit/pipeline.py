@@ -31,7 +31,9 @@ from mmps.fit.constraints import (
 )
 from mmps.fit.grids import Samples, grid_c, grid_r, grid_s, grid_t
 from mmps.fit.model import fit_model, model_errors
+from mmps.fit.multistep import Segments, fine_tune, rollout_errors, segments
 from mmps.fit.sampling import feasible
+from mmps.mpc.metrics import state_scaling
 from mmps.spec.problem import HybridConstraint, HybridModel, Problem
 
 GRIDS = ("R", "S", "T")
@@ -73,6 +75,10 @@ class FitSettings:
     #: grid C's T-grid share: trajectories kept inside this band of the first state, e.g. ``(14, 48)``
     #: (the speeds the maneuvers drive at), or None for the whole box
     band: tuple[float, float] | None = None
+    #: > 0: after the one-step fit, fine-tune the model on the rollout error over this many steps
+    #: (mmps.fit.multistep) along ``multistep_segments`` segments around the anchors (or the training grid)
+    multistep: int = 0
+    multistep_segments: int = 4000
 
     def record(self) -> dict:
         d = asdict(self)
@@ -98,6 +104,8 @@ class FitContext:
         self.nx = len(problem.states)
         self.states = problem.state_names
         self.span = self.hi[: self.nx] - self.lo[: self.nx]
+        #: the tracking metric's state scaling (the multi-step fit's weights)
+        self.scale = state_scaling(self.lo[: self.nx], self.hi[: self.nx])
         names = list(self.system.constraint_names)
         self._gi = names.index(settings.constraint) if settings.constraint in names else None
         if settings.domain == "auto":  # record what "auto" resolved to
@@ -256,6 +264,27 @@ class FitContext:
             return np.vstack(parts)
         return sample
 
+    def segments(self, starts: np.ndarray, n: int, seed: int) -> Segments:
+        """``n`` true segments of ``multistep`` steps around ``starts`` (grid C's noise), with their mirror images."""
+        s = self.settings
+        seg = segments(self.step, starts, self.lo, self.hi, self.nx, n, s.multistep, seed, s.x_noise, s.u_spread,
+                       s.hold, domain=self.domain)
+        return seg.mirrored(self.mirror)
+
+    def maneuver_segments(self, horizon: int) -> Segments:
+        """Every window of ``horizon`` steps of the maneuvers' inputs, from the maneuver's state, with the true
+        states of the nonlinear map (the MPC's prediction task along the reference)."""
+        X, U = [], []
+        for Z in self.maneuvers.values():
+            for k in range(len(Z) - horizon + 1):
+                X.append(Z[k, : self.nx])
+                U.append(Z[k: k + horizon, self.nx:])
+        U = np.array(U).reshape(len(U), horizon, -1)
+        traj = [np.array(X).reshape(len(X), self.nx)]
+        for j in range(horizon):
+            traj.append(self.step(traj[-1], U[:, j]))
+        return Segments(np.stack(traj, axis=1), U)
+
     def maneuver_samples(self) -> tuple[np.ndarray, np.ndarray]:
         if not self.maneuvers:
             return np.zeros((0, len(self.lo))), np.zeros((0, self.nx))
@@ -291,14 +320,35 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
     Z, Xn = ctx.mirrored(train.Z, train.Xn)
     outputs = fit_model(Z, Xn, ctx.problem.space, ctx.states, ctx.modes, n_restarts=s.restarts,
                         seed=s.seed, progress=progress)
+    tuning = None
+    if s.multistep > 0:
+        one_step = outputs
+        starts = ctx.anchors if ctx.anchors is not None else train.Z
+        seg = ctx.segments(starts, s.multistep_segments, s.seed)
+        outputs, tuning = fine_tune(outputs, ctx.states, seg, ctx.scale, ctx.span, ctx.problem.space)
+        held_out = ctx.segments(starts, s.multistep_segments, s.seed + 1000)
+        tuning = {"horizon": s.multistep, "segments": len(seg), "train_loss": tuning,
+                  "held_out": {"one_step_fit": _horizon_summary(ctx, one_step, held_out),
+                               "tuned": _horizon_summary(ctx, outputs, held_out)}}
     seconds = time.perf_counter() - t0
     report = model_report(ctx, outputs)
+    if tuning is not None:
+        report["multistep"] = _rounded(tuning)
+        report["multistep"]["maneuvers"] = _horizon_summary(ctx, outputs, ctx.maneuver_segments(s.multistep))
     report.update(grid=grid, seconds=round(seconds, 2), samples=len(train),
                   modes={k: list(v) for k, v in ctx.modes.items()},
                   binaries_per_step=int(sum(p + m for p, m in ctx.modes.values())))
     fit = {"method": "MmpsRegressor on increments (mmps.fit)", "grid": grid, "settings": s.record(),
            "report": report}
     return HybridModel(grid, outputs, source="fit", fit=fit), report
+
+
+def _horizon_summary(ctx: FitContext, outputs, seg: Segments) -> dict:
+    """The multi-step loss and the RMSE (% of range) per state at ``j = 1`` and ``j = H`` over ``seg``."""
+    r = rollout_errors(outputs, ctx.states, seg, ctx.scale, ctx.span)
+    by = r["rmse_pct_by_step"]
+    return _rounded({"loss": r["loss"], "rmse_pct_j1": {k: v[0] for k, v in by.items()},
+                     "rmse_pct_jH": {k: v[-1] for k, v in by.items()}, "n": len(seg)})
 
 
 def model_report(ctx: FitContext, outputs) -> dict:

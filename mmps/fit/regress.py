@@ -213,15 +213,18 @@ class MmpsRegressor:
     def _unscale(self, theta, mu, sigma, ym, yc, n) -> Kripfganz:
         P, M = self._split(theta, n + 1)
         space = self.space or Space.of([f"z{i}" for i in range(n)])
+        return Kripfganz(unscale_modes(P, mu, sigma, yc, ym, space), unscale_modes(M, mu, sigma, yc, 0.0, space))
 
-        def back(T: np.ndarray, offset: float) -> ModeSet:
-            a, b = T[:, :-1], T[:, -1]
-            # coefficients whose effect over one standard deviation is below CLEAN * yc are round-off
-            # (they only ruin the solver's coefficient range): drop them, keeping the value at the mean
-            a = np.where(np.abs(a) <= CLEAN, 0.0, a)
-            return ModeSet(space, yc * a / sigma, yc * (b - (a * mu / sigma).sum(axis=1)) + offset)
 
-        return Kripfganz(back(P, ym), back(M, 0.0))
+def unscale_modes(T: np.ndarray, mu: np.ndarray, sigma: np.ndarray, yc: float, offset: float,
+                  space: Space) -> ModeSet:
+    """Modes ``T = [a, b]`` of ``(y - offset) / yc`` in the standardized features ``(z - mu) / sigma``, in the
+    original units: ``c (a . s + b) = (c a / sigma) . z + c (b - a . mu / sigma)``."""
+    a, b = T[:, :-1], T[:, -1]
+    # coefficients whose effect over one standard deviation is below CLEAN * yc are round-off
+    # (they only ruin the solver's coefficient range): drop them, keeping the value at the mean
+    a = np.where(np.abs(a) <= CLEAN, 0.0, a)
+    return ModeSet(space, yc * a / sigma, yc * (b - (a * mu / sigma).sum(axis=1)) + offset)
 
 
 def _reseed_empty(labels: np.ndarray, k: int, resid: np.ndarray, d: int) -> np.ndarray:
