@@ -4,11 +4,11 @@ Runs every listed controller on maneuvers 3 and 5 at plant friction ``mu = 0.7``
 every maneuver with the nominal friction (the ideal case), ``Np = 10``, 40 control steps, on the
 nonlinear plant. MILP controllers take the default preset (``fast``; ``--budget S`` per step to cap it); NL-1 is
 compiled with ``--jit`` unless ``--no-jit``. Prints one row per (case, maneuver) with each controller's
-mean / max tracking error (%) and median step time (ms), the best hybrid's mean against NL-1's, and the
-issue's targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7; below 2 % mean in the ideal
-case on every maneuver); ``--json FILE`` keeps the raw numbers::
+mean / max tracking error (%) and median CPU time per step (ms, ``time.process_time``), the best hybrid's
+mean against NL-1's, and the issue's targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7;
+below 2 % mean in the ideal case on every maneuver); ``--json FILE`` keeps the raw numbers::
 
-    python benchmarks/model_accuracy.py                                   # T-BMP and the C models vs NL-1
+    python benchmarks/model_accuracy.py                                   # T-BMP, C-BMP, U-BMP vs NL-1
     python benchmarks/model_accuracy.py --controllers T-BMP,C-BMP --cases ideal
 """
 
@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import sys
+import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -31,8 +32,27 @@ TARGET_RATIO = 1.2
 TARGET_IDEAL = 2.0
 
 
+class CpuTimed:
+    """The controller with the CPU time (``time.process_time``) of each ``step`` recorded: on a machine shared
+    with other sessions the wall times in the loop's metrics are inflated, CPU time much less so."""
+
+    def __init__(self, ctrl):
+        self.ctrl, self.cpu = ctrl, []
+
+    def step(self, *args, **kwargs):
+        t0 = time.process_time()
+        res = self.ctrl.step(*args, **kwargs)
+        self.cpu.append(time.process_time() - t0)
+        return res
+
+    def __getattr__(self, name):
+        return getattr(self.ctrl, name)
+
+
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
         spec: str) -> list[dict]:
+    import numpy as np
+
     from mmps.bench.runner import maneuver_reference
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller, make_plant
@@ -56,8 +76,11 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
             row = {"case": case, "mu": mu, "maneuver": m, "results": {}}
             for c in controllers:
                 plant = make_plant(problem, mu=mu, system=system)
-                r = closed_loop(problem, build(c), plant, ref, steps, x0=ref.states[0])
+                ctrl = CpuTimed(build(c))
+                r = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
                 row["results"][c] = {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
+                                     "cpu_median_ms": 1e3 * float(np.median(ctrl.cpu)),
+                                     "cpu_p95_ms": 1e3 * float(np.percentile(ctrl.cpu, 95)),
                                      "median_ms": 1e3 * r.metrics["time_median"],
                                      "p95_ms": 1e3 * r.metrics["time_p95"], "violations": r.metrics["violations"],
                                      "fallbacks": r.metrics["fallbacks"]}
@@ -70,7 +93,7 @@ def _line(row: dict) -> str:
     res = row["results"]
     hyb = {c: v for c, v in res.items() if not c.startswith("NL")}
     best = min(hyb, key=lambda c: hyb[c]["mean"]) if hyb else None
-    cells = "  ".join(f"{c} {v['mean']:6.2f} / {v['max']:6.2f} % {v['median_ms']:5.0f} ms" for c, v in res.items())
+    cells = "  ".join(f"{c} {v['mean']:6.2f} / {v['max']:6.2f} % {v['cpu_median_ms']:5.0f} ms" for c, v in res.items())
     tail = ""
     if best is not None:
         b = hyb[best]["mean"]
@@ -85,7 +108,7 @@ def _line(row: dict) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--controllers", default="NL-1,T-BMP,C-BMP,C-RMP", help="comma-separated (default %(default)s)")
+    p.add_argument("--controllers", default="NL-1,T-BMP,C-BMP,U-BMP", help="comma-separated (default %(default)s)")
     p.add_argument("--cases", default="offset,ideal", help="offset and/or ideal (default %(default)s)")
     p.add_argument("--budget", type=float, default=None, help="MILP time budget per step in s (default: none)")
     p.add_argument("--no-jit", action="store_true", help="NL-1 without the C compilation")

@@ -27,7 +27,8 @@ def _toy(rng):
     X = [X0]
     for j in range(5):
         x = X[-1]
-        X.append(np.column_stack([0.9 * x[:, 0] + 0.2 * np.tanh(x[:, 1] + U[:, j, 0]), 0.8 * x[:, 1] + 0.1 * np.abs(x[:, 0])]))
+        X.append(np.column_stack([0.9 * x[:, 0] + 0.2 * np.tanh(x[:, 1] + U[:, j, 0]),
+                                  0.8 * x[:, 1] + 0.1 * np.abs(x[:, 0])]))
     return space, model, Segments(np.stack(X, axis=1), U)
 
 
@@ -88,7 +89,7 @@ def test_multistep_refit_is_deterministic_and_reported():
     ms = fits[0][1]["multistep"]
     assert ms["horizon"] == 3 and ms["segments"] == 120  # mirrored
     assert ms["train_loss"]["loss_after"] <= ms["train_loss"]["loss_before"]
-    assert set(ms["maneuvers"]["rmse_pct_jH"]) == {"vx", "vy", "r"}
+    assert set(ms["maneuvers"]["tuned"]["rmse_pct_jH"]) == {"vx", "vy", "r"}
 
 
 def test_shipped_model_u_loads_and_its_controllers_build():

@@ -24,7 +24,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from mmps.errors import MmpsError
-from mmps.expr import Kripfganz, ModeSet, Space
+from mmps.expr import Kripfganz, Space
 from mmps.fit.model import add_identity
 from mmps.fit.regress import unscale_modes
 
@@ -76,7 +76,7 @@ def segments(step: StepMap, starts: np.ndarray, lo: np.ndarray, hi: np.ndarray, 
             if j % hold == 0:
                 U = np.clip(rng.uniform(A[:, nx:] - half, A[:, nx:] + half), ulo, uhi)
             X = step(X, U)
-            ok &= np.all(np.isfinite(X), axis=1) & np.all((X >= lo[:nx]) & (X <= hi[:nx]), axis=1)
+            ok &= np.all(np.isfinite(X), axis=1) & np.all((lo[:nx] <= X) & (hi[:nx] >= X), axis=1)
             if domain is not None:
                 ok &= domain(np.where(ok[:, None], X, traj[0]))
             traj.append(X)
@@ -139,7 +139,7 @@ class RolloutLoss:
 
     def _blocks(self, theta: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
         out, pos = [], 0
-        for (p, m), size in zip(self.counts, self.sizes):
+        for (p, m), size in zip(self.counts, self.sizes, strict=True):
             T = theta[pos: pos + size].reshape(p + m, self.d)
             out.append((T[:p], T[p:]))
             pos += size
@@ -148,7 +148,7 @@ class RolloutLoss:
     def unpack(self, theta: np.ndarray, space: Space) -> dict[str, Kripfganz]:
         """The model ``f_s = z_s + k_s`` of ``theta``, in the original units."""
         out = {}
-        for i, (s, (P, M)) in enumerate(zip(self.states, self._blocks(theta))):
+        for i, (s, (P, M)) in enumerate(zip(self.states, self._blocks(theta), strict=True)):
             k = Kripfganz(unscale_modes(P, self.mu, self.sigma, self.span[i], 0.0, space),
                           unscale_modes(M, self.mu, self.sigma, self.span[i], 0.0, space))
             out[s] = add_identity(k, i)
@@ -183,7 +183,7 @@ class RolloutLoss:
             lam = lam + lam_direct[j]  # dL/dxhat_(j+1)
             S1, act = tape[j]
             back = lam.copy()  # the identity part of xhat_(j+1) = xhat_j + k
-            for i, ((P, M), (ip, im), (gP, gM)) in enumerate(zip(blocks, act, grads)):
+            for i, ((P, M), (ip, im), (gP, gM)) in enumerate(zip(blocks, act, grads, strict=True)):
                 c = lam[:, i] * self.span[i]
                 np.add.at(gP, ip, c[:, None] * S1)
                 np.add.at(gM, im, -c[:, None] * S1)
