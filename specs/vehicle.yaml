@@ -102,6 +102,7 @@ hybrid:
     S: {file: fitted/model-S.yaml}
     T: {file: fitted/model-T.yaml}
     C: {file: fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
+    U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}
     BMP: {file: fitted/constraint-BMP.yaml}
@@ -130,6 +131,8 @@ controllers:
   T-BEL: {model: T, constraints: [BEL], target: miqcp, solver: scip}
   C-RMP: {model: C, constraints: [RMP], target: milp, solver: highs}
   C-BMP: {model: C, constraints: [BMP], target: milp, solver: highs}
+  U-RMP: {model: U, constraints: [RMP], target: milp, solver: highs}
+  U-BMP: {model: U, constraints: [BMP], target: milp, solver: highs}
 
 mpc:
   horizon: 10
