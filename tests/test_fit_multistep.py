@@ -103,3 +103,10 @@ def test_shipped_model_u_loads_and_its_controllers_build():
     for name in ("U-BMP", "U-RMP"):
         ctrl = make_controller(problem, name, 3)
         assert ctrl is not None
+
+
+def test_cli_refuses_bad_multistep_options(capsys):
+    from mmps.cli import main
+
+    assert main(["fit", str(SPEC), "--model", "T", "--multistep", "-1"]) == 2
+    assert "--multistep" in capsys.readouterr().err
