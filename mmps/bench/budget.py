@@ -134,12 +134,15 @@ def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup,
 
     cons = [problem.hybrid_constraints[c] for c in spec.constraints if c in problem.hybrid_constraints]
     if plant.kind == "nonlinear":
-        true = NonlinearController(problem, ControllerSpec("X-true", "nonlinear", ("nonlinear",), "nlp"), horizon,
-                                   system=system)
-        # a controller without hybrid constraints keeps its own (nonlinear) ones: then A is the truth
+        # the floor is the spec's NL-1 when it declares one (its path-constraint form and options), so that
+        # the floor is the NL-1 every benchmark reports
+        nl1 = problem.controllers.get("NL-1")
+        base = nl1 if nl1 is not None and nl1.target == "nlp" and nl1.model == "nonlinear" else \
+            ControllerSpec("X-true", "nonlinear", ("nonlinear",), "nlp")
+        true = NonlinearController(problem, replace(base, name="X-true"), horizon, system=system)
+        # a controller without hybrid constraints keeps the true ones: then A is the truth
         approx = (ApproxConstrainedNL(problem, cons, horizon, system=system, name="X-A") if cons else
-                  NonlinearController(problem, ControllerSpec("X-A", "nonlinear", tuple(spec.constraints), "nlp"),
-                                      horizon, system=system))
+                  NonlinearController(problem, replace(base, name="X-A"), horizon, system=system))
         return true, approx
     # an MMPS plant: the MILP with the plant's model; its true constraints are the controller's ``A``
     names = tuple(spec.constraints)
