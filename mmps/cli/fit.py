@@ -303,9 +303,11 @@ def _print_model(r: dict, path: Path) -> None:
         h, t = ms["held_out"], ms["train_loss"]
         print(f"  multi-step fit over H={ms['horizon']}: training loss {t['loss_before']:.3g} -> {t['loss_after']:.3g} "
               f"({t['iterations']} iterations); held out {h['one_step_fit']['loss']:.3g} -> {h['tuned']['loss']:.3g}")
-        m = ms["maneuvers"]
-        for label, e in (("held out, one-step fit", h["one_step_fit"]), ("held out, tuned", h["tuned"]),
-                         ("maneuvers, one-step fit", m["one_step_fit"]), ("maneuvers, tuned", m["tuned"])):
+        rows = [("held out, one-step fit", h["one_step_fit"]), ("held out, tuned", h["tuned"])]
+        if "maneuvers" in ms:
+            rows += [("maneuvers, one-step fit", ms["maneuvers"]["one_step_fit"]),
+                     ("maneuvers, tuned", ms["maneuvers"]["tuned"])]
+        for label, e in rows:
             cells = "".join(f"{e['rmse_pct_j1'][s]:>8.3f} /{e['rmse_pct_jH'][s]:>6.2f}" for s in r["modes"])
             print(f"  {label + ' (RMSE j=1 / j=H)':<34}{cells}")
 

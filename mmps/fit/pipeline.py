@@ -334,9 +334,10 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
     report = model_report(ctx, outputs)
     if tuning is not None:
         report["multistep"] = _rounded(tuning)
-        man = ctx.maneuver_segments(s.multistep)
-        report["multistep"]["maneuvers"] = {"one_step_fit": _horizon_summary(ctx, one_step, man),
-                                            "tuned": _horizon_summary(ctx, outputs, man)}
+        if ctx.maneuvers:
+            man = ctx.maneuver_segments(s.multistep)
+            report["multistep"]["maneuvers"] = {"one_step_fit": _horizon_summary(ctx, one_step, man),
+                                                "tuned": _horizon_summary(ctx, outputs, man)}
     report.update(grid=grid, seconds=round(seconds, 2), samples=len(train),
                   modes={k: list(v) for k, v in ctx.modes.items()},
                   binaries_per_step=int(sum(p + m for p, m in ctx.modes.values())))
