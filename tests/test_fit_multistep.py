@@ -110,3 +110,17 @@ def test_cli_refuses_bad_multistep_options(capsys):
 
     assert main(["fit", str(SPEC), "--model", "T", "--multistep", "-1"]) == 2
     assert "--multistep" in capsys.readouterr().err
+
+
+def test_cli_multistep_fit_writes_and_reports(tmp_path, capsys):
+    import yaml
+
+    from mmps.cli import main
+
+    args = ["fit", str(SPEC), "--model", "T", "--samples", "300", "--test-samples", "100", "--restarts", "1",
+            "--multistep", "2", "--multistep-segments", "50", "--out", str(tmp_path)]
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "multi-step fit over H=2" in out and "maneuvers, tuned" in out
+    fit = yaml.safe_load((tmp_path / "model-T.yaml").read_text())["fit"]
+    assert fit["settings"]["multistep"] == 2 and fit["report"]["multistep"]["segments"] == 100
