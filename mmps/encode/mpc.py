@@ -127,6 +127,8 @@ class MpcModel:
     prev_rows: list[tuple[int, int, str, float]] = field(default_factory=list)
     #: parameter changes made between steps, handed over with the next :meth:`set_initial_state`
     pending: ModelUpdate = field(default_factory=ModelUpdate)
+    #: the offset ``d`` added to every predicted step (:meth:`set_offset`)
+    offset: np.ndarray | None = None
 
     # --- sizes -----------------------------------------------------------------------------------
     @property
@@ -215,6 +217,21 @@ class MpcModel:
                 upd.row(row, u[i] - value, u[i] + value)
         apply_update(self.model, upd)
         self.pending.extend(upd)
+        return upd
+
+    def set_offset(self, d) -> ModelUpdate:
+        """``x_s(k+1) = f_s(z(k)) + d_s`` at every step: the dynamics rows' right-hand side (offset-free
+        MPC; ``d = 0`` is the model as built); also handed over with the next :meth:`set_initial_state`."""
+        d = _vector(d, self.nx, "offset")
+        if not np.all(np.isfinite(d)):
+            raise EncodeError(f"the offset must be finite, got {d}")
+        upd = ModelUpdate()
+        for step in self.encodings:
+            for s, v in enumerate(self.states):
+                upd.row(step[f"f[{v.name}]"].row, d[s], d[s])
+        apply_update(self.model, upd)
+        self.pending.extend(upd)
+        self.offset = d
         return upd
 
     def violations(self, v) -> dict[str, np.ndarray]:

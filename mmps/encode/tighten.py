@@ -180,8 +180,9 @@ class Propagator:
         ub = np.minimum(pub.max(1) - mlb.max(1), dub.max(1).min(1))
         return lb, ub
 
-    def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int) -> tuple[np.ndarray, np.ndarray]:
-        """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``."""
+    def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None) -> tuple[np.ndarray, np.ndarray]:
+        """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``;
+        ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``."""
         x0 = np.asarray(x0, float).reshape(-1)
         u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
         nx = x0.size
@@ -195,6 +196,8 @@ class Propagator:
                 Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
                 continue
             lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
+            if offset is not None:
+                lb, ub = lb + offset, ub + offset
             Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
             if np.any(Xlo[k + 1] > Xhi[k + 1]):
                 broken = True
@@ -282,7 +285,7 @@ class MpcTightener:
         ob = None if cutoff is None else self.objective_boxes(cutoff)
         if ob is not None:
             x_lo, x_hi = np.maximum(x_lo, ob[0]), np.minimum(x_hi, ob[1])
-        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np)
+        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np, self.mpc.offset)
         pad = 1e-9 * (1.0 + np.abs(Xlo) + np.abs(Xhi))  # float rounding of the interval sums
         Xlo, Xhi = Xlo - pad, Xhi + pad
         Xlo[0] = Xhi[0] = np.asarray(x0, float)

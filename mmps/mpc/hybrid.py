@@ -150,6 +150,12 @@ class HybridController(PlanController):
         #: the binaries of each step, for the integer horizon
         self.step_binaries = [np.intersect1d(block, ints).astype(np.int32) for block in self.mpc.blocks]
         self._released: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # bounds before a restriction
+        names = [v.name for v in problem.states]
+        full = self.mpc.space
+        #: ``(f_s, positions of its variables in z)`` of the hybrid model, for the offset estimate
+        self._dynamics = [(self.mpc.hybrid_model.outputs[s], [full.names.index(n) for n in
+                           self.mpc.hybrid_model.outputs[s].space.names]) for s in names]
+        self._x_prev: np.ndarray | None = None  # the state measured at the previous step
         self.last_vector: np.ndarray | None = None
         self._quiet = 0  # consecutive steps whose first incumbent nothing improved
         self.updates = 0
@@ -159,6 +165,9 @@ class HybridController(PlanController):
         steps exactly as a newly built one; the compiled model is kept."""
         super().reset()
         self._release()
+        self._x_prev = None
+        if self.mpc.offset is not None:
+            self.mpc.set_offset(np.zeros(self.mpc.nx))
         self.last_vector = None
         self._quiet = 0
         if self.search is not None:
@@ -168,6 +177,9 @@ class HybridController(PlanController):
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         t0 = time.perf_counter()
         self._release()
+        if self.stages.estimate.offset:
+            self.mpc.set_offset(self._offset(x0))
+        self._x_prev = np.asarray(x0, float).copy()
         self.mpc.set_previous_input(None if self.previous is None else self.previous.u[0])  # u(-1)
         upd = self.mpc.set_initial_state(x0)  # with the pending u(-1) update
         upd.extend(self.mpc.set_reference(ref_window))
@@ -306,6 +318,14 @@ class HybridController(PlanController):
             info["incumbent"] = "shifted full"
             return (np.arange(v.size, dtype=np.int32), v), None, 0.0
         return None, None, 0.0
+
+    def _offset(self, x0: np.ndarray) -> np.ndarray:
+        """``d = x(k) - f(x(k-1), u(k-1))``: the hybrid model's last one-step error (0 at the first step)."""
+        if self._x_prev is None or self.previous is None:
+            return np.zeros(self.mpc.nx)
+        z = np.concatenate([self._x_prev, np.asarray(self.previous.u[0], float)])
+        pred = np.array([f.evaluate(z[idx][None])[0] for f, idx in self._dynamics])
+        return np.asarray(x0, float) - pred
 
     def _restrict(self, start: tuple | None, info: dict) -> bool:
         """The integer horizon: fix the binaries of steps ``>= Ni`` to the start's, else to the shifted

@@ -107,6 +107,15 @@ class Restriction:
 
 
 @dataclass(frozen=True)
+class Estimate:
+    """``offset``: offset-free MPC. Each step adds ``d = x(k) - f(x(k-1), u(k-1))``, the hybrid model's
+    last one-step error at the measured state, to every predicted step, ``x(j+1) = f(z(j)) + d``
+    (the tightening's boxes too); off: the model as fitted."""
+
+    offset: bool = False
+
+
+@dataclass(frozen=True)
 class Budget:
     """``seconds`` of wall time per step (``None``: no budget, the solver's time limit only); the
     solver gets ``(1 - margin)`` of what is left after the incumbent stage (HiGHS overshoots)."""
@@ -144,6 +153,7 @@ class Stages:
     tightening: Tightening = Tightening()
     incumbent: Incumbent = Incumbent()
     restriction: Restriction = Restriction()
+    estimate: Estimate = Estimate()
     budget: Budget = Budget()
     session: Session = Session()
 
