@@ -10,6 +10,10 @@ below 2 % mean in the ideal case on every maneuver); ``--json FILE`` keeps the r
 
     python benchmarks/model_accuracy.py                                   # T-BMP, C-BMP, U-BMP vs NL-1
     python benchmarks/model_accuracy.py --controllers T-BMP,C-BMP --cases ideal
+    python benchmarks/model_accuracy.py --controllers NL-1,T-BMP,T-BMP+offset,U-BMP+offset   # offset-free
+
+A ``+offset`` suffix runs the controller offset-free (the model's last one-step error added to every
+predicted step, ``mmps.mpc.stages.Estimate``).
 """
 
 from __future__ import annotations
@@ -64,10 +68,15 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
     # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
     # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
     nl = {c: make_controller(problem, c, horizon, system=system, jit=jit) for c in controllers
-          if problem.controllers[c].target == "nlp"}
+          if problem.controllers[c.split("+")[0]].target == "nlp"}
 
     def build(c: str):
-        return nl[c] if c in nl else make_controller(problem, c, horizon, budget=budget)
+        name, *extras = c.split("+")  # "T-BMP+offset": the offset-free estimate (mmps.mpc.stages.Estimate)
+        bad = set(extras) - {"offset"}
+        if bad:
+            raise SystemExit(f"unknown controller suffix {sorted(bad)}: only +offset")
+        return nl[c] if c in nl else make_controller(problem, name, horizon, budget=budget,
+                                                     **({"offset": True} if extras else {}))
     rows = []
     for case in cases:
         mu, maneuvers = CASES[case]

@@ -22,6 +22,7 @@ Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.Hy
 - ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``,
   ``fast-noscale`` (the model as built, not equilibrated);
 - ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
+- ``fast-offset`` offset-free: the model's last one-step error added to the prediction (``Estimate``);
 - ``fast-modebb`` the mode branch and bound as the back end (exact); ``ni2-modebb``: inexact, modebb with
   ``Ni = 2``, no local search and no cutoff re-tightening (docs/controller.md, "Inexact levers");
 - ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
@@ -74,6 +75,7 @@ HYBRID_PATHS = {
     "fast-noscale": {"scale": False},
     "fast-ni2": {"integer_horizon": 2},
     "fast-modebb": {"solver": "modebb"},
+    "fast-offset": {"offset": True},
     "ni2-modebb": {"solver": "modebb", "integer_horizon": 2, "local_search": 0, "cutoff": False},
     "rt": {"budget": None},
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
