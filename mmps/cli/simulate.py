@@ -86,7 +86,7 @@ def stage_option(text: str) -> tuple[str, object]:
     return key, raw.strip()
 
 
-def restriction_options(args) -> dict:
+def stage_options(args) -> dict:
     """The stage options given on the command line: ``--integer-horizon`` and every ``--stage``."""
     ni = getattr(args, "integer_horizon", None)
     return dict(getattr(args, "stage", [])) | ({} if ni is None else {"integer_horizon": ni})
@@ -181,7 +181,8 @@ def run(args: argparse.Namespace) -> int:
     if horizon is None:
         raise MmpsError(f"{spec} has no mpc.horizon; give --horizon")
     check_horizon(problem, args.controller, horizon, "--horizon")
-    check_controller(problem, args.controller, horizon, "simulate", args.preset, restriction_options(args))
+    options = stage_options(args)
+    check_controller(problem, args.controller, horizon, "simulate", args.preset, options)
     out = output_dir(args.out)
     stem = safe_name(_stem(problem.name, args))
     files = {suffix: inside(out, stem + suffix) for suffix in OUTPUTS}
@@ -202,12 +203,12 @@ def run(args: argparse.Namespace) -> int:
         plant = high_fidelity_plant(spec, problem, plant.schedule)  # the same friction schedule
     controller = make_controller(problem, args.controller, horizon, time_limit=args.time_limit,
                                  mip_gap=args.mip_gap, solver=args.solver, system=system, jit=args.jit,
-                                 preset=args.preset, budget=args.budget, **restriction_options(args))
+                                 preset=args.preset, budget=args.budget, **options)
     x0 = reference.states[0] if args.maneuver is not None else None
     settings = {"spec": str(spec), "maneuver": args.maneuver, "mu": args.mu, "disturbance": args.disturbance,
                 "time_limit": args.time_limit, "mip_gap": args.mip_gap, "solver": args.solver, "jit": args.jit,
                 "preset": args.preset, "budget": args.budget, "plant": args.plant,
-                "stage_options": restriction_options(args)}
+                "stage_options": options}
     result = closed_loop(problem, controller, plant, reference, steps, x0=x0, progress=not args.no_progress,
                          settings=settings)
     paths = [write_csv(result, files[".csv"]), write_json(result, files[".json"])]

@@ -16,7 +16,7 @@ import numpy as np
 
 from mmps.cli.common import check_model, count, gap, seconds
 from mmps.cli.compile import add_selection_args, build
-from mmps.cli.simulate import add_preset_arguments, restriction_options
+from mmps.cli.simulate import add_preset_arguments, stage_options
 from mmps.errors import MmpsError
 
 #: seconds; a big MILP otherwise runs for minutes without a word
@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
             hard = size_warning(sel.model, sel.constraints, horizon, args.encoding)
             if hard:
                 print(f"warning: {hard}", file=sys.stderr)
-        if sel.target == "nlp" and (args.budget is not None or restriction_options(args) or args.preset != "fast"):
+        if sel.target == "nlp" and (args.budget is not None or stage_options(args) or args.preset != "fast"):
             raise MmpsError("--preset, --budget, --integer-horizon and --stage choose how a hybrid controller solves "
                             "its MILP / MIQCP; this is an NLP")
         default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
@@ -179,7 +179,7 @@ def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
         key, value = VERBOSE[solver]
         options[key] = value
     ctrl = HybridController(problem, spec, horizon, preset=args.preset, budget=args.budget, solver=solver,
-                            encoding=args.encoding, **options, **restriction_options(args))
+                            encoding=args.encoding, **options, **stage_options(args))
     x0 = initial_state(problem) if x0 is None else x0
     if x0 is None:
         raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -142,6 +143,18 @@ class MpcModel:
     @property
     def space(self) -> Space:
         return Space.of([v.name for v in self.states + self.inputs])
+
+    @cached_property
+    def dynamics(self) -> list[tuple[object, np.ndarray]]:
+        """``(f_s, positions of its variables in z = (x, u))`` of the hybrid model, per state."""
+        names = self.space.names
+        return [(f, np.array([names.index(n) for n in f.space.names]))
+                for f in (self.hybrid_model.outputs[v.name] for v in self.states)]
+
+    def predict(self, z: np.ndarray) -> np.ndarray:
+        """One step of the hybrid model without the offset, ``f(z)`` for ``z = (x, u)``."""
+        z = np.asarray(z, float)
+        return np.array([float(f.evaluate(z[idx][None])[0]) for f, idx in self.dynamics])
 
     @property
     def integer_cols(self) -> np.ndarray:

@@ -226,10 +226,9 @@ class MpcTightener:
         self.mpc, self.arrays, self.method = mpc, arrays, method
         self.fix_modes, self.state_bounds = fix_modes, state_bounds
         nx = mpc.nx
-        names = [v.name for v in mpc.states]
         full = mpc.space
-        self.functions = [mpc.hybrid_model.outputs[s] for s in names]
-        self.index = [np.array([full.names.index(v) for v in f.space.names]) for f in self.functions]
+        self.functions = [f for f, _ in mpc.dynamics]
+        self.index = [idx for _, idx in mpc.dynamics]
         self.x_lo, self.x_hi = mpc.declared_lo[:nx], mpc.declared_hi[:nx]
         self.u_lo, self.u_hi = mpc.declared_lo[nx:], mpc.declared_hi[nx:]
         self.propagator = Propagator(self.functions, self.index, full.n, method)

@@ -150,11 +150,6 @@ class HybridController(PlanController):
         #: the binaries of each step, for the integer horizon
         self.step_binaries = [np.intersect1d(block, ints).astype(np.int32) for block in self.mpc.blocks]
         self._released: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # bounds before a restriction
-        names = [v.name for v in problem.states]
-        full = self.mpc.space
-        #: ``(f_s, positions of its variables in z)`` of the hybrid model, for the offset estimate
-        self._dynamics = [(self.mpc.hybrid_model.outputs[s], [full.names.index(n) for n in
-                           self.mpc.hybrid_model.outputs[s].space.names]) for s in names]
         self._x_prev: np.ndarray | None = None  # the state measured at the previous step
         self.last_vector: np.ndarray | None = None
         self._quiet = 0  # consecutive steps whose first incumbent nothing improved
@@ -190,8 +185,8 @@ class HybridController(PlanController):
             info.update(self.tightener.update(x0))
         start, start_vec, lp_time = self._incumbent(x0, t0, info)
         info["t_first"] = time.perf_counter() - t0 if start_vec is not None else float("nan")
-        info["exact"] = self._restrict(start, info) if self.stages.restriction.integer_horizon is not None \
-            else self.stages.restriction.exact
+        restricted = self.stages.restriction.integer_horizon is not None and self._restrict(start, info)
+        info["exact"] = not (restricted or self.stages.restriction.blocks)
         limit = self.options.time_limit
         budget = self.stages.budget
         if budget.seconds is not None:  # the solver gets what is left, with a margin for its overshoot
@@ -200,7 +195,7 @@ class HybridController(PlanController):
         sol = self._solve(limit, start)
         if sol.status == "infeasible" and self._released is not None:  # the fixed tail admits no plan
             self._release()
-            info["exact"] = self.stages.restriction.exact
+            info["exact"] = not self.stages.restriction.blocks
             info["restriction"] = "released (the fixed modes admit no plan)"
             again = self._solve(limit, start)
             again.time += sol.time
@@ -323,14 +318,12 @@ class HybridController(PlanController):
         """``d = x(k) - f(x(k-1), u(k-1))``: the hybrid model's last one-step error (0 at the first step)."""
         if self._x_prev is None or self.previous is None:
             return np.zeros(self.mpc.nx)
-        z = np.concatenate([self._x_prev, np.asarray(self.previous.u[0], float)])
-        pred = np.array([f.evaluate(z[idx][None])[0] for f, idx in self._dynamics])
-        return np.asarray(x0, float) - pred
+        return np.asarray(x0, float) - self.mpc.predict(np.concatenate([self._x_prev, self.previous.u[0]]))
 
     def _restrict(self, start: tuple | None, info: dict) -> bool:
         """The integer horizon: fix the binaries of steps ``>= Ni`` to the start's, else to the shifted
-        previous plan's (bounds kept for :meth:`_release`); whether the step stays exact (nothing to
-        fix them to, or ``Ni >= Np``)."""
+        previous plan's (bounds kept for :meth:`_release`); whether it fixed any (not when there is
+        nothing to fix them to, or ``Ni >= Np``)."""
         ni = self.stages.restriction.integer_horizon
         values = np.full(self.model.num_cols, np.nan)
         if start is not None:
@@ -339,7 +332,7 @@ class HybridController(PlanController):
             values = self.mpc.shifted_start(self.last_vector)
         if np.isnan(values).all() or ni >= self.mpc.horizon:
             info["restriction"] = "none (Ni >= Np)" if ni >= self.mpc.horizon else "none (no incumbent)"
-            return self.stages.restriction.move_blocking in (None, 1)
+            return False
         cols = np.concatenate(self.step_binaries[ni:])
         fix = np.round(values[cols])
         keep = np.isfinite(fix)
@@ -348,7 +341,7 @@ class HybridController(PlanController):
         self._released = (cols, lb[cols].copy(), ub[cols].copy())
         lb[cols] = ub[cols] = np.clip(fix, lb[cols], ub[cols])
         info["restriction"] = f"integer horizon {ni}: {cols.size} binaries fixed"
-        return False
+        return True
 
     def _release(self) -> None:
         """Undo :meth:`_restrict`'s fixings (the bounds the tightening had set)."""

@@ -26,9 +26,6 @@ class ModeSearch:
         self.mpc, self.model, self.tightener, self.opts = mpc, mpc.model, tightener, opts
         self.u_hold, self.threads = np.asarray(u_hold, float), threads
         self.int_cols = mpc.integer_cols
-        self.functions = [mpc.hybrid_model.outputs[v.name] for v in mpc.states]
-        full = mpc.space
-        self.f_index = [np.array([full.names.index(n) for n in f.space.names]) for f in self.functions]
         self._lp = None
         self._synced = False
 
@@ -245,8 +242,7 @@ class ModeSearch:
             z = np.concatenate([x, U[k]])
             for side, zs in self.step_maxes(k, z, choosing=False):
                 set_mode(side, v, int(side.modes.active(zs)[0]))
-            x = np.clip([float(f.evaluate(z[idx][None])[0]) for f, idx in zip(self.functions, self.f_index,
-                                                                                strict=True)], lo[:nx], hi[:nx])
+            x = np.clip(mpc.predict(z), lo[:nx], hi[:nx])
         return v[self.int_cols]
 
 

@@ -95,15 +95,15 @@ class Restriction:
     move_blocking: int | None = None
 
     def __post_init__(self) -> None:
-        for name in ("integer_horizon", "move_blocking"):
+        for name, least, what in (("integer_horizon", 0, "a nonnegative"), ("move_blocking", 1, "a positive")):
             v = getattr(self, name)
-            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < (0 if name[0] == "i" else 1)):
-                low = "a nonnegative" if name[0] == "i" else "a positive"
-                raise MmpsError(f"{name} must be {low} integer or None, got {v!r}")
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < least):
+                raise MmpsError(f"{name} must be {what} integer or None, got {v!r}")
 
     @property
-    def exact(self) -> bool:
-        return self.integer_horizon is None and self.move_blocking in (None, 1)
+    def blocks(self) -> bool:
+        """Whether the model is built with move-blocking rows (blocks of one step restrict nothing)."""
+        return self.move_blocking not in (None, 1)
 
 
 @dataclass(frozen=True)
@@ -157,12 +157,19 @@ class Stages:
     budget: Budget = Budget()
     session: Session = Session()
 
+    def _parts(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    def _owners(self) -> dict[str, str]:
+        """``{option name: the stage that holds it}``."""
+        return {f.name: stage for stage, obj in self._parts().items() for f in dataclasses.fields(obj)}
+
     def with_options(self, **options: Any) -> Stages:
         """A copy with single fields changed by name (``local_search=0``, ``tighten="lp"``...); an
         unknown name is refused with the closest valid one. ``highs_options`` / ``scip_options`` are
         merged over the preset's (``None`` clears them: the solver's defaults)."""
-        parts = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
-        owner = {name: stage for stage, obj in parts.items() for name in (f.name for f in dataclasses.fields(obj))}
+        parts = self._parts()
+        owner = self._owners()
         changes: dict[str, dict[str, Any]] = {}
         for key, value in options.items():
             if key not in owner:
@@ -181,8 +188,7 @@ PRESETS = ("fast", "paper")
 
 def stage_option_names() -> set[str]:
     """Every stage field a hybrid controller takes by name."""
-    stages = Stages()
-    return {f.name for part in dataclasses.fields(stages) for f in dataclasses.fields(getattr(stages, part.name))}
+    return set(Stages()._owners())
 
 
 def preset_stages(name: str, target: str = "milp") -> Stages:
