@@ -17,7 +17,7 @@ import numpy as np
 
 from mmps.errors import ExprError
 from mmps.expr import Expr, Kripfganz, Space, evaluate, free_names, parse, substitute, to_kripfganz, to_mmps
-from mmps.expr.parse import Op, to_text
+from mmps.expr.parse import Op, Sym, to_text
 from mmps.spec.check import MAX_MAGNITUDE, Where, found
 
 #: Budget of modes over all MMPS *expressions* of one spec, checked before each function is pruned over
@@ -79,17 +79,25 @@ class Scope:
     def _finite_constants(self, where: Where, expr: Expr) -> None:
         """Refuse a part of ``expr`` made of numbers and parameters only that is not a finite number
         (``1/0``, ``log(0)``), or a division by such a part equal to 0: no model, bound or solver could
-        use it, and it would otherwise surface far from the spec."""
+        use it, and it would otherwise surface far from the spec. One pass: each largest constant part
+        is evaluated once."""
         env = {k: v for k, v in self.parameters.items() if isinstance(v, (int, float))}
-        if not isinstance(expr, Op):
-            return
-        if free_names(expr) <= set(env):
-            self.value(where, expr, env)  # refuses inf, nan and arithmetic errors, naming the key
-            return
-        if expr.name == "div" and free_names(expr.args[1]) <= set(env) and self.value(where, expr.args[1], env) == 0:
-            raise where.error(f"divides by {to_text(expr.args[1])}, which is 0")
-        for arg in expr.args:
-            self._finite_constants(where, arg)
+
+        def constant(node: Expr) -> bool:
+            if not isinstance(node, Op):
+                return not isinstance(node, Sym) or node.name in env
+            flags = [constant(a) for a in node.args]
+            if all(flags):
+                return True
+            for arg, flag in zip(node.args, flags, strict=True):
+                if flag and isinstance(arg, Op):
+                    self.value(where, arg, env)  # refuses inf, nan and arithmetic errors, naming the key
+            if node.name == "div" and flags[1] and self.value(where, node.args[1], env) == 0:
+                raise where.error(f"divides by {to_text(node.args[1])}, which is 0")
+            return False
+
+        if constant(expr) and isinstance(expr, Op):
+            self.value(where, expr, env)
 
     def constant(self, where: Where, value: Any) -> float:
         """A number, or an expression of the parameters evaluated to a finite number."""
