@@ -12,8 +12,9 @@ below 2 % mean in the ideal case on every maneuver); ``--json FILE`` keeps the r
     python benchmarks/model_accuracy.py --controllers T-BMP,C-BMP --cases ideal
     python benchmarks/model_accuracy.py --controllers NL-1,T-BMP,T-BMP+offset,U-BMP+offset   # offset-free
 
-A ``+offset`` suffix runs the controller offset-free (the model's last one-step error added to every
-predicted step, ``mmps.mpc.stages.Estimate``).
+A ``+offset`` suffix runs the controller, hybrid or NL, offset-free (its model's last one-step error added to the
+predicted steps, ``mmps.mpc.stages.Estimate``); ``+gain=A`` filters the estimate (``offset_gain``), ``+decay=R``
+lets it decay over the horizon (``offset_decay``): ``T-BMP+offset+gain=0.5+decay=0.8``.
 """
 
 from __future__ import annotations
@@ -67,16 +68,13 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
     system = System.from_problem(problem)
     # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
     # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
-    nl = {c: make_controller(problem, c, horizon, system=system, jit=jit) for c in controllers
-          if problem.controllers[c.split("+")[0]].target == "nlp"}
+    variants = {c: variant(c) for c in controllers}
+    nl = {c: make_controller(problem, name, horizon, system=system, jit=jit, **opts)
+          for c, (name, opts) in variants.items() if problem.controllers[name].target == "nlp"}
 
     def build(c: str):
-        name, *extras = c.split("+")  # "T-BMP+offset": the offset-free estimate (mmps.mpc.stages.Estimate)
-        bad = set(extras) - {"offset"}
-        if bad:
-            raise SystemExit(f"unknown controller suffix {sorted(bad)}: only +offset")
-        return nl[c] if c in nl else make_controller(problem, name, horizon, budget=budget,
-                                                     **({"offset": True} if extras else {}))
+        name, opts = variants[c]
+        return nl[c] if c in nl else make_controller(problem, name, horizon, budget=budget, **opts)
     rows = []
     for case in cases:
         mu, maneuvers = CASES[case]
@@ -96,6 +94,27 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
             rows.append(row)
             print(_line(row), flush=True)
     return rows
+
+
+#: the ``+key=value`` suffixes of a controller name: the Estimate stage's options
+SUFFIXES = {"gain": "offset_gain", "decay": "offset_decay"}
+
+
+def variant(c: str) -> tuple[str, dict]:
+    """``"T-BMP+offset+decay=0.8"`` -> ``("T-BMP", {"offset": True, "offset_decay": 0.8})``."""
+    name, *extras = c.split("+")
+    opts: dict = {}
+    for e in extras:
+        key, _, value = e.partition("=")
+        if e == "offset":
+            opts["offset"] = True
+        elif key in SUFFIXES and value:
+            opts[SUFFIXES[key]] = float(value)
+        else:
+            raise SystemExit(f"unknown controller suffix {e!r} in {c!r}: +offset, +gain=A, +decay=R")
+    if set(opts) - {"offset"} and not opts.get("offset"):
+        raise SystemExit(f"{c!r}: +gain / +decay need +offset")
+    return name, opts
 
 
 def _line(row: dict) -> str:

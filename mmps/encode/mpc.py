@@ -128,7 +128,7 @@ class MpcModel:
     prev_rows: list[tuple[int, int, str, float]] = field(default_factory=list)
     #: parameter changes made between steps, handed over with the next :meth:`set_initial_state`
     pending: ModelUpdate = field(default_factory=ModelUpdate)
-    #: the offset ``d`` added to every predicted step (:meth:`set_offset`)
+    #: the offsets ``d(j)`` added to the predicted steps, ``(Np, nx)`` (:meth:`set_offset`)
     offset: np.ndarray | None = None
 
     # --- sizes -----------------------------------------------------------------------------------
@@ -233,15 +233,21 @@ class MpcModel:
         return upd
 
     def set_offset(self, d) -> ModelUpdate:
-        """``x_s(k+1) = f_s(z(k)) + d_s`` at every step: the dynamics rows' right-hand side (offset-free
-        MPC; ``d = 0`` is the model as built); also handed over with the next :meth:`set_initial_state`."""
-        d = _vector(d, self.nx, "offset")
+        """``x_s(j+1) = f_s(z(j)) + d_s(j)`` at every step ``j``: the dynamics rows' right-hand side
+        (offset-free MPC; ``d = 0`` is the model as built). ``d``: one offset for every step ``(nx,)``
+        or one per step ``(Np, nx)``; stored as ``(Np, nx)``. Also handed over with the next
+        :meth:`set_initial_state`."""
+        d = np.asarray(d, float)
+        if d.ndim == 1:
+            d = np.tile(_vector(d, self.nx, "offset"), (self.horizon, 1))
+        if d.shape != (self.horizon, self.nx):
+            raise EncodeError(f"the offset must have shape ({self.nx},) or ({self.horizon}, {self.nx}), got {d.shape}")
         if not np.all(np.isfinite(d)):
             raise EncodeError(f"the offset must be finite, got {d}")
         upd = ModelUpdate()
-        for step in self.encodings:
+        for j, step in enumerate(self.encodings):
             for s, v in enumerate(self.states):
-                upd.row(step[f"f[{v.name}]"].row, d[s], d[s])
+                upd.row(step[f"f[{v.name}]"].row, d[j, s], d[j, s])
         apply_update(self.model, upd)
         self.pending.extend(upd)
         self.offset = d

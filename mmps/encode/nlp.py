@@ -1,11 +1,11 @@
 """A generic multiple-shooting NLP of the paper's MPC problem, built once with CasADi (symbols only).
 
 Decision vector ``w = (x(1..Np), u(0..Np-1), e_x, e_u, e_du, s_x, s_g)`` (each block row-major by
-step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))`` and, with input-rate terms,
-``(u(-1), known)``::
+step), parameters ``p = (x0, x_ref(1..Np), u_ref(0..Np-1))``, with ``offset=True`` the offsets
+``d(0..Np-1)`` and, with input-rate terms, ``(u(-1), known)``::
 
     min   sum_k Theta_x(k) e_x(k) + Theta_u e_u(k) + Theta_du e_du(k) + W_x s_x(k) + W_g s_g(k)
-    s.t.  x(k+1) = F(x(k), u(k)),                    k = 0..Np-1, x(0) = x0   (multiple shooting)
+    s.t.  x(k+1) = F(x(k), u(k)) (+ d(k)),           k = 0..Np-1, x(0) = x0   (multiple shooting)
           g_lo <= G(x(k), u(k)) <= g_hi,             k = 0..Np-1              (hard outputs of G)
           G(x(k), u(k)) - s_g <= g_hi,  G + s_g >= g_lo,  s_g >= 0           (soft outputs)
           -e_x <= x - x_ref <= e_x,  -e_u <= u - u_ref <= e_u,  bounds on x, u
@@ -104,19 +104,29 @@ class NlpProblem:
         fn = ca.Function("nlp", [self.nlp["x"], self.nlp["p"]], [self.nlp["f"], self.nlp["g"]])
         return hashlib.sha256(fn.serialize().encode()).hexdigest()
 
-    def parameters(self, x0, xref, uref=None, u_prev=None) -> np.ndarray:
-        """``p`` for ``x0``, ``xref`` ``(Np, nx)``, ``uref`` ``(Np, nu)`` (default 0) and, when the NLP
-        has rate terms, ``u(-1)`` (None: unknown, the step-0 rate terms vanish)."""
+    def parameters(self, x0, xref, uref=None, u_prev=None, offset=None) -> np.ndarray:
+        """``p`` for ``x0``, ``xref`` ``(Np, nx)``, ``uref`` ``(Np, nu)`` (default 0), when the NLP was
+        built with ``offset=True`` the offsets ``d`` ``(Np, nx)`` (default 0; refused otherwise) and,
+        when it has rate terms, ``u(-1)`` (None: unknown, the step-0 rate terms vanish)."""
         x0 = np.asarray(x0, float).reshape(-1)
         xref = np.asarray(xref, float)
         if x0.shape != (self.nx,) or xref.shape != (self.horizon, self.nx):
             raise EncodeError(f"NLP parameters: x0 must have {self.nx} entries and x_ref shape "
                               f"({self.horizon}, {self.nx}); got {x0.shape} and {xref.shape}")
         uref = np.zeros((self.horizon, self.nu)) if uref is None else np.asarray(uref, float)
+        parts = [x0, xref.ravel(), uref.ravel()]
+        if self.info.get("offset"):
+            d = np.zeros((self.horizon, self.nx)) if offset is None else np.asarray(offset, float)
+            if d.shape != (self.horizon, self.nx):
+                raise EncodeError(f"NLP parameters: the offset must have shape ({self.horizon}, {self.nx}), "
+                                  f"got {d.shape}")
+            parts.append(d.ravel())
+        elif offset is not None:
+            raise EncodeError("NLP parameters: this NLP was built without an offset (build_nlp(offset=True))")
         if not self.info.get("rates"):
-            return np.concatenate([x0, xref.ravel(), uref.ravel()])
+            return np.concatenate(parts)
         up = np.zeros(self.nu) if u_prev is None else np.asarray(u_prev, float).reshape(-1)
-        return np.concatenate([x0, xref.ravel(), uref.ravel(), up, [0.0 if u_prev is None else 1.0]])
+        return np.concatenate([*parts, up, [0.0 if u_prev is None else 1.0]])
 
     def states_of(self, w, x0=None) -> np.ndarray:
         """``x(1..Np)`` (or ``x(0..Np)`` when ``x0`` is given)."""
@@ -206,7 +216,8 @@ class NlpProblem:
 
 def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, theta_u, g_bounds=None,
               lean: bool = True, name: str = "mpc_nlp", theta_du=None, du_max=None, theta_terminal=None,
-              soft_states=None, soft_margin: float = 0.1, g_soft=None, objective: str = "l1") -> NlpProblem:
+              soft_states=None, soft_margin: float = 0.1, g_soft=None, objective: str = "l1",
+              offset: bool = False) -> NlpProblem:
     """Build the multiple-shooting NLP once (see the module docstring).
 
     ``x_bounds = (lo, hi)`` over the states (applied to ``x(1..Np)``), ``u_bounds = (lo, hi)`` over the
@@ -216,7 +227,8 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     ``theta_terminal`` (the cost of ``e_x(Np)`` in place of ``theta_x``), ``soft_states`` (weights of
     the state box's l1 violation; the hard box widened by ``soft_margin`` of its width), ``g_soft``
     (per output of ``G``: the weight of its l1 violation, 0 = hard) and ``objective="quadratic"``
-    (the tracking and rate terms squared; the soft penalties stay l1).
+    (the tracking and rate terms squared; the soft penalties stay l1). ``offset``: the offsets
+    ``d(k)`` added to the predicted dynamics are parameters (offset-free MPC; one NLP for every ``d``).
     """
     import casadi as ca
 
@@ -259,9 +271,11 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     x0, XR, UR = ca.MX.sym("x0", nx), ca.MX.sym("xref", nx, Np), ca.MX.sym("uref", nu, Np)
     # u(-1) and whether it is known (1) or not (0: the step-0 rate terms vanish), only with rate terms
     UP, KNOWN = ca.MX.sym("u_prev", nu if rates else 0), ca.MX.sym("u_prev_known", 1 if rates else 0)
+    DX = ca.MX.sym("d", nx if offset else 0, Np)  # the offsets d(k), a parameter (offset=True only)
     Xprev = ca.horzcat(x0, X[:, : Np - 1]) if Np > 1 else x0
+    shoot = X - F.map(Np)(Xprev, U)
     rows: list[tuple[object, np.ndarray, np.ndarray]] = [  # (values (n, Np), lo (n,), hi (n,)) per row block
-        (X - F.map(Np)(Xprev, U), np.zeros(nx), np.zeros(nx))]
+        (shoot - DX if offset else shoot, np.zeros(nx), np.zeros(nx))]
     n_gs = 0
     if G is not None:
         if not isinstance(G, ca.Function) or G.n_in() != 2:
@@ -326,7 +340,7 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
         f += dot(np.tile(wsx[sx_cols], (Np, 1)), SX)
     if n_gs:
         f += dot(np.tile(wg[gs_cols], (Np, 1)), SG)
-    p = ca.vertcat(x0, ca.vec(XR), ca.vec(UR), UP, KNOWN)
+    p = ca.vertcat(x0, ca.vec(XR), ca.vec(UR), ca.vec(DX), UP, KNOWN)
     g = ca.vertcat(*g_parts)
 
     sizes = [nx, nu, ex_cols.size, eu_cols.size, du_cols.size, sx_cols.size, n_gs]
@@ -340,7 +354,7 @@ def build_nlp(F, G=None, horizon: int = 10, *, x_bounds, u_bounds, theta_x, thet
     ubw = np.concatenate([np.tile(xhi, Np), np.tile(uhi, Np), np.full(n_e + (du_cols.size + sx_cols.size + n_gs) * Np,
                                                                        inf)])
     blocks = [b for b in (x_idx, u_idx, ex_idx, eu_idx, edu_idx, sx_idx, sg_idx) if b.size]
-    info = {"lean": lean, "objective": objective, "rates": rates}
+    info = {"lean": lean, "objective": objective, "rates": rates, "offset": bool(offset)}
     return NlpProblem({"x": w, "p": p, "f": f, "g": g}, Np, nx, nu, x_idx, u_idx, ex_idx, eu_idx, ex_cols, eu_cols,
                       lbw, ubw, np.concatenate(lbg), np.concatenate(ubg), blocks, g_blocks, name=name,
                       g_fun=ca.Function("g", [w, p], [g]), f_fun=F, gpath_fun=G, info=info, edu_idx=edu_idx,

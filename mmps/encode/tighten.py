@@ -182,7 +182,8 @@ class Propagator:
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None) -> tuple[np.ndarray, np.ndarray]:
         """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``;
-        ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``."""
+        ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``, one for all steps ``(nx,)`` or one per step
+        ``(horizon, nx)`` (``d(k)``: the boxes shift by it, exact as ``f``'s ranges are)."""
         x0 = np.asarray(x0, float).reshape(-1)
         u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
         nx = x0.size
@@ -191,13 +192,15 @@ class Propagator:
         Xlo, Xhi = np.empty((horizon + 1, nx)), np.empty((horizon + 1, nx))
         Xlo[0] = Xhi[0] = x0
         broken = False
+        if offset is not None:
+            offset = np.broadcast_to(np.asarray(offset, float), (horizon, nx))
         for k in range(horizon):
             if broken:
                 Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
                 continue
             lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
             if offset is not None:
-                lb, ub = lb + offset, ub + offset
+                lb, ub = lb + offset[k], ub + offset[k]
             Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
             if np.any(Xlo[k + 1] > Xhi[k + 1]):
                 broken = True

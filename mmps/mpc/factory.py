@@ -15,7 +15,7 @@ from typing import Any
 from mmps.errors import MmpsError
 from mmps.mpc.controller import Controller
 from mmps.mpc.plant import HybridPlant, Plant, SystemPlant
-from mmps.mpc.stages import stage_option_names
+from mmps.mpc.stages import ESTIMATE_OPTIONS, stage_option_names
 from mmps.spec.problem import Problem
 
 #: the paper's friction disturbance: mu = 0.4 during the second quarter of the maneuver
@@ -53,7 +53,7 @@ def make_controller(problem: Problem, name: str, horizon: int | None = None, *, 
     if int(horizon) < 1:
         raise MmpsError(f"the horizon must be at least 1, got {horizon}")
     if spec.target == "nlp":
-        hybrid_only = sorted(set(options) & stage_option_names())
+        hybrid_only = sorted(set(options) & stage_option_names() - ESTIMATE_OPTIONS)  # NL takes the estimator
         if preset != "fast" or budget is not None or hybrid_only:
             what = ", ".join(hybrid_only) or "--preset, --budget"
             raise MmpsError(f"{what}: these choose how a hybrid controller solves its MILP / MIQCP; "

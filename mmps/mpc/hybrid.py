@@ -151,6 +151,7 @@ class HybridController(PlanController):
         self.step_binaries = [np.intersect1d(block, ints).astype(np.int32) for block in self.mpc.blocks]
         self._released: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # bounds before a restriction
         self._x_prev: np.ndarray | None = None  # the state measured at the previous step
+        self._d = np.zeros(self.mpc.nx)  # the filtered offset estimate d(k-1) (Estimate)
         self.last_vector: np.ndarray | None = None
         self._quiet = 0  # consecutive steps whose first incumbent nothing improved
         self.updates = 0
@@ -161,6 +162,7 @@ class HybridController(PlanController):
         super().reset()
         self._release()
         self._x_prev = None
+        self._d = np.zeros(self.mpc.nx)
         if self.mpc.offset is not None:
             self.mpc.set_offset(np.zeros(self.mpc.nx))
         self.last_vector = None
@@ -172,8 +174,10 @@ class HybridController(PlanController):
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
         t0 = time.perf_counter()
         self._release()
-        if self.stages.estimate.offset:
-            self.mpc.set_offset(self._offset(x0))
+        est = self.stages.estimate
+        if est.offset:
+            self._d = est.filtered(self._d, self._offset(x0))
+            self.mpc.set_offset(est.profile(self._d, self.mpc.horizon))
         self._x_prev = np.asarray(x0, float).copy()
         self.mpc.set_previous_input(None if self.previous is None else self.previous.u[0])  # u(-1)
         upd = self.mpc.set_initial_state(x0)  # with the pending u(-1) update
@@ -315,7 +319,7 @@ class HybridController(PlanController):
         return None, None, 0.0
 
     def _offset(self, x0: np.ndarray) -> np.ndarray:
-        """``d = x(k) - f(x(k-1), u(k-1))``: the hybrid model's last one-step error (0 at the first step)."""
+        """``e = x(k) - f(x(k-1), u(k-1))``: the hybrid model's last one-step error (0 at the first step)."""
         if self._x_prev is None or self.previous is None:
             return np.zeros(self.mpc.nx)
         return np.asarray(x0, float) - self.mpc.predict(np.concatenate([self._x_prev, self.previous.u[0]]))

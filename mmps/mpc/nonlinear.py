@@ -22,6 +22,11 @@ only passes ``x0``, the reference window and the start.
   limits on the higher-fidelity plant the warm-option first solution led it to 18 % tracking error,
   the cold one to 6 %; NL-1 tracks the same from either, in fewer iterations from the warm one).
 
+``offset=True`` (with ``offset_gain``, ``offset_decay``: the hybrid controllers' ``Estimate`` stage,
+:class:`mmps.mpc.stages.Estimate`) is offset-free MPC on the nonlinear model: the error
+``e = x(k) - F(x(k-1), u(k-1))`` of the NLP's own step map, filtered, added to the predicted steps as a
+parameter of the one compiled NLP.
+
 At the first step there is no previous solution: the "shifted previous" start is then the reference
 window for the states and the hold input (0 clipped to the box) for the inputs, with the warm IPOPT
 options (ours; the paper does not say; the cold options took as many or more iterations there).
@@ -56,17 +61,20 @@ class NonlinearController(PlanController):
     no ``e >= 0``), ``split`` (``options.bounds`` instead of the spec's constraints), ``cold_box``
     (IPOPT's cold-start options for NL-5's box starts; off: the warm ones), ``box`` (:data:`BOX_STARTS`),
     ``box_options`` (IPOPT options of the box starts only, e.g. ``max_iter``), ``method`` (``ipopt`` or
-    ``rti``). ``path_constraints``: ``(G, (lo, hi), names)`` with ``G(x, u)`` a CasADi function, instead
+    ``rti``); ``offset``, ``offset_gain``, ``offset_decay``: offset-free MPC (module docstring).
+    ``path_constraints``: ``(G, (lo, hi), names)`` with ``G(x, u)`` a CasADi function, instead
     of the spec's constraints (e.g. a hybrid constraint approximation, :mod:`mmps.bench.budget`)."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, time_limit: float | None = None,
                  system=None, seed: int = 0, ipopt_options: dict[str, Any] | None = None, starts: int | None = None,
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
                  lean: bool = True, split: bool = True, cold_box: bool = True, box: str = "rollout",
-                 box_options: dict[str, Any] | None = None, path_constraints=None):
+                 box_options: dict[str, Any] | None = None, path_constraints=None, offset: bool = False,
+                 offset_gain: float = 1.0, offset_decay: float = 1.0):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp
+        from mmps.mpc.stages import Estimate
         from mmps.solvers.ipopt import IPOPT_COLD, IPOPT_WARM, METHODS, NlpSolver
 
         if spec.target != "nlp":
@@ -110,7 +118,11 @@ class NonlinearController(PlanController):
                              theta_du=terms.get("theta_du"), du_max=terms.get("du_max"),
                              theta_terminal=terms.get("theta_terminal"), soft_states=terms.get("soft_states"),
                              soft_margin=terms.get("soft_margin", 0.1), g_soft=soft,
-                             objective=terms.get("objective", "l1"))
+                             objective=terms.get("objective", "l1"), offset=offset)
+        self.estimate = Estimate(offset, offset_gain, offset_decay)
+        self._x_prev: np.ndarray | None = None  # the state measured at the previous step (offset)
+        self._d = np.zeros(n)  # the filtered offset estimate
+        self.offset: np.ndarray | None = None  # this step's offsets d(0..Np-1), (Np, nx)
         extra = dict(ipopt_options or {})
         common = dict(time_limit=time_limit, jit=jit)
         self.warm = NlpSolver(self.nlp, options={**IPOPT_WARM, **extra}, **common)
@@ -171,6 +183,7 @@ class NonlinearController(PlanController):
         self.last_lam = None
         self.uref = self.uref0
         self.rng = np.random.default_rng(self.seed)
+        self._x_prev, self._d, self.offset = None, np.zeros_like(self._d), None
 
     def set_input_reference(self, uref) -> None:
         """``u_ref(0..Np-1)`` ``(Np, nu)`` for the next steps (None: the spec's)."""
@@ -193,7 +206,7 @@ class NonlinearController(PlanController):
 
     def _solve_start(self, kind: str, x0, ref_window):
         start = self.start_vector(kind, x0, ref_window)
-        ctx = {"uref": self.uref, "u_prev": self._u_prev()}
+        ctx = {"uref": self.uref, "u_prev": self._u_prev(), "offset": self.offset}
         if kind != "shifted":
             return self.boxed.solve(x0, ref_window, start=start, **ctx)
         lam = self.nlp.shifted_multipliers(*self.last_lam) if self.warm_multipliers and self.last_lam else (None, None)
@@ -203,7 +216,21 @@ class NonlinearController(PlanController):
             solver = self.rti if self.rti is not None else self.warm
         return solver.solve(x0, ref_window, start=start, lam_x=lam[0], lam_g=lam[1], **ctx)
 
+    def _estimate(self, x0: np.ndarray) -> None:
+        """The offsets of this step: ``e = x(k) - F(x(k-1), u(k-1))`` (0 at the first step), filtered and
+        spread over the horizon by :class:`~mmps.mpc.stages.Estimate`."""
+        est = self.estimate
+        if not est.offset:
+            return
+        u_prev = self._u_prev()
+        if self._x_prev is not None and u_prev is not None:
+            e = np.asarray(x0, float) - np.asarray(self.nlp.f_fun(self._x_prev, u_prev), float).reshape(-1)
+            self._d = est.filtered(self._d, e)
+        self._x_prev = np.asarray(x0, float).copy()
+        self.offset = est.profile(self._d, self.horizon)
+
     def solve(self, k: int, x0: np.ndarray, ref_window: np.ndarray, warm: Plan | None) -> StepResult:
+        self._estimate(x0)
         best = None
         tried: list[dict[str, Any]] = []
         total = 0.0

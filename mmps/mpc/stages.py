@@ -28,6 +28,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from mmps.errors import MmpsError
 
 #: HiGHS options of the fast preset: with a good incumbent the primal heuristics, the restarts, the
@@ -108,11 +110,30 @@ class Restriction:
 
 @dataclass(frozen=True)
 class Estimate:
-    """``offset``: offset-free MPC. Each step adds ``d = x(k) - f(x(k-1), u(k-1))``, the hybrid model's
-    last one-step error at the measured state, to every predicted step, ``x(j+1) = f(z(j)) + d``
-    (the tightening's boxes too); off: the model as fitted."""
+    """``offset``: offset-free MPC. Each step measures the model's last one-step error at the measured
+    state, ``e(k) = x(k) - f(x(k-1), u(k-1))``, filters it, ``d(k) = (1 - a) d(k-1) + a e(k)``
+    (``a = offset_gain``; ``d(0) = 0``; ``a = 1``: the raw error), and adds ``rho^j d(k)`` to the
+    predicted step ``j = 0..Np-1``, ``x(j+1) = f(z(j)) + rho^j d(k)`` (``rho = offset_decay``; ``1``: a
+    constant offset, ``0``: the first step only), in the tightening's boxes too; off: the model as
+    fitted. Both defaults are measured (docs/hybridization.md, "Offset-free MPC")."""
 
     offset: bool = False
+    offset_gain: float = 1.0
+    offset_decay: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.offset_gain <= 1.0:
+            raise MmpsError(f"offset_gain must be in (0, 1], got {self.offset_gain}")
+        if not 0.0 <= self.offset_decay <= 1.0:
+            raise MmpsError(f"offset_decay must be in [0, 1], got {self.offset_decay}")
+
+    def filtered(self, d, error):
+        """``d(k) = (1 - a) d(k-1) + a e(k)``."""
+        return (1.0 - self.offset_gain) * np.asarray(d, float) + self.offset_gain * np.asarray(error, float)
+
+    def profile(self, d, horizon: int):
+        """``(horizon, nx)``: ``rho^j d`` for the predicted steps ``j = 0..horizon-1``."""
+        return np.power(self.offset_decay, np.arange(horizon))[:, None] * np.asarray(d, float)[None, :]
 
 
 @dataclass(frozen=True)
@@ -184,6 +205,8 @@ class Stages:
 
 
 PRESETS = ("fast", "paper")
+#: the options of the Estimate stage, which the NL controllers take too (:mod:`mmps.mpc.nonlinear`)
+ESTIMATE_OPTIONS = frozenset(f.name for f in dataclasses.fields(Estimate))
 
 
 def stage_option_names() -> set[str]:

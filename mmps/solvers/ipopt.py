@@ -93,15 +93,16 @@ class NlpSolver:
                 self.solver = ca.nlpsol(problem.name, plugin, problem.nlp, opts)
         self.plugin = plugin
 
-    def solve(self, x0, xref, uref=None, start=None, lam_x=None, lam_g=None, u_prev=None) -> Solution:
-        """One solve for ``x0``, ``xref`` (``uref``, ``u(-1)`` = ``u_prev`` when the NLP has rate terms)
+    def solve(self, x0, xref, uref=None, start=None, lam_x=None, lam_g=None, u_prev=None, offset=None) -> Solution:
+        """One solve for ``x0``, ``xref`` (``uref``, ``u(-1)`` = ``u_prev`` when the NLP has rate terms,
+        the offsets ``d`` when it was built with them)
         from ``start`` (default: the box centre) and the
         multipliers ``lam_x`` / ``lam_g`` if given; ``info`` holds ``iterations``, ``violation``, the
         point ``w`` and the multipliers ``lam_x``, ``lam_g``."""
         from mmps.solvers.quiet import silence_stdout
 
         nlp = self.problem
-        p = nlp.parameters(x0, xref, uref, u_prev)
+        p = nlp.parameters(x0, xref, uref, u_prev, offset)
         w0 = nlp.initial_guess("center", xref) if start is None else np.asarray(start, float)
         args = dict(x0=w0, p=p, lbx=nlp.lbw, ubx=nlp.ubw, lbg=nlp.lbg, ubg=nlp.ubg)
         if lam_x is not None:
