@@ -55,14 +55,14 @@ class CpuTimed:
 
 
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
-        spec: str) -> list[dict]:
+        spec: str, plant_name: str = "single-track") -> list[dict]:
     import numpy as np
 
-    from mmps.bench.runner import maneuver_reference
+    from mmps.bench.runner import make_run_plant, maneuver_reference
     from mmps.mpc import closed_loop
-    from mmps.mpc.factory import make_controller, make_plant
+    from mmps.mpc.factory import make_controller
     from mmps.spec import load
-    from mmps.system import System
+    from mmps.system import FrictionSchedule, System
 
     problem = load(spec)
     system = System.from_problem(problem)
@@ -79,10 +79,10 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
     for case in cases:
         mu, maneuvers = CASES[case]
         for m in maneuvers:
-            ref = maneuver_reference(spec, m)
+            ref = maneuver_reference(spec, m, plant_name)
             row = {"case": case, "mu": mu, "maneuver": m, "results": {}}
             for c in controllers:
-                plant = make_plant(problem, mu=mu, system=system)
+                plant = make_run_plant(spec, plant_name, FrictionSchedule.constant(mu))
                 ctrl = CpuTimed(build(c))
                 r = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
                 row["results"][c] = {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
@@ -143,11 +143,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--steps", type=int, default=40)
     p.add_argument("--horizon", type=int, default=10)
     p.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
+    p.add_argument("--plant", default="single-track", choices=("single-track", "high-fidelity"),
+                   help="the closed loop's plant and its references (default %(default)s)")
     p.add_argument("--json", default=None, metavar="FILE", help="write the raw numbers here")
     a = p.parse_args(argv)
     rows = run([c.strip() for c in a.controllers.split(",") if c.strip()],
                [c.strip() for c in a.cases.split(",") if c.strip()], a.budget, not a.no_jit, a.steps, a.horizon,
-               a.spec)
+               a.spec, a.plant)
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=2))
     return 0

@@ -18,7 +18,8 @@ BM = ROOT / "examples" / "bemporad_morari.yaml"
 NP = 4
 BIAS = np.array([0.05, -0.03])
 #: the estimator's variants: raw, filtered, decaying, both
-VARIANTS = [{}, {"offset_gain": 0.4}, {"offset_decay": 0.7}, {"offset_gain": 0.4, "offset_decay": 0.5}]
+VARIANTS = [{"offset_decay": 1.0}, {"offset_gain": 0.4, "offset_decay": 1.0}, {"offset_decay": 0.7},
+            {"offset_gain": 0.4, "offset_decay": 0.5}]
 
 
 @pytest.fixture(scope="module")
@@ -42,7 +43,7 @@ def test_the_offset_is_zero_on_an_exact_plant(problem, options):
 
 
 def test_against_a_constant_bias_the_prediction_is_exact_after_one_step(problem):
-    ctrl = make_controller(problem, "MMPS-box", NP, offset=True)
+    ctrl = make_controller(problem, "MMPS-box", NP, offset=True, offset_decay=1.0)  # a constant offset
     loop = closed_loop(problem, ctrl, _biased(problem), problem.mpc.reference, 8)
     assert np.allclose(ctrl.mpc.offset, BIAS, atol=1e-9)
     for rec in loop.records[1:]:  # from step 1 on the model plus the estimate is the plant

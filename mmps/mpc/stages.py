@@ -119,7 +119,7 @@ class Estimate:
 
     offset: bool = False
     offset_gain: float = 1.0
-    offset_decay: float = 1.0
+    offset_decay: float = 0.8
 
     def __post_init__(self) -> None:
         if not 0.0 < self.offset_gain <= 1.0:
