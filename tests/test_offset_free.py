@@ -18,8 +18,8 @@ BM = ROOT / "examples" / "bemporad_morari.yaml"
 NP = 4
 BIAS = np.array([0.05, -0.03])
 #: the estimator's variants: raw, filtered, decaying, both
-VARIANTS = [{"offset_decay": 1.0}, {"offset_gain": 0.4, "offset_decay": 1.0}, {"offset_decay": 0.7},
-            {"offset_gain": 0.4, "offset_decay": 0.5}]
+VARIANTS = [{"offset_gain": 1.0, "offset_decay": 1.0}, {"offset_gain": 0.4, "offset_decay": 1.0},
+            {"offset_gain": 1.0, "offset_decay": 0.7}, {"offset_gain": 0.4, "offset_decay": 0.5}]
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +43,7 @@ def test_the_offset_is_zero_on_an_exact_plant(problem, options):
 
 
 def test_against_a_constant_bias_the_prediction_is_exact_after_one_step(problem):
-    ctrl = make_controller(problem, "MMPS-box", NP, offset=True, offset_decay=1.0)  # a constant offset
+    ctrl = make_controller(problem, "MMPS-box", NP, offset=True, offset_gain=1.0, offset_decay=1.0)  # raw, constant
     loop = closed_loop(problem, ctrl, _biased(problem), problem.mpc.reference, 8)
     assert np.allclose(ctrl.mpc.offset, BIAS, atol=1e-9)
     for rec in loop.records[1:]:  # from step 1 on the model plus the estimate is the plant
@@ -154,7 +154,7 @@ def test_the_nl_offset_is_zero_on_the_exact_plant_and_the_bias_against_a_biased_
 
     exact = make_plant(scalar)
     plain = closed_loop(scalar, make_controller(scalar, "NL-1", NP, jit=False), exact, steps=6)
-    ctrl = make_controller(scalar, "NL-1", NP, offset=True, offset_decay=0.8, jit=False)
+    ctrl = make_controller(scalar, "NL-1", NP, offset=True, offset_gain=1.0, offset_decay=0.8, jit=False)
     free = closed_loop(scalar, ctrl, exact, steps=6)
     assert np.allclose(ctrl.offset, 0.0, atol=1e-9)
     assert np.allclose(free.states, plain.states, atol=1e-6)

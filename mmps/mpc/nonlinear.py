@@ -70,7 +70,7 @@ class NonlinearController(PlanController):
                  jit: bool | None = None, method: str | None = None, warm_multipliers: bool = True,
                  lean: bool = True, split: bool = True, cold_box: bool = True, box: str = "rollout",
                  box_options: dict[str, Any] | None = None, path_constraints=None, offset: bool = False,
-                 offset_gain: float = 1.0, offset_decay: float = 0.8):
+                 offset_gain: float = 0.5, offset_decay: float = 0.8):
         import casadi as ca
 
         from mmps.encode.nlp import build_nlp

@@ -118,7 +118,7 @@ class Estimate:
     fitted. Both defaults are measured (docs/hybridization.md, "Offset-free MPC")."""
 
     offset: bool = False
-    offset_gain: float = 1.0
+    offset_gain: float = 0.5
     offset_decay: float = 0.8
 
     def __post_init__(self) -> None:
