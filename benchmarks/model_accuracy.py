@@ -5,12 +5,15 @@ every maneuver with the nominal friction (the ideal case), ``Np = 10``, 40 contr
 nonlinear plant. MILP controllers take the default preset (``fast``; ``--budget S`` per step to cap it); NL-1 is
 compiled with ``--jit`` unless ``--no-jit``. Prints one row per (case, maneuver) with each controller's
 mean / max tracking error (%) and median CPU time per step (ms, ``time.process_time``), the best hybrid's
-mean against NL-1's, and the issue's targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7;
-below 2 % mean in the ideal case on every maneuver); ``--json FILE`` keeps the raw numbers::
+mean against NL-1's (and against the best NL-1 variant of the run, e.g. ``NL-1+offset``), and the issue's
+targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7; below 2 % mean in the ideal case on every
+maneuver); ``--plant high-fidelity`` runs both cases on the higher-fidelity plant and its references;
+``--json FILE`` keeps the raw numbers::
 
     python benchmarks/model_accuracy.py                                   # T-BMP, C-BMP, U-BMP vs NL-1
     python benchmarks/model_accuracy.py --controllers T-BMP,C-BMP --cases ideal
     python benchmarks/model_accuracy.py --controllers NL-1,T-BMP,T-BMP+offset,U-BMP+offset   # offset-free
+    python benchmarks/model_accuracy.py --plant high-fidelity --controllers NL-1,NL-1+offset,T-BMP+offset
 
 A ``+offset`` suffix runs the controller, hybrid or NL, offset-free (its model's last one-step error added to the
 predicted steps, ``mmps.mpc.stages.Estimate``); ``+gain=A`` filters the estimate (``offset_gain``), ``+decay=R``
@@ -126,8 +129,12 @@ def _line(row: dict) -> str:
     if best is not None:
         b = hyb[best]["mean"]
         if row["case"] == "offset" and "NL-1" in res:
-            ratio = b / res["NL-1"]["mean"]
-            tail = f"  best {best}: {ratio:.2f}x NL-1 ({'met' if ratio <= TARGET_RATIO else 'missed'} {TARGET_RATIO}x)"
+            # against NL-1 and, for a fair comparison, against its best variant (e.g. NL-1+offset) in the run
+            nl = min((c for c in res if c.split("+")[0] == "NL-1"), key=lambda c: res[c]["mean"])
+            for ref in dict.fromkeys(("NL-1", nl)):
+                ratio = b / res[ref]["mean"]
+                verdict = "met" if ratio <= TARGET_RATIO else "missed"
+                tail += f"  best {best}: {ratio:.2f}x {ref} ({verdict} {TARGET_RATIO}x)"
         elif row["case"] == "ideal":
             tail = f"  best {best}: {b:.2f} % ({'met' if b < TARGET_IDEAL else 'missed'} < {TARGET_IDEAL} %)"
     mu = "mu0" if row["mu"] is None else f"mu {row['mu']:g}"
