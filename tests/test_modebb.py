@@ -95,6 +95,16 @@ def _close(x, y) -> bool:
     return abs(x - y) <= REL * max(1.0, abs(y))
 
 
+def _same_optimum(a, groups, sol, other) -> None:
+    """Two answers agree: their modes' exact LPs are worth the same and each point's value is that
+    within the node LPs' tolerance (a point may sit ~1e-9 off a row, and as much below)."""
+    cols = np.concatenate(groups)
+    worth = [a.objective(_fixed_lp(a, cols, np.round(s.x[cols]))) for s in (sol, other)]
+    assert _close(worth[0], worth[1]), worth
+    for s, w in zip((sol, other), worth, strict=True):
+        assert abs(s.objective - w) <= REL * max(1.0, abs(w)) + 10 * a.violation(s.x), (s.objective, w)
+
+
 def _combos(groups) -> int:
     return int(np.prod([g.size for g in groups]))
 
@@ -106,6 +116,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
+                                  {"reduce": False},
                                   {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
                                   {"probe_after": None}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
@@ -157,7 +168,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     assert warm.status == cold.status
     if cold.status == "optimal":
-        assert _close(warm.objective, cold.objective)
+        _same_optimum(a, groups, warm, cold)
     # a second problem on the same persistent object (new x0 and reference): same as a fresh object
     mpc.set_initial_state(rng.uniform(-2, 2, nx))  # written into the model in place
     mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx)))
@@ -165,7 +176,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     fresh = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
     assert again.status == fresh.status
     if fresh.status == "optimal":
-        assert _close(again.objective, fresh.objective)
+        _same_optimum(a, groups, again, fresh)
 
 
 @settings(max_examples=40, deadline=None)

@@ -46,6 +46,8 @@ START_TOL = 1e-9
 PROBE_PASSES = 2
 #: how many solved nodes' duals :meth:`_Search.dual_bound` tries on an open node
 DUALS_KEPT = 6
+#: a row is left out of a search's LP when it holds to this (relative) on the whole box
+REDUNDANT_TOL = 1e-12
 #: reduced costs this small are taken as 0 in the Lagrangian bound (columns without finite bounds)
 ZERO_RC = 1e-12
 #: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
@@ -64,7 +66,8 @@ class ModeBBOptions:
     ``propagate`` (rounds of row bound propagation with the objective cutoff per node, 0 = off:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
-    the given order, i.e. the earliest step)."""
+    the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
+    bounds fix and the rows that hold on the step's box)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -78,6 +81,7 @@ class ModeBBOptions:
     probe_after: int | None = None
     probe_iterations: int | None = 30
     branching: str = "pseudocost"
+    reduce: bool = True
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -128,7 +132,13 @@ class ModeBB:
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(model, threads)
         self._prop = RowPropagator(model)
-        self._group_rows = self._rows_of_groups()
+        group_rows = self._rows_of_groups()
+        sizes = [g.size for g in self.groups]
+        self.gcols = cols  # every group's binaries, group after group
+        self.entry_group = np.repeat(np.arange(len(sizes)), sizes)
+        self.starts = np.cumsum([0] + sizes[:-1])
+        self.group_row = np.concatenate(group_rows).astype(np.int64)  # the groups' rows, group after group
+        self.row_group = np.repeat(np.arange(len(sizes)), [r.size for r in group_rows])
         self.root_basis = None  # the last search's root LP basis (warm start of the next root)
         width = max(g.size for g in self.groups)
         self.pc_sum = np.zeros((len(self.groups), width))  # pseudocosts, kept from step to step
@@ -237,7 +247,9 @@ class _Search:
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
         self.probed = self.probe_passes = 0
         self.it0 = bb._lp.iterations
-        self.duals: list[tuple[float, np.ndarray]] = []
+        self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
+        self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
+        self.n_duals = 0
         self.best_x: np.ndarray | None = None
         self.best = np.inf
 
@@ -247,27 +259,34 @@ class _Search:
     def run(self, start) -> Solution:
         a, bb = self.a, self.bb
         lp = bb._lp
-        lp.sync()
         lb, ub = a.lb, a.ub
-        # --- the groups of this step: fixed (inert or one allowed mode) or free --------------------
-        inert_rows = ~np.isfinite(a.row_lo) & ~np.isfinite(a.row_hi)
         start_vec = _as_vector(start, a.num_cols)
-        fixed_mode: dict[int, int] = {}
-        free: list[int] = []
-        for g, cols in enumerate(bb.groups):
-            allowed = np.flatnonzero(ub[cols] > 0.5)
-            forced = np.flatnonzero(lb[cols] > 0.5)
-            if allowed.size == 0 or forced.size > 1 or (forced.size == 1 and forced[0] not in allowed):
-                return self.finish("infeasible", f"mode group {g} has no allowed mode")
-            if forced.size == 1:
-                fixed_mode[g] = int(forced[0])
-            elif allowed.size == 1:
-                fixed_mode[g] = int(allowed[0])
-            elif np.all(inert_rows[bb._group_rows[g]]) and not np.any(a.cost[cols]):
-                pick = int(np.argmax(start_vec[cols])) if start_vec is not None else -1
-                fixed_mode[g] = pick if pick in allowed else int(allowed[0])
-            else:
-                free.append(g)
+        # --- the groups of this step: fixed (one allowed mode, or inert on the box) or free ---------
+        gc, gof, starts = bb.gcols, bb.entry_group, bb.starts
+        allowed, forced = ub[gc] > 0.5, lb[gc] > 0.5
+        n_allowed, n_forced = np.add.reduceat(allowed, starts), np.add.reduceat(forced, starts)
+        bad = (n_allowed == 0) | (n_forced > 1) | (np.add.reduceat(forced & ~allowed, starts) > 0)
+        if bad.any():
+            return self.finish("infeasible", f"mode group {int(np.argmax(bad))} has no allowed mode")
+        fixed = (n_forced == 1) | (n_allowed == 1)
+        self.base_lo, self.base_hi = lb.copy(), ub.copy()
+        self._fix(fixed, np.where((n_forced == 1)[gof], forced, allowed))
+        # a group whose rows hold on the whole box (e.g. a constraint side the tightening dropped) and
+        # whose binaries cost nothing changes neither feasibility nor cost: any allowed mode will do
+        holds = redundant_rows(a, lp.row_of, self.base_lo, self.base_hi)
+        inert = ~fixed & (np.bincount(bb.row_group, ~holds[bb.group_row], len(bb.groups)) == 0) & \
+            (np.add.reduceat(a.cost[gc] != 0.0, starts) == 0)
+        if inert.any():
+            score = np.where(allowed, 0.0, -2.0) + (np.where(allowed, start_vec[gc], 0.0) if start_vec is not None
+                                                    else 0.0)
+            best = np.maximum.reduceat(score, starts)
+            first = np.flatnonzero(inert[gof] & (score == best[gof]))
+            pick = np.zeros(gc.size, bool)
+            pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
+            self._fix(inert, pick)
+        fixed |= inert
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce)
+        free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
         self.bcols = np.concatenate(self.fcols) if free else np.zeros(0, np.int64)
@@ -276,16 +295,9 @@ class _Search:
         self.gid = np.repeat(np.arange(len(free)), sizes)  # per entry of bcols: its free group, its mode
         self.loc = np.arange(self.bcols.size) - np.repeat(self.offsets[:-1], sizes)
         self.free_arr = np.array(free, np.int64)
-        # columns of fixed groups: set once for the whole search
-        if fixed_mode:
-            fc = np.concatenate([bb.groups[g] for g in fixed_mode])
-            fv = np.concatenate([(np.arange(bb.groups[g].size) == j).astype(float) for g, j in fixed_mode.items()])
-            lp.set_bounds(fc, fv, fv)
-        self.fixed_cols = fc if fixed_mode else np.zeros(0, np.int64)
-        self.fixed_vals = fv if fixed_mode else np.zeros(0)
+        self.fixed_cols = gc[fixed[gof]]
+        self.fixed_vals = self.base_lo[self.fixed_cols]
         self.ub0 = ub[self.bcols].copy()
-        self.base_lo, self.base_hi = lb.copy(), ub.copy()
-        self.base_lo[self.fixed_cols] = self.base_hi[self.fixed_cols] = self.fixed_vals
         if self.opt.propagate:
             bb._prop.refresh()
         self.pref = None  # the incumbent's mode per free group (depth first toward it)
@@ -295,6 +307,12 @@ class _Search:
             if not self.take_start(start_vec, modes):
                 self.leaf(modes)
         return self.search()
+
+    def _fix(self, groups: np.ndarray, on: np.ndarray) -> None:
+        """Fix the binaries of the groups marked in ``groups`` to ``on`` (one per group) in the search's base bounds."""
+        bb = self.bb
+        cols = bb.gcols[groups[bb.entry_group]]
+        self.base_lo[cols] = self.base_hi[cols] = on[groups[bb.entry_group]]
 
     def take_start(self, v: np.ndarray, modes: np.ndarray) -> bool:
         """Take ``v`` itself as the incumbent if its binaries are exactly its modes and it satisfies
@@ -312,12 +330,9 @@ class _Search:
     # --- nodes -----------------------------------------------------------------------------------
     def node_bounds(self, assign: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of every column at the node: the step's, with the node's mode binaries set."""
-        lo = np.zeros(self.bcols.size)
-        hi = np.where(off, 0.0, self.ub0)
-        for i in np.flatnonzero(assign >= 0):
-            s, e = self.offsets[i], self.offsets[i + 1]
-            hi[s:e] = 0.0
-            lo[s + assign[i]] = hi[s + assign[i]] = 1.0
+        mode = assign[self.gid]  # per binary: its group's assigned mode, -1 if free
+        hi = np.where(mode >= 0, self.loc == mode, np.where(off, 0.0, self.ub0))
+        lo = np.where(mode >= 0, hi, 0.0)
         LO, HI = self.base_lo.copy(), self.base_hi.copy()
         LO[self.bcols], HI[self.bcols] = lo, hi
         return LO, HI
@@ -327,24 +342,25 @@ class _Search:
         An optimal LP's duals are kept for :meth:`dual_bound`."""
         lo, hi = self.node_bounds(assign, off) if bounds is None else bounds
         lp = self.bb._lp
-        lp.set_bounds(lp.cols, lo, hi)
+        lp.set_bounds(lo, hi)
         lp.cutoff(self.best - self.tol() if cutoff and np.isfinite(self.best) else np.inf)
         self.lps += 1
         out = lp.solve()
         if out[0] == "optimal" and self.opt.dual_bounds:
             r = np.where(np.abs(out[3]) <= ZERO_RC, 0.0, out[3])
-            self.duals.append((out[1] - float(r @ out[2]), r))
-            del self.duals[:-DUALS_KEPT]
+            i = self.n_duals % DUALS_KEPT
+            self.dual_b[i], self.dual_r[i] = out[1] - float(r @ out[2]), r
+            self.n_duals += 1
         return out
 
     def dual_bound(self, lo: np.ndarray, hi: np.ndarray) -> float:
         """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
         solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
         Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
-        R = np.array([r for _, r in self.duals])
+        R = self.dual_r
         with np.errstate(invalid="ignore"):
             term = np.where(R == 0.0, 0.0, np.minimum(R * lo, R * hi))
-        best = float((np.array([b for b, _ in self.duals]) + term.sum(axis=1)).max())
+        best = float((self.dual_b + term.sum(axis=1)).max())  # an unfilled slot: -inf
         return best - RC_MARGIN * (1.0 + abs(self.best))
 
     def leaf(self, modes: np.ndarray) -> None:
@@ -382,7 +398,7 @@ class _Search:
                     continue
                 bounds = (plo, phi)
                 off = off | (phi[self.bcols] < 0.5)
-            if self.duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
+            if self.n_duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
                 self.dual_pruned += 1
                 continue
             if opt.probe_after is not None and self.nodes == opt.probe_after and not self.probe_passes:
@@ -395,8 +411,8 @@ class _Search:
                 continue  # a mode probing proved worse than the incumbent
             self.nodes += 1
             root = self.nodes == 1
-            if root and opt.root_basis and self.bb.root_basis is not None:
-                self.bb._lp.use_basis(self.bb.root_basis)  # the previous search's root: a near basis
+            if root and opt.root_basis:
+                self.root_start()  # the previous search's root: a near basis
             if opt.parent_basis and parent is not None and parent is not last:
                 self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
@@ -407,7 +423,7 @@ class _Search:
                 self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
                 self.bb.pc_cnt[g, j] += 1
             if root and st == "optimal":
-                self.bb.root_basis = self.bb._lp.basis
+                self.bb.root_basis = self.bb._lp.model_basis()
                 self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
             if st in ("infeasible", "cut"):
                 continue
@@ -501,6 +517,11 @@ class _Search:
         m2 = np.minimum.reduceat(rest, starts)
         return np.where(np.isfinite(m2), m1 * m2, m1)
 
+    def root_start(self) -> None:
+        """Start the next LP from the previous search's root basis (statuses of the model's columns and rows)."""
+        if self.bb.root_basis is not None:
+            self.bb._lp.use_model_basis(*self.bb.root_basis)
+
     def bcols_of(self, assign: np.ndarray) -> np.ndarray:
         """Positions in ``bcols`` of the assigned modes' binaries."""
         i = np.flatnonzero(assign >= 0)
@@ -528,8 +549,7 @@ class _Search:
                     return False
                 assign = np.full(n, -1)
                 assign[i] = j
-                if self.bb.root_basis is not None:
-                    self.bb._lp.use_basis(self.bb.root_basis)
+                self.root_start()
                 self.bb._lp.iteration_limit(self.opt.probe_iterations)
                 st, val, _, _ = self.solve_node(assign, none)
                 self.bb._lp.iteration_limit(None)
@@ -575,49 +595,90 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     return v
 
 
+def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Rows that hold at every point of the box ``[lo, hi]``: the activity range ``[sum_j min(a_ij lo_j,
+    a_ij hi_j), sum_j max(...)]`` inside ``[row_lo, row_hi]`` to ``REDUNDANT_TOL (1 + |bound|)``; rows
+    without finite bounds included."""
+    p, q = a.data * lo[a.indices], a.data * hi[a.indices]
+    with np.errstate(invalid="ignore"):
+        act_lo = np.bincount(row_of, np.minimum(p, q), a.num_rows)
+        act_hi = np.bincount(row_of, np.maximum(p, q), a.num_rows)
+    rlo, rhi = np.asarray(a.row_lo, float), np.asarray(a.row_hi, float)
+    with np.errstate(invalid="ignore"):
+        return (act_lo >= rlo - REDUNDANT_TOL * (1.0 + np.abs(rlo))) & \
+            (act_hi <= rhi + REDUNDANT_TOL * (1.0 + np.abs(rhi)))
+
+
 class _NodeLp:
-    """One ``Highs`` LP (the relaxation of the model) kept in step with them by :meth:`sync` and
-    solved with changed column bounds; after an infeasible or cut-off LP the last optimal basis is
-    restored (HiGHS keeps a basis of the aborted solve)."""
+    """The node LPs of one search on one ``Highs`` LP, loaded by :meth:`load` at the search's column
+    bounds (``reduce``: without the columns those bounds fix, whose values move into the row bounds and
+    the objective's constant, and without the rows that hold on the whole box) and solved with changed
+    column bounds; points and reduced costs come back in model columns (0 for a dropped column).
+    After an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
+    aborted solve)."""
 
     def __init__(self, model, threads: int = 1):
-        from mmps.solvers.highs import lp_of, new_highs
+        from mmps.solvers.highs import new_highs
 
         self.a = model
         self.h = new_highs(SolveOptions(threads=threads))
         for key, value in LP_OPTIONS.items():
             self.h.setOptionValue(key, value)
-        self.h.passModel(lp_of(model, integer=False))
-        self.data, self.cost = model.data.copy(), model.cost.copy()
-        self.cols = np.arange(model.num_cols, dtype=np.int32)
-        self.rows = np.arange(model.num_rows, dtype=np.int32)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
+        self.key: bytes | None = None  # which columns and rows the loaded LP has
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.lo, self.hi = model.lb.copy(), model.ub.copy()  # the bounds the LP holds
         self.iterations = 0
         self.limit = 2**31 - 1
 
-    def sync(self) -> None:
-        a, h = self.a, self.h
-        h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
-        self.lo, self.hi = a.lb.copy(), a.ub.copy()
-        h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
-        for p in np.flatnonzero(a.data != self.data):
-            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
-        self.data[:] = a.data
-        changed = np.flatnonzero(a.cost != self.cost)
-        if changed.size:
-            h.changeColsCost(changed.size, changed.astype(np.int32), a.cost[changed])
-            self.cost[:] = a.cost
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True) -> None:
+        """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
+        inside it, so a row that holds on this box holds at every node)."""
+        import highspy
 
-    def set_bounds(self, cols: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
-        """Change the bounds of ``cols`` to ``[lo, hi]``, passing HiGHS only those that differ."""
-        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-        moved = (lo != self.lo[cols]) | (hi != self.hi[cols])
-        if moved.any():
-            c = np.asarray(cols, np.int32)[moved]
-            self.h.changeColsBounds(c.size, c, lo[moved], hi[moved])
-            self.lo[c], self.hi[c] = lo[moved], hi[moved]
+        a = self.a
+        if reduce:
+            fixed = lo == hi
+            if fixed.all():
+                fixed[0] = False  # an LP of one (fixed) column: HiGHS decides the rows' feasibility
+            rows = np.flatnonzero(~redundant_rows(a, self.row_of, lo, hi))
+        else:
+            fixed = np.zeros(a.num_cols, bool)
+            rows = np.arange(a.num_rows)
+        cols = np.flatnonzero(~fixed)
+        xf = np.where(fixed, lo, 0.0)
+        rmap, cmap = np.full(a.num_rows, -1, np.int64), np.full(a.num_cols, -1, np.int64)
+        rmap[rows], cmap[cols] = np.arange(rows.size), np.arange(cols.size)
+        J, A = a.indices, a.data
+        shift = np.bincount(self.row_of, A * xf[J], a.num_rows)  # the fixed columns' activity per row
+        nz = (rmap[self.row_of] >= 0) & (cmap[J] >= 0)
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = int(cols.size), int(rows.size)
+        lp.col_cost_ = np.asarray(a.cost, float)[cols]
+        lp.col_lower_, lp.col_upper_ = lo[cols], hi[cols]
+        lp.row_lower_ = np.asarray(a.row_lo, float)[rows] - shift[rows]
+        lp.row_upper_ = np.asarray(a.row_hi, float)[rows] - shift[rows]
+        lp.offset_ = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+        lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]],
+                                                                         minlength=rows.size))]).astype(np.int32)
+        lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
+        lp.a_matrix_.value_ = np.asarray(A, float)[nz]
+        self.h.passModel(lp)
+        key = cols.tobytes() + b"|" + rows.tobytes()
+        self.same_shape = key == self.key
+        self.key = key
+        self.cols, self.rows, self.xf = cols, rows, xf
+        self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
+        self.basis, self.last_ok = None, True
+
+    def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
+        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns), passing HiGHS only
+        those that differ."""
+        lo, hi = lo[self.cols], hi[self.cols]
+        moved = np.flatnonzero((lo != self.lo) | (hi != self.hi))
+        if moved.size:
+            self.h.changeColsBounds(moved.size, moved.astype(np.int32), lo[moved], hi[moved])
+            self.lo[moved], self.hi[moved] = lo[moved], hi[moved]
 
     def cutoff(self, value: float) -> None:
         """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
@@ -629,6 +690,31 @@ class _NodeLp:
         """Start the next solve from ``basis`` (a ``HighsBasis`` of this LP)."""
         self.h.setBasis(basis)
         self.last_ok = True
+
+    def model_basis(self) -> tuple[np.ndarray, np.ndarray]:
+        """The last optimal basis as statuses of the model's columns and rows (a dropped column
+        nonbasic at its value, a dropped row's slack basic): a start for an LP with other drops."""
+        import highspy
+
+        S = highspy.HighsBasisStatus
+        cs = np.full(self.a.num_cols, int(S.kLower), np.int8)
+        rs = np.full(self.a.num_rows, int(S.kBasic), np.int8)
+        cs[self.cols] = [v.value for v in self.basis.col_status]
+        rs[self.rows] = [v.value for v in self.basis.row_status]
+        return cs, rs
+
+    def use_model_basis(self, cs: np.ndarray, rs: np.ndarray) -> None:
+        """Start the next solve from statuses of the model's columns and rows, restricted to this LP's
+        (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
+        import highspy
+
+        S = highspy.HighsBasisStatus
+        table = [S(v) for v in range(int(max(cs.max(), rs.max())) + 1)]
+        b = highspy.HighsBasis()
+        b.col_status = [table[v] for v in cs[self.cols].tolist()]
+        b.row_status = [table[v] for v in rs[self.rows].tolist()]
+        b.alien, b.valid = True, True
+        self.use_basis(b)
 
     def iteration_limit(self, limit: int | None) -> None:
         value = int(limit) if limit is not None else 2**31 - 1
@@ -644,14 +730,16 @@ class _NodeLp:
             h.setBasis(self.basis)
         h.run()
         ms = h.getModelStatus()
-        self.iterations += int(h.getInfo().simplex_iteration_count)
+        info = h.getInfo()
+        self.iterations += int(info.simplex_iteration_count)
         M = highspy.HighsModelStatus
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
             self.basis = h.getBasis()
             sol = h.getSolution()
-            return ("optimal", float(h.getInfo().objective_function_value), np.array(sol.col_value),
-                    np.array(sol.col_dual))
+            x, rc = self.xf.copy(), np.zeros(self.xf.size)
+            x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
+            return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
         if ms == M.kObjectiveBound:
