@@ -116,7 +116,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
-                                  {"reduce": False},
+                                  {"reduce": False}, {"strong": 4, "strong_iterations": 3},
                                   {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
                                   {"probe_after": None}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):

@@ -82,6 +82,8 @@ class ModeBBOptions:
     probe_iterations: int | None = 30
     branching: str = "pseudocost"
     reduce: bool = True
+    strong: int = 0
+    strong_iterations: int | None = 50
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -441,6 +443,10 @@ class _Search:
                 off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
             # per free group: the LP's binaries, the modes still allowed
             step = self.group_step(assign, off, xb)
+            if step is not None and opt.strong and step[2] >= 0:
+                known, off = self.strong_branch(step[0], off, xb, val, last)
+                if known:  # the pseudocosts (and exclusions) of strong branching decide the pick
+                    step = self.group_step(assign, off, xb)
             if step is None:  # a group without an allowed mode
                 continue
             assign, rounded, pick, best_frac, worst = step
@@ -497,6 +503,43 @@ class _Search:
             score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
         k = int(np.argmax(score))
         return assign, rounded, int(cand[k]), float(score[k]), worst
+
+    def strong_branch(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray, val: float, basis):
+        """Pseudocosts for groups without history: each allowed mode of up to ``strong`` of the most
+        fractional such groups fixed alone at this node, its LP solved from the node's basis with at
+        most ``strong_iterations`` iterations; the bound gain per unit moved is recorded, and a mode whose
+        LP is infeasible or reaches the cutoff is off for this subtree. ``(any recorded, off)``."""
+        bb, opt, lp = self.bb, self.opt, self.bb._lp
+        v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
+        allowed = v > -0.5
+        g = self.free_arr[self.gid]
+        unknown = allowed & (bb.pc_cnt[g, self.loc] == 0) & (assign[self.gid] < 0)
+        frac = 1.0 - np.maximum.reduceat(v, self.offsets[:-1])
+        cand = np.flatnonzero((np.add.reduceat(unknown, self.offsets[:-1]) > 0) & (frac > INTEGRAL_TOL))
+        if cand.size == 0:
+            return False, off
+        off = off.copy()
+        for i in cand[np.argsort(-frac[cand], kind="stable")][:opt.strong]:
+            for e in range(self.offsets[i], self.offsets[i + 1]):
+                if not allowed[e]:
+                    continue
+                child = assign.copy()
+                child[i] = self.loc[e]
+                if basis is not None:
+                    lp.use_basis(basis)
+                lp.iteration_limit(opt.strong_iterations)
+                st, cval, _, _ = self.solve_node(child, off)
+                lp.iteration_limit(None)
+                if st in ("infeasible", "cut"):
+                    off[e] = True
+                    cval = self.best if np.isfinite(self.best) else val
+                elif st != "optimal":
+                    continue
+                bb.pc_sum[self.free[i], self.loc[e]] += max(cval - val, 0.0) / max(1.0 - v[e], 1e-6)
+                bb.pc_cnt[self.free[i], self.loc[e]] += 1
+        if basis is not None:
+            lp.use_basis(basis)
+        return True, off
 
     def pc_scores(self, v: np.ndarray, allowed: np.ndarray) -> np.ndarray:
         """Pseudocost score of every free group: the product of the two smallest estimated bound gains
