@@ -131,7 +131,8 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
-            "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0}}
+            "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
+            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:

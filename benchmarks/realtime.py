@@ -23,8 +23,8 @@ Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.Hy
   ``fast-noscale`` (the model as built, not equilibrated);
 - ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
 - ``fast-offset`` offset-free: the model's last one-step error added to the prediction (``Estimate``);
-- ``fast-modebb`` the mode branch and bound as the back end (exact); ``ni2-modebb``: inexact, modebb with
-  ``Ni = 2``, no local search and no cutoff re-tightening (docs/controller.md, "Inexact levers");
+- ``fast-modebb`` the mode branch and bound as the back end (exact); ``realtime``: the ``realtime``
+  preset (inexact: modebb with ``Ni = 3``, no local search and no cutoff re-tightening; docs/controller.md);
 - ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
   budget (``rt-gurobi``: the same on Gurobi);
 - ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
@@ -76,7 +76,7 @@ HYBRID_PATHS = {
     "fast-ni2": {"integer_horizon": 2},
     "fast-modebb": {"solver": "modebb"},
     "fast-offset": {"offset": True},
-    "ni2-modebb": {"solver": "modebb", "integer_horizon": 2, "local_search": 0, "cutoff": False},
+    "realtime": {"preset": "realtime"},
     "rt": {"budget": None},
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
 }

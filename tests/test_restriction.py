@@ -111,3 +111,18 @@ def test_the_cli_takes_stage_options_by_name(tmp_path, capsys):
     assert stop.value.code == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "did you mean 'cutoff'?" in err and "Traceback" not in err
+
+
+def test_the_realtime_preset_is_modebb_with_a_labelled_integer_horizon(exact_loop):
+    from mmps.mpc.stages import REALTIME_NI, preset_stages
+
+    problem, loop = exact_loop
+    ctrl, results = _replay(problem, loop, preset="realtime")
+    assert ctrl.solver == "modebb" and ctrl.stages.restriction.integer_horizon == REALTIME_NI
+    assert ctrl.stages.incumbent.local_search == 0 and not ctrl.stages.tightening.cutoff
+    for rec, res in zip(loop.records, results, strict=True):
+        assert res.status == "optimal"
+        assert res.objective >= rec.result.objective - 1e-7 * (1 + abs(rec.result.objective))
+    assert any(res.info["exact"] is False for res in results)  # Ni < Np = 4: restricted, and says so
+    miqcp = preset_stages("realtime", "miqcp")  # no modebb for quadratic rows: the spec's solver decides
+    assert miqcp.session.solver is None and miqcp.restriction.integer_horizon == REALTIME_NI

@@ -267,4 +267,7 @@ def format_metrics(result) -> str:
         f"  violations       {m['violations']} step(s) with a true constraint violated",
         "  statuses         " + ", ".join(f"{k}: {v}" for k, v in m["statuses"].items()),
     ]
+    if m.get("restricted"):
+        lines.append(f"  inexact          {m['restricted']} step(s) solved restricted (integer horizon / move "
+                     "blocking): optimal for the restricted problem, not proven for the full one")
     return "\n".join(lines)

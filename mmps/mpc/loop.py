@@ -86,7 +86,8 @@ def closed_loop(
         settings["partial"] = {"steps_done": done, "steps_planned": steps, "reason": "interrupted (Ctrl-C)"}
     metrics = summarize([r.error for r in records], [r.step_time for r in records],
                         [r.result.fallback for r in records], [r.violated for r in records],
-                        [r.result.status for r in records], [r.result.solve_time for r in records])
+                        [r.result.status for r in records], [r.result.solve_time for r in records],
+                        [r.result.info.get("exact") is False for r in records])
     return LoopResult(
         problem=problem.name, controller=controller.name, horizon=controller.horizon,
         state_names=problem.state_names, input_names=problem.input_names,

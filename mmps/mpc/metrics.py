@@ -41,8 +41,10 @@ def summarize(
     violated: Sequence[bool],
     statuses: Sequence[str],
     solve_times: Sequence[float] | None = None,
+    restricted: Sequence[bool] | None = None,
 ) -> dict[str, Any]:
-    """Mean / max error; mean / median / p95 / max step time; fallback and violation counts."""
+    """Mean / max error; mean / median / p95 / max step time; fallback and violation counts; with
+    ``restricted``, how many steps an inexact lever solved (their optimum is the restricted problem's)."""
     e = np.asarray(errors, float)
     t = np.asarray(step_times, float)
 
@@ -64,4 +66,6 @@ def summarize(
     if solve_times is not None:
         s = np.asarray(solve_times, float)
         out["solve_time_median"] = stat(s, np.median)
+    if restricted is not None:
+        out["restricted"] = int(np.sum(np.asarray(restricted, bool)))
     return out

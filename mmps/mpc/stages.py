@@ -183,7 +183,10 @@ class Stages:
                                             for stage, kw in changes.items()})
 
 
-PRESETS = ("fast", "paper")
+PRESETS = ("fast", "paper", "realtime")
+#: the realtime preset's integer horizon: the exact optimum on every recorded T-BMP state at Np 10 and 20
+#: (Ni = 2 missed one by 0.9 % at Np = 20; docs/controller.md, "Inexact levers")
+REALTIME_NI = 3
 
 
 def stage_option_names() -> set[str]:
@@ -198,12 +201,19 @@ def preset_stages(name: str, target: str = "milp") -> Stages:
     equilibrated model (MILP); for
     MILP the fixed-mode LP incumbent with the local search; for MIQCP no start (its fixed-mode
     problem is a QCP, not an LP, and SCIP completing a partial start cost more than it saved).
-    ``paper``: no tightening, the shifted binaries, solver defaults."""
+    ``paper``: no tightening, the shifted binaries, solver defaults.
+    ``realtime`` (inexact, each step labelled): ``fast`` with the integer horizon ``Ni =``
+    :data:`REALTIME_NI`, the first incumbent without local search or cutoff re-tightening and, for MILP,
+    the mode branch and bound ``modebb`` as the back end."""
     if name == "fast":
         session = Session(highs_options=dict(FAST_HIGHS), scip_options=dict(FAST_SCIP), scale=True)
         return Stages(Tightening(), Incumbent(incumbent="none" if target == "miqcp" else "lp"), session=session)
     if name == "paper":
         return Stages(Tightening(tighten="none"), Incumbent(incumbent="shifted"))
+    if name == "realtime":
+        solver = {"solver": "modebb"} if target == "milp" else {}
+        return preset_stages("fast", target).with_options(integer_horizon=REALTIME_NI, local_search=0, cutoff=False,
+                                                          **solver)
     hint = difflib.get_close_matches(str(name), PRESETS, n=1)
     raise MmpsError(f"unknown preset {name!r}" + (f"; did you mean {hint[0]!r}?" if hint else "")
                     + f" (valid: {', '.join(PRESETS)})")
