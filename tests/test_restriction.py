@@ -126,3 +126,14 @@ def test_the_realtime_preset_is_modebb_with_a_labelled_integer_horizon(exact_loo
     assert any(res.info["exact"] is False for res in results)  # Ni < Np = 4: restricted, and says so
     miqcp = preset_stages("realtime", "miqcp")  # no modebb for quadratic rows: the spec's solver decides
     assert miqcp.session.solver is None and miqcp.restriction.integer_horizon == REALTIME_NI
+
+
+def test_solve_takes_the_presets_back_end_unless_a_solver_is_given(capsys):
+    import json
+
+    from mmps.cli import main
+
+    for argv, expected in (([], "modebb"), (["--solver", "highs"], "highs")):
+        assert main(["solve", str(BM), "--controller", "MMPS-box", "--preset", "realtime", "--json", *argv]) == 0
+        out = json.loads(capsys.readouterr().out)
+        assert out["solver"] == expected and out["status"] == "optimal"

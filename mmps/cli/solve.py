@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import json
 import sys
 
@@ -133,10 +134,12 @@ def run(args: argparse.Namespace) -> int:
                 X = compiled.states_of(sol.x, x0v) if sol.x is not None else None
                 U = compiled.inputs_of(sol.x) if sol.x is not None else None
             modes = None
-        else:
-            check_capabilities(solver, mod.CAPABILITIES, integer=True, quadratic=sel.target == "miqcp",
-                               nonlinear=False, target=sel.target)
-            sol, X, U, modes, big_m = solve_hybrid(problem, sel, horizon, solver, x0, args)
+        else:  # the controller resolves the back end as in a closed loop: --solver, the preset, the spec
+            if args.solver:
+                check_capabilities(solver, mod.CAPABILITIES, integer=True, quadratic=sel.target == "miqcp",
+                                   nonlinear=False, target=sel.target)
+            sol, X, U, modes, big_m = solve_hybrid(problem, sel, horizon, args.solver, x0, args)
+            solver = sol.solver
     extra = {} if sel.target == "nlp" else {"preset": args.preset, "big_m": big_m}
     out = {"spec": problem.name, "target": sel.target, "solver": solver, "controller": sel.controller,
            "model": "nonlinear" if sel.nonlinear else sel.model.name, "horizon": horizon, "status": sol.status,
@@ -164,22 +167,23 @@ def hybrid_horizon(problem, args) -> int:
     return int(problem.mpc.horizon)
 
 
-def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
-    """One step of the hybrid controller of the selection (the preset's stages): ``(solution, X, U,
-    modes per step, {"declared": M range over the declared box, "solved": M range of the solved model})``."""
+def solve_hybrid(problem, sel, horizon: int, solver: str | None, x0, args):
+    """One step of the hybrid controller of the selection (the preset's stages; ``solver`` overrides
+    the preset's and the spec's back end): ``(solution, X, U, modes per step, {"declared": M range
+    over the declared box, "solved": M range of the solved model})``."""
     from mmps.encode.compile import initial_state, reference_window
     from mmps.mpc.hybrid import HybridController
     from mmps.spec.problem import ControllerSpec
 
     spec = ControllerSpec(sel.controller or "solve", sel.model.name, tuple(c.name for c in sel.constraints),
-                          sel.target, solver)
+                          sel.target, sel.solver)
     options = {k: v for k, v in (("time_limit", args.time_limit), ("mip_gap", args.mip_gap),
-                                 ("threads", args.threads)) if v is not None}
-    if getattr(args, "verbose", False) and solver in VERBOSE:
-        key, value = VERBOSE[solver]
-        options[key] = value
-    ctrl = HybridController(problem, spec, horizon, preset=args.preset, budget=args.budget, solver=solver,
-                            encoding=args.encoding, **options, **stage_options(args))
+                                 ("threads", args.threads), ("solver", solver)) if v is not None}
+    ctrl = HybridController(problem, spec, horizon, preset=args.preset, budget=args.budget, encoding=args.encoding,
+                            **options, **stage_options(args))
+    if getattr(args, "verbose", False) and ctrl.solver in VERBOSE:  # the solver's log, over the preset's options
+        key, value = VERBOSE[ctrl.solver]
+        ctrl.options = dataclasses.replace(ctrl.options, **{key: {**(getattr(ctrl.options, key) or {}), **value}})
     x0 = initial_state(problem) if x0 is None else x0
     if x0 is None:
         raise MmpsError("no initial state: give --x0 or declare mpc: initial_state: in the spec")
@@ -193,7 +197,7 @@ def solve_hybrid(problem, sel, horizon: int, solver: str, x0, args):
     from mmps.solvers import Solution
 
     sol = Solution(status=step.status, x=np.zeros(0) if ok else None, objective=step.objective, gap=step.gap,
-                   time=step.solve_time, nodes=int(step.info.get("nodes", 0)), solver=solver, message=step.message)
+                   time=step.solve_time, nodes=int(step.info.get("nodes", 0)), solver=ctrl.solver, message=step.message)
     X = np.vstack([np.asarray(x0, float)[None], step.x_plan]) if ok else None
     U = step.u_plan if ok else None
     modes = [{name: per_step[k] for name, per_step in step.modes.items()} for k in range(horizon)] if ok else None
