@@ -180,28 +180,38 @@ class Propagator:
         ub = np.minimum(pub.max(1) - mlb.max(1), dub.max(1).min(1))
         return lb, ub
 
-    def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None) -> tuple[np.ndarray, np.ndarray]:
+    def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None,
+              warm: tuple[np.ndarray, np.ndarray, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``;
-        ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``."""
+        ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``; ``warm = (Xlo, Xhi, j)``: boxes of the same ``x0``,
+        inputs and offset whose steps ``< j`` these bounds keep, so propagation starts at step ``j``."""
         x0 = np.asarray(x0, float).reshape(-1)
         u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
         nx = x0.size
         x_lo = np.broadcast_to(np.asarray(x_lo, float), (horizon + 1, nx))
         x_hi = np.broadcast_to(np.asarray(x_hi, float), (horizon + 1, nx))
         Xlo, Xhi = np.empty((horizon + 1, nx)), np.empty((horizon + 1, nx))
-        Xlo[0] = Xhi[0] = x0
-        broken = False
-        for k in range(horizon):
-            if broken:
+        first = 0
+        if warm is not None:
+            first = max(warm[2] - 1, 0)
+            Xlo[: first + 1], Xhi[: first + 1] = warm[0][: first + 1], warm[1][: first + 1]
+        else:
+            Xlo[0] = Xhi[0] = x0
+        zlo, zhi = np.concatenate([x0, u_lo]), np.concatenate([x0, u_hi])  # the x part rewritten per step
+        self.broken = horizon + 1  # the first step set to the declared box (the reachable set left it)
+        for k in range(first, horizon):
+            if self.broken <= k:
                 Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
                 continue
-            lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
+            zlo[:nx], zhi[:nx] = Xlo[k], Xhi[k]
+            lb, ub = self.ranges(zlo, zhi)
             if offset is not None:
                 lb, ub = lb + offset, ub + offset
-            Xlo[k + 1], Xhi[k + 1] = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
-            if np.any(Xlo[k + 1] > Xhi[k + 1]):
-                broken = True
-                Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
+            lo_k, hi_k = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
+            if np.any(lo_k > hi_k):
+                self.broken = k + 1
+                lo_k, hi_k = x_lo[k + 1], x_hi[k + 1]
+            Xlo[k + 1], Xhi[k + 1] = lo_k, hi_k
         return Xlo, Xhi
 
 
@@ -216,6 +226,11 @@ class MpcTightener:
     max encodings of dynamics and MMPS constraints (e.g. ellipsoids) keep their M values.
     ``state_bounds`` also sets the bounds of the ``x(k)`` columns to the boxes; ``relax_sides`` drops
     the rows of MMPS-constraint sides that the box implies (see the module docstring).
+
+    The maxes over the same variables are tightened together (:class:`_Stack`: one interval
+    evaluation of every mode and pairwise difference for all steps). An update with ``cutoff`` after
+    one without it for the same ``x0`` propagates and tightens only from the first step whose box the
+    objective boxes cut: the steps before it have the same boxes, hence the same M and fixings.
     """
 
     def __init__(self, mpc, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True,
@@ -233,18 +248,27 @@ class MpcTightener:
         self.u_lo, self.u_hi = mpc.declared_lo[nx:], mpc.declared_hi[nx:]
         self.propagator = Propagator(self.functions, self.index, full.n, method)
         self.groups = []
+        by_key = {}
         for key in mpc.encodings[0]:
             encs = [step[key] for step in mpc.encodings]
             if not hasattr(encs[0], "plus"):
                 continue
             for side in ("plus", "minus"):
                 maxes = [getattr(e, side) for e in encs]  # a single mode gets M = 0: provenance is the model
+                by_key[key, side] = len(self.groups)
                 self.groups.append(_Group(maxes, np.asarray(encs[0].z_index), arrays))
-        self.sides = [_ConstraintSides([step[key] for step in mpc.encodings], arrays)
+        self.sides = [_ConstraintSides([step[key] for step in mpc.encodings], arrays, by_key[key, "plus"],
+                                       by_key[key, "minus"])
                       for key in mpc.encodings[0] if key.startswith("g[") and hasattr(mpc.encodings[0][key], "plus")
                       and not hasattr(mpc.encodings[0][key].plus, "codes")] if relax_sides else []
+        stacks: dict[tuple, list[int]] = {}
+        for i, g in enumerate(self.groups):
+            stacks.setdefault(tuple(g.z_index.tolist()), []).append(i)
+        self.stacks = [_Stack([self.groups[i] for i in members], [c for c in self.sides if c.plus in members],
+                              members, arrays, mpc.horizon) for members in stacks.values()]
         self.declared_m = sum(float(g.M.sum()) for g in self.groups)
         self.X_lo = self.X_hi = None
+        self._raw: tuple | None = None  # (x0, offset, unpadded boxes, broken step) of the last update without cutoff
         self.stats: dict[str, float] = {}
 
     def objective_boxes(self, cutoff: float) -> tuple[np.ndarray, np.ndarray] | None:
@@ -279,52 +303,167 @@ class MpcTightener:
         """``(Z_lo, Z_hi)`` of shape ``(Np, n)``: the boxes of ``z(k) = (x(k), u(k))``, ``k = 0..Np-1``,
         and set ``self.X_lo, self.X_hi`` (``(Np + 1, nx)``). With ``cutoff`` (the objective of a known
         feasible plan) the boxes contain every plan at least as good (:meth:`objective_boxes`)."""
+        return self._boxes(x0, cutoff)[:2]
+
+    def _boxes(self, x0, cutoff: float | None) -> tuple[np.ndarray, np.ndarray, int]:
+        """:meth:`boxes` and the first step ``j >= 1`` whose box may differ from the last update's
+        (``1`` unless this is the cutoff pass after a plain one for the same ``x0``; ``Np + 1``: none)."""
         Np = self.mpc.horizon
+        x0 = np.asarray(x0, float).reshape(-1)
+        offset = self.mpc.offset
         x_lo, x_hi = self.x_lo, self.x_hi
         ob = None if cutoff is None else self.objective_boxes(cutoff)
+        warm, first = None, 1
         if ob is not None:
             x_lo, x_hi = np.maximum(x_lo, ob[0]), np.minimum(x_hi, ob[1])
-        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np, self.mpc.offset)
+            raw = self._raw
+            if raw is not None and np.array_equal(raw[0], x0) and _same(raw[1], offset):
+                Rlo, Rhi, broken = raw[2], raw[3], raw[4]
+                # max(max(lb, x_lo), ob_lo) = max(lb, max(x_lo, ob_lo)) exactly: a step whose raw box the
+                # objective box contains keeps it, and so does every step before the first one that changes
+                cut = np.any(x_lo[1:] > Rlo[1:], axis=1) | np.any(x_hi[1:] < Rhi[1:], axis=1)
+                cut[broken - 1:] = True  # a step set to the declared box gets the narrower one now
+                first = int(np.argmax(cut)) + 1 if cut.any() else Np + 1
+                warm = (Rlo, Rhi, first)
+        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np, offset, warm)
+        if cutoff is None:
+            self._raw = (x0.copy(), None if offset is None else offset.copy(), Xlo, Xhi, self.propagator.broken)
         pad = 1e-9 * (1.0 + np.abs(Xlo) + np.abs(Xhi))  # float rounding of the interval sums
         Xlo, Xhi = Xlo - pad, Xhi + pad
-        Xlo[0] = Xhi[0] = np.asarray(x0, float)
+        Xlo[0] = Xhi[0] = x0
         self.X_lo, self.X_hi = Xlo, Xhi
         Zlo = np.hstack([Xlo[:Np], np.tile(self.u_lo, (Np, 1))])
         Zhi = np.hstack([Xhi[:Np], np.tile(self.u_hi, (Np, 1))])
-        return Zlo, Zhi
+        return Zlo, Zhi, first
 
     def update(self, x0, cutoff: float | None = None) -> dict[str, float]:
         """Tighten for the measured state ``x0`` (and, with ``cutoff``, for the plans at least as good
         as a known one: the optimum is kept, worse plans may be cut off); returns statistics (sum of
         M against the declared-box sum, binaries fixed to 0, mean state-box width as a share of the
         declared width)."""
-        Zlo, Zhi = self.boxes(x0, cutoff)
+        Zlo, Zhi, first = self._boxes(x0, cutoff)
         a = self.arrays
-        fixed = 0
-        total_m = 0.0
-        for g in self.groups:
-            fixed += g.tighten(a, Zlo[:, g.z_index], Zhi[:, g.z_index], self.fix_modes)
-            total_m += float(g.M.sum())
-        relaxed = 0
-        for c in self.sides:
-            relaxed += c.relax(a, Zlo[:, c.z_index], Zhi[:, c.z_index])
+        steps = np.arange(first - 1, self.mpc.horizon)  # z(k) of step k lies in the box of x(k)
+        if steps.size:
+            for st in self.stacks:
+                st.tighten(a, Zlo[steps][:, st.z_index], Zhi[steps][:, st.z_index], steps, self.fix_modes)
         if self.state_bounds:
             cols = self.mpc.x_cols[1:]
             a.lb[cols] = np.maximum(self.X_lo[1:], self.x_lo)
             a.ub[cols] = np.minimum(self.X_hi[1:], self.x_hi)
         width = (self.X_hi[1:] - self.X_lo[1:]) / np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
-        self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0, "fixed": fixed,
-                      "relaxed_sides": relaxed, "box_share": float(np.clip(width, 0, 1).mean())}
+        total_m = sum(float(g.M.sum()) for g in self.groups)
+        self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0,
+                      "fixed": sum(st.fixed for st in self.stacks),
+                      "relaxed_sides": sum(int(c.lower_implied.sum() + c.upper_implied.sum()) for c in self.sides),
+                      "box_share": float(np.clip(width, 0, 1).mean())}
         return self.stats
+
+
+def _same(a: np.ndarray | None, b: np.ndarray | None) -> bool:
+    return (a is None and b is None) or (a is not None and b is not None and np.array_equal(a, b))
+
+
+class _Stack:
+    """The maxes over the same variables ``z_index``, tightened together: every mode ``phi_i`` and
+    every pairwise difference ``phi_k - phi_i`` of every max (padded to the largest mode count; a
+    missing mode has constant ``-inf``), and the differences ``p_i - m_j`` of the MMPS constraints
+    whose sides these maxes are, stacked into one array of affine rows and bounded over every step's
+    box by one :func:`box_range` call. Row for row that is the computation of each max alone (the
+    same products and sums), so M, bounds and fixings are the same floats."""
+
+    def __init__(self, groups: list[_Group], sides: list[_ConstraintSides], members: list[int], arrays, horizon: int):
+        self.groups, self.sides, self.members = groups, sides, members
+        self.z_index = groups[0].z_index
+        G, P, n = len(groups), max(g.modes.count for g in groups), self.z_index.size
+        self.shape = (G, P)
+        Am, bm = np.zeros((G, P, n)), np.full((G, P), -np.inf)
+        Ad, bd = np.zeros((G, P, P, n)), np.full((G, P, P), -np.inf)
+        self.valid = np.zeros((G, P), bool)
+        for i, g in enumerate(groups):
+            c = g.modes.count
+            Am[i, :c], bm[i, :c] = g.modes.A, g.modes.b
+            Ad[i, :c, :c], bd[i, :c, :c] = g.Ad, g.bd
+            self.valid[i, :c] = True
+        self.b = np.where(self.valid, bm, 0.0)
+        rows, consts = [Am.reshape(-1, n), Ad.reshape(-1, n)], [bm.ravel(), bd.ravel()]
+        self.side_rows = []
+        at = G * P + G * P * P
+        for c in sides:  # the differences p_i - m_j of function_range
+            f = c.function
+            A = f.plus.A[:, None, :] - f.minus.A[None, :, :]
+            rows.append(A.reshape(-1, n))
+            consts.append((f.plus.b[:, None] - f.minus.b[None, :]).ravel())
+            self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus), members.index(c.minus)))
+            at += f.plus.count * f.minus.count
+        self.A, self.b_rows = np.concatenate(rows), np.concatenate(consts)
+        self.y = np.stack([g.y for g in groups], axis=1)  # (Np, G)
+        onehot = np.array([not g.log for g in groups])
+        self.hi_rows = np.zeros((horizon, G, P), np.int64)
+        self.pos = np.full((horizon, G, P), -1, np.int64)
+        self.d = np.zeros((horizon, G, P), np.int64)
+        for i, g in enumerate(groups):
+            c = g.modes.count
+            self.hi_rows[:, i, :c] = g.hi_rows
+            if not g.log:
+                self.pos[:, i, :c], self.d[:, i, :c] = g.pos, g.d
+        self.onehot = self.valid & onehot[:, None]  # (G, P): one-hot row entries, written vectorised
+        self.fixable = self.onehot & np.array([g.modes.count > 1 for g in groups])[:, None]
+        self.logs = [i for i, g in enumerate(groups) if g.log]
+        self.fixed_steps = np.zeros(horizon, np.int64)
+
+    @property
+    def fixed(self) -> int:
+        return int(self.fixed_steps.sum())
+
+    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, steps: np.ndarray, fix: bool) -> None:
+        """Write M, the ``y`` bounds and the fixings of ``steps`` (boxes ``lo``/``hi`` of shape ``(K, n)``),
+        and the implied sides of the constraints."""
+        G, P = self.shape
+        K = steps.size
+        lb, ub = box_range(self.A, self.b_rows, lo, hi)  # (K, rows)
+        c1, c2 = G * P, G * P + G * P * P
+        lbm, ubm = lb[:, :c1].reshape(K, G, P), ub[:, :c1].reshape(K, G, P)
+        lbD, ubD = lb[:, c1:c2].reshape(K, G, P, P), ub[:, c1:c2].reshape(K, G, P, P)
+        y = self.y[steps]
+        a.lb[y], a.ub[y] = lbm.max(axis=-1), ubm.max(axis=-1)
+        M = np.maximum(ubD.max(axis=-1), 0.0)  # (K, G, P); 0 for a single mode and for padding
+        for i, g in enumerate(self.groups):
+            Mi = M[:, i, : g.modes.count]
+            g.M[steps] = Mi
+            for e, m, lk, hk in zip((g.maxes[k] for k in steps), Mi, lo, hi, strict=True):
+                e.M, e.box_lo, e.box_hi, e.m_rule = m, lk, hk, "pairwise"
+        # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
+        pos = self.pos[steps]
+        ok = pos >= 0
+        a.data[pos[ok]] = M[ok]
+        sel = np.broadcast_to(self.onehot, M.shape)
+        a.row_hi[self.hi_rows[steps][sel]] = (self.b + M)[sel]
+        for i in self.logs:
+            self.groups[i].write_log(a, M[:, i, : self.groups[i].modes.count], steps)
+        if fix:
+            dom = (lbD > DOMINANCE_TOL).any(axis=-1) | ~self.valid
+            dom[dom.all(axis=-1)] = False  # cannot happen for exact arithmetic; keep every mode rather than none
+            sel = np.broadcast_to(self.fixable, M.shape)
+            a.ub[self.d[steps][sel]] = np.where(dom[sel], 0.0, 1.0)
+            self.fixed_steps[steps] = (dom & sel).sum(axis=(1, 2))
+        else:
+            self.fixed_steps[steps] = 0
+        for c, (at, p, q, gp, gm) in zip(self.sides, self.side_rows, strict=True):
+            dlb, dub = lb[:, at: at + p * q].reshape(K, p, q), ub[:, at: at + p * q].reshape(K, p, q)
+            glb = np.maximum(lbm[:, gp, :p].max(-1) - ubm[:, gm, :q].max(-1), dlb.min(-1).max(-1))
+            gub = np.minimum(ubm[:, gp, :p].max(-1) - lbm[:, gm, :q].max(-1), dub.max(-2).min(-1))
+            c.relax(a, glb, gub, steps)
 
 
 class _ConstraintSides:
     """One MMPS constraint at every step: which of its sides the step's box implies, and the rows that
-    only the other side needs (see "Implied constraint sides" in the module docstring)."""
+    only the other side needs (see "Implied constraint sides" in the module docstring). ``plus`` and
+    ``minus``: the tightener's indices of its two maxes."""
 
-    def __init__(self, encs, arrays):
+    def __init__(self, encs, arrays, plus: int, minus: int):
         e0 = encs[0]
-        self.encs = encs
+        self.encs, self.plus, self.minus = encs, plus, minus
         self.z_index = np.asarray(e0.z_index)
         self.function = Kripfganz(e0.plus.modes, e0.minus.modes)
         self.g_lo = np.array([arrays.row_lo[e.row] for e in encs])
@@ -342,18 +481,19 @@ class _ConstraintSides:
         """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (:func:`function_range`)."""
         return function_range(self.function, lo, hi)
 
-    def relax(self, a, lo: np.ndarray, hi: np.ndarray) -> int:
-        """Write this step's rows: the rows of an implied side get an infinite bound (the plus side's
-        hi rows keep the M that :class:`_Group` wrote otherwise). Returns the number of sides dropped."""
-        lb, ub = self.ranges(lo, hi)
+    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: np.ndarray) -> int:
+        """Write the rows of ``steps`` from the ranges ``[lb, ub]`` of ``g`` over their boxes: the rows of an
+        implied side get an infinite bound (the plus side's hi rows keep the M that :class:`_Stack` wrote
+        otherwise). Returns the number of sides dropped among ``steps``."""
         tol = 1e-9
-        low = lb >= self.g_lo + tol * (1 + np.abs(self.g_lo))
-        up = ub <= self.g_hi - tol * (1 + np.abs(self.g_hi))
-        a.row_hi[self.p_hi_rows[low]] = np.inf
-        a.row_hi[self.m_hi_rows[up]] = np.inf
-        a.row_lo[self.m_lo_rows] = np.where(low[:, None], -np.inf, self.m_lo_b)
-        a.row_lo[self.p_lo_rows] = np.where(up[:, None], -np.inf, self.p_lo_b)
-        self.lower_implied, self.upper_implied = low, up
+        g_lo, g_hi = self.g_lo[steps], self.g_hi[steps]
+        low = lb >= g_lo + tol * (1 + np.abs(g_lo))
+        up = ub <= g_hi - tol * (1 + np.abs(g_hi))
+        a.row_hi[self.p_hi_rows[steps][low]] = np.inf
+        a.row_hi[self.m_hi_rows[steps][up]] = np.inf
+        a.row_lo[self.m_lo_rows[steps]] = np.where(low[:, None], -np.inf, self.m_lo_b[steps])
+        a.row_lo[self.p_lo_rows[steps]] = np.where(up[:, None], -np.inf, self.p_lo_b[steps])
+        self.lower_implied[steps], self.upper_implied[steps] = low, up
         return int(low.sum() + up.sum())
 
     def free_sides(self, k: int) -> list:
@@ -387,32 +527,10 @@ class _Group:
             self.d = np.array([e.d for e in maxes], np.int64)
             self.pos = arrays.position(self.hi_rows, self.d, True)
 
-    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, fix: bool) -> int:
-        b = self.modes.b
-        lbm, ubm = box_range(self.modes.A, b, lo, hi)  # (Np, P)
-        a.lb[self.y] = lbm.max(axis=-1)
-        a.ub[self.y] = ubm.max(axis=-1)
-        single = self.modes.count == 1  # y = phi_0 exactly: M = 0 over any box, no ranges needed
-        if single:
-            lbD, M = None, np.zeros((len(self.maxes), 1))
-        else:
-            lbD, ubD = box_range(self.Ad, self.bd, lo, hi)  # (Np, P, P): D[k, i, j] = phi_j - phi_i
-            M = np.maximum(ubD.max(axis=-1), 0.0)
-        self.M = M
-        for e, m, l, h in zip(self.maxes, M, lo, hi, strict=True):
-            e.M, e.box_lo, e.box_hi, e.m_rule = m, l, h, "pairwise"
-        # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
-        if self.log:
-            ok = self.pos >= 0
-            a.data[self.pos[ok]] = (self.sign[None] * M[:, :, None])[ok]
-            a.row_hi[self.hi_rows] = b + self.n1 * M
-            return 0
-        ok = self.pos >= 0
-        a.data[self.pos[ok]] = M[ok]
-        a.row_hi[self.hi_rows] = b + M
-        if not fix or single:
-            return 0
-        dom = (lbD > DOMINANCE_TOL).any(axis=-1)
-        dom[dom.all(axis=-1)] = False
-        a.ub[self.d] = np.where(dom, 0.0, 1.0)
-        return int(dom.sum())
+    def write_log(self, a, M: np.ndarray, steps: np.ndarray) -> None:
+        """The log encoding's rows of ``steps`` for the M values ``M`` (``(K, P)``; no fixings: a code is
+        shared by modes)."""
+        pos = self.pos[steps]
+        ok = pos >= 0
+        a.data[pos[ok]] = (self.sign[None] * M[:, :, None])[ok]
+        a.row_hi[self.hi_rows[steps]] = self.modes.b + self.n1 * M
