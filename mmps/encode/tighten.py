@@ -45,6 +45,7 @@ from mmps.expr.affine import box_range
 
 #: a mode is fixed off only when another one beats it by more than this over the whole box
 DOMINANCE_TOL = 1e-9
+_INFS = np.array([-np.inf, np.inf])
 
 
 def pairwise(modes: ModeSet) -> tuple[np.ndarray, np.ndarray]:
@@ -153,15 +154,36 @@ class Propagator:
         """Every affine row of :meth:`ranges` (modes ``p``, ``m`` and differences ``p - m``) stacked,
         split into positive and negative parts: one pair of matrix products per box. Padding rows get
         an infinite constant that the reductions of :meth:`ranges` ignore: ``-inf`` for a missing
-        mode, and for a difference ``-inf`` where ``p_i`` is missing, else ``+inf`` where ``m_j`` is."""
+        mode, and for a difference ``-inf`` where ``p_i`` is missing, else ``+inf`` where ``m_j`` is.
+
+        The two bounds share one set of reductions: with ``V = (lo, hi, -hi, -inf, +inf)`` of the rows,
+        ``lb = max(max_i plb_i - max_j mub_j, max_i min_j dlb_ij)`` and, as ``-min(a, b) = max(-a, -b)``
+        and ``-(a - b) = b - a`` exactly, ``-ub = max(max_j mlb_j - max_i pub_i, max_j min_i (-dub_ij))``,
+        both ``max(max_a X_a - max_b Y_b, max_a min_b D_ab)`` over entries gathered from ``V``
+        (padded to ``R = max(P, Q)`` with the neutral infinities)."""
         nx, P, n = self.Ap.shape
+        Q = self.Am.shape[1]
         vp, vm = self.valid_p, self.valid_m
         bd = np.where(vm[:, None, :], self.bd, np.inf)
         bd = np.where(vp[:, :, None], bd, -np.inf)
         W = np.concatenate([self.Ap.reshape(-1, n), self.Am.reshape(-1, n), self.Ad.reshape(-1, n)])
         self._b = np.concatenate([self.bp.ravel(), self.bm.ravel(), bd.ravel()])
         self._pos, self._neg = np.maximum(W, 0.0), np.minimum(W, 0.0)
-        self._shape = (nx, P, self.Am.shape[1])
+        N, R = W.shape[0], max(P, Q)
+        NEG, POS = 3 * N, 3 * N + 1  # positions of -inf and +inf in V
+        prow = np.arange(nx * P).reshape(nx, P)
+        mrow = nx * P + np.arange(nx * Q).reshape(nx, Q)
+        drow = nx * (P + Q) + np.arange(nx * P * Q).reshape(nx, P, Q)
+        X, Y = np.full((2, nx, R), NEG), np.full((2, nx, R), NEG)
+        D = np.full((2, nx, R, R), NEG)
+        X[0, :, :P], Y[0, :, :Q] = prow, N + mrow  # lb: plb, mub, dlb[i, j]
+        D[0, :, :P, Q:] = POS
+        D[0, :, :P, :Q] = drow
+        X[1, :, :Q], Y[1, :, :P] = mrow, N + prow  # -ub: mlb, pub, -dub[i, j] at [j, i]
+        D[1, :, :Q, P:] = POS
+        D[1, :, :Q, :P] = 2 * N + drow.transpose(0, 2, 1)
+        self._gather = (X, Y, D)
+        self._shape = (nx, P, Q)
 
     def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Enclosures of every ``f_s`` over the box ``[zlo, zhi]`` (full ``z``), shape ``(nx,)`` each."""
@@ -171,14 +193,11 @@ class Propagator:
             return np.array([o[0] for o in out]), np.array([o[1] for o in out])
         lo_all = self._b + self._pos @ zlo + self._neg @ zhi
         hi_all = self._b + self._pos @ zhi + self._neg @ zlo
-        nx, P, Q = self._shape
-        c1, c2 = nx * P, nx * (P + Q)
-        plb, pub = lo_all[:c1].reshape(nx, P), hi_all[:c1].reshape(nx, P)
-        mlb, mub = lo_all[c1:c2].reshape(nx, Q), hi_all[c1:c2].reshape(nx, Q)
-        dlb, dub = lo_all[c2:].reshape(nx, P, Q), hi_all[c2:].reshape(nx, P, Q)
-        lb = np.maximum(plb.max(1) - mub.max(1), dlb.min(2).max(1))  # independent and pairwise
-        ub = np.minimum(pub.max(1) - mlb.max(1), dub.max(1).min(1))
-        return lb, ub
+        V = np.concatenate([lo_all, hi_all, -hi_all, _INFS])
+        X, Y, D = self._gather
+        mx = np.maximum.reduce  # ndarray.max without its Python wrapper
+        r = np.maximum(mx(V[X], 2) - mx(V[Y], 2), mx(np.minimum.reduce(V[D], 3), 2))  # (2, nx)
+        return r[0], -r[1]
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None,
               warm: tuple[np.ndarray, np.ndarray, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -208,7 +227,7 @@ class Propagator:
             if offset is not None:
                 lb, ub = lb + offset, ub + offset
             lo_k, hi_k = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
-            if np.any(lo_k > hi_k):
+            if (lo_k > hi_k).any():
                 self.broken = k + 1
                 lo_k, hi_k = x_lo[k + 1], x_hi[k + 1]
             Xlo[k + 1], Xhi[k + 1] = lo_k, hi_k
@@ -343,16 +362,16 @@ class MpcTightener:
         declared width)."""
         Zlo, Zhi, first = self._boxes(x0, cutoff)
         a = self.arrays
-        steps = np.arange(first - 1, self.mpc.horizon)  # z(k) of step k lies in the box of x(k)
-        if steps.size:
+        s = slice(first - 1, self.mpc.horizon)  # z(k) of step k lies in the box of x(k)
+        if first <= self.mpc.horizon:
             for st in self.stacks:
-                st.tighten(a, Zlo[steps][:, st.z_index], Zhi[steps][:, st.z_index], steps, self.fix_modes)
+                st.tighten(a, Zlo[s][:, st.z_index], Zhi[s][:, st.z_index], s, self.fix_modes)
         if self.state_bounds:
             cols = self.mpc.x_cols[1:]
             a.lb[cols] = np.maximum(self.X_lo[1:], self.x_lo)
             a.ub[cols] = np.minimum(self.X_hi[1:], self.x_hi)
         width = (self.X_hi[1:] - self.X_lo[1:]) / np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
-        total_m = sum(float(g.M.sum()) for g in self.groups)
+        total_m = sum(st.total_m() for st in self.stacks)
         self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0,
                       "fixed": sum(st.fixed for st in self.stacks),
                       "relaxed_sides": sum(int(c.lower_implied.sum() + c.upper_implied.sum()) for c in self.sides),
@@ -370,7 +389,12 @@ class _Stack:
     missing mode has constant ``-inf``), and the differences ``p_i - m_j`` of the MMPS constraints
     whose sides these maxes are, stacked into one array of affine rows and bounded over every step's
     box by one :func:`box_range` call. Row for row that is the computation of each max alone (the
-    same products and sums), so M, bounds and fixings are the same floats."""
+    same products and sums), so M, bounds and fixings are the same floats.
+
+    The results of every step are kept (``M``, ``y`` bounds, the upper bounds of the mode binaries,
+    the boxes), so an update of some steps writes all of them with a few gathers; the encodings' ``M``,
+    ``box_lo`` and ``box_hi`` are views of those arrays (linked again when something replaced them,
+    e.g. :meth:`MpcModel.set_step_box`)."""
 
     def __init__(self, groups: list[_Group], sides: list[_ConstraintSides], members: list[int], arrays, horizon: int):
         self.groups, self.sides, self.members = groups, sides, members
@@ -379,13 +403,13 @@ class _Stack:
         self.shape = (G, P)
         Am, bm = np.zeros((G, P, n)), np.full((G, P), -np.inf)
         Ad, bd = np.zeros((G, P, P, n)), np.full((G, P, P), -np.inf)
-        self.valid = np.zeros((G, P), bool)
+        valid = np.zeros((G, P), bool)
         for i, g in enumerate(groups):
             c = g.modes.count
             Am[i, :c], bm[i, :c] = g.modes.A, g.modes.b
             Ad[i, :c, :c], bd[i, :c, :c] = g.Ad, g.bd
-            self.valid[i, :c] = True
-        self.b = np.where(self.valid, bm, 0.0)
+            valid[i, :c] = True
+        self.valid, self.b = valid, np.where(valid, bm, 0.0)
         rows, consts = [Am.reshape(-1, n), Ad.reshape(-1, n)], [bm.ravel(), bd.ravel()]
         self.side_rows = []
         at = G * P + G * P * P
@@ -397,63 +421,85 @@ class _Stack:
             self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus), members.index(c.minus)))
             at += f.plus.count * f.minus.count
         self.A, self.b_rows = np.concatenate(rows), np.concatenate(consts)
-        self.y = np.stack([g.y for g in groups], axis=1)  # (Np, G)
-        onehot = np.array([not g.log for g in groups])
-        self.hi_rows = np.zeros((horizon, G, P), np.int64)
-        self.pos = np.full((horizon, G, P), -1, np.int64)
-        self.d = np.zeros((horizon, G, P), np.int64)
+        # what every step writes, as flat (target, source in the (Np, G, P) results) pairs
+        self.y = np.stack([g.y for g in groups], axis=1).ravel()  # (Np * G,)
+        hi_rows = np.zeros((horizon, G, P), np.int64)
+        pos = np.full((horizon, G, P), -1, np.int64)
+        d = np.full((horizon, G, P), -1, np.int64)
         for i, g in enumerate(groups):
             c = g.modes.count
-            self.hi_rows[:, i, :c] = g.hi_rows
+            hi_rows[:, i, :c] = g.hi_rows
             if not g.log:
-                self.pos[:, i, :c], self.d[:, i, :c] = g.pos, g.d
-        self.onehot = self.valid & onehot[:, None]  # (G, P): one-hot row entries, written vectorised
-        self.fixable = self.onehot & np.array([g.modes.count > 1 for g in groups])[:, None]
+                pos[:, i, :c], d[:, i, :c] = g.pos, g.d
+        onehot = valid & np.array([not g.log for g in groups])[:, None]  # (G, P)
+        fixable = onehot & np.array([g.modes.count > 1 for g in groups])[:, None]
+        # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
+        self.data_src = np.flatnonzero(pos >= 0)
+        self.data_tgt = pos.ravel()[self.data_src]
+        self.hi_src = np.flatnonzero(np.broadcast_to(onehot, pos.shape))
+        self.hi_tgt = hi_rows.ravel()[self.hi_src]
+        self.d_src = np.flatnonzero(np.broadcast_to(fixable, pos.shape))
+        self.d_tgt = d.ravel()[self.d_src]
+        self.fixable = fixable
         self.logs = [i for i, g in enumerate(groups) if g.log]
+        self.M = np.zeros((horizon, G, P))
+        self.y_lb, self.y_ub = np.zeros((horizon, G)), np.zeros((horizon, G))
+        self.d_ub = np.ones((horizon, G, P))
+        self.box_lo, self.box_hi = np.zeros((horizon, n)), np.zeros((horizon, n))
         self.fixed_steps = np.zeros(horizon, np.int64)
+        self._links: list[tuple] = []
 
     @property
     def fixed(self) -> int:
         return int(self.fixed_steps.sum())
 
-    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, steps: np.ndarray, fix: bool) -> None:
-        """Write M, the ``y`` bounds and the fixings of ``steps`` (boxes ``lo``/``hi`` of shape ``(K, n)``),
-        and the implied sides of the constraints."""
+    def total_m(self) -> float:
+        return float(self.M.sum())  # padding holds 0
+
+    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, s: slice, fix: bool) -> None:
+        """Bound the steps ``s`` (boxes ``lo``/``hi`` of shape ``(K, n)``) and write every step's M, ``y``
+        bounds and fixings, and the implied sides of the constraints."""
         G, P = self.shape
-        K = steps.size
+        K = lo.shape[0]
         lb, ub = box_range(self.A, self.b_rows, lo, hi)  # (K, rows)
         c1, c2 = G * P, G * P + G * P * P
         lbm, ubm = lb[:, :c1].reshape(K, G, P), ub[:, :c1].reshape(K, G, P)
-        lbD, ubD = lb[:, c1:c2].reshape(K, G, P, P), ub[:, c1:c2].reshape(K, G, P, P)
-        y = self.y[steps]
-        a.lb[y], a.ub[y] = lbm.max(axis=-1), ubm.max(axis=-1)
-        M = np.maximum(ubD.max(axis=-1), 0.0)  # (K, G, P); 0 for a single mode and for padding
-        for i, g in enumerate(self.groups):
-            Mi = M[:, i, : g.modes.count]
-            g.M[steps] = Mi
-            for e, m, lk, hk in zip((g.maxes[k] for k in steps), Mi, lo, hi, strict=True):
-                e.M, e.box_lo, e.box_hi, e.m_rule = m, lk, hk, "pairwise"
-        # a coefficient the builder dropped had M = 0 over the declared box, hence over any sub-box
-        pos = self.pos[steps]
-        ok = pos >= 0
-        a.data[pos[ok]] = M[ok]
-        sel = np.broadcast_to(self.onehot, M.shape)
-        a.row_hi[self.hi_rows[steps][sel]] = (self.b + M)[sel]
+        mx = np.maximum.reduce
+        self.y_lb[s], self.y_ub[s] = mx(lbm, 2), mx(ubm, 2)
+        self.M[s] = np.maximum(mx(ub[:, c1:c2].reshape(K, G, P, P), 3), 0.0)  # 0 for a single mode, padding
+        self.box_lo[s], self.box_hi[s] = lo, hi
+        a.lb[self.y], a.ub[self.y] = self.y_lb.ravel(), self.y_ub.ravel()
+        M = self.M.ravel()
+        a.data[self.data_tgt] = M[self.data_src]
+        a.row_hi[self.hi_tgt] = (self.b + self.M).ravel()[self.hi_src]
         for i in self.logs:
-            self.groups[i].write_log(a, M[:, i, : self.groups[i].modes.count], steps)
+            self.groups[i].write_log(a, self.M[:, i, : self.groups[i].modes.count])
         if fix:
-            dom = (lbD > DOMINANCE_TOL).any(axis=-1) | ~self.valid
-            dom[dom.all(axis=-1)] = False  # cannot happen for exact arithmetic; keep every mode rather than none
-            sel = np.broadcast_to(self.fixable, M.shape)
-            a.ub[self.d[steps][sel]] = np.where(dom[sel], 0.0, 1.0)
-            self.fixed_steps[steps] = (dom & sel).sum(axis=(1, 2))
+            dom = np.logical_or.reduce(lb[:, c1:c2].reshape(K, G, P, P) > DOMINANCE_TOL, 3) | ~self.valid
+            dom[np.logical_and.reduce(dom, 2)] = False  # cannot happen for exact arithmetic; keep every mode
+            self.d_ub[s] = np.where(dom, 0.0, 1.0)
+            self.fixed_steps[s] = (dom & self.fixable).sum(axis=(1, 2))
+            a.ub[self.d_tgt] = self.d_ub.ravel()[self.d_src]
         else:
-            self.fixed_steps[steps] = 0
+            self.fixed_steps[s] = 0
+        self._link()
         for c, (at, p, q, gp, gm) in zip(self.sides, self.side_rows, strict=True):
             dlb, dub = lb[:, at: at + p * q].reshape(K, p, q), ub[:, at: at + p * q].reshape(K, p, q)
-            glb = np.maximum(lbm[:, gp, :p].max(-1) - ubm[:, gm, :q].max(-1), dlb.min(-1).max(-1))
-            gub = np.minimum(ubm[:, gp, :p].max(-1) - lbm[:, gm, :q].max(-1), dub.max(-2).min(-1))
-            c.relax(a, glb, gub, steps)
+            glb = np.maximum(mx(lbm[:, gp, :p], 1) - mx(ubm[:, gm, :q], 1), mx(np.minimum.reduce(dlb, 2), 1))
+            gub = np.minimum(mx(ubm[:, gp, :p], 1) - mx(lbm[:, gm, :q], 1), np.minimum.reduce(mx(dub, 1), 1))
+            c.relax(a, glb, gub, s)
+
+    def _link(self) -> None:
+        """Point every encoding's ``M``, ``box_lo``, ``box_hi`` at this stack's rows (when some are not)."""
+        if self._links and all(e.M is m for e, m in self._links):
+            return
+        self._links = []
+        for i, g in enumerate(self.groups):
+            c = g.modes.count
+            g.M = self.M[:, i, :c]
+            for k, e in enumerate(g.maxes):
+                e.M, e.box_lo, e.box_hi, e.m_rule = g.M[k], self.box_lo[k], self.box_hi[k], "pairwise"
+                self._links.append((e, e.M))
 
 
 class _ConstraintSides:
@@ -481,7 +527,7 @@ class _ConstraintSides:
         """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (:func:`function_range`)."""
         return function_range(self.function, lo, hi)
 
-    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: np.ndarray) -> int:
+    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: slice) -> int:
         """Write the rows of ``steps`` from the ranges ``[lb, ub]`` of ``g`` over their boxes: the rows of an
         implied side get an infinite bound (the plus side's hi rows keep the M that :class:`_Stack` wrote
         otherwise). Returns the number of sides dropped among ``steps``."""
@@ -527,10 +573,9 @@ class _Group:
             self.d = np.array([e.d for e in maxes], np.int64)
             self.pos = arrays.position(self.hi_rows, self.d, True)
 
-    def write_log(self, a, M: np.ndarray, steps: np.ndarray) -> None:
-        """The log encoding's rows of ``steps`` for the M values ``M`` (``(K, P)``; no fixings: a code is
-        shared by modes)."""
-        pos = self.pos[steps]
-        ok = pos >= 0
-        a.data[pos[ok]] = (self.sign[None] * M[:, :, None])[ok]
-        a.row_hi[self.hi_rows[steps]] = self.modes.b + self.n1 * M
+    def write_log(self, a, M: np.ndarray) -> None:
+        """The log encoding's rows for the M values ``M`` (``(Np, P)``; no fixings: a code is shared by
+        modes)."""
+        ok = self.pos >= 0
+        a.data[self.pos[ok]] = (self.sign[None] * M[:, :, None])[ok]
+        a.row_hi[self.hi_rows] = self.modes.b + self.n1 * M
