@@ -295,7 +295,44 @@ class MpcModel:
 
     def active_modes(self, v) -> list[dict[str, object]]:
         """Per step, ``{encoding name: active mode}`` (``(i+, i-)`` for a max difference, ``e`` for ellipsoids)."""
-        return [{name: enc.active(v) for name, enc in step.items()} for step in self.encodings]
+        by_name = self.active_modes_by_name(v)
+        return [{name: modes[k] for name, modes in by_name.items()} for k in range(self.horizon)]
+
+    def active_modes_by_name(self, v) -> dict[str, list]:
+        """``{encoding name: [active mode at step k for k = 0..Np-1]}``: each encoding's ``active(v)``; the
+        one-hot ones (a binary per mode) for all steps at once, ``argmax`` of their binaries."""
+        v = np.asarray(v, float)
+        out = {}
+        for name, binaries in self._mode_binaries.items():
+            if binaries is None:
+                out[name] = [step[name].active(v) for step in self.encodings]
+            elif len(binaries) == 1:
+                out[name] = np.argmax(v[binaries[0]], axis=1).tolist()
+            else:
+                out[name] = list(zip(*(np.argmax(v[d], axis=1).tolist() for d in binaries), strict=True))
+        return out
+
+    @cached_property
+    def _mode_binaries(self) -> dict[str, tuple[np.ndarray, ...] | None]:
+        """Per encoding name, the ``(Np, P)`` binaries of its one-hot parts (one for a max or an ellipsoid
+        union, plus and minus for a difference), or ``None`` (another encoding: asked step by step)."""
+        from mmps.encode.bigm import MaxEncoding
+        from mmps.encode.ellipsoid import EllipsoidEncoding
+
+        argmax = (MaxEncoding.active, EllipsoidEncoding.active)  # int(argmax(v[d]))
+
+        def one_hot(e) -> bool:
+            return type(e).active in argmax and np.asarray(e.d).size > 0
+
+        out: dict[str, tuple[np.ndarray, ...] | None] = {}
+        for name in self.encodings[0]:
+            encs = [step[name] for step in self.encodings]
+            parts = [[e.plus, e.minus] if hasattr(e, "plus") else [e] for e in encs]
+            if all(len(p) == len(parts[0]) and all(one_hot(x) for x in p) for p in parts):
+                out[name] = tuple(np.array([p[i].d for p in parts], np.int64) for i in range(len(parts[0])))
+            else:
+                out[name] = None
+        return out
 
 
 def _slack_bounds(pos_rows: np.ndarray, neg_rows: np.ndarray, ref, what: str) -> ModelUpdate:

@@ -234,9 +234,8 @@ class HybridController(PlanController):
             first, found = info["first_incumbent"], info["improved_incumbent"]
             tol = 1e-6 * (1.0 + abs(first))
             self._quiet = 0 if first - found > tol or found - sol.objective > tol else self._quiet + 1
-        modes = self.mpc.active_modes(v)
         return StepResult(self.mpc.inputs_of(v), self.mpc.states_of(v)[1:], sol.status, objective=sol.objective,
-                          gap=sol.gap, modes={name: [step[name] for step in modes] for name in modes[0]},
+                          gap=sol.gap, modes=self.mpc.active_modes_by_name(v),
                           solve_time=sol.time + lp_time, message=sol.message, info=info)
 
     def _solve(self, limit: float | None, start: tuple | None, presolve: bool = True) -> Solution:

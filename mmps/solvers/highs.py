@@ -130,8 +130,8 @@ def apply_update(h, update: ModelUpdate) -> None:
         h.changeColsBounds(a["col_idx"].size, a["col_idx"], a["col_lo"], a["col_hi"])
     if a["row_idx"].size:
         h.changeRowsBounds(a["row_idx"].size, a["row_idx"], a["row_lo"], a["row_hi"])
-    for i, j, v in zip(a["coef_row"], a["coef_col"], a["coef_val"], strict=True):
-        h.changeCoeff(int(i), int(j), float(v))
+    for i, j, v in zip(a["coef_row"].tolist(), a["coef_col"].tolist(), a["coef_val"].tolist(), strict=True):
+        h.changeCoeff(i, j, v)
 
 
 def set_start(h, index, values) -> None:
@@ -251,8 +251,10 @@ class PersistentLp:
         a, h = self.a, self.h
         h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
         h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
-        for p in np.flatnonzero(a.data != self.data):
-            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
+        changed = np.flatnonzero(a.data != self.data)
+        for i, j, v in zip(self.row_of[changed].tolist(), a.indices[changed].tolist(), a.data[changed].tolist(),
+                           strict=True):  # Python scalars: a numpy scalar per argument costs 3x the call
+            h.changeCoeff(i, j, v)
         self.data[:] = a.data
 
     def solve(self, cols: np.ndarray, values: np.ndarray) -> tuple[np.ndarray | None, float]:
