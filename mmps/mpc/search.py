@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import time
+from functools import cached_property
 
 import numpy as np
 
@@ -199,20 +200,41 @@ class ModeSearch:
             yield np.round(w[self.int_cols])
 
     def switched_binaries(self, v: np.ndarray, tol: float = 1e-7) -> tuple[np.ndarray, int]:
-        """The binaries of ``v`` with every max whose point ties another mode switched to that mode."""
+        """The binaries of ``v`` with every max whose point ties another mode switched to that mode (the
+        first such mode not fixed off; the sides freed by the tightening are left as they are). Each
+        max's switch reads only its own binaries and the point ``z(k)``, so all steps go at once."""
         mpc = self.mpc
         w = np.array(v, float)
+        Z = np.hstack([w[mpc.x_cols[:-1]], w[mpc.u_cols]])  # z(k), k = 0..Np-1
         flips = 0
-        for k in range(mpc.horizon):
-            for side, zs in self.step_maxes(k, np.concatenate([w[mpc.x_cols[k]], w[mpc.u_cols[k]]])):
-                vals = side.modes.values(zs)[0]
-                cur = side.active(w)
-                ties = np.flatnonzero(vals >= vals.max() - tol * (1 + abs(vals.max())))
-                others = [int(i) for i in ties if i != cur and self.model.ub[_mode_col(side, i)] > 0.5]
-                if others:
-                    set_mode(side, w, others[0])
-                    flips += 1
+        steps = np.arange(mpc.horizon)
+        for mx in self._maxes:
+            vals = mx.modes.values(Z[:, mx.z_index])  # (Np, P)
+            top = vals.max(axis=1, keepdims=True)
+            cand = vals >= top - tol * (1 + np.abs(top))
+            cur = mx.active(w)
+            known = cur < mx.modes.count
+            cand[steps[known], cur[known]] = False
+            cand &= self.model.ub[mx.allowed_col] > 0.5
+            cand &= ~mx.free()[:, None]
+            rows = np.flatnonzero(cand.any(axis=1))
+            if rows.size:
+                mx.set(w, rows, np.argmax(cand[rows], axis=1))
+                flips += rows.size
         return np.round(w[self.int_cols]), flips
+
+    @cached_property
+    def _maxes(self) -> list[_Maxes]:
+        """One :class:`_Maxes` per max (plus and minus side of every dynamics and MMPS-constraint encoding)."""
+        out = []
+        for key, e0 in self.mpc.encodings[0].items():
+            if not hasattr(e0, "plus"):
+                continue
+            sides = [c for c in (self.tightener.sides if self.tightener is not None else []) if c.encs[0] is e0]
+            for side, implied in (("plus", "lower_implied"), ("minus", "upper_implied")):
+                out.append(_Maxes([getattr(step[key], side) for step in self.mpc.encodings], np.asarray(e0.z_index),
+                                  sides[0] if sides else None, implied))
+        return out
 
     def solve_fixed_lp(self, binaries) -> tuple[np.ndarray | None, float]:
         """Solve the LP with ``v[integer_cols] = binaries``; ``(solution or None, solver seconds)``."""
@@ -244,6 +266,42 @@ class ModeSearch:
                 set_mode(side, v, int(side.modes.active(zs)[0]))
             x = np.clip(mpc.predict(z), lo[:nx], hi[:nx])
         return v[self.int_cols]
+
+
+class _Maxes:
+    """One max at every step, for the vectorised moves: its modes, binaries ``(Np, L)`` and which steps
+    the tightening freed (the constraint ``sides`` whose ``implied`` flag drops this max's rows)."""
+
+    def __init__(self, encs, z_index: np.ndarray, sides, implied: str):
+        e0 = encs[0]
+        self.modes, self.z_index, self.sides, self.implied = e0.modes, z_index, sides, implied
+        self.codes = getattr(e0, "codes", None)
+        self.binaries = np.array([e.d for e in encs], np.int64).reshape(len(encs), -1)
+        P = self.modes.count
+        self.allowed_col = (self.binaries if self.codes is None else  # the columns of _mode_col, per mode
+                            np.broadcast_to(self.binaries[:, :1] if self.binaries.shape[1] else
+                                            np.zeros((len(encs), 1), np.int64), (len(encs), P)))
+
+    def free(self) -> np.ndarray:
+        """Per step, whether this max's binaries select nothing (its only rows dropped)."""
+        if self.sides is None:
+            return np.zeros(self.binaries.shape[0], bool)
+        return getattr(self.sides, self.implied)
+
+    def active(self, v: np.ndarray) -> np.ndarray:
+        """The mode of each step in ``v`` (as the encodings' ``active``)."""
+        b = v[self.binaries]
+        if self.codes is None:
+            return np.argmax(b, axis=1)
+        return (np.round(b).astype(np.int64) << np.arange(b.shape[1])).sum(axis=1)
+
+    def set(self, v: np.ndarray, steps: np.ndarray, modes: np.ndarray) -> None:
+        """Write mode ``modes[i]`` of step ``steps[i]`` into ``v`` (:func:`set_mode` for each)."""
+        if self.codes is None:
+            v[self.binaries[steps]] = 0.0
+            v[self.binaries[steps, modes]] = 1.0
+        else:
+            v[self.binaries[steps]] = self.codes[modes]
 
 
 def _mode_col(enc, i: int) -> int:
