@@ -527,20 +527,18 @@ class _ConstraintSides:
         """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (:func:`function_range`)."""
         return function_range(self.function, lo, hi)
 
-    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: slice) -> int:
-        """Write the rows of ``steps`` from the ranges ``[lb, ub]`` of ``g`` over their boxes: the rows of an
-        implied side get an infinite bound (the plus side's hi rows keep the M that :class:`_Stack` wrote
-        otherwise). Returns the number of sides dropped among ``steps``."""
+    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: slice) -> None:
+        """Take the ranges ``[lb, ub]`` of ``g`` over the boxes of ``steps`` and write every step's rows (after
+        :class:`_Stack` wrote their M): the rows of an implied side get an infinite bound."""
         tol = 1e-9
         g_lo, g_hi = self.g_lo[steps], self.g_hi[steps]
-        low = lb >= g_lo + tol * (1 + np.abs(g_lo))
-        up = ub <= g_hi - tol * (1 + np.abs(g_hi))
-        a.row_hi[self.p_hi_rows[steps][low]] = np.inf
-        a.row_hi[self.m_hi_rows[steps][up]] = np.inf
-        a.row_lo[self.m_lo_rows[steps]] = np.where(low[:, None], -np.inf, self.m_lo_b[steps])
-        a.row_lo[self.p_lo_rows[steps]] = np.where(up[:, None], -np.inf, self.p_lo_b[steps])
-        self.lower_implied[steps], self.upper_implied[steps] = low, up
-        return int(low.sum() + up.sum())
+        self.lower_implied[steps] = lb >= g_lo + tol * (1 + np.abs(g_lo))
+        self.upper_implied[steps] = ub <= g_hi - tol * (1 + np.abs(g_hi))
+        low, up = self.lower_implied, self.upper_implied
+        a.row_hi[self.p_hi_rows[low]] = np.inf
+        a.row_hi[self.m_hi_rows[up]] = np.inf
+        a.row_lo[self.m_lo_rows] = np.where(low[:, None], -np.inf, self.m_lo_b)
+        a.row_lo[self.p_lo_rows] = np.where(up[:, None], -np.inf, self.p_lo_b)
 
     def free_sides(self, k: int) -> list:
         """The max encodings of step ``k`` whose binaries select nothing (their only rows dropped)."""
