@@ -61,11 +61,16 @@ def binary_coefficients(model: LinearModel) -> np.ndarray:
     if not is_int.any():
         return np.zeros(0)
     A = model.matrix().tocsr()
-    rows = np.repeat(np.arange(A.shape[0]), np.diff(A.indptr))
-    on_int = is_int[A.indices]
-    mixed = np.zeros(A.shape[0], bool)
-    mixed[np.unique(rows[~on_int])] = True
-    keep = on_int & mixed[rows] & (A.data != 0)
+    entries = model.cache.get("mixed_binary_entries") if model.frozen else None
+    if entries is None:  # a pattern property: kept for a frozen model, whose pattern never changes
+        rows = np.repeat(np.arange(A.shape[0]), np.diff(A.indptr))
+        on_int = is_int[A.indices]
+        mixed = np.zeros(A.shape[0], bool)
+        mixed[np.unique(rows[~on_int])] = True
+        entries = on_int & mixed[rows]
+        if model.frozen:
+            model.cache["mixed_binary_entries"] = entries
+    keep = entries & (A.data != 0)
     parts = [np.abs(A.data[keep])]
     for q in model.quad_rows:
         li = np.asarray(q.lin_idx, int)

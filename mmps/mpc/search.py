@@ -52,15 +52,10 @@ class ModeSearch:
             return v
         mpc = self.mpc
         Z = np.hstack([v[mpc.x_cols[:-1]], v[mpc.u_cols]])  # z(k), k = 0..Np-1
-        for c in self.tightener.sides:
-            for free, side in ((c.lower_implied, "plus"), (c.upper_implied, "minus")):
-                ks = np.flatnonzero(free)
-                if ks.size == 0:
-                    continue
-                active = getattr(c.encs[0], side).modes.active(Z[ks][:, c.z_index])
-                d = np.array([getattr(c.encs[k], side).d for k in ks])  # (steps, modes)
-                v[d.ravel()] = 0.0
-                v[d[np.arange(ks.size), active]] = 1.0
+        for mx in self._maxes:
+            ks = np.flatnonzero(mx.free())
+            if ks.size:
+                mx.set(v, ks, mx.modes.active(Z[ks][:, mx.z_index]))
         return v
 
     def first_incumbent(self, x0, prev: np.ndarray | None) -> tuple[np.ndarray | None, float, str]:
