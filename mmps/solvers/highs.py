@@ -112,15 +112,42 @@ def _integrality(model: LinearModel) -> list:
 
 def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True) -> None:
     """Load ``model`` into the ``Highs`` object ``h`` (the column and row names only with ``names``,
-    as they cost more than the rest for a one-shot solve)."""
+    as they cost more than the rest for a one-shot solve). Without names the arrays go through
+    ``passModel``'s buffer form, which reads them in place (a ``HighsLp``'s fields are filled element
+    by element, about 0.4 ms for the T-BMP ``Np = 10`` MILP)."""
     import highspy
 
-    lp = lp_of(model, integer)
     if names:
+        lp = lp_of(model, integer)
         lp.col_names_ = list(model.col_names)
         lp.row_names_ = list(model.row_names)
-    if h.passModel(lp) == highspy.HighsStatus.kError:
+        status = h.passModel(lp)
+    else:
+        check_capabilities(NAME, CAPABILITIES, integer=False, quadratic=model.is_quadratic, nonlinear=False)
+        A = model.matrix()
+        n = model.num_cols
+        kinds = _integrality_codes(model) if integer and model.num_integers else np.zeros(n, np.int32)
+        f = [np.ascontiguousarray(v, float) for v in (model.cost, model.lb, model.ub, model.row_lo, model.row_hi)]
+        status = h.passModel(n, model.num_rows, int(A.nnz), int(highspy.MatrixFormat.kRowwise),
+                             int(highspy.ObjSense.kMinimize), float(model.offset), *f,
+                             A.indptr.astype(np.int32, copy=False), A.indices.astype(np.int32, copy=False),
+                             np.ascontiguousarray(A.data, float), kinds)
+    if status == highspy.HighsStatus.kError:
         raise RuntimeError(f"internal: HiGHS rejected the model {model.name!r}")
+
+
+def _integrality_codes(model: LinearModel) -> np.ndarray:
+    """:func:`_integrality` as HiGHS's integer codes (``int32``), for ``passModel``'s buffer form."""
+    cached = model.cache.get("highs_integrality_codes")
+    if cached is not None:
+        return cached
+    import highspy
+
+    out = np.where(np.asarray(model.is_int, bool), int(highspy.HighsVarType.kInteger),
+                   int(highspy.HighsVarType.kContinuous)).astype(np.int32)
+    if model.frozen:
+        model.cache["highs_integrality_codes"] = out
+    return out
 
 
 def apply_update(h, update: ModelUpdate) -> None:
