@@ -5,7 +5,7 @@ T-BMP, maneuver 2, closed loop on the nonlinear vehicle plant. Per path, CPU med
 (``time.process_time``) of: the whole ``controller.step``, the back end's ``solve``, the rest
 (``outside``), the tightening (``MpcTightener.update``, both passes), the incumbent stage
 (``ModeSearch.first_incumbent`` + ``improve``, their LPs included), and the controller's own split
-(``info``: ``prep_time``, ``model_time``, ``lp_time``; wall clock)::
+(``info``: ``prep_time``, ``model_time``, ``lp_time``; wall clock), and the step's 95th percentile::
 
     python benchmarks/step_overhead.py                                  # fast and ni2-modebb, Np 10
     python benchmarks/step_overhead.py --baseline /work/main --reps 3   # and main's code beside it
@@ -135,6 +135,7 @@ def run(path: str, horizon: int, steps: int, reps: int, base: str | None) -> dic
     for name, runs in trees.items():
         if runs:
             out[name] = {p: round(1000 * float(np.nanmedian(np.concatenate([r[p] for r in runs]))), 3) for p in PARTS}
+            out[name]["step_p95"] = round(1000 * float(np.percentile(np.concatenate([r["step"] for r in runs]), 95)), 3)
     if base:
         out["inputs_identical"], out["max_rel_objective_diff"] = same, worst
     return out
