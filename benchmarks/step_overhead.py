@@ -37,6 +37,7 @@ sys.path.insert(0, str(ROOT))
 #: the measured paths: HybridController options
 PATHS = {
     "fast": {},
+    "fast-modebb": {"solver": "modebb"},
     "ni2-modebb": {"solver": "modebb", "integer_horizon": 2, "local_search": 0, "cutoff": False},
 }
 SPEC = ROOT / "specs" / "vehicle.yaml"
