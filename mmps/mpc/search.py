@@ -204,7 +204,7 @@ class ModeSearch:
         flips = 0
         steps = np.arange(mpc.horizon)
         for mx in self._maxes:
-            vals = mx.modes.values(Z[:, mx.z_index])  # (Np, P)
+            vals = mx.modes.values(Z[:, mx.z_index])  # (Np, P); one product may round the last bit differently
             top = vals.max(axis=1, keepdims=True)
             cand = vals >= top - tol * (1 + np.abs(top))
             cur = mx.active(w)
