@@ -7,7 +7,7 @@ T-BMP, maneuver 2, closed loop on the nonlinear vehicle plant. Per path, CPU med
 (``ModeSearch.first_incumbent`` + ``improve``, their LPs included), and the controller's own split
 (``info``: ``prep_time``, ``model_time``, ``lp_time``; wall clock), and the step's 95th percentile::
 
-    python benchmarks/step_overhead.py                                  # fast and ni2-modebb, Np 10
+    python benchmarks/step_overhead.py                                  # every path, Np 10
     python benchmarks/step_overhead.py --baseline /work/main --reps 3   # and main's code beside it
 
 With ``--baseline DIR`` the ``mmps`` package of ``DIR`` is copied to a temporary directory as
@@ -39,6 +39,7 @@ PATHS = {
     "fast": {},
     "fast-modebb": {"solver": "modebb"},
     "ni2-modebb": {"solver": "modebb", "integer_horizon": 2, "local_search": 0, "cutoff": False},
+    "realtime": {"preset": "realtime"},
 }
 SPEC = ROOT / "specs" / "vehicle.yaml"
 PARTS = ("step", "backend", "outside", "tighten", "incumbent", "prep_time", "model_time", "lp_time")
