@@ -114,7 +114,7 @@ def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True)
     """Load ``model`` into the ``Highs`` object ``h`` (the column and row names only with ``names``,
     as they cost more than the rest for a one-shot solve). Without names the arrays go through
     ``passModel``'s buffer form, which reads them in place (a ``HighsLp``'s fields are filled element
-    by element, about 0.4 ms for the T-BMP ``Np = 10`` MILP)."""
+    by element; docs/controller.md has the measurement)."""
     import highspy
 
     if names:
@@ -280,7 +280,7 @@ class PersistentLp:
         h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
         changed = np.flatnonzero(a.data != self.data)
         for i, j, v in zip(self.row_of[changed].tolist(), a.indices[changed].tolist(), a.data[changed].tolist(),
-                           strict=True):  # Python scalars: a numpy scalar per argument costs 3x the call
+                           strict=True):  # Python scalars: converting numpy scalars costs more than the call
             h.changeCoeff(i, j, v)
         self.data[:] = a.data
 
