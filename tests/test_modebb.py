@@ -266,3 +266,33 @@ def test_recorded_vehicle_states(controller):
         assert _close(warm.objective, cold.objective) and _close(warm.objective, entry.objective)
         assert _close(warm.objective, ref_milp.objective)
         assert _close(warm.objective, best), (k, warm.objective, best)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(0, 10_000))
+def test_a_row_is_left_out_only_when_it_holds_on_the_whole_box(seed):
+    """The reduced node LP drops a row only if every corner of the box satisfies it (a row's activity
+    range on a box is attained at corners), and keeps every row some corner violates."""
+    from types import SimpleNamespace
+
+    import scipy.sparse as sp
+
+    from mmps.solvers.modebb import redundant_rows
+
+    rng = np.random.default_rng(seed)
+    m, n = 6, 3
+    A = sp.random(m, n, density=0.7, random_state=seed, format="csr", data_rvs=lambda k: rng.uniform(-2, 2, k))
+    lo = rng.uniform(-1, 0.5, n)
+    hi = np.where(rng.random(n) < 0.2, lo, lo + rng.uniform(0, 1.5, n))  # some columns fixed
+    corners = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
+    act = corners @ A.toarray().T
+    row_lo = np.where(rng.random(m) < 0.3, -np.inf, act.min(axis=0) + rng.uniform(-0.5, 0.3, m))
+    row_hi = np.where(rng.random(m) < 0.3, np.inf, act.max(axis=0) + rng.uniform(-0.3, 0.5, m))
+    a = SimpleNamespace(data=A.data, indices=A.indices, num_rows=m, row_lo=row_lo, row_hi=row_hi)
+    row_of = np.repeat(np.arange(m), np.diff(A.indptr))
+    holds = redundant_rows(a, row_of, lo, hi)
+    slack = 1e-9
+    everywhere = np.all((act >= row_lo - slack) & (act <= row_hi + slack), axis=0)
+    somewhere_violated = np.any((act < row_lo - slack) | (act > row_hi + slack), axis=0)
+    assert not np.any(holds & somewhere_violated)
+    assert np.all(holds[everywhere & np.all((act >= row_lo + slack) & (act <= row_hi - slack), axis=0)])
