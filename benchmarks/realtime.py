@@ -81,8 +81,8 @@ HYBRID_PATHS = {
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
 }
 PATHS = (*HYBRID_PATHS, "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
-DEFAULT_PATHS = ("paper", "fast-none", "fast-boxes", "fast", "fast-log", "fast-scip", "fast-gurobi", "rt", "pyomo",
-                 "cvxpy", "NL-1", "NL-5")
+DEFAULT_PATHS = ("paper", "fast-none", "fast-boxes", "fast", "fast-log", "fast-scip", "fast-gurobi", "fast-modebb",
+                 "realtime", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
 
 def make(path: str, problem, name: str, Np: int, args, system=None):
