@@ -95,6 +95,16 @@ def _close(x, y) -> bool:
     return abs(x - y) <= REL * max(1.0, abs(y))
 
 
+def _same_optimum(a, groups, sol, other) -> None:
+    """Two answers agree: their modes' exact LPs are worth the same and each point's value is that
+    within the node LPs' tolerance (a point may sit ~1e-9 off a row, and as much below)."""
+    cols = np.concatenate(groups)
+    worth = [a.objective(_fixed_lp(a, cols, np.round(s.x[cols]))) for s in (sol, other)]
+    assert _close(worth[0], worth[1]), worth
+    for s, w in zip((sol, other), worth, strict=True):
+        assert abs(s.objective - w) <= REL * max(1.0, abs(w)) + 10 * a.violation(s.x), (s.objective, w)
+
+
 def _combos(groups) -> int:
     return int(np.prod([g.size for g in groups]))
 
@@ -106,6 +116,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
+                                  {"reduce": False}, {"strong": 4, "strong_iterations": 3},
                                   {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
                                   {"probe_after": None}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
@@ -157,7 +168,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     assert warm.status == cold.status
     if cold.status == "optimal":
-        assert _close(warm.objective, cold.objective)
+        _same_optimum(a, groups, warm, cold)
     # a second problem on the same persistent object (new x0 and reference): same as a fresh object
     mpc.set_initial_state(rng.uniform(-2, 2, nx))  # written into the model in place
     mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx)))
@@ -165,7 +176,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     fresh = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
     assert again.status == fresh.status
     if fresh.status == "optimal":
-        assert _close(again.objective, fresh.objective)
+        _same_optimum(a, groups, again, fresh)
 
 
 @settings(max_examples=40, deadline=None)
@@ -255,3 +266,33 @@ def test_recorded_vehicle_states(controller):
         assert _close(warm.objective, cold.objective) and _close(warm.objective, entry.objective)
         assert _close(warm.objective, ref_milp.objective)
         assert _close(warm.objective, best), (k, warm.objective, best)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(0, 10_000))
+def test_a_row_is_left_out_only_when_it_holds_on_the_whole_box(seed):
+    """The reduced node LP drops a row only if every corner of the box satisfies it (a row's activity
+    range on a box is attained at corners), and keeps every row some corner violates."""
+    from types import SimpleNamespace
+
+    import scipy.sparse as sp
+
+    from mmps.solvers.modebb import redundant_rows
+
+    rng = np.random.default_rng(seed)
+    m, n = 6, 3
+    A = sp.random(m, n, density=0.7, random_state=seed, format="csr", data_rvs=lambda k: rng.uniform(-2, 2, k))
+    lo = rng.uniform(-1, 0.5, n)
+    hi = np.where(rng.random(n) < 0.2, lo, lo + rng.uniform(0, 1.5, n))  # some columns fixed
+    corners = np.array(list(itertools.product(*zip(lo, hi, strict=True))))
+    act = corners @ A.toarray().T
+    row_lo = np.where(rng.random(m) < 0.3, -np.inf, act.min(axis=0) + rng.uniform(-0.5, 0.3, m))
+    row_hi = np.where(rng.random(m) < 0.3, np.inf, act.max(axis=0) + rng.uniform(-0.3, 0.5, m))
+    a = SimpleNamespace(data=A.data, indices=A.indices, num_rows=m, row_lo=row_lo, row_hi=row_hi)
+    row_of = np.repeat(np.arange(m), np.diff(A.indptr))
+    holds = redundant_rows(a, row_of, lo, hi)
+    slack = 1e-9
+    everywhere = np.all((act >= row_lo - slack) & (act <= row_hi + slack), axis=0)
+    somewhere_violated = np.any((act < row_lo - slack) | (act > row_hi + slack), axis=0)
+    assert not np.any(holds & somewhere_violated)
+    assert np.all(holds[everywhere & np.all((act >= row_lo + slack) & (act <= row_hi - slack), axis=0)])

@@ -112,15 +112,42 @@ def _integrality(model: LinearModel) -> list:
 
 def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True) -> None:
     """Load ``model`` into the ``Highs`` object ``h`` (the column and row names only with ``names``,
-    as they cost more than the rest for a one-shot solve)."""
+    as they cost more than the rest for a one-shot solve). Without names the arrays go through
+    ``passModel``'s buffer form, which reads them in place (a ``HighsLp``'s fields are filled element
+    by element; docs/controller.md has the measurement)."""
     import highspy
 
-    lp = lp_of(model, integer)
     if names:
+        lp = lp_of(model, integer)
         lp.col_names_ = list(model.col_names)
         lp.row_names_ = list(model.row_names)
-    if h.passModel(lp) == highspy.HighsStatus.kError:
+        status = h.passModel(lp)
+    else:
+        check_capabilities(NAME, CAPABILITIES, integer=False, quadratic=model.is_quadratic, nonlinear=False)
+        A = model.matrix()
+        n = model.num_cols
+        kinds = _integrality_codes(model) if integer and model.num_integers else np.zeros(n, np.int32)
+        f = [np.ascontiguousarray(v, float) for v in (model.cost, model.lb, model.ub, model.row_lo, model.row_hi)]
+        status = h.passModel(n, model.num_rows, int(A.nnz), int(highspy.MatrixFormat.kRowwise),
+                             int(highspy.ObjSense.kMinimize), float(model.offset), *f,
+                             A.indptr.astype(np.int32, copy=False), A.indices.astype(np.int32, copy=False),
+                             np.ascontiguousarray(A.data, float), kinds)
+    if status == highspy.HighsStatus.kError:
         raise RuntimeError(f"internal: HiGHS rejected the model {model.name!r}")
+
+
+def _integrality_codes(model: LinearModel) -> np.ndarray:
+    """:func:`_integrality` as HiGHS's integer codes (``int32``), for ``passModel``'s buffer form."""
+    cached = model.cache.get("highs_integrality_codes")
+    if cached is not None:
+        return cached
+    import highspy
+
+    out = np.where(np.asarray(model.is_int, bool), int(highspy.HighsVarType.kInteger),
+                   int(highspy.HighsVarType.kContinuous)).astype(np.int32)
+    if model.frozen:
+        model.cache["highs_integrality_codes"] = out
+    return out
 
 
 def apply_update(h, update: ModelUpdate) -> None:
@@ -130,8 +157,8 @@ def apply_update(h, update: ModelUpdate) -> None:
         h.changeColsBounds(a["col_idx"].size, a["col_idx"], a["col_lo"], a["col_hi"])
     if a["row_idx"].size:
         h.changeRowsBounds(a["row_idx"].size, a["row_idx"], a["row_lo"], a["row_hi"])
-    for i, j, v in zip(a["coef_row"], a["coef_col"], a["coef_val"], strict=True):
-        h.changeCoeff(int(i), int(j), float(v))
+    for i, j, v in zip(a["coef_row"].tolist(), a["coef_col"].tolist(), a["coef_val"].tolist(), strict=True):
+        h.changeCoeff(i, j, v)
 
 
 def set_start(h, index, values) -> None:
@@ -251,8 +278,10 @@ class PersistentLp:
         a, h = self.a, self.h
         h.changeColsBounds(self.cols.size, self.cols, a.lb, a.ub)
         h.changeRowsBounds(self.rows.size, self.rows, a.row_lo, a.row_hi)
-        for p in np.flatnonzero(a.data != self.data):
-            h.changeCoeff(int(self.row_of[p]), int(a.indices[p]), float(a.data[p]))
+        changed = np.flatnonzero(a.data != self.data)
+        for i, j, v in zip(self.row_of[changed].tolist(), a.indices[changed].tolist(), a.data[changed].tolist(),
+                           strict=True):  # Python scalars: converting numpy scalars costs more than the call
+            h.changeCoeff(i, j, v)
         self.data[:] = a.data
 
     def solve(self, cols: np.ndarray, values: np.ndarray) -> tuple[np.ndarray | None, float]:
