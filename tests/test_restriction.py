@@ -137,3 +137,20 @@ def test_solve_takes_the_presets_back_end_unless_a_solver_is_given(capsys):
         assert main(["solve", str(BM), "--controller", "MMPS-box", "--preset", "realtime", "--json", *argv]) == 0
         out = json.loads(capsys.readouterr().out)
         assert out["solver"] == expected and out["status"] == "optimal"
+
+
+def test_nl_controllers_take_the_estimators_stage_options_and_refuse_the_others(tmp_path, capsys):
+    import json
+
+    from mmps.cli import main
+
+    problem = load(BM)
+    nl = next(name for name, c in problem.controllers.items() if c.target == "nlp")
+    argv = ["simulate", str(BM), "-c", nl, "-N", str(NP), "--steps", "3", "--out", str(tmp_path), "--no-progress",
+            "--json"]
+    assert main([*argv, "--stage", "offset=true", "--stage", "offset_decay=0.5"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["settings"]["stage_options"] == {"offset": True, "offset_decay": 0.5}
+    assert main([*argv, "--stage", "local_search=0", "--force"]) == 2
+    err = capsys.readouterr().err
+    assert "local_search" in err and "NLP controller" in err and "Traceback" not in err

@@ -35,7 +35,7 @@ APPLIES = {
     "--solver": ({"hybrid"}, "NL controllers always solve with IPOPT"),
     "--budget": ({"hybrid"}, "the per-step budget is a hybrid controller's"),
     "--integer-horizon": ({"hybrid"}, "the integer horizon restricts a hybrid controller's mode choices"),
-    "--stage": ({"hybrid"}, "stage options are a hybrid controller's"),
+    "--stage": ({"hybrid", "NL"}, "NL controllers take only the estimator's (offset, offset_gain, offset_decay)"),
     "--jit": ({"NL"}, "only the NLP's functions are compiled"),
 }
 #: the files one run writes, by suffix (plots only with --plot; g-g and Kamm only for a vehicle model)
