@@ -17,7 +17,8 @@ maneuver); ``--plant high-fidelity`` runs both cases on the higher-fidelity plan
 
 A ``+offset`` suffix runs the controller, hybrid or NL, offset-free (its model's last one-step error added to the
 predicted steps, ``mmps.mpc.stages.Estimate``); ``+gain=A`` filters the estimate (``offset_gain``), ``+decay=R``
-lets it decay over the horizon (``offset_decay``): ``T-BMP+offset+gain=0.5+decay=0.8``.
+lets it decay over the horizon (``offset_decay``): ``T-BMP+offset+gain=0.5+decay=0.8``; ``+realtime`` runs a
+hybrid controller on the ``realtime`` preset, ``+ni=N`` with the integer horizon ``N``: ``U-BMP+offset+realtime+ni=2``.
 """
 
 from __future__ import annotations
@@ -99,23 +100,27 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
     return rows
 
 
-#: the ``+key=value`` suffixes of a controller name: the Estimate stage's options
-SUFFIXES = {"gain": "offset_gain", "decay": "offset_decay"}
+#: the ``+key=value`` suffixes of a controller name: the Estimate stage's options, the integer horizon
+SUFFIXES = {"gain": ("offset_gain", float), "decay": ("offset_decay", float), "ni": ("integer_horizon", int)}
 
 
 def variant(c: str) -> tuple[str, dict]:
-    """``"T-BMP+offset+decay=0.8"`` -> ``("T-BMP", {"offset": True, "offset_decay": 0.8})``."""
+    """``"T-BMP+offset+decay=0.8"`` -> ``("T-BMP", {"offset": True, "offset_decay": 0.8})``; ``+realtime``:
+    the ``realtime`` preset (hybrid controllers), ``+ni=N`` its (or ``fast``'s) integer horizon."""
     name, *extras = c.split("+")
     opts: dict = {}
     for e in extras:
         key, _, value = e.partition("=")
         if e == "offset":
             opts["offset"] = True
+        elif e == "realtime":
+            opts["preset"] = "realtime"
         elif key in SUFFIXES and value:
-            opts[SUFFIXES[key]] = float(value)
+            opts[SUFFIXES[key][0]] = SUFFIXES[key][1](value)
         else:
-            raise SystemExit(f"unknown controller suffix {e!r} in {c!r}: +offset, +gain=A, +decay=R")
-    if set(opts) - {"offset"} and not opts.get("offset"):
+            raise SystemExit(f"unknown controller suffix {e!r} in {c!r}: +offset, +gain=A, +decay=R, +realtime, "
+                             "+ni=N")
+    if {"offset_gain", "offset_decay"} & set(opts) and not opts.get("offset"):
         raise SystemExit(f"{c!r}: +gain / +decay need +offset")
     return name, opts
 
