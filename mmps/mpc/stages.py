@@ -205,8 +205,8 @@ class Stages:
 
 
 PRESETS = ("fast", "paper", "realtime")
-#: the realtime preset's integer horizon: the exact optimum on every recorded T-BMP state at Np 10 and 20
-#: (Ni = 2 missed one by 0.9 % at Np = 20; docs/controller.md, "Inexact levers")
+#: the realtime preset's integer horizon, the smallest that kept the exact optimum on every recorded state
+#: (docs/controller.md, "Inexact levers")
 REALTIME_NI = 3
 #: the options of the Estimate stage, which the NL controllers take too (:mod:`mmps.mpc.nonlinear`)
 ESTIMATE_OPTIONS = frozenset(f.name for f in dataclasses.fields(Estimate))
