@@ -103,6 +103,7 @@ hybrid:
     T: {file: fitted/model-T.yaml}
     C: {file: fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
     U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
+    V: {file: fitted/model-V.yaml}   # grid C, T's modes, fitted on the rollout error over Np = 10
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}
     BMP: {file: fitted/constraint-BMP.yaml}
@@ -133,6 +134,8 @@ controllers:
   C-BMP: {model: C, constraints: [BMP], target: milp, solver: highs}
   U-RMP: {model: U, constraints: [RMP], target: milp, solver: highs}
   U-BMP: {model: U, constraints: [BMP], target: milp, solver: highs}
+  V-RMP: {model: V, constraints: [RMP], target: milp, solver: highs}
+  V-BMP: {model: V, constraints: [BMP], target: milp, solver: highs}
 
 mpc:
   horizon: 10

@@ -92,15 +92,17 @@ def test_multistep_refit_is_deterministic_and_reported():
     assert set(ms["maneuvers"]["tuned"]["rmse_pct_jH"]) == {"vx", "vy", "r"}
 
 
-def test_shipped_model_u_loads_and_its_controllers_build():
+@pytest.mark.parametrize("model, modes", [("U", {"vx": (1, 1), "vy": (2, 2), "r": (4, 4)}),
+                                          ("V", {"vx": (1, 1), "vy": (1, 1), "r": (2, 2)})])
+def test_shipped_multistep_models_load_and_their_controllers_build(model, modes):
     from mmps.mpc.factory import make_controller
     from mmps.spec import load
 
     problem = load(SPEC)
-    u = problem.hybrid_models["U"]
-    assert u.modes == {"vx": (1, 1), "vy": (2, 2), "r": (4, 4)}
-    assert u.fit["settings"]["multistep"] == 10
-    for name in ("U-BMP", "U-RMP"):
+    m = problem.hybrid_models[model]
+    assert m.modes == modes
+    assert m.fit["settings"]["multistep"] == 10
+    for name in (f"{model}-BMP", f"{model}-RMP"):
         ctrl = make_controller(problem, name, 3)
         assert ctrl is not None
 
