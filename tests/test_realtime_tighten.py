@@ -147,7 +147,7 @@ def test_constraint_range_encloses_sampled_values():
     for _ in range(20):
         lo = rng.uniform(-2, 0, (3, n))
         hi = lo + rng.uniform(0.01, 2, (3, n))
-        lb, ub = sides.ranges(lo, hi)
+        lb, ub = function_range(sides.function, lo, hi)  # the reference the stacked sides equal (test_tighten_exact)
         for k in range(3):
             v = g.evaluate(rng.uniform(lo[k], hi[k], (500, n)))
             assert lb[k] - 1e-9 <= v.min() and v.max() <= ub[k] + 1e-9

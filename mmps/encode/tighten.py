@@ -527,10 +527,6 @@ class _ConstraintSides:
         self.lower_implied = np.zeros(len(encs), bool)
         self.upper_implied = np.zeros(len(encs), bool)
 
-    def ranges(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Interval enclosures of ``g = max(P+) - max(P-)`` over each step's box (:func:`function_range`)."""
-        return function_range(self.function, lo, hi)
-
     def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: slice) -> None:
         """Take the ranges ``[lb, ub]`` of ``g`` over the boxes of ``steps`` and write every step's rows (after
         :class:`_Stack` wrote their M): the rows of an implied side get an infinite bound."""

@@ -668,7 +668,6 @@ class _NodeLp:
         for key, value in LP_OPTIONS.items():
             self.h.setOptionValue(key, value)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
-        self.key: bytes | None = None  # which columns and rows the loaded LP has
         self.basis, self.last_ok, self.bound = None, True, np.inf
         self.iterations = 0
         self.limit = 2**31 - 1
@@ -707,9 +706,6 @@ class _NodeLp:
         lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
         lp.a_matrix_.value_ = np.asarray(A, float)[nz]
         self.h.passModel(lp)
-        key = cols.tobytes() + b"|" + rows.tobytes()
-        self.same_shape = key == self.key
-        self.key = key
         self.cols, self.rows, self.xf = cols, rows, xf
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
         self.basis, self.last_ok = None, True
