@@ -29,6 +29,10 @@ def summary(p: Problem) -> str:
     for name, hm in p.hybrid_models.items():
         modes = " ".join(f"{s} {a}+{b}" for s, (a, b) in hm.modes.items())
         parts.append(f"hybrid model {name} (modes {modes})")
+    for name, f in p.model_families.items():
+        modes = " ".join(f"{s} {a}+{b}" for s, (a, b) in f.modes.items())
+        edges = ", ".join(f"{e:g}" for e in f.bands)
+        parts.append(f"hybrid model family {name} ({len(f.members)} members by {f.select} at [{edges}], modes {modes})")
     for name, c in p.hybrid_constraints.items():
         if isinstance(c, EllipsoidConstraint):
             parts.append(f"hybrid constraint {name} ({c.union.count} ellipsoids)")

@@ -1,6 +1,7 @@
 """From a :class:`Problem` to a compiled MPC problem: pick the model and constraints, build the target.
 
-Selection: with a controller name, that controller's hybrid model and constraints; without, the
+Selection: with a controller name, that controller's hybrid model and constraints (of a model family, its
+first member: every member compiles to the same size); without, the
 first hybrid model of the spec and the hybrid constraints of the target's kind, as the paper pairs
 them: MMPS constraints for ``milp``, ellipsoid unions for ``miqcp`` (MMPS ones if there are none),
 all of them for ``nlp``. The default target is ``milp`` unless the spec only has ellipsoid unions.
@@ -51,7 +52,9 @@ def select(problem: Problem, target: str | None = None, controller: str | None =
                 raise EncodeError(f"controller {controller!r} uses the nonlinear model, which compiles only to "
                                   "--target nlp")
             return Selection(None, [], "nlp", c.solver, controller)
-        if c.model not in problem.hybrid_models:
+        family = problem.model_families.get(c.model)
+        model = family.members[0] if family is not None else problem.hybrid_models.get(c.model)
+        if model is None:
             raise EncodeError(f"controller {controller!r} names model {c.model!r}, which is not among the hybrid "
                               f"models {sorted(problem.hybrid_models)}")
         missing = [n for n in c.constraints if n not in problem.hybrid_constraints]
@@ -59,7 +62,7 @@ def select(problem: Problem, target: str | None = None, controller: str | None =
             raise EncodeError(f"controller {controller!r} names constraints {missing} that are not hybrid "
                               f"constraints {sorted(problem.hybrid_constraints)}")
         cons = [problem.hybrid_constraints[n] for n in c.constraints]
-        return Selection(problem.hybrid_models[c.model], cons, target or c.target, c.solver, controller)
+        return Selection(model, cons, target or c.target, c.solver, controller)
     if not problem.hybrid_models:
         raise EncodeError("the spec declares no hybrid model (hybrid: models:); nothing to compile")
     model = next(iter(problem.hybrid_models.values()))

@@ -2,7 +2,8 @@
 
 ``make_controller(problem, name, horizon)`` builds the controller a spec declares under ``name``
 (``controllers:`` section): ``target: nlp`` gives :class:`~mmps.mpc.nonlinear.NonlinearController`
-(``starts`` 1 = NL-1, 5 = NL-5); ``milp`` / ``miqcp`` give :class:`~mmps.mpc.hybrid.HybridController`.
+(``starts`` 1 = NL-1, 5 = NL-5); ``milp`` / ``miqcp`` give :class:`~mmps.mpc.hybrid.HybridController`
+(:class:`~mmps.mpc.family.FamilyController` for a model family).
 ``make_plant(problem, mu=..., disturbance=...)`` gives the plant: the spec's nonlinear model if it has
 one (with the friction schedule), otherwise its (single, or ``exact``) hybrid model.
 """
@@ -64,11 +65,13 @@ def make_controller(problem: Problem, name: str, horizon: int | None = None, *, 
                                    jit=jit, **options)
     if jit:
         raise MmpsError(f"jit compiles NLP functions; controller {name!r} is a {spec.target} controller")
+    from mmps.mpc.family import FamilyController
     from mmps.mpc.hybrid import HybridController
 
     overrides = {k: v for k, v in (("time_limit", time_limit), ("mip_gap", mip_gap), ("solver", solver))
                  if v is not None}
-    return HybridController(problem, spec, int(horizon), preset=preset, budget=budget, **overrides, **options)
+    kind = FamilyController if spec.model in problem.model_families else HybridController
+    return kind(problem, spec, int(horizon), preset=preset, budget=budget, **overrides, **options)
 
 
 def make_plant(problem: Problem, *, mu: float | None = None, disturbance: bool = False, duration: float | None = None,

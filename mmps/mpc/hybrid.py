@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -39,7 +40,7 @@ from mmps.mpc.controller import Plan, PlanController
 from mmps.mpc.result import StepResult
 from mmps.mpc.stages import Stages, preset_stages
 from mmps.solvers.base import Solution, SolveOptions
-from mmps.spec.problem import ControllerSpec, Problem
+from mmps.spec.problem import ControllerSpec, HybridModel, Problem
 
 #: a generous default time limit per control step (s); the paper states none
 DEFAULT_TIME_LIMIT = 60.0
@@ -74,24 +75,38 @@ def check_solver_options(solver: str, options: SolveOptions) -> None:
         to_scip(LinearModel(name="options"), SolveOptions(scip_options=options.scip_options))
 
 
+@dataclass
+class Compiled:
+    """One prediction model's MPC problem, built once: the frozen model updated in place every step, its
+    back end (modebb: its own, with its pseudocosts), equilibrated view, tightener, incumbent search and
+    the binaries of each step (for the integer horizon)."""
+
+    mpc: Any
+    model: Any
+    backend: Any
+    scaler: Any
+    tightener: Any
+    search: Any
+    step_binaries: list[np.ndarray]
+
+
 class HybridController(PlanController):
     """A MILP / MIQCP MPC controller over horizon ``Np``, built once (``builds == 1``); see the module
     docstring. ``preset``: ``fast`` or ``paper``; ``stages``: a full :class:`~mmps.mpc.stages.Stages`
-    instead of a preset; ``budget``: seconds per step; ``time_limit``, ``mip_gap``, ``solver``,
+    instead of a preset; ``budget``: seconds per step; ``model``: the prediction model (default: the spec's
+    model of the controller); ``time_limit``, ``mip_gap``, ``solver``,
     ``threads``, ``highs_options``, ``scip_options`` and any stage field by name override the preset."""
 
     def __init__(self, problem: Problem, spec: ControllerSpec, horizon: int, *, preset: str = "fast",
                  stages: Stages | None = None, budget: float | None = None, encoding: str = "onehot",
-                 **options: Any):
-        from mmps.encode.mpc import build_mpc, mpc_terms
-        from mmps.encode.tighten import MpcTightener
-        from mmps.mpc.search import ModeSearch
-        from mmps.solvers.base import check_capabilities
-
+                 model: HybridModel | None = None, **options: Any):
         if spec.target not in ("milp", "miqcp"):
             raise MmpsError(f"controller {spec.name!r} has target {spec.target!r}; a hybrid controller needs milp "
                             "or miqcp")
-        if spec.model not in problem.hybrid_models:
+        if model is None and spec.model in problem.model_families:
+            raise MmpsError(f"controller {spec.name!r} uses the model family {spec.model!r}: build it with "
+                            "mmps.mpc.family.FamilyController (make_controller does)")
+        if model is None and spec.model not in problem.hybrid_models:
             raise MmpsError(f"controller {spec.name!r} uses hybrid model {spec.model!r}, which the spec does not "
                             f"declare (hybrid models: {', '.join(problem.hybrid_models) or 'none'}); run `mmps fit` "
                             "first if it is a fitted model")
@@ -110,51 +125,63 @@ class HybridController(PlanController):
         super().__init__(spec.name, horizon, np.clip(np.zeros(m), problem.lo[n:], problem.hi[n:]))
         ses = self.stages.session
         self.solver = ses.solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
-        self.backend = _backend(self.solver)
-        self.mpc = build_mpc(problem.states, problem.inputs, problem.hybrid_models[spec.model],
-                             [problem.hybrid_constraints[c] for c in spec.constraints], int(horizon),
-                             **mpc_terms(problem, int(horizon)), target=spec.target, name=spec.name,
-                             encoding=encoding, move_blocking=self.stages.restriction.move_blocking)
-        self.builds += 1
-        if self.solver == "modebb":  # one ModeBB per controller, its pseudocosts shifted by one step's groups
-            from mmps.solvers.modebb import ModeBBBackend, mode_groups
-
-            self.backend = ModeBBBackend(shift=len(mode_groups(self.mpc)) // self.mpc.horizon)
-        from mmps.encode.scaling import Equilibrated, check_big_m
-
-        check_big_m(self.mpc.big_m_values(), f"controller {spec.name}")
-        self.model = self.mpc.model
-        check_capabilities(self.solver, self.backend.CAPABILITIES, integer=self.model.num_integers > 0,
-                           quadratic=self.model.is_quadratic, nonlinear=False, target=spec.target)
-        if self.stages.incumbent.incumbent == "lp" and self.model.is_quadratic:
-            if "incumbent" in options:
-                raise MmpsError(f"the 'lp' incumbent fixes the modes and solves an LP; controller {spec.name!r} "
-                                "has quadratic rows (ellipsoids or a quadratic objective): use incumbent 'none' "
-                                "or 'shifted'")
-            self.stages = self.stages.with_options(incumbent="none")  # as the fast preset's MIQCP
-        inc = self.stages.incumbent
+        self.encoding = encoding
         tl = DEFAULT_TIME_LIMIT if ses.time_limit is None else max(float(ses.time_limit), MIN_SOLVER_TIME)
         self.options = SolveOptions(time_limit=tl, mip_gap=ses.mip_gap, threads=ses.threads,
                                     highs_options=dict(ses.highs_options) or None,
                                     scip_options=dict(ses.scip_options) or None)
         check_solver_options(self.solver, self.options)
-        #: the model as the back end sees it (``None``: ``self.model`` itself)
-        self.scaler = Equilibrated(self.model) if ses.scale and not self.model.is_quadratic else None
-        tg = self.stages.tightening
-        self.tightener = None if tg.tighten == "none" else MpcTightener(self.mpc, tg.tighten, tg.fix_modes,
-                                                                       relax_sides=tg.relax_sides)
-        self.search = ModeSearch(self.mpc, self.tightener, inc, self.u_hold, ses.threads) if inc.incumbent == "lp" \
-            else None
-        self.encoding = encoding
-        ints = self.mpc.integer_cols
-        #: the binaries of each step, for the integer horizon
-        self.step_binaries = [np.intersect1d(block, ints).astype(np.int32) for block in self.mpc.blocks]
+        self._use(self.compile(problem, spec, model or problem.hybrid_models[spec.model], "incumbent" in options))
         self._released: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # bounds before a restriction
         self._x_prev: np.ndarray | None = None  # the state measured at the previous step
         self._d = np.zeros(self.mpc.nx)  # the filtered offset estimate d(k-1) (Estimate)
         self.last_vector: np.ndarray | None = None
         self._quiet = 0  # consecutive steps whose first incumbent nothing improved
         self.updates = 0
+
+    def compile(self, problem: Problem, spec: ControllerSpec, model: HybridModel,
+                explicit_incumbent: bool = False) -> Compiled:
+        """Build the MPC problem of ``model`` (``builds`` counts it) with this controller's stages."""
+        from mmps.encode.mpc import build_mpc, mpc_terms
+        from mmps.encode.scaling import Equilibrated, check_big_m
+        from mmps.encode.tighten import MpcTightener
+        from mmps.mpc.search import ModeSearch
+        from mmps.solvers.base import check_capabilities
+
+        cons = [problem.hybrid_constraints[c] for c in spec.constraints]
+        mpc = build_mpc(problem.states, problem.inputs, model, cons, self.horizon, **mpc_terms(problem, self.horizon),
+                        target=spec.target, name=spec.name,
+                        encoding=self.encoding, move_blocking=self.stages.restriction.move_blocking)
+        self.builds += 1
+        backend = _backend(self.solver)
+        if self.solver == "modebb":  # one ModeBB per model, its pseudocosts shifted by one step's groups
+            from mmps.solvers.modebb import ModeBBBackend, mode_groups
+
+            backend = ModeBBBackend(shift=len(mode_groups(mpc)) // mpc.horizon)
+        check_big_m(mpc.big_m_values(), f"controller {spec.name}")
+        lm = mpc.model
+        check_capabilities(self.solver, backend.CAPABILITIES, integer=lm.num_integers > 0,
+                           quadratic=lm.is_quadratic, nonlinear=False, target=spec.target)
+        if self.stages.incumbent.incumbent == "lp" and lm.is_quadratic:
+            if explicit_incumbent:
+                raise MmpsError(f"the 'lp' incumbent fixes the modes and solves an LP; controller {spec.name!r} "
+                                "has quadratic rows (ellipsoids or a quadratic objective): use incumbent 'none' "
+                                "or 'shifted'")
+            self.stages = self.stages.with_options(incumbent="none")  # as the fast preset's MIQCP
+        ses, tg, inc = self.stages.session, self.stages.tightening, self.stages.incumbent
+        scaler = Equilibrated(lm) if ses.scale and not lm.is_quadratic else None
+        tightener = None if tg.tighten == "none" else MpcTightener(mpc, tg.tighten, tg.fix_modes,
+                                                                  relax_sides=tg.relax_sides)
+        search = ModeSearch(mpc, tightener, inc, self.u_hold, ses.threads) if inc.incumbent == "lp" else None
+        ints = mpc.integer_cols
+        return Compiled(mpc, lm, backend, scaler, tightener, search,
+                        [np.intersect1d(block, ints).astype(np.int32) for block in mpc.blocks])
+
+    def _use(self, c: Compiled) -> None:
+        """Make ``c`` the problem the steps solve (``scaler``: the model as the back end sees it, or None)."""
+        self.compiled = c
+        self.mpc, self.model, self.backend, self.scaler = c.mpc, c.model, c.backend, c.scaler
+        self.tightener, self.search, self.step_binaries = c.tightener, c.search, c.step_binaries
 
     def reset(self) -> None:
         """Forget the previous plan and every warm start (the LP basis too), so a reset controller

@@ -12,6 +12,7 @@ from mmps.spec.problem import (
     HybridConstraint,
     HybridModel,
     MmpsConstraint,
+    ModelFamily,
     MpcSettings,
     NonlinearConstraint,
     NonlinearModel,
@@ -22,6 +23,6 @@ from mmps.spec.problem import (
 
 __all__ = [
     "load", "loads", "evaluate_parameters", "dump_hybrid_model", "dump_hybrid_constraint", "Problem",
-    "Variable", "NonlinearModel", "NonlinearConstraint", "HybridModel", "MmpsConstraint",
+    "Variable", "NonlinearModel", "NonlinearConstraint", "HybridModel", "ModelFamily", "MmpsConstraint",
     "EllipsoidConstraint", "HybridConstraint", "ControllerSpec", "Reference", "MpcSettings",
 ]

@@ -19,7 +19,7 @@ from mmps.errors import ExprError, SpecWarning
 from mmps.expr import EllipsoidUnion, Kripfganz, ModeSet, Space, check_positive_definite
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope
-from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint
+from mmps.spec.problem import EllipsoidConstraint, HybridConstraint, HybridModel, MmpsConstraint, ModelFamily
 from mmps.spec.safeyaml import load_yaml
 
 RESERVED_MODELS = ("nonlinear", "exact")
@@ -91,6 +91,48 @@ def hybrid_model(scope: Scope, where: Where, name: str, raw: Any, states: list[s
     if not isinstance(fit, dict):
         raise (where / "fit").expected("a mapping (free-form fit metadata)", fit)
     return HybridModel(name, functions, source, fit=fit)
+
+
+def model_family(scope: Scope, where: Where, name: str, raw: Any, states: list[str]) -> ModelFamily:
+    """``{family: {select: state, bands: [e_1, .., e_K], members: [model, ..]}}``: ``K + 1`` models, member
+    ``i`` used in the band ``e_i <= x_select < e_(i+1)``; each member is what ``models:`` takes (``{file:
+    path}`` or inline ``{outputs: ...}``), all with the same mode counts (one MILP layout)."""
+    m = where.mapping(raw, required=("family",), optional=("description",))
+    fw = where / "family"
+    f = fw.mapping(m["family"], required=("select", "bands", "members"),
+                   what="a mapping {select: state, bands: [band edges], members: [models]}")
+    select = (fw / "select").text(f["select"])
+    if select not in states:
+        raise (fw / "select").error(f"the selector must be a state, found {fw.show(select)}{suggest(select, states)} "
+                                    f"(states: {', '.join(states)})")
+    index = states.index(select)
+    lo, hi = scope.lo[index], scope.hi[index]
+    bw = fw / "bands"
+    bands = [scope.constant(bw.at(i), v) for i, v in enumerate(bw.sequence(f["bands"], "a list of band edges"))]
+    for i, e in enumerate(bands):
+        if not lo < e < hi:
+            raise bw.at(i).error(f"a band edge must lie inside {select}'s bounds ({lo:g}, {hi:g}), found {e:g}")
+        if i and not e > bands[i - 1]:
+            raise bw.at(i).error(f"band edges must increase, found {e:g} after {bands[i - 1]:g}")
+    mw = fw / "members"
+    items = mw.sequence(f["members"], "a list of models (one per band)")
+    if len(items) != len(bands) + 1:
+        raise mw.error(f"{len(bands)} band edges make {len(bands) + 1} bands, so {len(bands) + 1} members; "
+                       f"found {len(items)}")
+    members = []
+    for i, item in enumerate(items):
+        if isinstance(item, dict) and "family" in item:
+            raise mw.at(i).error("a member is a model ({file: path} or {outputs: ...}), not a family")
+        member = hybrid_model(scope, mw.at(i), f"{name}{i + 1}", item, states)
+        if members and member.modes != members[0].modes:
+            raise mw.at(i).error(f"every member needs the same mode counts (one MILP layout): member 1 has "
+                                 f"{_counts(members[0])}, member {i + 1} has {_counts(member)}")
+        members.append(member)
+    return ModelFamily(name, select, index, tuple(bands), tuple(members))
+
+
+def _counts(model: HybridModel) -> str:
+    return ", ".join(f"{s} {p}+{m}" for s, (p, m) in model.modes.items())
 
 
 def hybrid_constraint(scope: Scope, where: Where, name: str, raw: Any) -> HybridConstraint:

@@ -21,7 +21,9 @@ def controller_modes(problem: Problem, controller: str) -> int:
     spec = problem.controllers.get(controller)
     if spec is None or spec.target == "nlp":
         return 0
-    total = sum(sum(k.counts) for k in problem.hybrid_models[spec.model].outputs.values())
+    family = problem.model_families.get(spec.model)
+    model = family.members[0] if family is not None else problem.hybrid_models[spec.model]  # members: equal counts
+    total = sum(sum(k.counts) for k in model.outputs.values())
     for name in spec.constraints:
         c = problem.hybrid_constraints.get(name)
         if isinstance(c, EllipsoidConstraint):

@@ -17,7 +17,7 @@ from mmps.errors import ExprError, SpecError
 from mmps.expr import Expr, Space, evaluate, substitute, to_mmps
 from mmps.spec.check import Where, suggest
 from mmps.spec.context import Scope, allowed_folders
-from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model, mpc_terms, soft_weight
+from mmps.spec.hybrid import RESERVED_MODELS, hybrid_constraint, hybrid_model, model_family, mpc_terms, soft_weight
 from mmps.spec.limits import MAX_HORIZON, check_horizon
 from mmps.spec.problem import (
     ControllerSpec,
@@ -268,7 +268,10 @@ class _Loader:
         for key, value in mw.named(_opt(h, "models"), "a mapping of model names to models").items():
             if key in RESERVED_MODELS:
                 raise (mw / key).error(f"the model name {key!r} is reserved")
-            p.hybrid_models[key] = hybrid_model(self.s, mw / key, key, value, states)
+            if isinstance(value, dict) and "family" in value:
+                p.model_families[key] = model_family(self.s, mw / key, key, value, states)
+            else:
+                p.hybrid_models[key] = hybrid_model(self.s, mw / key, key, value, states)
         cw = w / "constraints"
         for key, value in cw.named(_opt(h, "constraints"), "a mapping of constraint names").items():
             if key == "nonlinear":
@@ -279,7 +282,7 @@ class _Loader:
         w = self.w / "controllers"
         out = {}
         items = w.labels(raw, "a mapping of controller names to controllers")
-        models = ["nonlinear"] + list(p.hybrid_models)
+        models = ["nonlinear"] + list(p.hybrid_models) + list(p.model_families)
         cons = ["nonlinear"] + list(p.hybrid_constraints)
         for key, value in items.items():
             kw = w / key

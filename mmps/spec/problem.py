@@ -65,6 +65,29 @@ class HybridModel:
 
 
 @dataclass(frozen=True)
+class ModelFamily:
+    """MMPS prediction models by operating region: member ``i`` (0-based) predicts when the measured state
+    ``select`` lies in band ``i``, ``bands[i-1] <= x_select < bands[i]`` (``bands`` increasing, the outer
+    bands open); ``len(members) = len(bands) + 1``. The members have the same mode counts, so their MPC
+    problems have the same variables (a plan of one member is a start for another)."""
+
+    name: str
+    select: str
+    index: int  # the position of ``select`` among the states
+    bands: tuple[float, ...]
+    members: tuple[HybridModel, ...]
+
+    @property
+    def modes(self) -> dict[str, tuple[int, int]]:
+        """``{state: (P_s+, P_s-)}``, the same for every member."""
+        return self.members[0].modes
+
+    def member_of(self, x: np.ndarray) -> int:
+        """The member (0-based) of the band holding ``x[index]``."""
+        return int(np.searchsorted(self.bands, float(np.asarray(x, float)[self.index]), side="right"))
+
+
+@dataclass(frozen=True)
 class MmpsConstraint:
     """``lo <= g(z) <= hi`` with ``g = max(gamma+) - max(gamma-)`` (a union of polytopes); ``soft > 0``:
     an exact l1 penalty ``soft * violation`` instead of a hard constraint."""
@@ -165,6 +188,8 @@ class Problem:
     model: NonlinearModel | None = None
     constraints: dict[str, NonlinearConstraint] = field(default_factory=dict)
     hybrid_models: dict[str, HybridModel] = field(default_factory=dict)
+    #: hybrid models that are families by operating region (``hybrid: models: F: {family: ...}``)
+    model_families: dict[str, ModelFamily] = field(default_factory=dict)
     hybrid_constraints: dict[str, HybridConstraint] = field(default_factory=dict)
     controllers: dict[str, ControllerSpec] = field(default_factory=dict)
     mpc: MpcSettings | None = None
