@@ -45,6 +45,12 @@ def register(subparsers) -> None:
                    "horizon) along segments around the anchors (grid C) or the training grid (default 0: off)")
     p.add_argument("--multistep-segments", type=int, default=4000, metavar="N",
                    help="--multistep: training segments (and as many held out), before mirroring (default 4000)")
+    p.add_argument("--bands", default=None, metavar="STATE=E1,E2,..",
+                   help="fit a family of models by operating region instead of one: a member per band of STATE "
+                   "between the edges (e.g. vx=27,37: three members), files model-NAME1.yaml .. (one --model)")
+    p.add_argument("--band-margin", type=float, default=None, metavar="M",
+                   help="--bands: each member's samples span its band widened by M on both sides, so neighbours "
+                   "overlap (default 2, in the state's units)")
     p.add_argument("--constraints", action="append", default=[], metavar="KIND",
                    help="RMP, BMP, REL or BEL (repeatable, or comma-separated, or 'all')")
     p.add_argument("--out", default=None, help="output directory (default: fitted/ next to the spec)")
@@ -121,6 +127,20 @@ def _pairs(text: str | None, option: str) -> dict:
     return out
 
 
+def _bands(args, grids: list[str]) -> tuple[str, list[float]] | None:
+    """``--bands STATE=E1,E2,..``: the selector and its edges (checked against the box by the fit)."""
+    if args.bands is None:
+        if args.band_margin is not None:
+            raise MmpsError("--band-margin needs --bands")
+        return None
+    state, sep, edges = args.bands.partition("=")
+    if not sep or not state.strip() or not edges.strip():
+        raise MmpsError(f"--bands: expected STATE=E1,E2,.. (e.g. vx=27,37), got {args.bands!r}")
+    if len(grids) != 1:
+        raise MmpsError("--bands fits one model family: give exactly one --model")
+    return state.strip(), _numbers(edges, "--bands", float)
+
+
 def _mirror(text: str | None) -> tuple[str, ...] | None:
     if text is None:
         return None
@@ -165,6 +185,7 @@ def run(args: argparse.Namespace) -> int:
     if args.name is not None and (len(grids) != 1 or not args.name.replace("-", "").replace("_", "").isalnum()):
         raise MmpsError("--name names one model (give exactly one --model) and must be letters, digits, - or _, "
                         f"got {args.name!r}")
+    bands = _bands(args, grids)
     settings.constraint_modes.update(_pairs(args.constraint_modes, "--constraint-modes"))
     for k in settings.constraint_modes:
         if k not in CONSTRAINTS:
@@ -185,7 +206,9 @@ def run(args: argparse.Namespace) -> int:
     if args.sweep:
         return _sweep(ctx, grids or ["T"], args)
     reports = {}
-    for g in grids:
+    if bands is not None:
+        reports[f"family-{args.name or grids[0]}"] = _fit_family(ctx, grids[0], *bands, out, args)
+    for g in grids if bands is None else []:
         reports[f"model-{g}"] = _fit_model(ctx, g, out, args)
     for k in kinds:
         reports[f"constraint-{k}"] = _fit_constraint(ctx, k, out, args)
@@ -247,6 +270,52 @@ def _fit_model(ctx, grid: str, out: Path, args) -> dict:
     _save(stem, dump_hybrid_model(model), f"MMPS prediction model fitted on grid {grid}",
           report, _print_model, lambda path: plot_model(ctx, model, path), out, args)
     return report
+
+
+def _fit_family(ctx, grid: str, select: str, edges: list[float], out: Path, args) -> dict:
+    """The members of a family by bands of ``select``, each written as a model file, and the spec entry."""
+    import os
+
+    from mmps.fit.family import DEFAULT_MARGIN, fit_family
+    from mmps.fit.plots import plot_model
+    from mmps.spec import dump_hybrid_model
+
+    if any(e is None for e in edges):
+        raise MmpsError(f"--bands: expected numbers, got {args.bands!r}")
+    name = args.name or grid
+    margin = DEFAULT_MARGIN if args.band_margin is None else args.band_margin
+    bar = _progress(len(ctx.states) * (len(edges) + 1), f"family {name}")
+    members, report = fit_family(ctx, grid, select, edges, name, margin, progress=lambda s: bar.update(1))
+    bar.close()
+    paths = []
+    for model, r in zip(members, report["members"], strict=True):
+        (a, b), (wa, wb) = r["band"], r["window"]
+        if not args.json:
+            print(f"member {r['member']} of family {name}: {select} in [{a:g}, {b:g}), fitted on {wa:g}..{wb:g}")
+        _save(f"model-{model.name}", dump_hybrid_model(model), f"member {r['member']} of the MMPS model family "
+              f"{name} ({select} in [{a:g}, {b:g})) fitted on grid {grid}", r, _print_model,
+              lambda path, m=model: plot_model(ctx, m, path), out, args)
+        paths.append(os.path.relpath(out / f"model-{model.name}.yaml", Path(args.spec).resolve().parent))
+    if not args.json:
+        _print_family(report["family"], ctx.states)
+        files = ", ".join(f"{{file: {p}}}" for p in paths)
+        print(f"spec entry (hybrid: models:): {name}: {{family: {{select: {select}, bands: "
+              f"[{', '.join(f'{e:g}' for e in edges)}], members: [{files}]}}}}")
+    return report
+
+
+def _print_family(f: dict, states: list[str]) -> None:
+    if "maneuvers_all" not in f:
+        return
+    e = f["maneuvers_all"]
+    print(f"family along the maneuvers (each row by its band's member; rows per member {f['rows_per_member']}), "
+          "one-step RMSE / max % of range: " + ", ".join(f"{s} {e[s]['rmse_pct']:.3f} / {e[s]['max_pct']:.2f}"
+                                                        for s in states))
+    ms = f.get("multistep")
+    if ms:
+        cells = ", ".join(f"{s} {ms['rmse_pct_j1'][s]:.3f} / {ms['rmse_pct_jH'][s]:.2f}" for s in states)
+        print(f"  over H={ms['horizon']} (each window by its first state's member, n={ms['n']}): "
+              f"loss {ms['loss']:.3g}; RMSE j=1 / j=H {cells}")
 
 
 def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:

@@ -102,7 +102,11 @@ def rollout_errors(model: Mapping[str, Kripfganz], states: list[str], seg: Segme
                    span: np.ndarray) -> dict:
     """The multi-step loss ``L`` (tracking-metric scaling ``scale``) by a direct rollout, and per state the
     RMSE in % of the state's range at every horizon step ``j = 1 .. H``."""
-    E = rollout(model, states, seg.X[:, 0], seg.U)[:, 1:] - seg.X[:, 1:]
+    return horizon_errors(rollout(model, states, seg.X[:, 0], seg.U)[:, 1:] - seg.X[:, 1:], states, scale, span)
+
+
+def horizon_errors(E: np.ndarray, states: list[str], scale: np.ndarray, span: np.ndarray) -> dict:
+    """The loss ``L`` and the per-state RMSE (% of range) at every step of rollout errors ``E`` ``(N, H, nx)``."""
     loss = float(np.mean(np.sum((E * scale) ** 2, axis=2)))
     rmse = 100 * np.sqrt(np.mean(E ** 2, axis=0)) / span  # (H, nx)
     return {"loss": loss, "rmse_pct_by_step": {s: [float(v) for v in rmse[:, i]] for i, s in enumerate(states)}}

@@ -12,6 +12,7 @@ lateral drift in straight driving). :func:`fit_hybrid_model` and
 
 from __future__ import annotations
 
+import copy
 import re
 import time
 from collections.abc import Callable
@@ -117,6 +118,32 @@ class FitContext:
         self.mirror = self._mirror(settings.mirror)
         #: rows (x, u) of closed loops around which grid C samples
         self.anchors = None if anchors is None else np.asarray(anchors, float)
+        #: ``(state index, lo, hi)``: a family member's band, ``lo <= x_index < hi``, where its maneuver
+        #: errors are measured (None: everywhere)
+        self.used: tuple[int, float, float] | None = None
+
+    def band(self, index: int, window: tuple[float, float], used: tuple[float, float]) -> FitContext:
+        """This context with state ``index`` boxed to ``window`` (grids, segments and held-out samples stay
+        inside it; anchors outside it are dropped) and the maneuver errors measured in the band ``used``
+        where the model predicts; errors stay in % of the full ranges."""
+        c = copy.copy(self)
+        c.lo, c.hi = self.lo.copy(), self.hi.copy()
+        c.lo[index], c.hi[index] = window
+        if self.anchors is not None:
+            a = self.anchors[:, index]
+            c.anchors = self.anchors[(a >= window[0]) & (a <= window[1])]
+            if not len(c.anchors):
+                raise MmpsError(f"no anchor of grid C lies in {self.states[index]} {window[0]:g}..{window[1]:g}; "
+                                "choose band edges where the anchor loops drive")
+        c.used = (index, float(used[0]), float(used[1]))
+        return c
+
+    def in_use(self, Z: np.ndarray) -> np.ndarray:
+        """Which rows of ``Z`` lie where the model predicts (:attr:`used`)."""
+        if self.used is None:
+            return np.ones(len(Z), dtype=bool)
+        i, lo, hi = self.used
+        return (Z[:, i] >= lo) & (Z[:, i] < hi)
 
     # --- the problem's functions ------------------------------------------------------------------
     def step(self, X: np.ndarray, U: np.ndarray) -> np.ndarray:
@@ -273,13 +300,17 @@ class FitContext:
 
     def maneuver_segments(self, horizon: int) -> Segments:
         """Every window of ``horizon`` steps of the maneuvers' inputs, from the maneuver's state, with the true
-        states of the nonlinear map (the MPC's prediction task along the reference)."""
+        states of the nonlinear map (the MPC's prediction task along the reference); windows that start
+        where the model predicts (:meth:`in_use`)."""
         X, U = [], []
         for Z in self.maneuvers.values():
-            for k in range(len(Z) - horizon + 1):
+            for k in np.flatnonzero(self.in_use(Z[: len(Z) - horizon + 1])):
                 X.append(Z[k, : self.nx])
                 U.append(Z[k: k + horizon, self.nx:])
-        U = np.array(U).reshape(len(U), horizon, -1)
+        nu = len(self.lo) - self.nx
+        if not X:
+            return Segments(np.zeros((0, horizon + 1, self.nx)), np.zeros((0, horizon, nu)))
+        U = np.array(U).reshape(len(U), horizon, nu)
         traj = [np.array(X).reshape(len(X), self.nx)]
         for j in range(horizon):
             traj.append(self.step(traj[-1], U[:, j]))
@@ -289,6 +320,7 @@ class FitContext:
         if not self.maneuvers:
             return np.zeros((0, len(self.lo))), np.zeros((0, self.nx))
         Z = np.vstack(list(self.maneuvers.values()))
+        Z = Z[self.in_use(Z)]
         return Z, self.step(Z[:, : self.nx], Z[:, self.nx:])
 
 
@@ -334,8 +366,8 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
     report = model_report(ctx, outputs)
     if tuning is not None:
         report["multistep"] = _rounded(tuning)
-        if ctx.maneuvers:
-            man = ctx.maneuver_segments(s.multistep)
+        man = ctx.maneuver_segments(s.multistep)
+        if len(man):
             report["multistep"]["maneuvers"] = {"one_step_fit": _horizon_summary(ctx, one_step, man),
                                                 "tuned": _horizon_summary(ctx, outputs, man)}
     report.update(grid=grid, seconds=round(seconds, 2), samples=len(train),
@@ -348,10 +380,14 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
 
 def _horizon_summary(ctx: FitContext, outputs, seg: Segments) -> dict:
     """The multi-step loss and the RMSE (% of range) per state at ``j = 1`` and ``j = H`` over ``seg``."""
-    r = rollout_errors(outputs, ctx.states, seg, ctx.scale, ctx.span)
+    return horizon_summary(rollout_errors(outputs, ctx.states, seg, ctx.scale, ctx.span), len(seg))
+
+
+def horizon_summary(r: dict, n: int) -> dict:
+    """``{loss, rmse_pct_j1, rmse_pct_jH, n}`` of a :func:`~mmps.fit.multistep.horizon_errors` result."""
     by = r["rmse_pct_by_step"]
     return _rounded({"loss": r["loss"], "rmse_pct_j1": {k: v[0] for k, v in by.items()},
-                     "rmse_pct_jH": {k: v[-1] for k, v in by.items()}, "n": len(seg)})
+                     "rmse_pct_jH": {k: v[-1] for k, v in by.items()}, "n": n})
 
 
 def model_report(ctx: FitContext, outputs) -> dict:
@@ -361,6 +397,9 @@ def model_report(ctx: FitContext, outputs) -> dict:
     report = {"held_out_T": model_errors(outputs, test.Z, test.Xn, ctx.states, ctx.span).as_dict()}
     man = {}
     for n, Z in ctx.maneuvers.items():
+        Z = Z[ctx.in_use(Z)]
+        if not len(Z):
+            continue
         Xn = ctx.step(Z[:, : ctx.nx], Z[:, ctx.nx:])
         man[n] = model_errors(outputs, Z, Xn, ctx.states, ctx.span).as_dict()
     if man:
