@@ -30,6 +30,8 @@ class PeerController(PlanController):
             raise MmpsError(f"unknown peer {kind!r}; expected one of {list(PEERS)}")
         if spec.target != "milp":
             raise MmpsError(f"the peers solve MILP controllers; {spec.name!r} has target {spec.target!r}")
+        if spec.model in problem.model_families:
+            raise MmpsError(f"the peers take one prediction model; {spec.name!r} uses the model family {spec.model!r}")
         n, m = len(problem.states), len(problem.inputs)
         super().__init__(f"{spec.name}[{kind}]", horizon, np.clip(np.zeros(m), problem.lo[n:], problem.hi[n:]))
         self.kind = kind
