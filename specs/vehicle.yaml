@@ -105,7 +105,7 @@ hybrid:
     U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
     V: {file: fitted/model-V.yaml}   # grid C, T's modes, fitted on the rollout error over Np = 10
     F:                               # V's settings, one member per speed band (docs/hybridization.md, "Model family")
-      family: {select: vx, bands: [28, 40], members: [{file: fitted/model-F1.yaml}, {file: fitted/model-F2.yaml},
+      family: {select: vx, bands: [27, 37], members: [{file: fitted/model-F1.yaml}, {file: fitted/model-F2.yaml},
                                                       {file: fitted/model-F3.yaml}]}
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}

@@ -165,8 +165,11 @@ def _write(folder: Path, text: str) -> Path:
     return path
 
 
-def test_validate_and_compile_describe_a_family(tmp_path, capsys):
+def test_validate_compile_and_simulate_describe_a_family(tmp_path, capsys):
     path = _write(tmp_path, _spec())
     assert main(["validate", str(path)]) == 0
     assert "hybrid model family F (2 members by x at [1], modes x 2+2)" in capsys.readouterr().out
     assert main(["compile", str(path), "--controller", "F-diamond", "--horizon", "3", "--json"]) == 0
+    capsys.readouterr()
+    assert main(["simulate", str(path), "--controller", "F-diamond", "--out", str(tmp_path / "out")]) == 0
+    assert "steps per member of the model family: 1: " in capsys.readouterr().out

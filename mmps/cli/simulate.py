@@ -267,6 +267,10 @@ def format_metrics(result) -> str:
         f"  violations       {m['violations']} step(s) with a true constraint violated",
         "  statuses         " + ", ".join(f"{k}: {v}" for k, v in m["statuses"].items()),
     ]
+    members = [r.result.info["member"] for r in result.records if "member" in r.result.info]
+    if members:  # a model family: which member predicted how often
+        counts = ", ".join(f"{i}: {members.count(i)}" for i in sorted(set(members)))
+        lines.append(f"  members          steps per member of the model family: {counts}")
     if m.get("restricted"):
         lines.append(f"  inexact          {m['restricted']} step(s) solved restricted (integer horizon / move "
                      "blocking): optimal for the restricted problem, not proven for the full one")
