@@ -105,6 +105,18 @@ def test_the_offset_estimate_uses_the_member_that_predicts(problem):
     assert switches >= 1  # at a switch the plant stepped with the other member: the estimate is not zero there
 
 
+def test_an_infeasible_step_falls_back_and_the_next_member_starts_from_the_shifted_plan(problem):
+    ctrl = make_controller(problem, "F-diamond", NP)
+    ref = np.zeros((NP, 1))
+    first = ctrl.step(0, np.array([2.5]), ref)
+    res = ctrl.step(1, np.array([6.0]), ref)  # |x| + 2|u| <= 5 cannot hold at x = 6: infeasible, fallback
+    assert res.fallback and res.status == "infeasible" and res.info["member"] == 2
+    assert np.allclose(res.u_plan[:2], first.u_plan[1:])
+    again = ctrl.step(2, np.array([0.5]), ref)  # member 1, started from the applied (shifted) plan's modes
+    assert not again.fallback and again.status == "optimal" and again.info["member"] == 1
+    assert again.info["incumbent"] == "shifted modes"
+
+
 def test_reset_makes_the_family_step_as_newly_built(problem):
     plant = _family_plant(problem, problem.model_families["F"])
     ctrl = make_controller(problem, "F-diamond", NP, offset=True)

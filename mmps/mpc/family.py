@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from mmps.errors import MmpsError
 from mmps.mpc.hybrid import HybridController
 from mmps.mpc.result import StepResult
 from mmps.spec.problem import ControllerSpec, Problem
@@ -31,6 +32,9 @@ class FamilyController(HybridController):
         first, *rest = self.family.members
         super().__init__(problem, spec, horizon, model=first, **options)
         self.members = [self.compiled] + [self.compile(problem, spec, m) for m in rest]
+        if any(c.model.num_cols != self.model.num_cols or c.model.num_rows != self.model.num_rows
+               for c in self.members):  # the loader checks the mode counts; this is what the carry-over needs
+            raise MmpsError(f"the members of model family {spec.model!r} compile to different MILP layouts")
         self.member = 0
 
     def reset(self) -> None:

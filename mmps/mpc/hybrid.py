@@ -150,8 +150,8 @@ class HybridController(PlanController):
 
         cons = [problem.hybrid_constraints[c] for c in spec.constraints]
         mpc = build_mpc(problem.states, problem.inputs, model, cons, self.horizon, **mpc_terms(problem, self.horizon),
-                        target=spec.target, name=spec.name,
-                        encoding=self.encoding, move_blocking=self.stages.restriction.move_blocking)
+                        target=spec.target, name=spec.name, encoding=self.encoding,
+                        move_blocking=self.stages.restriction.move_blocking)
         self.builds += 1
         backend = _backend(self.solver)
         if self.solver == "modebb":  # one ModeBB per model, its pseudocosts shifted by one step's groups
