@@ -14,7 +14,7 @@ import yaml
 
 from mmps.cli import main
 from mmps.errors import SpecError
-from mmps.mpc import FunctionPlant, HybridPlant, closed_loop
+from mmps.mpc import FamilyPlant, HybridPlant, closed_loop
 from mmps.mpc.factory import make_controller
 from mmps.mpc.family import FamilyController
 from mmps.mpc.hybrid import HybridController
@@ -48,8 +48,7 @@ def problem():
 
 def _family_plant(problem, family):
     """The family as the plant: the member of the state's band steps it (an exact MMPS plant for F)."""
-    plants = [HybridPlant(problem, m, []) for m in family.members]
-    return FunctionPlant(lambda k, x, u: plants[family.member_of(x)].step(k, x, u))
+    return FamilyPlant(problem, family)
 
 
 # --- the controller ---------------------------------------------------------------------------------
@@ -115,6 +114,30 @@ def test_an_infeasible_step_falls_back_and_the_next_member_starts_from_the_shift
     again = ctrl.step(2, np.array([0.5]), ref)  # member 1, started from the applied (shifted) plan's modes
     assert not again.fallback and again.status == "optimal" and again.info["member"] == 1
     assert again.info["incumbent"] == "shifted modes"
+
+
+def test_the_family_plant_steps_with_the_member_of_the_state(problem):
+    family = problem.model_families["F"]
+    plant, u = FamilyPlant(problem, family), np.array([0.3])
+    for x in (np.array([0.2]), np.array([2.5])):
+        own = HybridPlant(problem, family.members[family.member_of(x)])
+        assert np.array_equal(plant.step(0, x, u), own.step(0, x, u)) and plant.at(x) is plant.members[int(x[0] > 1)]
+
+
+def test_the_error_budget_diagnoses_a_family_controller_with_the_member_it_used(problem):
+    from mmps.bench.budget import error_budget, prediction_errors, step_split
+
+    b = error_budget(problem, "F-diamond", problem.mpc.reference, steps=8, horizon=NP, n_inputs=20, n_dirs=4)
+    assert b.split and b.prediction and "on_own_model" in b.runs
+    sp = b.split
+    assert abs(sp["plan_mean"] + sp["prediction_mean"] - b.measured["error_mean"]) <= 1e-9
+    # on the family as the plant the member of x(k) predicts the next state exactly; one member alone does not
+    family = FamilyPlant(problem, problem.model_families["F"])
+    loop = closed_loop(problem, make_controller(problem, "F-diamond", NP), family, problem.mpc.reference, 10)
+    assert prediction_errors(problem, family, family, loop)["one_step_max_pct"]["x"] < 1e-9
+    assert max(map(abs, step_split(problem, family, loop)["prediction"])) < 1e-9
+    single = HybridPlant(problem, problem.model_families["F"].members[0])
+    assert prediction_errors(problem, single, family, loop)["one_step_max_pct"]["x"] > 0.1
 
 
 def test_reset_makes_the_family_step_as_newly_built(problem):

@@ -36,7 +36,7 @@ import numpy as np
 from mmps.errors import MmpsError
 from mmps.mpc.metrics import ZERO_REFERENCE, state_scaling
 from mmps.mpc.nonlinear import NonlinearController
-from mmps.mpc.plant import HybridPlant, Plant, SystemPlant, violated
+from mmps.mpc.plant import FamilyPlant, HybridPlant, Plant, SystemPlant, model_plant, violated
 from mmps.mpc.result import LoopResult
 from mmps.spec.problem import ControllerSpec, HybridConstraint, MmpsConstraint, Problem, Reference
 
@@ -192,20 +192,23 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
         raise AssertionError(f"budget terms {total} do not add up to the measured {measured['error_mean']}")
     out = Budget(name, plant.kind, plant.mu, horizon, steps, mean, mx, measured,
                  {k: _run_summary(v) for k, v in loops.items()})
-    if diagnostics and spec.model in problem.hybrid_models:
+    own = model_plant(problem, spec.model, cons)  # the controller's own model (or family) as a plant
+    if diagnostics and own is not None:
         if plant.kind == "nonlinear":  # cross-check, not a term: the controller on its own model as the plant
-            own = HybridPlant(problem, problem.hybrid_models[spec.model], cons)
             out.runs["on_own_model"] = _run_summary(closed_loop(problem, ctrl, own, reference, steps, x0=x0))
-        out.prediction = prediction_errors(problem, problem.hybrid_models[spec.model], P, loops["controller"])
-        out.split = step_split(problem, problem.hybrid_models[spec.model], loops["controller"])
+        out.prediction = prediction_errors(problem, own, P, loops["controller"])
+        out.split = step_split(problem, own, loops["controller"])
         if cons:
             out.conservatism = conservatism(problem, cons, P, loops["controller"], n_inputs, n_dirs, seed)
     return out
 
 
 # ---------------------------------------------------------------------------------------- diagnostics
-def prediction_errors(problem: Problem, model, plant: Plant, loop: LoopResult) -> dict[str, Any]:
-    """One-step and multi-step (over the applied plan) errors of ``model`` against ``plant`` along ``loop``.
+def prediction_errors(problem: Problem, model: HybridPlant | FamilyPlant, plant: Plant,
+                      loop: LoopResult) -> dict[str, Any]:
+    """One-step and multi-step (over the applied plan) errors of ``model`` against ``plant`` along ``loop``;
+    each plan rolled out with ``model.at(x(k))``, the model the controller predicted with (a family's
+    member of the measured state for the whole horizon, as in its MILP).
 
     Per state: RMSE in % of the state's range at horizon step ``j = 1`` and ``j = Np``; in the tracking
     metric: the mean over ``k`` of ``100 ||D (x_M(k+j|k) - x_P(k+j|k))|| / ||D x_ref(k+j)||`` per ``j``.
@@ -213,7 +216,6 @@ def prediction_errors(problem: Problem, model, plant: Plant, loop: LoopResult) -
     n = len(problem.states)
     span = problem.hi[:n] - problem.lo[:n]
     scale = state_scaling(problem.lo[:n], problem.hi[:n])
-    M = HybridPlant(problem, model)
     Np = loop.horizon
     ref = loop.reference
     dev = []     # (k, j, nx) model minus plant
@@ -224,6 +226,7 @@ def prediction_errors(problem: Problem, model, plant: Plant, loop: LoopResult) -
             continue
         U = np.clip(U, problem.lo[n:], problem.hi[n:])
         xm, xp = rec.x.copy(), rec.x.copy()
+        M = model.at(rec.x)
         d, e = [], []
         for j in range(Np):
             xm, xp = M.step(rec.k + j, xm, U[j]), plant.step(rec.k + j, xp, U[j])
@@ -244,7 +247,7 @@ def prediction_errors(problem: Problem, model, plant: Plant, loop: LoopResult) -
             "steps": int(len(D))}
 
 
-def step_split(problem: Problem, model, loop: LoopResult) -> dict[str, Any]:
+def step_split(problem: Problem, model: HybridPlant | FamilyPlant, loop: LoopResult) -> dict[str, Any]:
     """The per-step split of the tracking error along ``loop``: ``e(k+1) = e_plan + e_pred`` exactly.
 
     With ``a = D (M(x_k, u_k) - x_ref(k+1))`` (where the model says the applied input leads) and
@@ -254,10 +257,9 @@ def step_split(problem: Problem, model, loop: LoopResult) -> dict[str, Any]:
     """
     n = len(problem.states)
     scale = state_scaling(problem.lo[:n], problem.hi[:n])
-    M = HybridPlant(problem, model)
     plan, pred, total = [], [], []
     for rec in loop.records:
-        xm = M.step(rec.k, rec.x, rec.u)
+        xm = model.at(rec.x).step(rec.k, rec.x, rec.u)
         a, b = (xm - rec.x_ref_next) * scale, (rec.x_next - xm) * scale
         den = float(np.linalg.norm(rec.x_ref_next * scale))
         den = den if den > ZERO_REFERENCE else 1.0

@@ -9,11 +9,11 @@ from mmps.mpc.controller import Controller, Plan, PlanController, shift
 from mmps.mpc.factory import make_controller, make_plant
 from mmps.mpc.loop import closed_loop
 from mmps.mpc.metrics import state_scaling, summarize, tracking_error
-from mmps.mpc.plant import FunctionPlant, HybridPlant, Plant, SystemPlant, violated
+from mmps.mpc.plant import FamilyPlant, FunctionPlant, HybridPlant, Plant, SystemPlant, violated
 from mmps.mpc.result import STATUSES, USABLE, LoopResult, StepRecord, StepResult
 
 __all__ = [
     "Controller", "Plan", "PlanController", "shift", "make_controller", "make_plant", "closed_loop",
-    "state_scaling", "summarize", "tracking_error", "FunctionPlant", "HybridPlant", "Plant", "SystemPlant",
-    "violated", "STATUSES", "USABLE", "LoopResult", "StepRecord", "StepResult",
+    "state_scaling", "summarize", "tracking_error", "FamilyPlant", "FunctionPlant", "HybridPlant", "Plant",
+    "SystemPlant", "violated", "STATUSES", "USABLE", "LoopResult", "StepRecord", "StepResult",
 ]

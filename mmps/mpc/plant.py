@@ -3,8 +3,8 @@
 A :class:`Plant` advances the true system over one control step and reports the values of its true
 constraints ``lo <= g(x, u) <= hi`` at the applied ``(x(k), u(k))``. :class:`HybridPlant` is an MMPS
 prediction model used as its own plant (``x_s+ = max(A+ z + b+) - max(A- z + b-)``, ``z = (x, u)``),
-the "perfect model" case of the examples; the nonlinear vehicle plant comes from :mod:`mmps.system`
-through :class:`FunctionPlant`.
+the "perfect model" case of the examples (:class:`FamilyPlant`: a model family's); the nonlinear
+vehicle plant comes from :mod:`mmps.system` through :class:`FunctionPlant`.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from mmps.spec.problem import HybridConstraint, HybridModel, MmpsConstraint, Problem
+from mmps.spec.problem import HybridConstraint, HybridModel, MmpsConstraint, ModelFamily, Problem
 
 #: absolute tolerance of a true-constraint violation
 VIOLATION_TOL = 1e-6
@@ -91,6 +91,10 @@ class HybridPlant:
     def reset(self) -> None:
         pass
 
+    def at(self, x: np.ndarray) -> HybridPlant:
+        """The MMPS model that predicts from the state ``x``: this one (a family's: its band's member)."""
+        return self
+
     def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         z = np.concatenate([x, u])[None, :]
         return np.array([float(f.evaluate(z)[0]) for f in self._f])
@@ -103,6 +107,40 @@ class HybridPlant:
             out.append(float(c.function.evaluate(zc)[0]) if isinstance(c, MmpsConstraint)
                        else float(c.union.evaluate(zc)[0]))
         return np.array(out)
+
+
+class FamilyPlant:
+    """A model family as the plant: the member of the band holding ``x`` steps it (``at(x)``), with the
+    given hybrid constraints as its true ones (a family controller's own model, for diagnostics)."""
+
+    def __init__(self, problem: Problem, family: ModelFamily, constraints: Sequence[HybridConstraint] = ()):
+        self.family = family
+        self.members = [HybridPlant(problem, m, constraints) for m in family.members]
+        first = self.members[0]
+        self.constraint_names, self.constraint_lo, self.constraint_hi = (first.constraint_names, first.constraint_lo,
+                                                                         first.constraint_hi)
+
+    def reset(self) -> None:
+        pass
+
+    def at(self, x: np.ndarray) -> HybridPlant:
+        return self.members[self.family.member_of(x)]
+
+    def step(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return self.at(x).step(k, x, u)
+
+    def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        return self.at(x).constraints(k, x, u)
+
+
+def model_plant(problem: Problem, name: str,
+                constraints: Sequence[HybridConstraint] = ()) -> HybridPlant | FamilyPlant | None:
+    """The hybrid model (or model family) ``name`` as a plant; None for any other name (``nonlinear``)."""
+    if name in problem.model_families:
+        return FamilyPlant(problem, problem.model_families[name], constraints)
+    if name in problem.hybrid_models:
+        return HybridPlant(problem, problem.hybrid_models[name], constraints)
+    return None
 
 
 def _space_of(c: HybridConstraint):
