@@ -24,7 +24,8 @@ Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.Hy
 - ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
 - ``fast-offset`` offset-free: the model's last one-step error added to the prediction (``Estimate``);
 - ``fast-modebb`` the mode branch and bound as the back end (exact); ``realtime``: the ``realtime``
-  preset (inexact: modebb with ``Ni = 3``, no local search and no cutoff re-tightening; docs/controller.md);
+  preset (inexact: modebb with ``Ni = 3``, no local search and no cutoff re-tightening; docs/controller.md),
+  ``realtime-offset`` the same with the offset estimate (issue 17's controllers at their real-time setting);
 - ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
   budget (``rt-gurobi``: the same on Gurobi);
 - ``pyomo``    Pyomo GDP + gdp.bigm rebuilt every step, HiGHS (APPSI);
@@ -77,6 +78,7 @@ HYBRID_PATHS = {
     "fast-modebb": {"solver": "modebb"},
     "fast-offset": {"offset": True},
     "realtime": {"preset": "realtime"},
+    "realtime-offset": {"preset": "realtime", "offset": True},
     "rt": {"budget": None},
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
 }

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from mmps.cli import main
-from mmps.fit.family import band_limits, family_errors, fit_family
+from mmps.fit.family import HELD_OUT_SEED, band_limits, family_errors, fit_family, held_out_errors
 from mmps.fit.model import model_errors
 from mmps.fit.multistep import rollout_errors
 from mmps.fit.pipeline import FitContext, FitSettings, fit_hybrid_model, horizon_summary, load_for_fit
@@ -77,6 +77,24 @@ def test_a_family_of_one_model_has_that_models_errors(ctx):
     own = horizon_summary(rollout_errors(model.outputs, ctx.states, seg, ctx.scale, ctx.span), len(seg))
     assert fam["multistep"] == {"horizon": SMALL.multistep} | own
     assert sum(fam["rows_per_member"]) == len(Z)
+
+
+def test_the_held_out_loss_is_the_rollout_loss_around_every_anchor(ctx):
+    """What band edges are judged by: one model's held-out errors are its own rollout errors on segments around
+    all the anchors (seed + HELD_OUT_SEED), whatever the edges when every member is that model; without
+    anchors there is none."""
+    anchors = np.vstack(list(ctx.maneuvers.values()))
+    c = FitContext(ctx.problem, SMALL, anchors=anchors)
+    model, _ = fit_hybrid_model(ctx, "T")
+    seg = c.segments(anchors, SMALL.multistep_segments, SMALL.seed + HELD_OUT_SEED)
+    own = {"horizon": SMALL.multistep} | horizon_summary(
+        rollout_errors(model.outputs, c.states, seg, c.scale, c.span), len(seg))
+    assert held_out_errors(c, [model.outputs], 0, []) == own
+    assert held_out_errors(c, [model.outputs] * 3, 0, EDGES) == own
+    assert family_errors(c, [model.outputs] * 3, 0, EDGES)["held_out"] == own
+    other, _ = fit_hybrid_model(c.band(0, (25.0, 39.0), (27.0, 37.0)), "T")
+    assert held_out_errors(c, [model.outputs, other.outputs, model.outputs], 0, EDGES)["loss"] != own["loss"]
+    assert held_out_errors(ctx, [model.outputs], 0, []) is None
 
 
 def test_the_member_files_load_as_a_family(ctx, fitted, tmp_path):

@@ -150,10 +150,28 @@ def _mirror(text: str | None) -> tuple[str, ...] | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from mmps.fit.pipeline import ANCHORED_GRIDS, CONSTRAINTS, GRIDS, FitSettings
-
     if args.diagnose:
         return _diagnose(args)
+    ctx, grids, kinds, bands, out = context(args)
+    if args.sweep:
+        return _sweep(ctx, grids or ["T"], args)
+    reports = {}
+    if bands is not None:
+        reports[f"family-{args.name or grids[0]}"] = _fit_family(ctx, grids[0], *bands, out, args)
+    for g in grids if bands is None else []:
+        reports[f"model-{g}"] = _fit_model(ctx, g, out, args)
+    for k in kinds:
+        reports[f"constraint-{k}"] = _fit_constraint(ctx, k, out, args)
+    if args.json:
+        print(json.dumps(reports, indent=2))
+    return 0
+
+
+def context(args: argparse.Namespace):
+    """The checked options of a fit: ``(FitContext, grids, constraint kinds, bands or None, output dir)``
+    (grid C's anchor loops are run here)."""
+    from mmps.fit.pipeline import ANCHORED_GRIDS, CONSTRAINTS, GRIDS, FitSettings
+
     grids = _names(args.model, GRIDS, "model", extra=ANCHORED_GRIDS)
     kinds = _names(args.constraints, CONSTRAINTS, "constraints")
     if not grids and not kinds:
@@ -202,19 +220,7 @@ def run(args: argparse.Namespace) -> int:
     anchors = None
     if any(g in ANCHORED_GRIDS for g in grids):
         anchors = _anchors(args, settings)
-    ctx = FitContext(problem, settings, anchors=anchors)
-    if args.sweep:
-        return _sweep(ctx, grids or ["T"], args)
-    reports = {}
-    if bands is not None:
-        reports[f"family-{args.name or grids[0]}"] = _fit_family(ctx, grids[0], *bands, out, args)
-    for g in grids if bands is None else []:
-        reports[f"model-{g}"] = _fit_model(ctx, g, out, args)
-    for k in kinds:
-        reports[f"constraint-{k}"] = _fit_constraint(ctx, k, out, args)
-    if args.json:
-        print(json.dumps(reports, indent=2))
-    return 0
+    return FitContext(problem, settings, anchors=anchors), grids, kinds, bands, out
 
 
 def _anchors(args, settings):
@@ -311,11 +317,12 @@ def _print_family(f: dict, states: list[str]) -> None:
     print(f"family along the maneuvers (each row by its band's member; rows per member {f['rows_per_member']}), "
           "one-step RMSE / max % of range: " + ", ".join(f"{s} {e[s]['rmse_pct']:.3f} / {e[s]['max_pct']:.2f}"
                                                         for s in states))
-    ms = f.get("multistep")
-    if ms:
-        cells = ", ".join(f"{s} {ms['rmse_pct_j1'][s]:.3f} / {ms['rmse_pct_jH'][s]:.2f}" for s in states)
-        print(f"  over H={ms['horizon']} (each window by its first state's member, n={ms['n']}): "
-              f"loss {ms['loss']:.3g}; RMSE j=1 / j=H {cells}")
+    for key, what in (("multistep", "each window"), ("held_out", "held-out segments around the anchors, each")):
+        ms = f.get(key)
+        if ms:
+            cells = ", ".join(f"{s} {ms['rmse_pct_j1'][s]:.3f} / {ms['rmse_pct_jH'][s]:.2f}" for s in states)
+            print(f"  over H={ms['horizon']} ({what} by its first state's member, n={ms['n']}): "
+                  f"loss {ms['loss']:.3g}; RMSE j=1 / j=H {cells}")
 
 
 def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:

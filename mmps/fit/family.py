@@ -89,13 +89,36 @@ def family_errors(ctx, members: list[dict], index: int, edges: Sequence[float]) 
     H = ctx.settings.multistep
     if H > 0:
         seg = ctx.maneuver_segments(H)
-        first = member_index(seg.X[:, 0, index], edges)
-        err = np.zeros_like(seg.X[:, 1:])
-        for i, model in enumerate(members):
-            rows = first == i
-            if rows.any():
-                err[rows] = rollout(model, ctx.states, seg.X[rows, 0], seg.U[rows])[:, 1:] - seg.X[rows, 1:]
-        r = horizon_errors(err, ctx.states, ctx.scale, ctx.span)
-        out["multistep"] = {"horizon": H} | horizon_summary(r, len(seg))
+        out["multistep"] = {"horizon": H} | _by_member(ctx, members, index, edges, seg)
+        held = held_out_errors(ctx, members, index, edges)
+        if held is not None:
+            out["held_out"] = held
     return out
+
+
+#: seed offset of the family's held-out segments (the members train on ``seed`` and hold out ``seed + 1000``)
+HELD_OUT_SEED = 2000
+
+
+def held_out_errors(ctx, members: list[dict], index: int, edges: Sequence[float]) -> dict | None:
+    """The ``H``-step rollout errors of the family on segments around every anchor of grid C over the whole
+    box (seed ``+ HELD_OUT_SEED``, none of the members' training or held-out sets), each segment by the member
+    of its first state: what a choice of band edges is judged by without a closed loop (``edges = []``: one
+    model). ``None`` without anchors or ``multistep``."""
+    H = ctx.settings.multistep
+    if ctx.anchors is None or H <= 0:
+        return None
+    seg = ctx.segments(ctx.anchors, ctx.settings.multistep_segments, ctx.settings.seed + HELD_OUT_SEED)
+    return {"horizon": H} | _by_member(ctx, members, index, edges, seg)
+
+
+def _by_member(ctx, members: list[dict], index: int, edges: Sequence[float], seg) -> dict:
+    """Loss and RMSE summary of the segments ``seg`` rolled out by the member of each segment's first state."""
+    first = member_index(seg.X[:, 0, index], edges)
+    err = np.zeros_like(seg.X[:, 1:])
+    for i, model in enumerate(members):
+        rows = first == i
+        if rows.any():
+            err[rows] = rollout(model, ctx.states, seg.X[rows, 0], seg.U[rows])[:, 1:] - seg.X[rows, 1:]
+    return horizon_summary(horizon_errors(err, ctx.states, ctx.scale, ctx.span), len(seg))
 
