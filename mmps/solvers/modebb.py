@@ -287,7 +287,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
@@ -672,9 +672,10 @@ class _NodeLp:
         self.iterations = 0
         self.limit = 2**31 - 1
 
-    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True) -> None:
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
-        inside it, so a row that holds on this box holds at every node)."""
+        inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
+        box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
         import highspy
 
         a = self.a
@@ -682,7 +683,7 @@ class _NodeLp:
             fixed = lo == hi
             if fixed.all():
                 fixed[0] = False  # an LP of one (fixed) column: HiGHS decides the rows' feasibility
-            rows = np.flatnonzero(~redundant_rows(a, self.row_of, lo, hi))
+            rows = np.flatnonzero(~(redundant_rows(a, self.row_of, lo, hi) if holds is None else holds))
         else:
             fixed = np.zeros(a.num_cols, bool)
             rows = np.arange(a.num_rows)
