@@ -292,10 +292,11 @@ class HybridController(PlanController):
         return self.model.objective(start_vec) < sol.objective - 1e-9 * (1.0 + abs(sol.objective))
 
     def _polish(self, sol: Solution, start_vec: np.ndarray | None, info: dict) -> None:
-        """Replace the solver's point by one exactly on the model's rows at no higher cost (1e-9 relative):
-        the start if it ties, else the fixed-mode LP of the solver's modes (lp incumbent only: its warm
-        LP). A MIP solver's point may violate rows by its feasibility tolerance (1e-7..1e-6 seen with
-        HiGHS 1.16.1), which the plant then sees as model error and the reported modes as non-maxima."""
+        """Replace the solver's point by the optimum of its modes: the start if it ties (1e-9 relative),
+        else the fixed-mode LP of the solver's modes (lp incumbent only: its warm LP, solved to 1e-9).
+        That LP's optimum is the value of the mode choice, so it is taken even when it costs more than the
+        solver's point: that point then violates rows by the solver's feasibility tolerance (1e-7..1e-6
+        seen with HiGHS 1.16.1), which the plant would see as model error and the modes as non-maxima."""
         tol = 1e-9 * (1.0 + abs(sol.objective))
         if start_vec is not None and self.model.objective(start_vec) <= sol.objective + tol:
             sol.x, sol.objective = start_vec, self.model.objective(start_vec)
@@ -306,7 +307,7 @@ class HybridController(PlanController):
         t = time.perf_counter()
         x, _ = self.search.solve_fixed_lp(np.round(np.asarray(sol.x)[self.search.int_cols]))
         info["polish_time"] = time.perf_counter() - t
-        if x is not None and self.model.objective(x) <= sol.objective + tol:
+        if x is not None:
             sol.x, sol.objective = x, self.model.objective(x)
             info["polished"] = "fixed-mode LP"
 

@@ -252,8 +252,11 @@ def write(model: LinearModel, path: str) -> None:
     h.writeModel(str(path))
 
 
-#: the fixed-mode LPs of :class:`PersistentLp`: dual simplex from the last basis, no presolve
-LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1}
+#: the fixed-mode LPs of :class:`PersistentLp`: dual simplex from the last basis, no presolve, feasibility
+#: to 1e-9 (their points are the incumbents and the applied plans; at the default 1e-7 they sat up to 6e-7
+#: relative above their modes' optimum, tests/test_applied_point.py)
+LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "primal_feasibility_tolerance": 1e-9,
+              "dual_feasibility_tolerance": 1e-9}
 
 
 class PersistentLp:

@@ -1,0 +1,60 @@
+"""The point a hybrid controller applies is the LP optimum of its own modes: its objective is not above the
+fixed-mode LP of its binaries solved independently to 1e-10 (a fresh HiGHS object) by more than 1e-9 relative,
+nor below it by more than its rows' violation allows, on the HiGHS and modebb back ends and for a model family
+(whose members switch along the loop). (With the fixed-mode LPs at HiGHS's default 1e-7 tolerances the applied
+point sat up to 6e-7 relative above that optimum.)"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mmps.bench.runner import maneuver_reference, problem_and_system
+from mmps.mpc import SystemPlant
+from mmps.mpc.factory import make_controller
+
+SPEC = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
+TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def _fixed_lp_objective(a, cols, vals) -> float:
+    import highspy
+
+    from mmps.solvers.base import SolveOptions
+    from mmps.solvers.highs import lp_of, new_highs
+
+    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
+    lp = lp_of(a, integer=False)
+    lb, ub = np.array(a.lb, float), np.array(a.ub, float)
+    lb[cols] = ub[cols] = vals
+    lp.col_lower_, lp.col_upper_ = lb, ub
+    h.passModel(lp)
+    h.run()
+    assert h.getModelStatus() == highspy.HighsModelStatus.kOptimal
+    return a.objective(np.array(h.getSolution().col_value))
+
+
+@pytest.mark.parametrize("controller,solver", [("T-BMP", None), ("T-BMP", "modebb"), ("F-BMP", None),
+                                               ("F-BMP", "modebb")])
+def test_the_applied_point_is_the_optimum_of_its_modes(controller, solver):
+    problem, system = problem_and_system(SPEC)
+    ref = maneuver_reference(SPEC, 1)  # maneuver 1 crosses the family's band edge at 37 m/s
+    ctrl = make_controller(problem, controller, 10, mip_gap=1e-9, solver=solver)
+    plant = SystemPlant(system)
+    x = ref.states[0].copy()
+    members = set()
+    for k in range(16):
+        res = ctrl.step(k, x, ref.window(k, 10))
+        assert res.status == "optimal"
+        members.add(res.info.get("member"))
+        v, a = ctrl.last_vector, ctrl.model
+        idx = np.asarray(a.integer)
+        best = _fixed_lp_objective(a, idx, np.round(v[idx]))
+        tol = 1e-9 * max(1.0, abs(best))
+        assert a.objective(v) <= best + tol, (k, a.objective(v), best)  # not above the optimum of its modes
+        assert a.objective(v) >= best - tol - 10 * a.violation(v), (k, a.objective(v), best)  # nor below it, but
+        # by what its rows' 1e-9 tolerance (in HiGHS's scaled space) allows
+        assert res.objective == pytest.approx(a.objective(v), rel=1e-12, abs=1e-15)
+        x = plant.step(k, x, res.u)
+    if controller == "F-BMP":
+        assert len(members) > 1  # the loop switched members
