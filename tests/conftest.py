@@ -1,13 +1,37 @@
-"""Shared fixtures for the spec and expression tests."""
+"""Shared fixtures for the spec and expression tests, and the exact fixed-mode LP the solver tests hold to."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
+#: the reference LPs solved to 1e-10 (HiGHS's default 1e-7 feasibility tolerance moves a vehicle
+#: optimum of 0.0065 by 1.4e-9)
+TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+def fixed_lp(a, cols, vals):
+    """The LP of model ``a`` with columns ``cols`` fixed to ``vals`` on a fresh HiGHS object solved to
+    :data:`TIGHT`: its optimal point, or ``None`` if it is not optimal."""
+    import highspy
+
+    from mmps.solvers.base import SolveOptions
+    from mmps.solvers.highs import lp_of, new_highs
+
+    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
+    lp = lp_of(a, integer=False)
+    lb, ub = np.array(a.lb, float), np.array(a.ub, float)
+    lb[cols] = ub[cols] = vals
+    lp.col_lower_, lp.col_upper_ = lb, ub
+    h.passModel(lp)
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    return np.array(h.getSolution().col_value)
 
 #: a minimal valid spec; tests extend or break it
 MINIMAL = """\

@@ -8,30 +8,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import fixed_lp
 
 from mmps.bench.runner import maneuver_reference, problem_and_system
 from mmps.mpc import SystemPlant
 from mmps.mpc.factory import make_controller
 
 SPEC = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
-TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
-
-
-def _fixed_lp_objective(a, cols, vals) -> float:
-    import highspy
-
-    from mmps.solvers.base import SolveOptions
-    from mmps.solvers.highs import lp_of, new_highs
-
-    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
-    lp = lp_of(a, integer=False)
-    lb, ub = np.array(a.lb, float), np.array(a.ub, float)
-    lb[cols] = ub[cols] = vals
-    lp.col_lower_, lp.col_upper_ = lb, ub
-    h.passModel(lp)
-    h.run()
-    assert h.getModelStatus() == highspy.HighsModelStatus.kOptimal
-    return a.objective(np.array(h.getSolution().col_value))
 
 
 @pytest.mark.parametrize("controller,solver", [("T-BMP", None), ("T-BMP", "modebb"), ("F-BMP", None),
@@ -49,7 +32,9 @@ def test_the_applied_point_is_the_optimum_of_its_modes(controller, solver):
         members.add(res.info.get("member"))
         v, a = ctrl.last_vector, ctrl.model
         idx = np.asarray(a.integer)
-        best = _fixed_lp_objective(a, idx, np.round(v[idx]))
+        exact = fixed_lp(a, idx, np.round(v[idx]))
+        assert exact is not None
+        best = a.objective(exact)
         tol = 1e-9 * max(1.0, abs(best))
         assert a.objective(v) <= best + tol, (k, a.objective(v), best)  # not above the optimum of its modes
         assert a.objective(v) >= best - tol - 10 * a.violation(v), (k, a.objective(v), best)  # nor below it, but

@@ -6,6 +6,7 @@ import itertools
 
 import numpy as np
 import pytest
+from conftest import TIGHT, fixed_lp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -17,9 +18,6 @@ from mmps.solvers.base import SolveOptions
 from mmps.solvers.modebb import ModeBB, ModeBBOptions, mode_groups, one_hot_groups, solve
 
 REL = 1e-9
-#: the references' LPs solved to 1e-10 (HiGHS's default 1e-7 feasibility tolerance moves a vehicle
-#: optimum of 0.0065 by 1.4e-9)
-TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
 
 def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
@@ -40,23 +38,6 @@ def _small(seed: int, nx: int, modes, cmodes, horizon: int, squeeze: bool):
     return mpc, a, mode_groups(mpc)
 
 
-def _fixed_lp(a, cols, vals):
-    import highspy
-
-    from mmps.solvers.highs import lp_of, new_highs
-
-    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
-    lp = lp_of(a, integer=False)
-    lb, ub = np.array(a.lb, float), np.array(a.ub, float)
-    lb[cols] = ub[cols] = vals
-    lp.col_lower_, lp.col_upper_ = lb, ub
-    h.passModel(lp)
-    h.run()
-    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-        return None
-    return np.array(h.getSolution().col_value)
-
-
 def _brute_force(a, groups):
     """Every combination of the groups' allowed modes, each an LP on a fresh HiGHS object."""
     cols = np.concatenate(groups)
@@ -64,7 +45,7 @@ def _brute_force(a, groups):
     best, best_x = np.inf, None
     for combo in itertools.product(*choices):
         vals = np.concatenate([(np.arange(g.size) == j).astype(float) for g, j in zip(groups, combo, strict=True)])
-        x = _fixed_lp(a, cols, vals)
+        x = fixed_lp(a, cols, vals)
         if x is not None and a.objective(x) < best:
             best, best_x = a.objective(x), x
     return best, best_x
@@ -81,7 +62,7 @@ def _highs_milp(a):
     sol = with_true_objective(solve_loaded(h, True), a.objective)
     if sol.x is not None:
         idx = np.asarray(a.integer)
-        x = _fixed_lp(a, idx, np.round(sol.x[idx]))
+        x = fixed_lp(a, idx, np.round(sol.x[idx]))
         assert x is not None
         sol.objective = a.objective(x)
     return sol
@@ -99,7 +80,7 @@ def _same_optimum(a, groups, sol, other) -> None:
     """Two answers agree: their modes' exact LPs are worth the same and each point's value is that
     within the node LPs' tolerance (a point may sit ~1e-9 off a row, and as much below)."""
     cols = np.concatenate(groups)
-    worth = [a.objective(_fixed_lp(a, cols, np.round(s.x[cols]))) for s in (sol, other)]
+    worth = [a.objective(fixed_lp(a, cols, np.round(s.x[cols]))) for s in (sol, other)]
     assert _close(worth[0], worth[1]), worth
     for s, w in zip((sol, other), worth, strict=True):
         assert abs(s.objective - w) <= REL * max(1.0, abs(w)) + 10 * a.violation(s.x), (s.objective, w)
@@ -137,7 +118,7 @@ def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     # its modes are worth the optimum (their exact LP, the standard HiGHS is held to below); its own
     # point may sit on the node LPs' 1e-9 tolerance (with row propagation, 1.5e-9 off a row and as
     # much below the optimum: seed 4160 with HiGHS 1.16.1), so its value is held to that
-    exact = _fixed_lp(a, cols, np.round(x[cols]))
+    exact = fixed_lp(a, cols, np.round(x[cols]))
     assert exact is not None and _close(a.objective(exact), best), (a.objective(exact), best)
     assert abs(sol.objective - best) <= REL * max(1.0, abs(best)) + 10 * a.violation(x), (sol.objective, best)
     assert _close(ref.objective, best), (ref.objective, best)
@@ -161,7 +142,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
         start = cold.x
     else:  # the LP point of a random combination of modes (feasible or not)
         vals = np.concatenate([(np.arange(g.size) == rng.integers(g.size)).astype(float) for g in groups])
-        start = _fixed_lp(a, cols, vals)
+        start = fixed_lp(a, cols, vals)
         if start is None:
             start = np.zeros(a.num_cols)
             start[cols] = vals
