@@ -1,8 +1,8 @@
 """The point a hybrid controller applies is the LP optimum of its own modes: its objective is not above the
 fixed-mode LP of its binaries solved independently to 1e-10 (a fresh HiGHS object) by more than 1e-9 relative,
 nor below it by more than its rows' violation allows, on the HiGHS and modebb back ends and for a model family
-(whose members switch along the loop). (With the fixed-mode LPs at HiGHS's default 1e-7 tolerances the applied
-point sat up to 6e-7 relative above that optimum.)"""
+(whose members switch along maneuver 1). (With the fixed-mode LPs at HiGHS's default 1e-7 tolerances the applied
+point sat up to 6e-7 relative above that optimum, and with cost perturbation up to 2.6e-6 on maneuver 2.)"""
 
 from pathlib import Path
 
@@ -17,16 +17,16 @@ from mmps.mpc.factory import make_controller
 SPEC = str(Path(__file__).resolve().parents[1] / "specs" / "vehicle.yaml")
 
 
-@pytest.mark.parametrize("controller,solver", [("T-BMP", None), ("T-BMP", "modebb"), ("F-BMP", None),
-                                               ("F-BMP", "modebb")])
-def test_the_applied_point_is_the_optimum_of_its_modes(controller, solver):
+@pytest.mark.parametrize("controller,solver,maneuver", [("T-BMP", None, 1), ("T-BMP", "modebb", 1), ("F-BMP", None, 1),
+                                                        ("F-BMP", "modebb", 1), ("F-BMP", None, 2)])
+def test_the_applied_point_is_the_optimum_of_its_modes(controller, solver, maneuver):
     problem, system = problem_and_system(SPEC)
-    ref = maneuver_reference(SPEC, 1)  # maneuver 1 crosses the family's band edge at 37 m/s
+    ref = maneuver_reference(SPEC, maneuver)  # maneuver 1 crosses the family's band edge at 37 m/s
     ctrl = make_controller(problem, controller, 10, mip_gap=1e-9, solver=solver)
     plant = SystemPlant(system)
     x = ref.states[0].copy()
     members = set()
-    for k in range(16):
+    for k in range(16 if maneuver == 1 else 24):
         res = ctrl.step(k, x, ref.window(k, 10))
         assert res.status == "optimal"
         members.add(res.info.get("member"))
@@ -41,5 +41,5 @@ def test_the_applied_point_is_the_optimum_of_its_modes(controller, solver):
         # by what its rows' 1e-9 tolerance (in HiGHS's scaled space) allows
         assert res.objective == pytest.approx(a.objective(v), rel=1e-12, abs=1e-15)
         x = plant.step(k, x, res.u)
-    if controller == "F-BMP":
+    if controller == "F-BMP" and maneuver == 1:
         assert len(members) > 1  # the loop switched members

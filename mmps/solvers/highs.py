@@ -253,10 +253,10 @@ def write(model: LinearModel, path: str) -> None:
 
 
 #: the fixed-mode LPs of :class:`PersistentLp`: dual simplex from the last basis, no presolve, feasibility
-#: to 1e-9 (their points are the incumbents and the applied plans; at the default 1e-7 they sat up to 6e-7
-#: relative above their modes' optimum, tests/test_applied_point.py)
+#: to 1e-9 and no cost perturbation (their points are the incumbents and the applied plans; with the
+#: defaults a warm solve stopped up to 2.6e-6 relative above its modes' optimum, tests/test_applied_point.py)
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "primal_feasibility_tolerance": 1e-9,
-              "dual_feasibility_tolerance": 1e-9}
+              "dual_feasibility_tolerance": 1e-9, "dual_simplex_cost_perturbation_multiplier": 0.0}
 
 
 class PersistentLp:
