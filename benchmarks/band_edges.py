@@ -53,10 +53,10 @@ def main(argv=None) -> int:
     print("| edges | maneuver rows per member | held-out loss | held-out r RMSE j=1 / j=H (% range) | "
           "maneuvers loss | maneuvers r RMSE j=H | fit CPU s |")
     print("|---|---|---|---|---|---|---|")
+    margin = DEFAULT_MARGIN if args.margin is None else args.margin
     rows = []
     for edges in candidates:
         t0 = time.process_time()
-        margin = DEFAULT_MARGIN if args.margin is None else args.margin
         _, report = fit_family(ctx, "C", args.select, edges, "F", margin)
         fam = report["family"]
         held, man = fam["held_out"], fam["multistep"]

@@ -120,6 +120,7 @@ def test_the_member_files_load_as_a_family(ctx, fitted, tmp_path):
     (["--model", "T", "--bands", "vx=60"], "band edges must increase strictly inside"),
     (["--model", "T", "--bands", "vx=37,27"], "band edges must increase strictly inside"),
     (["--model", "T", "--bands", "vx=a"], "expected comma-separated numbers"),
+    (["--model", "T", "--bands", "vx=27,none"], "--bands: expected numbers"),
     (["--model", "T,S", "--bands", "vx=27"], "exactly one --model"),
     (["--model", "T", "--band-margin", "1"], "--band-margin needs --bands"),
     (["--model", "T", "--bands", "vx=27", "--band-margin", "-1"], "--band-margin must be >= 0"),

@@ -138,7 +138,10 @@ def _bands(args, grids: list[str]) -> tuple[str, list[float]] | None:
         raise MmpsError(f"--bands: expected STATE=E1,E2,.. (e.g. vx=27,37), got {args.bands!r}")
     if len(grids) != 1:
         raise MmpsError("--bands fits one model family: give exactly one --model")
-    return state.strip(), _numbers(edges, "--bands", float)
+    values = _numbers(edges, "--bands", float)
+    if any(e is None for e in values):
+        raise MmpsError(f"--bands: expected numbers, got {args.bands!r}")
+    return state.strip(), values
 
 
 def _mirror(text: str | None) -> tuple[str, ...] | None:
@@ -286,8 +289,6 @@ def _fit_family(ctx, grid: str, select: str, edges: list[float], out: Path, args
     from mmps.fit.plots import plot_model
     from mmps.spec import dump_hybrid_model
 
-    if any(e is None for e in edges):
-        raise MmpsError(f"--bands: expected numbers, got {args.bands!r}")
     name = args.name or grid
     margin = DEFAULT_MARGIN if args.band_margin is None else args.band_margin
     bar = _progress(len(ctx.states) * (len(edges) + 1), f"family {name}")

@@ -19,7 +19,7 @@ import numpy as np
 from mmps.errors import MmpsError
 from mmps.fit.model import ModelErrors
 from mmps.fit.multistep import horizon_errors, rollout
-from mmps.fit.pipeline import _rounded, fit_hybrid_model, horizon_summary
+from mmps.fit.pipeline import fit_hybrid_model, horizon_summary, rounded
 from mmps.spec.problem import HybridModel
 
 #: default widening of each band for its member's training samples (in the selector's units)
@@ -84,7 +84,7 @@ def family_errors(ctx, members: list[dict], index: int, edges: Sequence[float]) 
         P[rows] = np.column_stack([model[s].evaluate(Z[rows]) for s in ctx.states]) if rows.any() else 0.0
     E = P - Xn
     one = ModelErrors(list(ctx.states), np.sqrt((E ** 2).mean(axis=0)), np.abs(E).max(axis=0), ctx.span, len(Z))
-    out["maneuvers_all"] = _rounded(one.as_dict())
+    out["maneuvers_all"] = rounded(one.as_dict())
     out["rows_per_member"] = [int(np.sum(which == i)) for i in range(len(members))]
     H = ctx.settings.multistep
     if H > 0:

@@ -365,7 +365,7 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
     seconds = time.perf_counter() - t0
     report = model_report(ctx, outputs)
     if tuning is not None:
-        report["multistep"] = _rounded(tuning)
+        report["multistep"] = rounded(tuning)
         man = ctx.maneuver_segments(s.multistep)
         if len(man):
             report["multistep"]["maneuvers"] = {"one_step_fit": _horizon_summary(ctx, one_step, man),
@@ -386,7 +386,7 @@ def _horizon_summary(ctx: FitContext, outputs, seg: Segments) -> dict:
 def horizon_summary(r: dict, n: int) -> dict:
     """``{loss, rmse_pct_j1, rmse_pct_jH, n}`` of a :func:`~mmps.fit.multistep.horizon_errors` result."""
     by = r["rmse_pct_by_step"]
-    return _rounded({"loss": r["loss"], "rmse_pct_j1": {k: v[0] for k, v in by.items()},
+    return rounded({"loss": r["loss"], "rmse_pct_j1": {k: v[0] for k, v in by.items()},
                      "rmse_pct_jH": {k: v[-1] for k, v in by.items()}, "n": n})
 
 
@@ -406,7 +406,7 @@ def model_report(ctx: FitContext, outputs) -> dict:
         Z, Xn = ctx.maneuver_samples()
         report["maneuvers_all"] = model_errors(outputs, Z, Xn, ctx.states, ctx.span).as_dict()
         report["maneuvers"] = man
-    return _rounded(report)
+    return rounded(report)
 
 
 # ------------------------------------------------------------------------------------------ constraints
@@ -453,12 +453,13 @@ def constraint_report(ctx: FitContext, c: HybridConstraint) -> dict:
     if ctx.maneuvers:
         Z, _ = ctx.maneuver_samples()
         out["maneuvers"] = rates(accepts(c, Z), feasible(ctx.G, Z))
-    return _rounded(out)
+    return rounded(out)
 
 
-def _rounded(d):
+def rounded(d):
+    """A report with its floats rounded to 6 decimals (and its keys as strings), for the YAML files."""
     if isinstance(d, dict):
-        return {str(k): _rounded(v) for k, v in d.items()}
+        return {str(k): rounded(v) for k, v in d.items()}
     if isinstance(d, float):
         return round(d, 6)
     return d

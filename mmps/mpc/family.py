@@ -40,8 +40,8 @@ class FamilyController(HybridController):
     def reset(self) -> None:
         """As :meth:`HybridController.reset`, for every member; the first member is active again."""
         self._switch(0)
-        super().reset()
-        for c in self.members:
+        super().reset()  # the active (first) member's search and offset
+        for c in self.members[1:]:
             if c.search is not None:
                 c.search.reset()
             if c.mpc.offset is not None:
