@@ -96,18 +96,23 @@ def lp_of(model: LinearModel, integer: bool = True):
     return lp
 
 
-def _integrality(model: LinearModel) -> list:
-    """HiGHS's integrality list (built once per frozen model: the pattern never changes)."""
-    import highspy
-
-    cached = model.cache.get("highs_integrality")
+def _per_frozen_model(model: LinearModel, key: str, build):
+    """``build()``, kept in ``model.cache[key]`` when the model is frozen (its pattern never changes)."""
+    cached = model.cache.get(key)
     if cached is not None:
         return cached
-    kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
-    out = [kint if i else kcont for i in model.is_int]
+    out = build()
     if model.frozen:
-        model.cache["highs_integrality"] = out
+        model.cache[key] = out
     return out
+
+
+def _integrality(model: LinearModel) -> list:
+    """HiGHS's integrality list (built once per frozen model)."""
+    import highspy
+
+    kint, kcont = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
+    return _per_frozen_model(model, "highs_integrality", lambda: [kint if i else kcont for i in model.is_int])
 
 
 def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True) -> None:
@@ -138,16 +143,11 @@ def pass_model(h, model: LinearModel, names: bool = False, integer: bool = True)
 
 def _integrality_codes(model: LinearModel) -> np.ndarray:
     """:func:`_integrality` as HiGHS's integer codes (``int32``), for ``passModel``'s buffer form."""
-    cached = model.cache.get("highs_integrality_codes")
-    if cached is not None:
-        return cached
     import highspy
 
-    out = np.where(np.asarray(model.is_int, bool), int(highspy.HighsVarType.kInteger),
-                   int(highspy.HighsVarType.kContinuous)).astype(np.int32)
-    if model.frozen:
-        model.cache["highs_integrality_codes"] = out
-    return out
+    kint, kcont = int(highspy.HighsVarType.kInteger), int(highspy.HighsVarType.kContinuous)
+    return _per_frozen_model(model, "highs_integrality_codes",
+                             lambda: np.where(np.asarray(model.is_int, bool), kint, kcont).astype(np.int32))
 
 
 def apply_update(h, update: ModelUpdate) -> None:
