@@ -6,10 +6,19 @@ anchor of grid C, each segment rolled out by the member of its first state
 (:func:`mmps.fit.family.held_out_errors`; none of the members' training or held-out segments). The loss
 along the reference maneuvers' own windows is printed beside it; choosing by that one, or by the closed
 loops of ``benchmarks/model_accuracy.py``, would choose on the benchmark's test. ``none`` is one model over
-the whole range (model V's settings)::
+the whole range (model V's settings).
+
+``--closed-loop`` also judges each candidate in closed loop, still without the test: the controller
+(default ``F-BMP+offset``, the spec of ``benchmarks/model_accuracy.py``) with the candidate family tracks
+validation maneuvers (:func:`mmps.system.maneuvers.validation_maneuvers`: variants of the five with their
+sizes and speeds scaled, none of them a benchmark reference), every variant at nominal friction and those of
+maneuvers 3 and 5 at ``mu = 0.7`` beside NL-1 and NL-1 + offset. A candidate's score is the number of runs
+meeting the issue's rule (nominal: mean < 2 %; mu 0.7: mean within 1.2x the better NL-1), ties broken by the
+mean of the means; the best score is the closed-loop choice::
 
     python benchmarks/band_edges.py                              # the shipped family F's settings
     python benchmarks/band_edges.py --edges "none;27,37;28,40" --json out.json
+    python benchmarks/band_edges.py --closed-loop                # and the validation closed loops
 """
 
 from __future__ import annotations
@@ -29,6 +38,8 @@ sys.path.insert(0, str(ROOT))
 #: the shipped family's fit options (docs/hybridization.md, "Model family by speed band")
 FIT = ["--model", "C", "--restarts", "10", "--closed-loop-noise", "0.01,0.15", "--multistep", "10"]
 CANDIDATES = "none;27,37;28,40;25,35;30,40;24,38"
+#: the issue's rule per closed loop (benchmarks/model_accuracy.py): nominal below 2 %, mu 0.7 within 1.2x NL-1
+TARGET_IDEAL, TARGET_RATIO = 2.0, 1.2
 
 
 def main(argv=None) -> int:
@@ -37,6 +48,10 @@ def main(argv=None) -> int:
     ap.add_argument("--select", default="vx", help="the state the bands are on (default vx)")
     ap.add_argument("--edges", default=CANDIDATES, help=f"candidate edge sets, ';'-separated (default {CANDIDATES!r})")
     ap.add_argument("--margin", type=float, default=None, help="--band-margin of the fit (default: the fit's)")
+    ap.add_argument("--closed-loop", action="store_true", help="also judge each candidate on validation closed loops")
+    ap.add_argument("--controller", default="F-BMP+offset", help="the closed loop's controller (default %(default)s)")
+    ap.add_argument("--per-maneuver", type=int, default=3, help="validation variants per maneuver (default 3)")
+    ap.add_argument("--validation-seed", type=int, default=0)
     ap.add_argument("--json", default=None, metavar="FILE")
     args = ap.parse_args(argv)
 
@@ -54,10 +69,11 @@ def main(argv=None) -> int:
           "maneuvers loss | maneuvers r RMSE j=H | fit CPU s |")
     print("|---|---|---|---|---|---|---|")
     margin = DEFAULT_MARGIN if args.margin is None else args.margin
-    rows = []
+    rows, families = [], []
     for edges in candidates:
         t0 = time.process_time()
-        _, report = fit_family(ctx, "C", args.select, edges, "F", margin)
+        members, report = fit_family(ctx, "C", args.select, edges, "F", margin)
+        families.append(members)
         fam = report["family"]
         held, man = fam["held_out"], fam["multistep"]
         rows.append({"edges": edges, "rows_per_member": fam["rows_per_member"], "held_out": held, "maneuvers": man,
@@ -68,9 +84,80 @@ def main(argv=None) -> int:
               f"{rows[-1]['seconds']:.0f} |", flush=True)
     best = min(rows, key=lambda r: r["held_out"]["loss"])
     print(f"\nlowest held-out loss: edges {best['edges'] or 'none'} ({best['held_out']['loss']:.5f})")
+    if args.closed_loop:
+        judge = Validation(args.spec, args.controller, args.per_maneuver, args.validation_seed)
+        print(f"\n# closed loops of {args.controller} on {len(judge.cases)} validation runs "
+              f"({args.per_maneuver} variants per maneuver, seed {args.validation_seed})\n")
+        print(judge.header())
+        for row, members in zip(rows, families, strict=True):
+            row["closed_loop"] = judge.score(args.select, row["edges"], members)
+            print(judge.line(row), flush=True)
+        pick = max(rows, key=lambda r: (r["closed_loop"]["met"], -r["closed_loop"]["mean"]))
+        print(f"\nclosed-loop choice: edges {pick['edges'] or 'none'} ({pick['closed_loop']['met']} of "
+              f"{len(judge.cases)} runs meet the rule, mean of means {pick['closed_loop']['mean']:.2f} %)")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=2))
     return 0
+
+
+class Validation:
+    """The validation closed loops: variants of every maneuver at nominal friction, those of 3 and 5 at
+    ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
+
+    def __init__(self, spec: str, controller: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10):
+        from model_accuracy import CASES, track, variant
+
+        from mmps.bench.runner import problem_and_system
+        from mmps.mpc.factory import make_controller
+        from mmps.system.maneuvers import validation_maneuvers
+
+        self.spec, self.steps, self.horizon, self.track = spec, steps, horizon, track
+        self.problem, system = problem_and_system(spec)
+        self.name, self.options = variant(controller)
+        generated = validation_maneuvers(system, per_maneuver, seed=seed)
+        mu_offset, offset_maneuvers = CASES["offset"]
+        self.cases = [(None, g) for g in generated] + [(mu_offset, g) for g in generated
+                                                       if g.maneuver.number in offset_maneuvers]
+        self.nl = {}
+        for c in ("NL-1", "NL-1+offset"):
+            name, opts = variant(c)
+            ctrl = make_controller(self.problem, name, horizon, system=system, jit=True, **opts)
+            self.nl[c] = [track(self.problem, ctrl, g.reference(), spec, "single-track", mu, steps)["mean"]
+                          if mu is not None else None for mu, g in self.cases]
+
+    def score(self, select: str, edges: list[float], members) -> dict:
+        """The candidate's closed loops: per run the mean error, whether it meets the rule; the count and mean."""
+        from dataclasses import replace
+
+        from mmps.mpc.factory import make_controller
+        from mmps.spec.problem import ModelFamily
+
+        p = self.problem
+        model = p.controllers[self.name].model
+        fam = ModelFamily(model, select, p.state_names.index(select), tuple(edges), tuple(members))
+        problem = replace(p, model_families={**p.model_families, model: fam})
+        means, met = [], []
+        for i, (mu, g) in enumerate(self.cases):
+            ctrl = make_controller(problem, self.name, self.horizon, **self.options)
+            e = self.track(problem, ctrl, g.reference(), self.spec, "single-track", mu, self.steps)["mean"]
+            ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())
+            means.append(e)
+            met.append(bool(ok))
+        return {"means": means, "met_runs": met, "met": int(sum(met)), "mean": float(sum(means) / len(means))}
+
+    def header(self) -> str:
+        labels = [f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
+                  for mu, g in self.cases]
+        return ("| edges | " + " | ".join(labels) + " | met | mean |\n|---|" + "---|" * len(labels) + "---|---|\n"
+                "| NL-1 / NL-1 + offset | " + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}"
+                                                      for a, b in zip(*self.nl.values(), strict=True)) + " | | |")
+
+    @staticmethod
+    def line(row: dict) -> str:
+        c = row["closed_loop"]
+        cells = " | ".join(f"{e:.2f}{'' if ok else ' x'}" for e, ok in zip(c["means"], c["met_runs"], strict=True))
+        label = ", ".join(f"{e:g}" for e in row["edges"]) or "none (one model)"
+        return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} |"
 
 
 if __name__ == "__main__":

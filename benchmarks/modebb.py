@@ -127,7 +127,7 @@ def rows(name: str, res) -> list[str]:
 
 
 #: one-lever changes against the defaults (``--ablation``)
-ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
+ABLATION = {"defaults": {}, "node LPs by HiGHS": {"lp": "highs"}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},

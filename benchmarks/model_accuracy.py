@@ -60,13 +60,10 @@ class CpuTimed:
 
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
         spec: str, plant_name: str = "single-track") -> list[dict]:
-    import numpy as np
-
-    from mmps.bench.runner import make_run_plant, maneuver_reference
-    from mmps.mpc import closed_loop
+    from mmps.bench.runner import maneuver_reference
     from mmps.mpc.factory import make_controller
     from mmps.spec import load
-    from mmps.system import FrictionSchedule, System
+    from mmps.system import System
 
     problem = load(spec)
     system = System.from_problem(problem)
@@ -84,20 +81,29 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
         mu, maneuvers = CASES[case]
         for m in maneuvers:
             ref = maneuver_reference(spec, m, plant_name)
-            row = {"case": case, "mu": mu, "maneuver": m, "results": {}}
-            for c in controllers:
-                plant = make_run_plant(spec, plant_name, FrictionSchedule.constant(mu))
-                ctrl = CpuTimed(build(c))
-                r = closed_loop(problem, ctrl, plant, ref, steps, x0=ref.states[0])
-                row["results"][c] = {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
-                                     "cpu_median_ms": 1e3 * float(np.median(ctrl.cpu)),
-                                     "cpu_p95_ms": 1e3 * float(np.percentile(ctrl.cpu, 95)),
-                                     "median_ms": 1e3 * r.metrics["time_median"],
-                                     "p95_ms": 1e3 * r.metrics["time_p95"], "violations": r.metrics["violations"],
-                                     "fallbacks": r.metrics["fallbacks"]}
+            row = {"case": case, "mu": mu, "maneuver": m,
+                   "results": {c: track(problem, build(c), ref, spec, plant_name, mu, steps) for c in controllers}}
             rows.append(row)
             print(_line(row), flush=True)
     return rows
+
+
+def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int) -> dict:
+    """One closed loop of ``ctrl`` on ``ref`` (plant friction ``mu``, ``None``: nominal): mean / max tracking
+    error (%), CPU and wall times per step (ms), violations and fallbacks."""
+    import numpy as np
+
+    from mmps.bench.runner import make_run_plant
+    from mmps.mpc import closed_loop
+    from mmps.system import FrictionSchedule
+
+    plant = make_run_plant(spec, plant_name, FrictionSchedule.constant(mu))
+    timed = CpuTimed(ctrl)
+    r = closed_loop(problem, timed, plant, ref, steps, x0=ref.states[0])
+    return {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
+            "cpu_median_ms": 1e3 * float(np.median(timed.cpu)), "cpu_p95_ms": 1e3 * float(np.percentile(timed.cpu, 95)),
+            "median_ms": 1e3 * r.metrics["time_median"], "p95_ms": 1e3 * r.metrics["time_p95"],
+            "violations": r.metrics["violations"], "fallbacks": r.metrics["fallbacks"]}
 
 
 #: the ``+key=value`` suffixes of a controller name: the Estimate stage's options, the integer horizon

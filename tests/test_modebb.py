@@ -99,7 +99,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
                                   {"reduce": False}, {"strong": 4, "strong_iterations": 3},
                                   {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
-                                  {"probe_after": None}]))
+                                  {"probe_after": None}, {"lp": "highs"}, {"lp": "highs", "strong": 4}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
@@ -219,8 +219,8 @@ KEYS = ("lb", "ub", "row_lo", "row_hi", "data")
 @pytest.mark.parametrize("controller", ["T-BMP", "R-BMP"])
 def test_recorded_vehicle_states(controller):
     """The tightened per-step MILPs of the fast preset at recorded states of maneuver 2 (Np = 3):
-    modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold, the
-    back-end entry point, HiGHS and brute force agree."""
+    modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold with HiGHS node
+    LPs, the back-end entry point, HiGHS and brute force agree."""
     from mmps.mpc.hybrid import HybridController
 
     problem, ref = _vehicle()
@@ -239,7 +239,7 @@ def test_recorded_vehicle_states(controller):
         for key, value in zip(KEYS, data, strict=True):
             getattr(a, key)[:] = value
         warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
-        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
+        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0, lp="highs"))  # and the node LPs by HiGHS
         entry = solve(a, SolveOptions(time_limit=60.0, mip_gap=1e-9), (np.arange(a.num_cols), start))
         best, _ = _brute_force(a, groups)
         ref_milp = _highs_milp(a)

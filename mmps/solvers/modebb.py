@@ -40,6 +40,10 @@ CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
 #: ~1e-9 relative; the default 1e-7 lets a vertex sit 1e-9 below the optimum)
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False,
               "primal_feasibility_tolerance": 1e-9, "dual_feasibility_tolerance": 1e-9}
+#: most dual simplex iterations of the dense kernel per node LP before HiGHS takes the node over
+DENSE_ITERATIONS = 500
+#: the dense kernel's dual ray proves a node LP infeasible when its slope exceeds this
+INFEASIBLE_SLOPE = 1e-9
 #: a start is taken as the incumbent without an LP when its rows and bounds hold to this
 START_TOL = 1e-9
 #: rounds of root probing (each over every free group's other modes)
@@ -67,7 +71,9 @@ class ModeBBOptions:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
     the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
-    bounds fix and the rows that hold on the step's box)."""
+    bounds fix and the rows that hold on the step's box); ``lp``: who solves the node LPs after the root
+    (``"dense"``: :mod:`mmps.solvers.dualsimplex` from the parent's basis, HiGHS for the root and for
+    anything it cannot settle; ``"highs"``: HiGHS throughout)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -85,6 +91,7 @@ class ModeBBOptions:
     strong: int = 0
     strong_iterations: int | None = 50
     threads: int = 1
+    lp: str = "dense"
 
     def __post_init__(self) -> None:
         if self.time_limit is not None and not self.time_limit > 0:
@@ -92,6 +99,8 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
+        if self.lp not in ("dense", "highs"):
+            raise SolverError(f"modebb: lp must be 'dense' or 'highs', got {self.lp!r}")
         if self.branching not in ("fractional", "order", "pseudocost"):
             raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
                               f"{self.branching!r}")
@@ -134,6 +143,9 @@ class ModeBB:
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(model, threads)
         self._prop = RowPropagator(model)
+        from mmps.solvers.dualsimplex import warm
+
+        warm()  # the dense kernel compiled (or loaded from numba's cache) here, not inside a timed search
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -287,7 +299,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, dense=self.opt.lp == "dense")
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
@@ -418,7 +430,7 @@ class _Search:
             if opt.parent_basis and parent is not None and parent is not last:
                 self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
-            last = self.bb._lp.basis if st == "optimal" else None
+            last = None
             if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
                 g, j, pval, dist = branch
                 gain = (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval
@@ -426,7 +438,7 @@ class _Search:
                 self.bb.pc_cnt[g, j] += 1
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.model_basis()
-                self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
+                self.root_iterations = self.bb._lp.last_iterations
             if st in ("infeasible", "cut"):
                 continue
             if st != "optimal":
@@ -437,6 +449,7 @@ class _Search:
             if free.size == 0:  # a leaf: every group fixed, the LP is exact
                 self.accept(x, assign)
                 continue
+            last = self.bb._lp.keep()  # this node's basis, for its children
             xb = x[self.bcols]
             if opt.reduced_cost_fixing and np.isfinite(self.best):
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
@@ -653,11 +666,13 @@ def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.
 
 
 class _NodeLp:
-    """The node LPs of one search on one ``Highs`` LP, loaded by :meth:`load` at the search's column
-    bounds (``reduce``: without the columns those bounds fix, whose values move into the row bounds and
-    the objective's constant, and without the rows that hold on the whole box) and solved with changed
-    column bounds; points and reduced costs come back in model columns (0 for a dropped column).
-    After an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
+    """The node LPs of one search, loaded by :meth:`load` at the search's column bounds (``reduce``: without
+    the columns those bounds fix, whose values move into the row bounds and the objective's constant, and
+    without the rows that hold on the whole box) and solved with changed column bounds; points and reduced
+    costs come back in model columns (0 for a dropped column). HiGHS solves the root (from the previous
+    root's basis) and whatever the dense dual simplex (``dense``) reports it cannot settle; the dense
+    kernel solves the other nodes from the basis it holds or is given (:meth:`use_basis`). On the HiGHS
+    path, after an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
     aborted solve)."""
 
     def __init__(self, model, threads: int = 1):
@@ -669,10 +684,14 @@ class _NodeLp:
             self.h.setOptionValue(key, value)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.iterations = 0
+        self.iterations = self.last_iterations = 0
         self.limit = 2**31 - 1
+        self.dense = None  # the DenseDualLp of the loaded LP, when the dense kernel solves its nodes
+        self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
+        self.pool: list = []  # the dense kernel's snapshot buffers, kept from one search to the next
 
-    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
+             dense: bool = False) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
@@ -696,29 +715,46 @@ class _NodeLp:
         nz = (rmap[self.row_of] >= 0) & (cmap[J] >= 0)
         lp = highspy.HighsLp()
         lp.num_col_, lp.num_row_ = int(cols.size), int(rows.size)
-        lp.col_cost_ = np.asarray(a.cost, float)[cols]
+        cost = np.asarray(a.cost, float)[cols]
+        row_lo = np.asarray(a.row_lo, float)[rows] - shift[rows]
+        row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
+        lp.col_cost_ = cost
         lp.col_lower_, lp.col_upper_ = lo[cols], hi[cols]
-        lp.row_lower_ = np.asarray(a.row_lo, float)[rows] - shift[rows]
-        lp.row_upper_ = np.asarray(a.row_hi, float)[rows] - shift[rows]
+        lp.row_lower_, lp.row_upper_ = row_lo, row_hi
         lp.offset_ = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-        lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]],
-                                                                         minlength=rows.size))]).astype(np.int32)
+        start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
+        lp.a_matrix_.start_ = start.astype(np.int32)
         lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
         lp.a_matrix_.value_ = np.asarray(A, float)[nz]
         self.h.passModel(lp)
         self.cols, self.rows, self.xf = cols, rows, xf
+        self.offset = lp.offset_
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
+        self.h_lo, self.h_hi = self.lo.copy(), self.hi.copy()  # the bounds HiGHS holds
         self.basis, self.last_ok = None, True
+        self.dense = None
+        if dense:
+            from scipy.sparse import csr_matrix
+
+            from mmps.solvers.dualsimplex import DenseDualLp
+
+            csc = csr_matrix((lp.a_matrix_.value_, lp.a_matrix_.index_, start), shape=(rows.size, cols.size)).tocsc()
+            csc.sort_indices()
+            tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
+            self.dense = DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols,
+                                     pool=self.pool)
 
     def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
-        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns), passing HiGHS only
-        those that differ."""
-        lo, hi = lo[self.cols], hi[self.cols]
-        moved = np.flatnonzero((lo != self.lo) | (hi != self.hi))
+        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns)."""
+        self.lo, self.hi = lo[self.cols], hi[self.cols]
+
+    def _sync_highs(self) -> None:
+        """Pass HiGHS the bounds that differ from those it holds."""
+        moved = np.flatnonzero((self.lo != self.h_lo) | (self.hi != self.h_hi))
         if moved.size:
-            self.h.changeColsBounds(moved.size, moved.astype(np.int32), lo[moved], hi[moved])
-            self.lo[moved], self.hi[moved] = lo[moved], hi[moved]
+            self.h.changeColsBounds(moved.size, moved.astype(np.int32), self.lo[moved], self.hi[moved])
+            self.h_lo[moved], self.h_hi[moved] = self.lo[moved], self.hi[moved]
 
     def cutoff(self, value: float) -> None:
         """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
@@ -726,9 +762,16 @@ class _NodeLp:
             self.h.setOptionValue("objective_bound", float(value))
             self.bound = value
 
+    def keep(self):
+        """The basis of the last (optimal) solve, to start a later solve from (:meth:`use_basis`)."""
+        return self.dense.snapshot() if self.dense is not None and self.dense.ready else self.basis
+
     def use_basis(self, basis) -> None:
-        """Start the next solve from ``basis`` (a ``HighsBasis`` of this LP)."""
-        self.h.setBasis(basis)
+        """Start the next solve from ``basis`` (from :meth:`keep`)."""
+        if self.dense is not None and not hasattr(basis, "col_status"):
+            self.dense.restore(basis)
+        else:
+            self.h.setBasis(basis)
         self.last_ok = True
 
     def model_basis(self) -> tuple[np.ndarray, np.ndarray]:
@@ -739,12 +782,19 @@ class _NodeLp:
         S = highspy.HighsBasisStatus
         cs = np.full(self.a.num_cols, int(S.kLower), np.int8)
         rs = np.full(self.a.num_rows, int(S.kBasic), np.int8)
-        cs[self.cols] = [v.value for v in self.basis.col_status]
-        rs[self.rows] = [v.value for v in self.basis.row_status]
+        if self.dense is not None and self.dense.ready:
+            from mmps.solvers.dualsimplex import HIGHS_STATUS
+
+            status = HIGHS_STATUS[self.dense.status]
+            n = self.cols.size
+            cs[self.cols], rs[self.rows] = status[:n], status[n:]
+        else:
+            cs[self.cols] = [v.value for v in self.basis.col_status]
+            rs[self.rows] = [v.value for v in self.basis.row_status]
         return cs, rs
 
     def use_model_basis(self, cs: np.ndarray, rs: np.ndarray) -> None:
-        """Start the next solve from statuses of the model's columns and rows, restricted to this LP's
+        """Start the next HiGHS solve from statuses of the model's columns and rows, restricted to this LP's
         (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
         import highspy
 
@@ -754,7 +804,8 @@ class _NodeLp:
         b.col_status = [table[v] for v in cs[self.cols].tolist()]
         b.row_status = [table[v] for v in rs[self.rows].tolist()]
         b.alien, b.valid = True, True
-        self.use_basis(b)
+        self.h.setBasis(b)
+        self.last_ok = True
 
     def iteration_limit(self, limit: int | None) -> None:
         value = int(limit) if limit is not None else 2**31 - 1
@@ -763,15 +814,44 @@ class _NodeLp:
             self.limit = value
 
     def solve(self, retry: bool = True):
+        """``(status, value, x, reduced costs)``: ``optimal`` (the value a lower bound on the LP exact to the
+        tolerances), ``infeasible``, ``cut`` (the LP is worth at least the cutoff), ``limit`` (the iteration
+        limit), or HiGHS's status text."""
+        k = self.dense
+        if k is not None and k.ready:
+            from mmps.solvers import dualsimplex as ds
+
+            k.set_column_bounds(self.lo, self.hi)
+            cap = min(self.limit, DENSE_ITERATIONS)
+            code, it, bound = k.solve(self.bound - self.offset, cap)
+            self.iterations += it
+            self.last_iterations = it
+            if code == ds.OPTIMAL and np.isfinite(bound):
+                x, rc = self.xf.copy(), np.zeros(self.xf.size)
+                n = self.cols.size
+                x[self.cols], rc[self.cols] = k.x[:n], k.d[:n]
+                return "optimal", bound + self.offset, x, rc
+            if code == ds.CUT:
+                return "cut", np.inf, None, None
+            if code == ds.INFEASIBLE and bound > INFEASIBLE_SLOPE:
+                return "infeasible", np.inf, None, None
+            if code == ds.LIMIT and self.limit <= DENSE_ITERATIONS:
+                return "limit", np.nan, None, None
+            self.fallbacks += 1
+        return self._solve_highs(retry)
+
+    def _solve_highs(self, retry: bool):
         import highspy
 
         h = self.h
+        self._sync_highs()
         if self.basis is not None and not self.last_ok:
             h.setBasis(self.basis)
         h.run()
         ms = h.getModelStatus()
         info = h.getInfo()
-        self.iterations += int(info.simplex_iteration_count)
+        self.last_iterations = int(info.simplex_iteration_count)
+        self.iterations += self.last_iterations
         M = highspy.HighsModelStatus
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
@@ -779,6 +859,8 @@ class _NodeLp:
             sol = h.getSolution()
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
             x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
+            if self.dense is not None:
+                self._dense_from_highs()
             return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
@@ -789,5 +871,13 @@ class _NodeLp:
         if retry:  # numerical trouble from a warm basis: once more from scratch
             h.clearSolver()
             self.basis, self.last_ok = None, True
-            return self.solve(retry=False)
+            return self._solve_highs(retry=False)
         return h.modelStatusToString(ms), np.nan, None, None
+
+    def _dense_from_highs(self) -> None:
+        """Hand HiGHS's optimal basis to the dense kernel (its basis is then :attr:`basis`)."""
+        from mmps.solvers.dualsimplex import status_from_highs
+
+        n = self.cols.size
+        head = np.array([v if v >= 0 else n - 1 - v for v in self.h.getBasicVariables()[1]], np.int64)
+        self.dense.load_basis(head, status_from_highs(self.basis.col_status, self.basis.row_status))

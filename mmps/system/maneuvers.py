@@ -19,7 +19,7 @@ Profile shapes (``t`` in seconds, ``S(t; t0, t1)`` the cosine blend from 0 at ``
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -115,6 +115,16 @@ class Generated:
         tr = self.trajectory
         return metrics(tr.states, tr.outputs, tr.output_names, steps)
 
+    def reference(self):
+        """The run as a closed loop's reference (states and the inputs that produced them, one row per
+        control step; the last input repeated, as in the CSV files)."""
+        from mmps.spec.problem import Reference
+
+        tr = self.trajectory
+        U = np.vstack([tr.inputs, tr.inputs[-1:]])
+        m = self.maneuver
+        return Reference(times=tr.times, states=tr.states, inputs=U, source=f"maneuver {m.number} ({m.name})")
+
 
 def metrics(states: np.ndarray, outputs: np.ndarray, output_names: list[str], steps: int = STEPS) -> dict:
     """Average vx [km/h] over ``t_0..t_steps`` and the normalized ranges (min, max) over control steps
@@ -174,3 +184,44 @@ def read_csv(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def maneuver_path(directory: Path, number: int) -> Path:
     return Path(directory) / f"maneuver-{number}.csv"
+
+
+#: the profile numbers that set a maneuver's size (amplitudes, forces); the timings stay, and ``vx0`` moves too
+SIZE = {"lane": ("A", "Fb", "Fr"), "corner": ("d0", "d1", "Fb", "Fr0", "Fr1"), "drift": ("d1", "d2", "Fr0", "Fr1")}
+
+
+def variant(maneuver: Maneuver, scales: dict[str, float], label: str) -> Maneuver:
+    """``maneuver`` with each named size number (or ``vx0``) multiplied by its scale."""
+    p = {k: v * float(scales.get(k, 1.0)) for k, v in maneuver.p.items()}
+    return replace(maneuver, name=f"{maneuver.name}, {label}", vx0=maneuver.vx0 * float(scales.get("vx0", 1.0)), p=p)
+
+
+def validation_maneuvers(system: System, per_maneuver: int = 2, spread: float = 0.15, seed: int = 0,
+                         numbers: tuple[int, ...] = tuple(MANEUVERS)) -> list[Generated]:
+    """Maneuvers none of the benchmark's references is: per test maneuver, ``per_maneuver`` variants with
+    every size number and ``vx0`` scaled by a factor drawn uniformly from ``[1 - spread, 1 + spread]``
+    (``spread / 3`` at least away from 1 in one of them, so no variant is the test maneuver), kept when its
+    run stays finite and inside the state and input box over the maneuver and its extension. Deterministic
+    for a seed."""
+    rng = np.random.default_rng(seed)
+    lo, hi = system.problem.lo, system.problem.hi
+    out: list[Generated] = []
+    for number in numbers:
+        m = MANEUVERS[number]
+        keys = [k for k in SIZE[m.shape] if m.p[k] != 0] + ["vx0"]  # a zero stays zero under any scale
+        kept, tries = 0, 0
+        while kept < per_maneuver:
+            tries += 1
+            if tries > 50 * per_maneuver:
+                raise MmpsError(f"maneuver {number}: no admissible variant within spread {spread} in {tries - 1} "
+                                "draws (the runs leave the state or input box)")
+            f = rng.uniform(1 - spread, 1 + spread, len(keys))
+            if np.max(np.abs(f - 1)) < spread / 3:
+                continue
+            g = generate(system, variant(m, dict(zip(keys, f, strict=True)), f"variant {kept + 1}"))
+            tr = g.trajectory
+            Z = np.hstack([tr.states[:-1], tr.inputs])
+            if np.all(np.isfinite(Z)) and np.all((Z - lo >= 0) & (hi - Z >= 0)):
+                out.append(g)
+                kept += 1
+    return out

@@ -1,0 +1,122 @@
+"""The dense dual simplex of modebb's node LPs (mmps.solvers.dualsimplex) against HiGHS on random LPs:
+from an optimal basis, after changed column bounds, its optimal value is HiGHS's, its point feasible, its
+bound a lower bound; an LP cut off is worth at least the cutoff; an infeasible one is infeasible for HiGHS."""
+
+from __future__ import annotations
+
+import highspy
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mmps.solvers.dualsimplex import CUT, INFEASIBLE, OPTIMAL, DenseDualLp, status_from_highs
+
+
+def _highs(A, c, lo, hi, rlo, rhi):
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("presolve", "off")
+    for key in ("primal_feasibility_tolerance", "dual_feasibility_tolerance"):
+        h.setOptionValue(key, 1e-10)
+    lp = highspy.HighsLp()
+    lp.num_row_, lp.num_col_ = A.shape
+    lp.col_cost_, lp.col_lower_, lp.col_upper_, lp.row_lower_, lp.row_upper_ = c, lo, hi, rlo, rhi
+    C = sp.csc_matrix(A)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_, lp.a_matrix_.index_ = C.indptr.astype(np.int32), C.indices.astype(np.int32)
+    lp.a_matrix_.value_ = C.data
+    h.passModel(lp)
+    h.run()
+    return h
+
+
+def _random_lp(rng):
+    m, n = int(rng.integers(2, 14)), int(rng.integers(2, 14))
+    A = rng.normal(size=(m, n)) * (rng.random((m, n)) < 0.5)
+    c = rng.normal(size=n)
+    lo, hi = -3 * rng.random(n), 3 * rng.random(n)
+    lo[rng.random(n) < 0.2] = -np.inf  # some columns without a lower bound
+    x0 = rng.uniform(np.maximum(lo, -3), hi)
+    rlo, rhi = A @ x0 - rng.random(m), A @ x0 + rng.random(m)
+    rlo[rng.random(m) < 0.3] = -np.inf
+    eq = rng.random(m) < 0.15
+    rlo[eq] = rhi[eq] = (A @ x0)[eq]  # and some equality rows
+    return A, c, lo, hi, rlo, rhi
+
+
+def _kernel(A, c, lo, hi, rlo, rhi, h):
+    C = sp.csc_matrix(A)
+    k = DenseDualLp(C.indptr, C.indices, C.data, c, lo, hi, rlo, rhi)
+    n = A.shape[1]
+    head = np.array([v if v >= 0 else n - 1 - v for v in h.getBasicVariables()[1]])
+    b = h.getBasis()
+    assert k.load_basis(head, status_from_highs(b.col_status, b.row_status))
+    return k
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(0, 10**6))
+def test_node_lps_agree_with_highs(seed):
+    rng = np.random.default_rng(seed)
+    A, c, lo, hi, rlo, rhi = _random_lp(rng)
+    h = _highs(A, c, lo, hi, rlo, rhi)
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return
+    k = _kernel(A, c, lo, hi, rlo, rhi, h)
+    n = A.shape[1]
+    root = k.snapshot()
+    for _ in range(4):  # a chain of children, each from its parent's basis, then back to the root's
+        lo2, hi2 = k.lo[:n].copy(), k.hi[:n].copy()
+        j = int(rng.integers(n))
+        v = rng.uniform(max(lo2[j], -3.0), hi2[j])
+        if rng.random() < 0.5:
+            hi2[j] = v
+        else:
+            lo2[j] = v
+        ref = _highs(A, c, lo2, hi2, rlo, rhi)
+        status = ref.getModelStatus()
+        k.set_column_bounds(lo2, hi2)
+        cutoff = np.inf
+        if status == highspy.HighsModelStatus.kOptimal and rng.random() < 0.3:
+            cutoff = ref.getInfo().objective_function_value - rng.random()  # below the optimum: must cut
+        code, _, bound = k.solve(cutoff)
+        if status == highspy.HighsModelStatus.kInfeasible:
+            assert code == INFEASIBLE and bound > 0
+            k.restore(root)
+            continue
+        assert status == highspy.HighsModelStatus.kOptimal
+        best = ref.getInfo().objective_function_value
+        tol = 1e-7 * (1 + abs(best))
+        if code == CUT:  # only past the cutoff, and never above the optimum
+            assert np.isfinite(cutoff) and cutoff <= bound <= best + tol
+            k.restore(root)
+            continue
+        assert code == OPTIMAL  # (also with a cutoff: an LP optimal at its parent's basis takes no pivot)
+        assert best - tol <= bound <= best + 1e-9 * (1 + abs(best))  # a lower bound, and the optimum
+        x = k.x[:n]
+        assert np.all(x >= lo2 - 1e-8) and np.all(x <= hi2 + 1e-8)
+        act = A @ x
+        assert np.all(act >= rlo - 1e-7) and np.all(act <= rhi + 1e-7)
+        assert c @ x == pytest.approx(best, rel=1e-7, abs=1e-7)
+
+
+def test_a_kept_basis_restores_the_same_answer():
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        A, c, lo, hi, rlo, rhi = _random_lp(rng)
+        h = _highs(A, c, lo, hi, rlo, rhi)
+        if h.getModelStatus() == highspy.HighsModelStatus.kOptimal:
+            break
+    k = _kernel(A, c, lo, hi, rlo, rhi, h)
+    kept = k.snapshot()
+    first = k.solve()
+    n = A.shape[1]
+    k.set_column_bounds(np.maximum(lo, -0.5), hi)  # move somewhere else
+    k.solve()
+    k.set_column_bounds(lo, hi)
+    k.restore(kept)
+    again = k.solve()
+    assert first[0] == again[0] == OPTIMAL and first[2] == pytest.approx(again[2], rel=1e-12, abs=1e-12)
+    assert np.isfinite(k.x[:n]).all()
