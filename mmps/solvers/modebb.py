@@ -449,7 +449,8 @@ class _Search:
             if free.size == 0:  # a leaf: every group fixed, the LP is exact
                 self.accept(x, assign)
                 continue
-            last = self.bb._lp.keep()  # this node's basis, for its children
+            if opt.parent_basis:
+                last = self.bb._lp.keep()  # this node's basis, for its children
             xb = x[self.bcols]
             if opt.reduced_cost_fixing and np.isfinite(self.best):
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
