@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from mmps.errors import SolverError
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
@@ -488,35 +489,14 @@ class _Search:
         """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
         modes, the group to branch on (``-1``: none) and its score, the largest fractionality; ``None``
         when some free group has no allowed mode."""
-        opt, starts, gid, loc = self.opt, self.offsets[:-1], self.gid, self.loc
+        bb = self.bb
         v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
-        allowed = v > -0.5
-        count = np.add.reduceat(allowed.astype(np.int64), starts)
-        free = assign < 0
-        if np.any(free & (count == 0)):
-            return None
-        vmax = np.maximum.reduceat(v, starts)
-        first = np.flatnonzero(allowed & (v == vmax[gid]))
-        first = first[np.unique(gid[first], return_index=True)[1]]
-        rounded = assign.copy()
-        rounded[gid[first]] = np.where(free[gid[first]], loc[first], rounded[gid[first]])
-        single = free & (count == 1)
-        if single.any():
-            assign = assign.copy()
-            assign[single] = rounded[single]
-        frac = 1.0 - vmax
-        worst = float(frac[free].max()) if free.any() else 0.0
-        cand = np.flatnonzero(free & (count >= 2))
-        if cand.size == 0:
-            return assign, rounded, -1, -np.inf, worst
-        if opt.branching == "order":
-            return assign, rounded, int(cand[0]), float(frac[cand[0]]), worst
-        if opt.branching == "fractional":
-            score = frac[cand]
-        else:
-            score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
-        k = int(np.argmax(score))
-        return assign, rounded, int(cand[k]), float(score[k]), worst
+        known = bb.pc_cnt > 0
+        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
+        ok, assign, rounded, pick, score, worst = _branch_step(
+            v, self.offsets, self.loc, assign, self.free_arr, bb.pc_sum, bb.pc_cnt, mean,
+            BRANCHING[self.opt.branching], INTEGRAL_TOL)
+        return (assign, rounded, pick, score, worst) if ok else None
 
     def strong_branch(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray, val: float, basis):
         """Pseudocosts for groups without history: each allowed mode of up to ``strong`` of the most
@@ -554,25 +534,6 @@ class _Search:
         if basis is not None:
             lp.use_basis(basis)
         return True, off
-
-    def pc_scores(self, v: np.ndarray, allowed: np.ndarray) -> np.ndarray:
-        """Pseudocost score of every free group: the product of the two smallest estimated bound gains
-        ``pc_j (1 - v_j)`` of its children (a mode without history gets the mean pseudocost)."""
-        bb = self.bb
-        known = bb.pc_cnt > 0
-        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
-        g = self.free_arr[self.gid]
-        cnt = bb.pc_cnt[g, self.loc]
-        pc = np.where(cnt > 0, bb.pc_sum[g, self.loc] / np.maximum(cnt, 1), mean)
-        est = np.where(allowed, np.maximum(pc * (1.0 - v), 1e-9), np.inf)
-        starts = self.offsets[:-1]
-        m1 = np.minimum.reduceat(est, starts)
-        first = np.flatnonzero(est == m1[self.gid])
-        first = first[np.unique(self.gid[first], return_index=True)[1]]
-        rest = est.copy()
-        rest[first] = np.inf
-        m2 = np.minimum.reduceat(rest, starts)
-        return np.where(np.isfinite(m2), m1 * m2, m1)
 
     def root_start(self) -> None:
         """Start the next LP from the previous search's root basis (statuses of the model's columns and rows)."""
@@ -636,6 +597,79 @@ class _Search:
         gap = (self.best - bound) / max(abs(self.best), 1e-12) if np.isfinite(bound) else float("inf")
         return Solution("time_limit_feasible", x=self.best_x, objective=self.best, gap=max(gap, 0.0), time=t,
                         nodes=self.nodes, solver=NAME, message="limit", info=info)
+
+
+#: the branching rules as :func:`_branch_step` codes
+BRANCHING = {"pseudocost": 0, "fractional": 1, "order": 2}
+
+
+@njit(cache=True)
+def _branch_step(v, offsets, loc, assign, free_arr, pc_sum, pc_cnt, mean, rule, tol):
+    """:meth:`_Search.group_step` over the free groups' binaries ``v`` (``-1``: a mode not allowed):
+    ``(ok, assign, rounded, pick, score, worst)``. Per group the largest ``v`` (its fractionality ``1 -
+    max v``) and the first allowed mode reaching it (the rounded mode); a free group with one allowed mode
+    is assigned it; the pick is the free group with two or more allowed modes of the largest score: the
+    earliest (``order``), the fractionality (``fractional``) or, for ``pseudocost``, the product of the two
+    smallest estimated gains ``max(pc_j (1 - v_j), 1e-9)`` of its modes (``mean`` for a mode without
+    history; -1 for a group within ``tol`` of integral). ``ok`` is false when a free group has no mode."""
+    ng = offsets.size - 1
+    rounded = assign.copy()
+    out = assign.copy()
+    worst = 0.0
+    pick, best = -1, -np.inf
+    for g in range(ng):
+        s, e = offsets[g], offsets[g + 1]
+        vmax, first, count = -np.inf, -1, 0
+        for i in range(s, e):
+            if v[i] > vmax:
+                vmax = v[i]
+        for i in range(s, e):
+            if v[i] > -0.5:
+                count += 1
+                if first < 0 and v[i] == vmax:
+                    first = i
+        if assign[g] >= 0:
+            continue
+        if count == 0:
+            return False, out, rounded, -1, -np.inf, 0.0
+        if first >= 0:
+            rounded[g] = loc[first]
+        frac = 1.0 - vmax
+        if frac > worst:
+            worst = frac
+        if count == 1:
+            out[g] = rounded[g]
+            continue
+        if rule == 2:
+            if pick < 0:
+                pick, best = g, frac
+            continue
+        if rule == 1:
+            score = frac
+        elif frac > tol:
+            m1, m2, at = np.inf, np.inf, -1
+            for i in range(s, e):
+                if v[i] <= -0.5:
+                    continue
+                c = pc_cnt[free_arr[g], loc[i]]
+                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
+                est = max(pc * (1.0 - v[i]), 1e-9)
+                if est < m1:
+                    m1, at = est, i
+            for i in range(s, e):
+                if v[i] <= -0.5 or i == at:
+                    continue
+                c = pc_cnt[free_arr[g], loc[i]]
+                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
+                est = max(pc * (1.0 - v[i]), 1e-9)
+                if est < m2:
+                    m2 = est
+            score = m1 * m2 if np.isfinite(m2) else m1
+        else:
+            score = -1.0
+        if score > best:
+            pick, best = g, score
+    return True, out, rounded, pick, best, worst
 
 
 def _as_vector(start, n: int) -> np.ndarray | None:
