@@ -201,11 +201,12 @@ def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d):
 
 
 @njit(cache=True, fastmath=FAST)
-def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_duals, cutoff, max_iter, tol_p,
-          tol_d):
+def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_duals, x_valid, cutoff, max_iter,
+          tol_p, tol_d):
     """Dual simplex from the basis ``(head, status, B^-1)`` with its duals ``y``, reduced costs ``d`` and
     steepest-edge weights ``w`` (recomputed first when ``fresh_duals`` is false) at bounds ``lo, hi`` (all
-    ``n + m`` columns). Updates the basis, ``y, d, w`` and the point ``x`` in place. Returns ``(code,
+    ``n + m`` columns); ``x_valid``: ``x`` is this basis's point at other bounds (only the moved columns are
+    carried through ``B^-1``). Updates the basis, ``y, d, w`` and the point ``x`` in place. Returns ``(code,
     iterations, bound)``: ``bound`` is ``L(y)`` for ``OPTIMAL`` and ``CUT``, the ray slope for ``INFEASIBLE``."""
     total = n + m
     for j in range(total):  # nonbasic values at their bounds
@@ -235,15 +236,35 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             if not np.isfinite(lo[j]):
                 return DUAL_INFEASIBLE, 0, 0.0
             status[j] = AT_LOWER
-    for j in range(total):
-        st = status[j]
-        if st == AT_LOWER:
-            x[j] = lo[j]
-        elif st == AT_UPPER:
-            x[j] = hi[j]
-        elif st == AT_ZERO:
-            x[j] = 0.0
-    _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
+    if x_valid:  # x_B follows the nonbasic columns that moved: x_B -= B^-1 M_j dx_j
+        for j in range(total):
+            st = status[j]
+            if st == BASIC:
+                continue
+            v = lo[j] if st == AT_LOWER else hi[j] if st == AT_UPPER else 0.0
+            dx = v - x[j]
+            if dx == 0.0:
+                continue
+            x[j] = v
+            if j < n:
+                for p in range(Ap[j], Ap[j + 1]):
+                    f = Ax[p] * dx
+                    i = Ai[p]
+                    for k in range(m):
+                        x[head[k]] -= Binv[k, i] * f
+            else:
+                for k in range(m):
+                    x[head[k]] += Binv[k, j - n] * dx
+    else:
+        for j in range(total):
+            st = status[j]
+            if st == AT_LOWER:
+                x[j] = lo[j]
+            elif st == AT_UPPER:
+                x[j] = hi[j]
+            elif st == AT_ZERO:
+                x[j] = 0.0
+        _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
     alpha = np.zeros(total)
     col = np.zeros(m)
     it = 0
@@ -419,7 +440,7 @@ class _Basis:
     """A kept basis in buffers from a pool (fresh ``m x m`` arrays cost page faults); the buffers go back to
     the pool when the basis is dropped. The pool outlives one LP: its buffers fit any LP up to their size."""
 
-    __slots__ = ("head", "status", "Binv", "y", "d", "w", "fresh", "_pool", "_bufs")
+    __slots__ = ("head", "status", "Binv", "y", "d", "w", "x", "fresh", "x_valid", "_pool", "_bufs")
 
     def __init__(self, pool: list, m: int, total: int):
         self._pool = pool
@@ -433,7 +454,7 @@ class _Basis:
             bufs = (np.empty(cap, np.int64), np.empty(cap + total - m, np.int8), np.empty(cap * cap))
         self._bufs = bufs
         self.head, self.status, self.Binv = bufs[0][:m], bufs[1][:total], bufs[2][:m * m].reshape(m, m)
-        self.y, self.d, self.w = np.empty(m), np.empty(total), np.empty(m)
+        self.y, self.d, self.w, self.x = np.empty(m), np.empty(total), np.empty(m), np.empty(total)
 
     def __del__(self):
         self._pool.append(self._bufs)
@@ -461,6 +482,7 @@ class DenseDualLp:
         self.y = np.zeros(self.m)
         self.w = np.ones(self.m)
         self.fresh = False  # y, d, w belong to the loaded basis
+        self.x_valid = False  # x is the loaded basis's point (at the last solve's bounds)
         self.tol_p, self.tol_d = tol_p, tol_d
         self.ready = False  # a basis is loaded
         self._pool = [] if pool is None else pool  # free (head, status, B^-1) buffers for snapshots
@@ -479,34 +501,34 @@ class DenseDualLp:
         except np.linalg.LinAlgError:  # numba's inv raises on a singular matrix
             err = np.inf
         self.ready = bool(err <= 1e-6)
-        self.fresh = False
+        self.fresh = self.x_valid = False
         return self.ready
 
     def snapshot(self) -> _Basis:
         """A copy of the basis, in a buffer from this LP's pool (fresh ``m x m`` arrays cost page faults)."""
         b = _Basis(self._pool, self.m, self.n + self.m)
         b.head[:], b.status[:], b.Binv[:, :] = self.head, self.status, self.Binv
-        b.y[:], b.d[:], b.w[:] = self.y, self.d, self.w
-        b.fresh = self.fresh
+        b.y[:], b.d[:], b.w[:], b.x[:] = self.y, self.d, self.w, self.x
+        b.fresh, b.x_valid = self.fresh, self.x_valid
         return b
 
     def restore(self, snap: _Basis) -> None:
         self.head[:], self.status[:], self.Binv[:, :] = snap.head, snap.status, snap.Binv
-        self.y[:], self.d[:], self.w[:] = snap.y, snap.d, snap.w
-        self.ready, self.fresh = True, snap.fresh
+        self.y[:], self.d[:], self.w[:], self.x[:] = snap.y, snap.d, snap.w, snap.x
+        self.ready, self.fresh, self.x_valid = True, snap.fresh, snap.x_valid
 
     def solve(self, cutoff: float = np.inf, max_iter: int = 10_000) -> tuple[int, int, float]:
         """``(code, iterations, bound)`` of :func:`solve` from the loaded basis; the point is ``x[:n]``,
         the reduced costs ``d[:n]``."""
         try:
             code, it, bound = solve(self.Ap, self.Ai, self.Ax, self.n, self.m, self.cost, self.lo, self.hi, self.head,
-                                    self.status, self.Binv, self.y, self.d, self.w, self.x, self.fresh, float(cutoff),
-                                    int(max_iter), self.tol_p, self.tol_d)
+                                    self.status, self.Binv, self.y, self.d, self.w, self.x, self.fresh, self.x_valid,
+                                    float(cutoff), int(max_iter), self.tol_p, self.tol_d)
         except np.linalg.LinAlgError:  # a singular basis met by a recomputation of B^-1
             code, it, bound = SINGULAR, 0, 0.0
-        self.fresh = True
+        self.fresh = self.x_valid = True
         if code in (SINGULAR, STALLED, DUAL_INFEASIBLE):
-            self.ready = self.fresh = False
+            self.ready = self.fresh = self.x_valid = False
         return int(code), int(it), float(bound)
 
 

@@ -372,11 +372,7 @@ class _Search:
         """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
         solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
         Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
-        R = self.dual_r
-        with np.errstate(invalid="ignore"):
-            term = np.where(R == 0.0, 0.0, np.minimum(R * lo, R * hi))
-        best = float((self.dual_b + term.sum(axis=1)).max())  # an unfilled slot: -inf
-        return best - RC_MARGIN * (1.0 + abs(self.best))
+        return _kept_dual_bound(self.dual_b, self.dual_r, lo, hi) - RC_MARGIN * (1.0 + abs(self.best))
 
     def leaf(self, modes: np.ndarray) -> None:
         """Evaluate one full mode assignment (an incumbent candidate)."""
@@ -597,6 +593,25 @@ class _Search:
         gap = (self.best - bound) / max(abs(self.best), 1e-12) if np.isfinite(bound) else float("inf")
         return Solution("time_limit_feasible", x=self.best_x, objective=self.best, gap=max(gap, 0.0), time=t,
                         nodes=self.nodes, solver=NAME, message="limit", info=info)
+
+
+@njit(cache=True)
+def _kept_dual_bound(b, R, lo, hi):
+    """``max_i b_i + sum_k min(R_ik lo_k, R_ik hi_k)`` (a zero ``R_ik`` adds 0, an unfilled row ``b_i = -inf``)."""
+    best = -np.inf
+    for i in range(b.size):
+        if not b[i] > -np.inf:
+            continue
+        s = b[i]
+        for k in range(lo.size):
+            r = R[i, k]
+            if r > 0.0:
+                s += r * lo[k]
+            elif r < 0.0:
+                s += r * hi[k]
+        if s > best:
+            best = s
+    return best
 
 
 #: the branching rules as :func:`_branch_step` codes
