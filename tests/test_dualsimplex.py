@@ -1,6 +1,7 @@
 """The dense dual simplex of modebb's node LPs (mmps.solvers.dualsimplex) against HiGHS on random LPs:
 from an optimal basis, after changed column bounds, its optimal value is HiGHS's, its point feasible, its
-bound a lower bound; an LP cut off is worth at least the cutoff; an infeasible one is infeasible for HiGHS."""
+bound a lower bound; an LP cut off is worth at least the cutoff; an infeasible one is infeasible for HiGHS (or it
+hands the LP back); and it settles most of them itself."""
 
 from __future__ import annotations
 
@@ -11,7 +12,18 @@ import scipy.sparse as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mmps.solvers.dualsimplex import CUT, INFEASIBLE, OPTIMAL, DenseDualLp, status_from_highs
+from mmps.solvers.dualsimplex import (
+    CUT,
+    DUAL_INFEASIBLE,
+    INFEASIBLE,
+    OPTIMAL,
+    SINGULAR,
+    STALLED,
+    DenseDualLp,
+    status_from_highs,
+)
+
+HANDED_BACK = (STALLED, SINGULAR, DUAL_INFEASIBLE)
 
 
 def _highs(A, c, lo, hi, rlo, rhi):
@@ -38,7 +50,9 @@ def _random_lp(rng):
     c = rng.normal(size=n)
     lo, hi = -3 * rng.random(n), 3 * rng.random(n)
     lo[rng.random(n) < 0.2] = -np.inf  # some columns without a lower bound
-    x0 = rng.uniform(np.maximum(lo, -3), hi)
+    wide = rng.random(n) < 0.3  # and some over a range 1e4 times wider (axle forces beside binaries)
+    lo[wide], hi[wide], A[:, wide] = 1e4 * lo[wide], 1e4 * hi[wide], 1e-4 * A[:, wide]
+    x0 = rng.uniform(np.maximum(lo, -3e4), hi)
     rlo, rhi = A @ x0 - rng.random(m), A @ x0 + rng.random(m)
     rlo[rng.random(m) < 0.3] = -np.inf
     eq = rng.random(m) < 0.15
@@ -70,7 +84,7 @@ def test_node_lps_agree_with_highs(seed):
     for _ in range(4):  # a chain of children, each from its parent's basis, then back to the root's
         lo2, hi2 = k.lo[:n].copy(), k.hi[:n].copy()
         j = int(rng.integers(n))
-        v = rng.uniform(max(lo2[j], -3.0), hi2[j])
+        v = rng.uniform(max(lo2[j], -3e4), hi2[j])
         if rng.random() < 0.5:
             hi2[j] = v
         else:
@@ -82,6 +96,9 @@ def test_node_lps_agree_with_highs(seed):
         if status == highspy.HighsModelStatus.kOptimal and rng.random() < 0.3:
             cutoff = ref.getInfo().objective_function_value - rng.random()  # below the optimum: must cut
         code, _, bound = k.solve(cutoff)
+        if code in HANDED_BACK:  # the kernel may give an LP back (modebb then asks HiGHS), never claim wrongly
+            k.restore(root)
+            continue
         if status == highspy.HighsModelStatus.kInfeasible:
             assert code == INFEASIBLE and bound > 0
             k.restore(root)
@@ -100,6 +117,7 @@ def test_node_lps_agree_with_highs(seed):
         act = A @ x
         assert np.all(act >= rlo - 1e-7) and np.all(act <= rhi + 1e-7)
         assert c @ x == pytest.approx(best, rel=1e-7, abs=1e-7)
+        assert c @ x - bound <= 1e-9 * (1 + abs(bound))  # the point is as good as the bound says
 
 
 def test_a_kept_basis_restores_the_same_answer():
@@ -120,3 +138,23 @@ def test_a_kept_basis_restores_the_same_answer():
     again = k.solve()
     assert first[0] == again[0] == OPTIMAL and first[2] == pytest.approx(again[2], rel=1e-12, abs=1e-12)
     assert np.isfinite(k.x[:n]).all()
+
+
+def test_most_node_lps_are_settled_without_handing_back():
+    rng = np.random.default_rng(11)
+    settled = handed = 0
+    while settled + handed < 300:
+        A, c, lo, hi, rlo, rhi = _random_lp(rng)
+        h = _highs(A, c, lo, hi, rlo, rhi)
+        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+            continue
+        k = _kernel(A, c, lo, hi, rlo, rhi, h)
+        n = A.shape[1]
+        lo2, hi2 = lo.copy(), hi.copy()
+        j = int(rng.integers(n))
+        hi2[j] = rng.uniform(max(lo[j], -3e4), hi[j])
+        k.set_column_bounds(lo2, hi2)
+        code = k.solve()[0]
+        handed += code in HANDED_BACK
+        settled += code not in HANDED_BACK
+    assert handed <= 0.05 * (settled + handed), (handed, settled)

@@ -31,6 +31,10 @@ FAST = {"reassoc", "contract", "nsz", "arcp"}
 OPTIMAL, CUT, INFEASIBLE, LIMIT, DUAL_INFEASIBLE, STALLED, SINGULAR = range(7)
 #: column status
 BASIC, AT_LOWER, AT_UPPER, AT_ZERO = 0, 1, 2, 3
+#: an optimum is declared when the point's objective is within this (relative) of the bound ``L(y)``
+GAP_TOL = 1e-10
+#: rounds of bound flips that close such a gap before the LP is handed back
+CLEANUPS = 5
 #: HiGHS's basis status codes (kLower 0, kBasic 1, kUpper 2, kZero 3) of ours, indexed by our status
 HIGHS_STATUS = np.array([1, 0, 2, 3], np.int8)
 #: ours of HiGHS's (kNonbasic 4 as a free nonbasic at zero)
@@ -274,6 +278,7 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
         if status[j] != BASIC:
             obj += d[j] * x[j]
     checked_cutoff = False
+    cleanups = 0
     fresh = True  # x_B recomputed from B^-1 since the last pivot
     while True:
         # --- leaving row: the largest bound violation per steepest-edge weight -----------------------
@@ -296,7 +301,37 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             fresh = True
             continue
         if r < 0:
-            return OPTIMAL, it, _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
+            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
+            primal = 0.0
+            for j in range(total):
+                primal += cost[j] * x[j]
+            if primal - bound <= GAP_TOL * (1.0 + abs(bound)):
+                return OPTIMAL, it, bound
+            # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for,
+            # over a wide range; flip the boxed ones and go on, give up on the others
+            flipped = False
+            for j in range(total):
+                st = status[j]
+                if st == BASIC or lo[j] == hi[j]:
+                    continue
+                if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0) or st == AT_ZERO:
+                    if not (np.isfinite(lo[j]) and np.isfinite(hi[j])):
+                        if d[j] != 0.0:
+                            return STALLED, it, 0.0
+                        continue
+                    status[j] = AT_UPPER if d[j] < 0.0 else AT_LOWER
+                    flipped = True
+            cleanups += 1
+            if not flipped or cleanups > CLEANUPS:
+                return STALLED, it, 0.0
+            for j in range(total):
+                if status[j] == AT_LOWER:
+                    x[j] = lo[j]
+                elif status[j] == AT_UPPER:
+                    x[j] = hi[j]
+            _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
+            obj = bound
+            continue
         if it >= max_iter:
             return LIMIT, it, 0.0
         leave = head[r]
@@ -433,7 +468,12 @@ def refactor(Ap, Ai, Ax, n: int, m: int, head: np.ndarray, Binv: np.ndarray) -> 
 
 def status_from_highs(col_status, row_status) -> np.ndarray:
     """Our column statuses (structurals, then logicals) of a ``HighsBasis``'s."""
-    return _FROM_HIGHS[np.array([int(v.value) for v in col_status] + [int(v.value) for v in row_status], np.int64)]
+    return status_from_codes(np.array([int(v.value) for v in col_status] + [int(v.value) for v in row_status]))
+
+
+def status_from_codes(codes: np.ndarray) -> np.ndarray:
+    """Our column statuses of HiGHS basis status codes (``HighsBasisStatus`` values)."""
+    return _FROM_HIGHS[np.asarray(codes, np.int64)]
 
 
 class _Basis:

@@ -738,6 +738,7 @@ class _NodeLp:
         self.limit = 2**31 - 1
         self.dense = None  # the DenseDualLp of the loaded LP, when the dense kernel solves its nodes
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
+        self.highs_runs = 0  # node LPs HiGHS solved
         self.pool: list = []  # the dense kernel's snapshot buffers, kept from one search to the next
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
@@ -745,8 +746,6 @@ class _NodeLp:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
-        import highspy
-
         a = self.a
         if reduce:
             fixed = lo == hi
@@ -763,37 +762,50 @@ class _NodeLp:
         J, A = a.indices, a.data
         shift = np.bincount(self.row_of, A * xf[J], a.num_rows)  # the fixed columns' activity per row
         nz = (rmap[self.row_of] >= 0) & (cmap[J] >= 0)
-        lp = highspy.HighsLp()
-        lp.num_col_, lp.num_row_ = int(cols.size), int(rows.size)
         cost = np.asarray(a.cost, float)[cols]
         row_lo = np.asarray(a.row_lo, float)[rows] - shift[rows]
         row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
-        lp.col_cost_ = cost
-        lp.col_lower_, lp.col_upper_ = lo[cols], hi[cols]
-        lp.row_lower_, lp.row_upper_ = row_lo, row_hi
-        lp.offset_ = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
-        lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
         start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
-        lp.a_matrix_.start_ = start.astype(np.int32)
-        lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
-        lp.a_matrix_.value_ = np.asarray(A, float)[nz]
-        self.h.passModel(lp)
+        index, value = cmap[J[nz]], np.asarray(A, float)[nz]
         self.cols, self.rows, self.xf = cols, rows, xf
-        self.offset = lp.offset_
+        self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
-        self.h_lo, self.h_hi = self.lo.copy(), self.hi.copy()  # the bounds HiGHS holds
         self.basis, self.last_ok = None, True
+        self.loaded = (cost, row_lo, row_hi, start, index, value)
+        self.h_lo = None  # HiGHS holds this LP only once it is asked to solve one (:meth:`_highs`)
         self.dense = None
         if dense:
             from scipy.sparse import csr_matrix
 
             from mmps.solvers.dualsimplex import DenseDualLp
 
-            csc = csr_matrix((lp.a_matrix_.value_, lp.a_matrix_.index_, start), shape=(rows.size, cols.size)).tocsc()
+            csc = csr_matrix((value, index, start), shape=(rows.size, cols.size)).tocsc()
             csc.sort_indices()
             tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
             self.dense = DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols,
                                      pool=self.pool)
+        else:
+            self._highs()
+
+    def _highs(self):
+        """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""
+        if self.h_lo is None:
+            import highspy
+
+            cost, row_lo, row_hi, start, index, value = self.loaded
+            lp = highspy.HighsLp()
+            lp.num_col_, lp.num_row_ = int(self.cols.size), int(self.rows.size)
+            lp.col_cost_ = cost
+            lp.col_lower_, lp.col_upper_ = self.lo, self.hi
+            lp.row_lower_, lp.row_upper_ = row_lo, row_hi
+            lp.offset_ = self.offset
+            lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+            lp.a_matrix_.start_ = start.astype(np.int32)
+            lp.a_matrix_.index_ = index.astype(np.int32)
+            lp.a_matrix_.value_ = value
+            self.h.passModel(lp)
+            self.h_lo, self.h_hi = self.lo.copy(), self.hi.copy()  # the bounds HiGHS holds
+        return self.h
 
     def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
         """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns)."""
@@ -801,6 +813,7 @@ class _NodeLp:
 
     def _sync_highs(self) -> None:
         """Pass HiGHS the bounds that differ from those it holds."""
+        self._highs()
         moved = np.flatnonzero((self.lo != self.h_lo) | (self.hi != self.h_hi))
         if moved.size:
             self.h.changeColsBounds(moved.size, moved.astype(np.int32), self.lo[moved], self.hi[moved])
@@ -844,9 +857,21 @@ class _NodeLp:
         return cs, rs
 
     def use_model_basis(self, cs: np.ndarray, rs: np.ndarray) -> None:
-        """Start the next HiGHS solve from statuses of the model's columns and rows, restricted to this LP's
-        (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
+        """Start the next solve from statuses of the model's columns and rows, restricted to this LP's: the
+        dense kernel's when they make a basis of this LP (as many basic as rows, nonsingular) and it holds
+        none yet, else HiGHS's (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
         import highspy
+
+        k = self.dense
+        if k is not None:
+            if k.ready:
+                return  # the basis of this search's first LP is nearer than the last search's root
+            from mmps.solvers.dualsimplex import status_from_codes
+
+            status = status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))
+            head = np.flatnonzero(status == 0)
+            if head.size == k.m and k.load_basis(head, status):
+                return
 
         S = highspy.HighsBasisStatus
         table = [S(v) for v in range(int(max(cs.max(), rs.max())) + 1)]
@@ -854,7 +879,7 @@ class _NodeLp:
         b.col_status = [table[v] for v in cs[self.cols].tolist()]
         b.row_status = [table[v] for v in rs[self.rows].tolist()]
         b.alien, b.valid = True, True
-        self.h.setBasis(b)
+        self._highs().setBasis(b)
         self.last_ok = True
 
     def iteration_limit(self, limit: int | None) -> None:
@@ -894,6 +919,7 @@ class _NodeLp:
         import highspy
 
         h = self.h
+        self.highs_runs += 1
         self._sync_highs()
         if self.basis is not None and not self.last_ok:
             h.setBasis(self.basis)
