@@ -132,7 +132,8 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
             "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
-            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16}}
+            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16},
+            "first-pivot penalties": {"penalties": True}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
@@ -154,7 +155,8 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
         t = 1e3 * np.array(t)
         out.append(f"| {label} | {name} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | "
                    f"{sum(s.status == 'optimal' for s in sols)}/{len(sols)} | {sum(s.nodes for s in sols)} | "
-                   f"{sum(s.info['lps'] for s in sols)} | {sum(s.info['iterations'] for s in sols)} |")
+                   f"{sum(s.info['lps'] for s in sols)} | {sum(s.info['iterations'] for s in sols)} | "
+                   f"{sum(s.info['penalty_closed'] for s in sols)} |")
     return out
 
 
@@ -219,9 +221,11 @@ def main(argv=None) -> int:
                                          args.time_limit):
                 print(line, flush=True)
     if args.ablation:
-        print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations summed over the steps)\n")
-        print("| case | levers | CPU median ms | CPU p95 ms | proven | nodes | LPs | simplex iterations |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations and children closed by "
+              "first-pivot penalties summed over the steps)\n")
+        print("| case | levers | CPU median ms | CPU p95 ms | proven | nodes | LPs | simplex iterations | "
+              "closed by penalties |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for label, ctrl, shots in recorded:
             for line in ablation_rows(label, ctrl, shots, args.time_limit):
                 print(line, flush=True)

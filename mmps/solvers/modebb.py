@@ -52,6 +52,8 @@ REDUNDANT_TOL = 1e-12
 ZERO_RC = 1e-12
 #: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
 INTEGRAL_TOL = 1e-9
+#: a first-pivot penalty declares a child infeasible (no entering candidate) only across a move of at least this
+PENALTY_MOVE = 1e-6
 #: reduced costs are trusted to this (HiGHS's dual feasibility tolerance is 1e-7): a binary is fixed
 #: only when ``r > J - b + RC_MARGIN (1 + |J|)``
 RC_MARGIN = 1e-6
@@ -67,7 +69,10 @@ class ModeBBOptions:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
     the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
-    bounds fix and the rows that hold on the step's box)."""
+    bounds fix and the rows that hold on the step's box); ``penalties`` (a child's bound raised by the
+    first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
+    reaches the cutoff; computed only when some child's pseudocost estimate is at least
+    ``penalty_gate`` times the gap to the cutoff, ``0``: always)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -84,6 +89,8 @@ class ModeBBOptions:
     reduce: bool = True
     strong: int = 0
     strong_iterations: int | None = 50
+    penalties: bool = False
+    penalty_gate: float = 0.5
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -247,7 +254,7 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
-        self.probed = self.probe_passes = 0
+        self.probed = self.probe_passes = self.penalty_closed = self.penalties = 0
         self.it0 = bb._lp.iterations
         self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
         self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
@@ -390,6 +397,10 @@ class _Search:
                 return self.finish("limit", bound=min(e[2] for e in stack))
             assign, off, bound, parent, branch = stack.pop()
             if bound >= self.best - self.tol():
+                if branch is not None and branch[2] < self.best - self.tol():
+                    self.penalty_closed += 1  # closed by its first-pivot penalty: recorded as a cut LP would be
+                    g, j, pval, dist = branch
+                    self.record(g, j, (self.best if np.isfinite(self.best) else bound) - pval, dist)
                 continue
             bounds = self.node_bounds(assign, off)
             if opt.propagate:
@@ -418,12 +429,12 @@ class _Search:
             if opt.parent_basis and parent is not None and parent is not last:
                 self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
+            solves = self.bb._lp.solves
             last = self.bb._lp.basis if st == "optimal" else None
             if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
                 g, j, pval, dist = branch
-                gain = (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval
-                self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
-                self.bb.pc_cnt[g, j] += 1
+                self.record(g, j, (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval,
+                            dist)
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.model_basis()
                 self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
@@ -453,12 +464,15 @@ class _Search:
             if pick < 0:  # every free group down to one mode: one child, the leaf
                 stack.append([assign, off, val, last, None])
                 continue
+            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
+            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
+            child_bound = np.full(e0 - s0, val)
+            if opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
+                child_bound = self.penalty_bounds(s0, pick_vals, val)  # the LP still holds this node's basis
             if worst <= INTEGRAL_TOL or best_frac < 0:
                 self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
                 if val >= self.best - self.tol():
                     continue
-            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
-            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
             order = [int(j) for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
             if self.pref is not None and self.pref[pick] in order:
                 order.remove(self.pref[pick])
@@ -467,8 +481,57 @@ class _Search:
             for j in reversed(order):  # the first child is explored first
                 child = assign.copy()
                 child[pick] = j
-                stack.append([child, off, val, last, (g, j, val, 1.0 - pick_vals[j])])
+                stack.append([child, off, child_bound[j], last, (g, j, val, 1.0 - pick_vals[j])])
         return self.finish("done")
+
+    def record(self, g: int, j: int, gain: float, dist: float) -> None:
+        """A branching's bound gain per unit moved, into the pseudocosts of group ``g``, mode ``j``."""
+        if np.isfinite(gain):
+            self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
+            self.bb.pc_cnt[g, j] += 1
+
+    def worth_penalties(self, i: int, v: np.ndarray, val: float) -> bool:
+        """Whether some child of free group ``i`` (LP values ``v``, ``-1`` not allowed) has a pseudocost
+        estimate ``pc_j (1 - v_j)`` of at least ``PENALTY_GATE`` times the gap to the cutoff (a child far
+        from it is rarely closed by its penalty, which costs a tableau row)."""
+        if self.opt.penalty_gate <= 0.0:
+            return True
+        if not np.isfinite(self.best):
+            return False
+        bb, g = self.bb, self.free[i]
+        cnt = bb.pc_cnt[g, :v.size]
+        known = bb.pc_cnt > 0
+        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
+        pc = np.where(cnt > 0, bb.pc_sum[g, :v.size] / np.maximum(cnt, 1), mean)
+        est = np.where(v > -0.5, pc * (1.0 - v), 0.0)
+        return float(est.max()) >= self.opt.penalty_gate * (self.best - self.tol() - val)
+
+    def penalty_bounds(self, s0: int, v: np.ndarray, val: float) -> np.ndarray:
+        """Lower bounds on the LPs of the children of the group whose binaries are ``bcols[s0:s0 + len(v)]``
+        (``v``: their LP values, ``-1`` for a mode not allowed), from the first-pivot penalties of this
+        node's optimal LP (worth ``val``): child ``j`` lies in ``d_j >= 1`` and in every ``d_i <= 0``, so
+        its LP is worth at least ``val + max((1 - v_j) up_j, max_i v_i down_i)`` (:meth:`_NodeLp.penalties`;
+        infinite slopes only across a move of at least ``PENALTY_MOVE``), less ``RC_MARGIN (1 + |val|)``."""
+        allowed = v > -0.5
+        out = np.full(v.size, val)
+        # two modes: d_1 = 1 - d_0 on the one-hot row, so one tableau row gives both children's slopes
+        slopes = self.bb._lp.penalties(self.bcols[s0:s0 + v.size], 1 if np.count_nonzero(allowed) == 2 else None)
+        if slopes is None:
+            return out
+        up, down = slopes
+
+        def gain(move, slope):
+            with np.errstate(invalid="ignore"):
+                g = np.where(move > PENALTY_MOVE, move * slope, np.where(move > INTEGRAL_TOL, move * np.where(
+                    np.isfinite(slope), slope, 0.0), 0.0))
+            return np.where(allowed, g, 0.0)
+
+        gu, gd = gain(1.0 - v, up), gain(v, down)
+        self.penalties += 1
+        for j in np.flatnonzero(allowed):
+            other = np.delete(gd, j)
+            out[j] = val + max(gu[j], other.max(initial=0.0)) - RC_MARGIN * (1.0 + abs(val))
+        return np.maximum(out, val)
 
     def group_step(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray):
         """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
@@ -607,7 +670,8 @@ class _Search:
         info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps,
                 "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
-                "propagated": self.propagated, "probed": self.probed}
+                "propagated": self.propagated, "probed": self.probed, "penalty_closed": self.penalty_closed,
+                "penalties": self.penalties}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
@@ -636,6 +700,12 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     if v.shape != (n,):
         raise SolverError(f"modebb: the start must be a vector of {n} values or (index, values), got shape {v.shape}")
     return v
+
+
+def _ok():
+    import highspy
+
+    return highspy.HighsStatus.kOk
 
 
 def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -669,7 +739,8 @@ class _NodeLp:
             self.h.setOptionValue(key, value)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.iterations = 0
+        self.iterations = self.solves = 0
+        self.sol = None  # the last optimal LP's HighsSolution (for :meth:`penalties`)
         self.limit = 2**31 - 1
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
@@ -707,8 +778,10 @@ class _NodeLp:
         lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
         lp.a_matrix_.value_ = np.asarray(A, float)[nz]
         self.h.passModel(lp)
-        self.cols, self.rows, self.xf = cols, rows, xf
-        self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
+        self.cols, self.rows, self.xf, self.cmap = cols, rows, xf, cmap
+        # the bounds the LP holds: columns then rows (``lo``, ``hi`` are views of the columns' part)
+        self.lower, self.upper = np.concatenate([lo[cols], lp.row_lower_]), np.concatenate([hi[cols], lp.row_upper_])
+        self.lo, self.hi = self.lower[:cols.size], self.upper[:cols.size]
         self.basis, self.last_ok = None, True
 
     def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
@@ -762,6 +835,62 @@ class _NodeLp:
             self.h.setOptionValue("simplex_iteration_limit", value)
             self.limit = value
 
+    def penalties(self, cols: np.ndarray, rows: int | None = None) -> tuple[np.ndarray, np.ndarray] | None:
+        """First-pivot (Driebeek) slopes of the last LP, which must be optimal and still loaded: per model
+        column ``c`` of ``cols``, ``(up, down)`` such that the LP with ``x_c >= x*_c + t`` is worth at
+        least ``v + t up`` (with ``x_c <= x*_c - t``: ``v + t down``). A nonbasic ``c`` moves itself
+        (``up`` its reduced cost at its lower bound, ``inf`` when it cannot move that way); a basic ``c``
+        by the dual simplex ratio test on its tableau row ``e_k' B^-1 [A, -I]``: the entering nonbasic
+        ``q`` (a column or a row activity, not fixed, moving off its bound) minimises ``|r_q| /
+        |alpha_q|`` among those that move ``c`` the right way; none: that side is infeasible (``inf``).
+        At most ``rows`` tableau rows (the first basic columns; the others get slopes 0, no information).
+        Reduced costs count by their size (an optimal basis is dual feasible).
+        ``None`` when HiGHS has no factorization of the basis."""
+        h, n = self.h, self.cols.size
+        st, basic = h.getBasicVariables()
+        if st != _ok():
+            return None
+        local = self.cmap[np.asarray(cols, np.int64)]
+        out_up, out_down = np.zeros(local.size), np.zeros(local.size)
+        tableau = []
+        for i, c in enumerate(local.tolist()):
+            if c < 0:  # a column the search's bounds fix
+                out_up[i] = out_down[i] = np.inf
+                continue
+            k = np.flatnonzero(basic == c)
+            if k.size:
+                tableau.append((i, int(k[0])))
+                continue
+            r, x = float(self.rc[c]), float(self.x[c])  # nonbasic: the column moves itself
+            out_up[i] = max(r, 0.0) if x < self.hi[c] else np.inf
+            out_down[i] = max(-r, 0.0) if x > self.lo[c] else np.inf
+        if not tableau or rows == 0:
+            return out_up, out_down
+        sol = self.sol
+        rc = np.abs(np.concatenate([self.rc, sol.row_dual]))  # objective per unit move, columns then rows
+        val = np.concatenate([self.x, sol.row_value])
+        nb = np.ones(rc.size, bool)
+        nb[np.where(basic >= 0, basic, n - 1 - basic)] = False
+        up, down = nb & (val < self.upper), nb & (val > self.lower)
+        sign = up.astype(float) - down  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
+        both = up & down  # free nonbasics (at 0 between infinite bounds) move either way
+        for i, k in tableau[:rows]:
+            st1, row = h.getReducedRow(k)
+            st2, binv = h.getBasisInverseRow(k)
+            if st1 != _ok() or st2 != _ok():
+                return None
+            g = np.concatenate([-row, binv])  # x_c per unit rise of each nonbasic
+            e = g * sign  # x_c per unit move of each nonbasic in its feasible direction
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rate = rc / np.abs(g)
+            if both.any():
+                free = both & (g != 0.0)
+                out_up[i], out_down[i] = rate[(e > 0) | free].min(initial=np.inf), rate[(e < 0) | free].min(
+                    initial=np.inf)
+            else:
+                out_up[i], out_down[i] = rate[e > 0].min(initial=np.inf), rate[e < 0].min(initial=np.inf)
+        return out_up, out_down
+
     def solve(self, retry: bool = True):
         import highspy
 
@@ -769,6 +898,7 @@ class _NodeLp:
         if self.basis is not None and not self.last_ok:
             h.setBasis(self.basis)
         h.run()
+        self.solves += 1
         ms = h.getModelStatus()
         info = h.getInfo()
         self.iterations += int(info.simplex_iteration_count)
@@ -776,9 +906,10 @@ class _NodeLp:
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
             self.basis = h.getBasis()
-            sol = h.getSolution()
+            sol = self.sol = h.getSolution()
+            self.x, self.rc = np.asarray(sol.col_value), np.asarray(sol.col_dual)
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
-            x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
+            x[self.cols], rc[self.cols] = self.x, self.rc
             return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
