@@ -221,17 +221,24 @@ def _check_penalties(a, groups, rng, nodes: int) -> int:
         st, v, x, _ = lp.solve()
         if st != "optimal":
             continue
-        up, down = lp.penalties(cols)
+        up, down = 1.0 - x[cols], x[cols]
+        first = lp.penalties(cols, up, down, flips=False)  # Driebeek's first pivot
+        flipped = lp.penalties(cols, up, down)  # the same ray past bound flips
         for i, c in enumerate(cols):
-            for move, slope, bound in ((1.0 - x[c], up[i], "lo"), (x[c], down[i], "hi")):
+            for move, side in ((up[i], 0), (down[i], 1)):
                 if move <= 1e-6 or lo[c] == hi[c]:
                     continue
                 L, H = lo.copy(), hi.copy()
-                (L if bound == "lo" else H)[c] = 1.0 if bound == "lo" else 0.0
+                if side == 0:
+                    L[c] = 1.0
+                else:
+                    H[c] = 0.0
                 true = _fresh_lp_value(a, L, H)
-                pen = v + move * slope
-                assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, bound, v, pen, true)
-                informative += pen > v + 1e-7 * (1.0 + abs(v))
+                for gains in (first, flipped):
+                    pen = v + gains[side][i]
+                    assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, side, v, pen, true)
+                assert flipped[side][i] >= first[side][i] - 1e-12  # the longer step never bounds less
+                informative += v + flipped[side][i] > v + 1e-7 * (1.0 + abs(v))
     return informative
 
 

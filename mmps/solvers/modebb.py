@@ -91,6 +91,7 @@ class ModeBBOptions:
     strong_iterations: int | None = 50
     penalties: bool = False
     penalty_gate: float = 0.5
+    penalty_flips: bool = True
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -514,19 +515,15 @@ class _Search:
         infinite slopes only across a move of at least ``PENALTY_MOVE``), less ``RC_MARGIN (1 + |val|)``."""
         allowed = v > -0.5
         out = np.full(v.size, val)
-        # two modes: d_1 = 1 - d_0 on the one-hot row, so one tableau row gives both children's slopes
-        slopes = self.bb._lp.penalties(self.bcols[s0:s0 + v.size], 1 if np.count_nonzero(allowed) == 2 else None)
-        if slopes is None:
+        # two modes: d_1 = 1 - d_0 on the one-hot row, so one tableau row gives both children's bounds
+        up, down = np.where(allowed, 1.0 - v, 0.0), np.where(allowed, v, 0.0)
+        gains = self.bb._lp.penalties(self.bcols[s0:s0 + v.size], up, down,
+                                      1 if np.count_nonzero(allowed) == 2 else None, self.opt.penalty_flips)
+        if gains is None:
             return out
-        up, down = slopes
-
-        def gain(move, slope):
-            with np.errstate(invalid="ignore"):
-                g = np.where(move > PENALTY_MOVE, move * slope, np.where(move > INTEGRAL_TOL, move * np.where(
-                    np.isfinite(slope), slope, 0.0), 0.0))
-            return np.where(allowed, g, 0.0)
-
-        gu, gd = gain(1.0 - v, up), gain(v, down)
+        # an infinite gain (the child infeasible) only across a move of at least PENALTY_MOVE
+        gu, gd = (np.where(np.isinf(g) & (m <= PENALTY_MOVE), 0.0, np.where(m > INTEGRAL_TOL, g, 0.0))
+                  for g, m in zip(gains, (up, down), strict=True))
         self.penalties += 1
         for j in np.flatnonzero(allowed):
             other = np.delete(gd, j)
@@ -702,6 +699,21 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     return v
 
 
+def _ray_max(rate: np.ndarray, cap: np.ndarray, move: float) -> float:
+    """The maximum over ``t >= 0`` of the concave ``move t - sum_q cap_q max(t - rate_q, 0)`` (the dual
+    objective's gain along a dual simplex ray with bound flips; ``inf`` if it is still rising after
+    every breakpoint)."""
+    if move <= 0.0:
+        return 0.0
+    o = np.argsort(rate, kind="stable")
+    r, slope = rate[o], move - np.cumsum(cap[o])  # the slope after each breakpoint
+    down = np.flatnonzero(slope <= 0.0)
+    if down.size == 0:
+        return np.inf
+    stop = int(down[0])
+    return float(move * r[0] + slope[:stop] @ np.diff(r[:stop + 1]))
+
+
 def _ok():
     import highspy
 
@@ -835,45 +847,49 @@ class _NodeLp:
             self.h.setOptionValue("simplex_iteration_limit", value)
             self.limit = value
 
-    def penalties(self, cols: np.ndarray, rows: int | None = None) -> tuple[np.ndarray, np.ndarray] | None:
-        """First-pivot (Driebeek) slopes of the last LP, which must be optimal and still loaded: per model
-        column ``c`` of ``cols``, ``(up, down)`` such that the LP with ``x_c >= x*_c + t`` is worth at
-        least ``v + t up`` (with ``x_c <= x*_c - t``: ``v + t down``). A nonbasic ``c`` moves itself
-        (``up`` its reduced cost at its lower bound, ``inf`` when it cannot move that way); a basic ``c``
-        by the dual simplex ratio test on its tableau row ``e_k' B^-1 [A, -I]``: the entering nonbasic
-        ``q`` (a column or a row activity, not fixed, moving off its bound) minimises ``|r_q| /
-        |alpha_q|`` among those that move ``c`` the right way; none: that side is infeasible (``inf``).
-        At most ``rows`` tableau rows (the first basic columns; the others get slopes 0, no information).
-        Reduced costs count by their size (an optimal basis is dual feasible).
-        ``None`` when HiGHS has no factorization of the basis."""
+    def penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray, rows: int | None = None,
+                  flips: bool = True) -> tuple[np.ndarray, np.ndarray] | None:
+        """Dual bounds from the last LP, which must be optimal and still loaded (value ``v``): per model
+        column ``c`` of ``cols``, ``(gain_up, gain_down)`` such that the LP with ``x_c >= x*_c + up_c`` is
+        worth at least ``v + gain_up`` (with ``x_c <= x*_c - down_c``: ``v + gain_down``). A nonbasic ``c``
+        moves itself: its reduced cost times the move (``inf`` when it cannot move that way). A basic
+        ``c`` takes one dual simplex step on its tableau row ``alpha = e_k' B^-1 [A, -I]``: each nonbasic
+        ``q`` (a column or a row activity, not fixed, off its bound) that moves ``c`` the right way has
+        the breakpoint ``|r_q| / |alpha_q|``; the first one (Driebeek's penalty, ``flips=False``) bounds
+        the objective's rate; with ``flips`` the step goes on past breakpoints of boxed ``q`` (their
+        bound flipped, the slope ``move - sum |alpha_q| (u_q - l_q)`` still positive), the maximum of the
+        concave dual objective along that ray. No breakpoint, or all flipped with the move left: that
+        side is infeasible (``inf``). At most ``rows`` tableau rows (the first basic columns; the others
+        gain 0). ``None`` when HiGHS has no factorization of the basis."""
         h, n = self.h, self.cols.size
         st, basic = h.getBasicVariables()
         if st != _ok():
             return None
         local = self.cmap[np.asarray(cols, np.int64)]
-        out_up, out_down = np.zeros(local.size), np.zeros(local.size)
+        gain_up, gain_down = np.zeros(local.size), np.zeros(local.size)
         tableau = []
         for i, c in enumerate(local.tolist()):
             if c < 0:  # a column the search's bounds fix
-                out_up[i] = out_down[i] = np.inf
+                gain_up[i] = gain_down[i] = np.inf
                 continue
             k = np.flatnonzero(basic == c)
             if k.size:
                 tableau.append((i, int(k[0])))
                 continue
             r, x = float(self.rc[c]), float(self.x[c])  # nonbasic: the column moves itself
-            out_up[i] = max(r, 0.0) if x < self.hi[c] else np.inf
-            out_down[i] = max(-r, 0.0) if x > self.lo[c] else np.inf
+            gain_up[i] = max(r, 0.0) * up[i] if x < self.hi[c] else np.inf
+            gain_down[i] = max(-r, 0.0) * down[i] if x > self.lo[c] else np.inf
         if not tableau or rows == 0:
-            return out_up, out_down
+            return gain_up, gain_down
         sol = self.sol
         rc = np.abs(np.concatenate([self.rc, sol.row_dual]))  # objective per unit move, columns then rows
         val = np.concatenate([self.x, sol.row_value])
         nb = np.ones(rc.size, bool)
         nb[np.where(basic >= 0, basic, n - 1 - basic)] = False
-        up, down = nb & (val < self.upper), nb & (val > self.lower)
-        sign = up.astype(float) - down  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
-        both = up & down  # free nonbasics (at 0 between infinite bounds) move either way
+        rise, fall = nb & (val < self.upper), nb & (val > self.lower)
+        sign = rise.astype(float) - fall  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
+        both = rise & fall  # free nonbasics (at 0 between infinite bounds) move either way
+        width = self.upper - self.lower
         for i, k in tableau[:rows]:
             st1, row = h.getReducedRow(k)
             st2, binv = h.getBasisInverseRow(k)
@@ -881,15 +897,15 @@ class _NodeLp:
                 return None
             g = np.concatenate([-row, binv])  # x_c per unit rise of each nonbasic
             e = g * sign  # x_c per unit move of each nonbasic in its feasible direction
+            ag = np.abs(g)
             with np.errstate(divide="ignore", invalid="ignore"):
-                rate = rc / np.abs(g)
-            if both.any():
-                free = both & (g != 0.0)
-                out_up[i], out_down[i] = rate[(e > 0) | free].min(initial=np.inf), rate[(e < 0) | free].min(
-                    initial=np.inf)
-            else:
-                out_up[i], out_down[i] = rate[e > 0].min(initial=np.inf), rate[e < 0].min(initial=np.inf)
-        return out_up, out_down
+                rate = rc / ag
+            free = both & (g != 0.0)
+            for ok, move, out in ((e > 0, up[i], gain_up), (e < 0, down[i], gain_down)):
+                ok = ok | free
+                out[i] = _ray_max(rate[ok], ag[ok] * width[ok], move) if flips else \
+                    move * rate[ok].min(initial=np.inf) if move > 0.0 else 0.0
+        return gain_up, gain_down
 
     def solve(self, retry: bool = True):
         import highspy
