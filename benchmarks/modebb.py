@@ -133,16 +133,22 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
             "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
             "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16},
-            "first-pivot penalties": {"penalties": True}}
+            "first-pivot penalties": {"penalties": True},
+            "first-pivot penalties, every branching": {"penalties": True, "penalty_gate": 0.0},
+            "penalties past bound flips": {"penalties": True, "penalty_flips": True},
+            "penalty branching": {"branching": "penalty"}}
 
 
-def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
+def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:
     """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` each, steps in order);
-    nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed)."""
+    nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed).
+    ``names``: the rows of ``ABLATION`` to run (all if ``None``)."""
     groups = mode_groups(ctrl.mpc)
     a = ctrl.model
     out = []
     for name, levers in ABLATION.items():
+        if names is not None and name not in names:
+            continue
         levers = dict(levers)
         bb = ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
         t, sols = [], []
@@ -199,7 +205,11 @@ def main(argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=5.0, help="per step and back end (s)")
     ap.add_argument("--closed-loop", action="store_true")
     ap.add_argument("--ablation", action="store_true", help="modebb's levers one at a time on the recorded steps")
+    ap.add_argument("--levers", help="with --ablation: only these rows (comma-separated names of ABLATION)")
     args = ap.parse_args(argv)
+    unknown = set() if args.levers is None else set(args.levers.split(",")) - set(ABLATION)
+    if unknown:
+        ap.error(f"--levers: unknown rows {sorted(unknown)}; known: {', '.join(ABLATION)}")
     from importlib.metadata import version
 
     print(f"# modebb vs HiGHS on the same per-step MILPs: maneuver 2, time limit {args.time_limit} s per step, "
@@ -227,7 +237,8 @@ def main(argv=None) -> int:
               "closed by penalties |")
         print("|---|---|---|---|---|---|---|---|---|")
         for label, ctrl, shots in recorded:
-            for line in ablation_rows(label, ctrl, shots, args.time_limit):
+            for line in ablation_rows(label, ctrl, shots, args.time_limit,
+                                      None if args.levers is None else args.levers.split(",")):
                 print(line, flush=True)
     load = os.getloadavg()
     print(f"\nload average {load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end")

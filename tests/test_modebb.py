@@ -102,7 +102,8 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
                                   {"probe_after": None}, {"penalties": True, "penalty_gate": 0.0},
                                   {"penalties": True},
                                   {"penalties": True, "branching": "fractional", "penalty_gate": 0.0},
-                                  {"penalties": True, "strong": 4, "strong_iterations": 3, "penalty_gate": 0.0}]))
+                                  {"penalties": True, "strong": 4, "strong_iterations": 3, "penalty_gate": 0.0},
+                                  {"branching": "penalty"}, {"penalties": True, "penalty_flips": False}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)

@@ -68,7 +68,8 @@ class ModeBBOptions:
     ``propagate`` (rounds of row bound propagation with the objective cutoff per node, 0 = off:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
-    the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
+    the given order, i.e. the earliest step, ``"penalty"``: the group whose two weakest children's
+    penalty bounds gain most, their product); ``reduce`` (the node LP without the columns the step's
     bounds fix and the rows that hold on the step's box); ``penalties`` (a child's bound raised by the
     first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
     reaches the cutoff; computed only when some child's pseudocost estimate is at least
@@ -91,7 +92,7 @@ class ModeBBOptions:
     strong_iterations: int | None = 50
     penalties: bool = False
     penalty_gate: float = 0.5
-    penalty_flips: bool = True
+    penalty_flips: bool = False
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -100,8 +101,8 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
-        if self.branching not in ("fractional", "order", "pseudocost"):
-            raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
+        if self.branching not in ("fractional", "order", "pseudocost", "penalty"):
+            raise SolverError(f"modebb: branching must be 'fractional', 'order', 'pseudocost' or 'penalty', got "
                               f"{self.branching!r}")
 
     @classmethod
@@ -262,6 +263,7 @@ class _Search:
         self.n_duals = 0
         self.best_x: np.ndarray | None = None
         self.best = np.inf
+        self.pen_val, self.pen_cache = None, {}  # penalty branching: the node's LP value, child bounds per group
 
     def tol(self) -> float:
         return max(self.opt.abs_gap, self.opt.mip_gap * abs(self.best)) if np.isfinite(self.best) else 0.0
@@ -454,7 +456,9 @@ class _Search:
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
                 off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
             # per free group: the LP's binaries, the modes still allowed
+            self.pen_val, self.pen_cache = val, {}  # penalty branching reads this node's LP
             step = self.group_step(assign, off, xb)
+            self.pen_val = None
             if step is not None and opt.strong and step[2] >= 0:
                 known, off = self.strong_branch(step[0], off, xb, val, last)
                 if known:  # the pseudocosts (and exclusions) of strong branching decide the pick
@@ -468,7 +472,9 @@ class _Search:
             s0, e0 = self.offsets[pick], self.offsets[pick + 1]
             pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
             child_bound = np.full(e0 - s0, val)
-            if opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
+            if pick in self.pen_cache and self.bb._lp.solves == solves:
+                child_bound = self.pen_cache[pick]
+            elif opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
                 child_bound = self.penalty_bounds(s0, pick_vals, val)  # the LP still holds this node's basis
             if worst <= INTEGRAL_TOL or best_frac < 0:
                 self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
@@ -559,6 +565,14 @@ class _Search:
             return assign, rounded, int(cand[0]), float(frac[cand[0]]), worst
         if opt.branching == "fractional":
             score = frac[cand]
+        elif opt.branching == "penalty" and self.pen_val is not None:
+            score = np.full(cand.size, -1.0)
+            for n, i in enumerate(cand):
+                if frac[i] > INTEGRAL_TOL:
+                    s, e = self.offsets[i], self.offsets[i + 1]
+                    self.pen_cache[int(i)] = b = self.penalty_bounds(s, v[s:e], self.pen_val)
+                    gains = np.sort(np.maximum(b[v[s:e] > -0.5] - self.pen_val, 1e-9))
+                    score[n] = gains[0] * gains[1] if gains.size > 1 else gains[0]
         else:
             score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
         k = int(np.argmax(score))
