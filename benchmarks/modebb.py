@@ -134,9 +134,7 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
             "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16},
             "first-pivot penalties": {"penalties": True},
-            "first-pivot penalties, every branching": {"penalties": True, "penalty_gate": 0.0},
-            "penalties past bound flips": {"penalties": True, "penalty_flips": True},
-            "penalty branching": {"branching": "penalty"}}
+            "first-pivot penalties (every branching)": {"penalties": True, "penalty_gate": 0.0}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:

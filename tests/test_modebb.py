@@ -103,7 +103,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
                                   {"penalties": True},
                                   {"penalties": True, "branching": "fractional", "penalty_gate": 0.0},
                                   {"penalties": True, "strong": 4, "strong_iterations": 3, "penalty_gate": 0.0},
-                                  {"branching": "penalty"}, {"penalties": True, "penalty_flips": False}]))
+                                  {"penalties": True, "penalty_gate": 2.0, "root_basis": False}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
@@ -223,8 +223,7 @@ def _check_penalties(a, groups, rng, nodes: int) -> int:
         if st != "optimal":
             continue
         up, down = 1.0 - x[cols], x[cols]
-        first = lp.penalties(cols, up, down, flips=False)  # Driebeek's first pivot
-        flipped = lp.penalties(cols, up, down)  # the same ray past bound flips
+        gains = lp.penalties(cols, up, down)
         for i, c in enumerate(cols):
             for move, side in ((up[i], 0), (down[i], 1)):
                 if move <= 1e-6 or lo[c] == hi[c]:
@@ -235,11 +234,9 @@ def _check_penalties(a, groups, rng, nodes: int) -> int:
                 else:
                     H[c] = 0.0
                 true = _fresh_lp_value(a, L, H)
-                for gains in (first, flipped):
-                    pen = v + gains[side][i]
-                    assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, side, v, pen, true)
-                assert flipped[side][i] >= first[side][i] - 1e-12  # the longer step never bounds less
-                informative += v + flipped[side][i] > v + 1e-7 * (1.0 + abs(v))
+                pen = v + gains[side][i]
+                assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, side, v, pen, true)
+                informative += pen > v + 1e-7 * (1.0 + abs(v))
     return informative
 
 

@@ -68,8 +68,7 @@ class ModeBBOptions:
     ``propagate`` (rounds of row bound propagation with the objective cutoff per node, 0 = off:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
-    the given order, i.e. the earliest step, ``"penalty"``: the group whose two weakest children's
-    penalty bounds gain most, their product); ``reduce`` (the node LP without the columns the step's
+    the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
     bounds fix and the rows that hold on the step's box); ``penalties`` (a child's bound raised by the
     first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
     reaches the cutoff; computed only when some child's pseudocost estimate is at least
@@ -92,7 +91,6 @@ class ModeBBOptions:
     strong_iterations: int | None = 50
     penalties: bool = False
     penalty_gate: float = 0.5
-    penalty_flips: bool = False
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -101,8 +99,8 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
-        if self.branching not in ("fractional", "order", "pseudocost", "penalty"):
-            raise SolverError(f"modebb: branching must be 'fractional', 'order', 'pseudocost' or 'penalty', got "
+        if self.branching not in ("fractional", "order", "pseudocost"):
+            raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
                               f"{self.branching!r}")
 
     @classmethod
@@ -256,14 +254,13 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
-        self.probed = self.probe_passes = self.penalty_closed = self.penalties = 0
+        self.probed = self.probe_passes = self.penalty_closed = self.penalty_calls = 0
         self.it0 = bb._lp.iterations
         self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
         self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
         self.n_duals = 0
         self.best_x: np.ndarray | None = None
         self.best = np.inf
-        self.pen_val, self.pen_cache = None, {}  # penalty branching: the node's LP value, child bounds per group
 
     def tol(self) -> float:
         return max(self.opt.abs_gap, self.opt.mip_gap * abs(self.best)) if np.isfinite(self.best) else 0.0
@@ -456,9 +453,7 @@ class _Search:
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
                 off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
             # per free group: the LP's binaries, the modes still allowed
-            self.pen_val, self.pen_cache = val, {}  # penalty branching reads this node's LP
             step = self.group_step(assign, off, xb)
-            self.pen_val = None
             if step is not None and opt.strong and step[2] >= 0:
                 known, off = self.strong_branch(step[0], off, xb, val, last)
                 if known:  # the pseudocosts (and exclusions) of strong branching decide the pick
@@ -472,9 +467,7 @@ class _Search:
             s0, e0 = self.offsets[pick], self.offsets[pick + 1]
             pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
             child_bound = np.full(e0 - s0, val)
-            if pick in self.pen_cache and self.bb._lp.solves == solves:
-                child_bound = self.pen_cache[pick]
-            elif opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
+            if opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
                 child_bound = self.penalty_bounds(s0, pick_vals, val)  # the LP still holds this node's basis
             if worst <= INTEGRAL_TOL or best_frac < 0:
                 self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
@@ -499,7 +492,7 @@ class _Search:
 
     def worth_penalties(self, i: int, v: np.ndarray, val: float) -> bool:
         """Whether some child of free group ``i`` (LP values ``v``, ``-1`` not allowed) has a pseudocost
-        estimate ``pc_j (1 - v_j)`` of at least ``PENALTY_GATE`` times the gap to the cutoff (a child far
+        estimate ``pc_j (1 - v_j)`` of at least ``penalty_gate`` times the gap to the cutoff (a child far
         from it is rarely closed by its penalty, which costs a tableau row)."""
         if self.opt.penalty_gate <= 0.0:
             return True
@@ -524,13 +517,13 @@ class _Search:
         # two modes: d_1 = 1 - d_0 on the one-hot row, so one tableau row gives both children's bounds
         up, down = np.where(allowed, 1.0 - v, 0.0), np.where(allowed, v, 0.0)
         gains = self.bb._lp.penalties(self.bcols[s0:s0 + v.size], up, down,
-                                      1 if np.count_nonzero(allowed) == 2 else None, self.opt.penalty_flips)
+                                      1 if np.count_nonzero(allowed) == 2 else None)
         if gains is None:
             return out
         # an infinite gain (the child infeasible) only across a move of at least PENALTY_MOVE
         gu, gd = (np.where(np.isinf(g) & (m <= PENALTY_MOVE), 0.0, np.where(m > INTEGRAL_TOL, g, 0.0))
                   for g, m in zip(gains, (up, down), strict=True))
-        self.penalties += 1
+        self.penalty_calls += 1
         for j in np.flatnonzero(allowed):
             other = np.delete(gd, j)
             out[j] = val + max(gu[j], other.max(initial=0.0)) - RC_MARGIN * (1.0 + abs(val))
@@ -565,14 +558,6 @@ class _Search:
             return assign, rounded, int(cand[0]), float(frac[cand[0]]), worst
         if opt.branching == "fractional":
             score = frac[cand]
-        elif opt.branching == "penalty" and self.pen_val is not None:
-            score = np.full(cand.size, -1.0)
-            for n, i in enumerate(cand):
-                if frac[i] > INTEGRAL_TOL:
-                    s, e = self.offsets[i], self.offsets[i + 1]
-                    self.pen_cache[int(i)] = b = self.penalty_bounds(s, v[s:e], self.pen_val)
-                    gains = np.sort(np.maximum(b[v[s:e] > -0.5] - self.pen_val, 1e-9))
-                    score[n] = gains[0] * gains[1] if gains.size > 1 else gains[0]
         else:
             score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
         k = int(np.argmax(score))
@@ -682,7 +667,7 @@ class _Search:
                 "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
                 "propagated": self.propagated, "probed": self.probed, "penalty_closed": self.penalty_closed,
-                "penalties": self.penalties}
+                "penalty_calls": self.penalty_calls}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
@@ -711,21 +696,6 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     if v.shape != (n,):
         raise SolverError(f"modebb: the start must be a vector of {n} values or (index, values), got shape {v.shape}")
     return v
-
-
-def _ray_max(rate: np.ndarray, cap: np.ndarray, move: float) -> float:
-    """The maximum over ``t >= 0`` of the concave ``move t - sum_q cap_q max(t - rate_q, 0)`` (the dual
-    objective's gain along a dual simplex ray with bound flips; ``inf`` if it is still rising after
-    every breakpoint)."""
-    if move <= 0.0:
-        return 0.0
-    o = np.argsort(rate, kind="stable")
-    r, slope = rate[o], move - np.cumsum(cap[o])  # the slope after each breakpoint
-    down = np.flatnonzero(slope <= 0.0)
-    if down.size == 0:
-        return np.inf
-    stop = int(down[0])
-    return float(move * r[0] + slope[:stop] @ np.diff(r[:stop + 1]))
 
 
 def _ok():
@@ -861,20 +831,18 @@ class _NodeLp:
             self.h.setOptionValue("simplex_iteration_limit", value)
             self.limit = value
 
-    def penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray, rows: int | None = None,
-                  flips: bool = True) -> tuple[np.ndarray, np.ndarray] | None:
+    def penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray,
+                  rows: int | None = None) -> tuple[np.ndarray, np.ndarray] | None:
         """Dual bounds from the last LP, which must be optimal and still loaded (value ``v``): per model
         column ``c`` of ``cols``, ``(gain_up, gain_down)`` such that the LP with ``x_c >= x*_c + up_c`` is
         worth at least ``v + gain_up`` (with ``x_c <= x*_c - down_c``: ``v + gain_down``). A nonbasic ``c``
         moves itself: its reduced cost times the move (``inf`` when it cannot move that way). A basic
-        ``c`` takes one dual simplex step on its tableau row ``alpha = e_k' B^-1 [A, -I]``: each nonbasic
-        ``q`` (a column or a row activity, not fixed, off its bound) that moves ``c`` the right way has
-        the breakpoint ``|r_q| / |alpha_q|``; the first one (Driebeek's penalty, ``flips=False``) bounds
-        the objective's rate; with ``flips`` the step goes on past breakpoints of boxed ``q`` (their
-        bound flipped, the slope ``move - sum |alpha_q| (u_q - l_q)`` still positive), the maximum of the
-        concave dual objective along that ray. No breakpoint, or all flipped with the move left: that
-        side is infeasible (``inf``). At most ``rows`` tableau rows (the first basic columns; the others
-        gain 0). ``None`` when HiGHS has no factorization of the basis."""
+        ``c``: Driebeek's penalty, the first dual simplex pivot on its tableau row ``alpha = e_k' B^-1
+        [A, -I]``; the move times the smallest ``|r_q| / |alpha_q|`` over the nonbasics ``q`` (columns and
+        row activities, not fixed, off their bound) that move ``c`` the right way (the dual step that
+        keeps the reduced costs' signs: a dual feasible point of the moved LP); none: that side is
+        infeasible (``inf``). At most ``rows`` tableau rows (the first basic columns; the others gain 0).
+        ``None`` when HiGHS has no factorization of the basis."""
         h, n = self.h, self.cols.size
         st, basic = h.getBasicVariables()
         if st != _ok():
@@ -896,14 +864,15 @@ class _NodeLp:
         if not tableau or rows == 0:
             return gain_up, gain_down
         sol = self.sol
-        rc = np.abs(np.concatenate([self.rc, sol.row_dual]))  # objective per unit move, columns then rows
-        val = np.concatenate([self.x, sol.row_value])
-        nb = np.ones(rc.size, bool)
+        val = np.concatenate([self.x, sol.row_value])  # columns, then row activities
+        nb = np.ones(val.size, bool)
         nb[np.where(basic >= 0, basic, n - 1 - basic)] = False
         rise, fall = nb & (val < self.upper), nb & (val > self.lower)
         sign = rise.astype(float) - fall  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
         both = rise & fall  # free nonbasics (at 0 between infinite bounds) move either way
-        width = self.upper - self.lower
+        # the objective per unit move off its bound; a reduced cost of the wrong sign (inside the dual
+        # feasibility tolerance) and a free nonbasic's count as 0
+        rc = np.maximum(sign * np.concatenate([self.rc, sol.row_dual]), 0.0)
         for i, k in tableau[:rows]:
             st1, row = h.getReducedRow(k)
             st2, binv = h.getBasisInverseRow(k)
@@ -911,14 +880,11 @@ class _NodeLp:
                 return None
             g = np.concatenate([-row, binv])  # x_c per unit rise of each nonbasic
             e = g * sign  # x_c per unit move of each nonbasic in its feasible direction
-            ag = np.abs(g)
             with np.errstate(divide="ignore", invalid="ignore"):
-                rate = rc / ag
+                rate = rc / np.abs(g)
             free = both & (g != 0.0)
             for ok, move, out in ((e > 0, up[i], gain_up), (e < 0, down[i], gain_down)):
-                ok = ok | free
-                out[i] = _ray_max(rate[ok], ag[ok] * width[ok], move) if flips else \
-                    move * rate[ok].min(initial=np.inf) if move > 0.0 else 0.0
+                out[i] = move * rate[ok | free].min(initial=np.inf) if move > 0.0 else 0.0
         return gain_up, gain_down
 
     def solve(self, retry: bool = True):
