@@ -12,6 +12,7 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
     python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
+    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,first-pivot penalties"
 
 ``--closed-loop`` runs the fast preset with HiGHS and with ``ModeBBBackend`` as ``ctrl.backend``
 (the MIP session's back-end hook) on the same states (those of the HiGHS loop), interleaved per
@@ -138,29 +139,30 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:
-    """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` each, steps in order);
-    nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed).
+    """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` per lever set, steps in
+    order, the lever sets interleaved step by step so that they share the machine's load); nodes, LPs
+    and simplex iterations summed over the steps (these do not depend on the machine's speed).
     ``names``: the rows of ``ABLATION`` to run (all if ``None``)."""
     groups = mode_groups(ctrl.mpc)
     a = ctrl.model
-    out = []
-    for name, levers in ABLATION.items():
-        if names is not None and name not in names:
-            continue
-        levers = dict(levers)
-        bb = ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
-        t, sols = [], []
-        for shot in shots:
-            for k in KEYS:
-                getattr(a, k)[:] = shot[k]
+    sets = {name: dict(levers) for name, levers in ABLATION.items() if names is None or name in names}
+    bbs = {name: ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
+           for name, levers in sets.items()}
+    t, sols = {name: [] for name in sets}, {name: [] for name in sets}
+    for shot in shots:
+        for k in KEYS:
+            getattr(a, k)[:] = shot[k]
+        for name, levers in sets.items():
             c0 = time.process_time()
-            sols.append(bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit, **levers)))
-            t.append(time.process_time() - c0)
-        t = 1e3 * np.array(t)
-        out.append(f"| {label} | {name} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | "
-                   f"{sum(s.status == 'optimal' for s in sols)}/{len(sols)} | {sum(s.nodes for s in sols)} | "
-                   f"{sum(s.info['lps'] for s in sols)} | {sum(s.info['iterations'] for s in sols)} | "
-                   f"{sum(s.info['penalty_closed'] for s in sols)} |")
+            sols[name].append(bbs[name].solve(shot["start"], ModeBBOptions(time_limit=time_limit, **levers)))
+            t[name].append(time.process_time() - c0)
+    out = []
+    for name in sets:
+        c, ss = 1e3 * np.array(t[name]), sols[name]
+        out.append(f"| {label} | {name} | {np.median(c):.1f} | {np.percentile(c, 95):.1f} | {c.sum():.0f} | "
+                   f"{sum(s.status == 'optimal' for s in ss)}/{len(ss)} | {sum(s.nodes for s in ss)} | "
+                   f"{sum(s.info['lps'] for s in ss)} | {sum(s.info['iterations'] for s in ss)} | "
+                   f"{sum(s.info['penalty_closed'] for s in ss)} |")
     return out
 
 
@@ -231,9 +233,9 @@ def main(argv=None) -> int:
     if args.ablation:
         print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations and children closed by "
               "first-pivot penalties summed over the steps)\n")
-        print("| case | levers | CPU median ms | CPU p95 ms | proven | nodes | LPs | simplex iterations | "
+        print("| case | levers | CPU median ms | CPU p95 ms | CPU sum ms | proven | nodes | LPs | simplex iterations | "
               "closed by penalties |")
-        print("|---|---|---|---|---|---|---|---|---|")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         for label, ctrl, shots in recorded:
             for line in ablation_rows(label, ctrl, shots, args.time_limit,
                                       None if args.levers is None else args.levers.split(",")):

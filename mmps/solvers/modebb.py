@@ -90,7 +90,7 @@ class ModeBBOptions:
     strong: int = 0
     strong_iterations: int | None = 50
     penalties: bool = False
-    penalty_gate: float = 0.5
+    penalty_gate: float = 1.0
     threads: int = 1
 
     def __post_init__(self) -> None:
