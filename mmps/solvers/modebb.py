@@ -15,6 +15,8 @@ incumbent within the gap ``max(abs_gap, mip_gap |J|)``. Levers (all exact):
   reduced cost ``r > J - b`` cannot be 1 in an improving point of the subtree (LP duality:
   ``J' >= b + r``), so it is fixed to 0 there;
 - the dual simplex stops as soon as its objective passes the cutoff (HiGHS ``objective_bound``);
+- *first-pivot penalties* (``penalties``, off): a child's bound raised by Driebeek's penalty from its
+  parent's optimal basis (:meth:`_NodeLp.penalties`), closing it without an LP at the cutoff;
 - depth first, the incumbent's mode first, then by the LP's value of the binaries.
 
 Statuses as in :mod:`mmps.solvers.base`: ``optimal`` only when every node is closed (the bound met
