@@ -103,7 +103,9 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
                                   {"penalties": True},
                                   {"penalties": True, "branching": "fractional", "penalty_gate": 0.0},
                                   {"penalties": True, "strong": 4, "strong_iterations": 3, "penalty_gate": 0.0},
-                                  {"penalties": True, "penalty_gate": 2.0, "root_basis": False}]))
+                                  {"penalties": True, "penalty_gate": 2.0, "root_basis": False},
+                                  {"lp": "highs"}, {"lp": "highs", "strong": 4},
+                                  {"lp": "highs", "penalties": True, "penalty_gate": 0.0}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
@@ -202,23 +204,27 @@ def _fresh_lp_value(a, lo, hi) -> float:
     return h.getInfo().objective_function_value
 
 
-def _check_penalties(a, groups, rng, nodes: int) -> int:
-    """At ``nodes`` random nodes (random groups fixed to random modes), the first-pivot penalty of every
-    mode binary, up (``d >= 1``) and down (``d <= 0``), never exceeds that LP's value on a fresh HiGHS
-    object, and an infinite one means that LP is infeasible. Returns how many penalties were informative
-    (above the node's value)."""
-    informative = 0
+def _check_penalties(a, groups, rng, nodes: int) -> dict:
+    """At ``nodes`` random nodes (random groups fixed to random modes; the LP loaded at the model's bounds,
+    solved by HiGHS, then at the node's by HiGHS or by the dense kernel from HiGHS's basis), the first-pivot
+    penalty of every mode binary, up (``d >= 1``) and down (``d <= 0``), never exceeds that LP's value on a
+    fresh HiGHS object, and an infinite one means that LP is infeasible. Returns how many penalties were
+    informative (above the node's value), from HiGHS and from the dense kernel."""
+    informative = {"highs": 0, "dense": 0}
     cols = np.concatenate(groups)
     bb = ModeBB(a, groups)
     lp = bb._lp
     for _ in range(nodes):
         lo, hi = np.array(a.lb, float), np.array(a.ub, float)
+        lp.load(lo.copy(), hi.copy(), bool(rng.random() < 0.7), dense=bool(rng.random() < 0.6))
+        if lp.solve()[0] != "optimal":
+            continue
         for g in groups:
             if rng.random() < 0.3 and np.any(hi[g] > 0.5):
                 j = rng.choice(np.flatnonzero(hi[g] > 0.5))
                 lo[g], hi[g] = 0.0, 0.0
                 lo[g[j]] = hi[g[j]] = 1.0
-        lp.load(lo, hi, bool(rng.random() < 0.7))
+        lp.set_bounds(lo, hi)
         st, v, x, _ = lp.solve()
         if st != "optimal":
             continue
@@ -236,7 +242,7 @@ def _check_penalties(a, groups, rng, nodes: int) -> int:
                 true = _fresh_lp_value(a, L, H)
                 pen = v + gains[side][i]
                 assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, side, v, pen, true)
-                informative += pen > v + 1e-7 * (1.0 + abs(v))
+                informative[lp.solver] += pen > v + 1e-7 * (1.0 + abs(v))
     return informative
 
 
@@ -288,8 +294,8 @@ KEYS = ("lb", "ub", "row_lo", "row_hi", "data")
 @pytest.mark.parametrize("controller", ["T-BMP", "R-BMP"])
 def test_recorded_vehicle_states(controller):
     """The tightened per-step MILPs of the fast preset at recorded states of maneuver 2 (Np = 3):
-    modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold, the
-    back-end entry point, HiGHS and brute force agree."""
+    modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold with HiGHS node
+    LPs, the back-end entry point, HiGHS and brute force agree."""
     from mmps.mpc.hybrid import HybridController
 
     problem, ref = _vehicle()
@@ -302,14 +308,14 @@ def test_recorded_vehicle_states(controller):
     a = ctrl.model
     assert sorted(map(tuple, one_hot_groups(a))) == sorted(map(tuple, groups))
     bb = ModeBB(a, groups, shift=len(groups) // Np)
-    informative = 0
+    informative = {"highs": 0, "dense": 0}
     for k in (0, 12, 25, 33):
         ctrl.step(k, ref.states[k], ref.window(k, Np))
         *data, start = rec.shots[-1]
         for key, value in zip(KEYS, data, strict=True):
             getattr(a, key)[:] = value
         warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
-        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
+        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0, lp="highs"))  # and the node LPs by HiGHS
         entry = solve(a, SolveOptions(time_limit=60.0, mip_gap=1e-9), (np.arange(a.num_cols), start))
         best, _ = _brute_force(a, groups)
         ref_milp = _highs_milp(a)
@@ -319,8 +325,9 @@ def test_recorded_vehicle_states(controller):
         assert _close(warm.objective, best), (k, warm.objective, best)
         pen = bb.solve(start, ModeBBOptions(time_limit=60.0, penalties=True, penalty_gate=0.0))
         assert pen.status == "optimal" and _close(pen.objective, best)
-        informative += _check_penalties(a, groups, np.random.default_rng(k), 2)
-    assert informative > 0  # the penalty check above is not vacuous on these states
+        for path, count in _check_penalties(a, groups, np.random.default_rng(k), 3).items():
+            informative[path] += count
+    assert min(informative.values()) > 0, informative  # the penalty checks are not vacuous on either path
 
 
 @settings(max_examples=50, deadline=None)

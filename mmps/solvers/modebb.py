@@ -31,6 +31,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from mmps.errors import SolverError
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
@@ -42,6 +43,10 @@ CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
 #: ~1e-9 relative; the default 1e-7 lets a vertex sit 1e-9 below the optimum)
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False,
               "primal_feasibility_tolerance": 1e-9, "dual_feasibility_tolerance": 1e-9}
+#: most dual simplex iterations of the dense kernel per node LP before HiGHS takes the node over
+DENSE_ITERATIONS = 500
+#: the dense kernel's dual ray proves a node LP infeasible when its slope exceeds this
+INFEASIBLE_SLOPE = 1e-9
 #: a start is taken as the incumbent without an LP when its rows and bounds hold to this
 START_TOL = 1e-9
 #: rounds of root probing (each over every free group's other modes)
@@ -71,8 +76,10 @@ class ModeBBOptions:
     T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
     ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
     the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
-    bounds fix and the rows that hold on the step's box); ``penalties`` (a child's bound raised by the
-    first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
+    bounds fix and the rows that hold on the step's box); ``lp``: who solves the node LPs after the root
+    (``"dense"``: :mod:`mmps.solvers.dualsimplex` from the parent's basis, HiGHS for the root and for
+    anything it cannot settle; ``"highs"``: HiGHS throughout); ``penalties`` (a child's bound raised by
+    the first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
     reaches the cutoff; computed only when some child's pseudocost estimate is at least
     ``penalty_gate`` times the gap to the cutoff, ``0``: always)."""
 
@@ -94,6 +101,7 @@ class ModeBBOptions:
     penalties: bool = False
     penalty_gate: float = 1.0
     threads: int = 1
+    lp: str = "dense"
 
     def __post_init__(self) -> None:
         if self.time_limit is not None and not self.time_limit > 0:
@@ -101,6 +109,8 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
+        if self.lp not in ("dense", "highs"):
+            raise SolverError(f"modebb: lp must be 'dense' or 'highs', got {self.lp!r}")
         if self.branching not in ("fractional", "order", "pseudocost"):
             raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
                               f"{self.branching!r}")
@@ -143,6 +153,9 @@ class ModeBB:
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(model, threads)
         self._prop = RowPropagator(model)
+        from mmps.solvers.dualsimplex import warm
+
+        warm()  # the dense kernel compiled (or loaded from numba's cache) here, not inside a timed search
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -296,7 +309,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, dense=self.opt.lp == "dense")
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
@@ -368,11 +381,7 @@ class _Search:
         """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
         solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
         Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
-        R = self.dual_r
-        with np.errstate(invalid="ignore"):
-            term = np.where(R == 0.0, 0.0, np.minimum(R * lo, R * hi))
-        best = float((self.dual_b + term.sum(axis=1)).max())  # an unfilled slot: -inf
-        return best - RC_MARGIN * (1.0 + abs(self.best))
+        return _kept_dual_bound(self.dual_b, self.dual_r, lo, hi) - RC_MARGIN * (1.0 + abs(self.best))
 
     def leaf(self, modes: np.ndarray) -> None:
         """Evaluate one full mode assignment (an incumbent candidate)."""
@@ -432,14 +441,14 @@ class _Search:
                 self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
             solves = self.bb._lp.solves
-            last = self.bb._lp.basis if st == "optimal" else None
+            last = None
             if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
                 g, j, pval, dist = branch
                 self.record(g, j, (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval,
                             dist)
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.model_basis()
-                self.root_iterations = self.bb._lp.h.getInfo().simplex_iteration_count
+                self.root_iterations = self.bb._lp.last_iterations
             if st in ("infeasible", "cut"):
                 continue
             if st != "optimal":
@@ -450,6 +459,8 @@ class _Search:
             if free.size == 0:  # a leaf: every group fixed, the LP is exact
                 self.accept(x, assign)
                 continue
+            if opt.parent_basis:
+                last = self.bb._lp.keep()  # this node's basis, for its children
             xb = x[self.bcols]
             if opt.reduced_cost_fixing and np.isfinite(self.best):
                 gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
@@ -535,35 +546,14 @@ class _Search:
         """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
         modes, the group to branch on (``-1``: none) and its score, the largest fractionality; ``None``
         when some free group has no allowed mode."""
-        opt, starts, gid, loc = self.opt, self.offsets[:-1], self.gid, self.loc
+        bb = self.bb
         v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
-        allowed = v > -0.5
-        count = np.add.reduceat(allowed.astype(np.int64), starts)
-        free = assign < 0
-        if np.any(free & (count == 0)):
-            return None
-        vmax = np.maximum.reduceat(v, starts)
-        first = np.flatnonzero(allowed & (v == vmax[gid]))
-        first = first[np.unique(gid[first], return_index=True)[1]]
-        rounded = assign.copy()
-        rounded[gid[first]] = np.where(free[gid[first]], loc[first], rounded[gid[first]])
-        single = free & (count == 1)
-        if single.any():
-            assign = assign.copy()
-            assign[single] = rounded[single]
-        frac = 1.0 - vmax
-        worst = float(frac[free].max()) if free.any() else 0.0
-        cand = np.flatnonzero(free & (count >= 2))
-        if cand.size == 0:
-            return assign, rounded, -1, -np.inf, worst
-        if opt.branching == "order":
-            return assign, rounded, int(cand[0]), float(frac[cand[0]]), worst
-        if opt.branching == "fractional":
-            score = frac[cand]
-        else:
-            score = np.where(frac[cand] > INTEGRAL_TOL, self.pc_scores(v, allowed)[cand], -1.0)
-        k = int(np.argmax(score))
-        return assign, rounded, int(cand[k]), float(score[k]), worst
+        known = bb.pc_cnt > 0
+        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
+        ok, assign, rounded, pick, score, worst = _branch_step(
+            v, self.offsets, self.loc, assign, self.free_arr, bb.pc_sum, bb.pc_cnt, mean,
+            BRANCHING[self.opt.branching], INTEGRAL_TOL)
+        return (assign, rounded, pick, score, worst) if ok else None
 
     def strong_branch(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray, val: float, basis):
         """Pseudocosts for groups without history: each allowed mode of up to ``strong`` of the most
@@ -601,25 +591,6 @@ class _Search:
         if basis is not None:
             lp.use_basis(basis)
         return True, off
-
-    def pc_scores(self, v: np.ndarray, allowed: np.ndarray) -> np.ndarray:
-        """Pseudocost score of every free group: the product of the two smallest estimated bound gains
-        ``pc_j (1 - v_j)`` of its children (a mode without history gets the mean pseudocost)."""
-        bb = self.bb
-        known = bb.pc_cnt > 0
-        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
-        g = self.free_arr[self.gid]
-        cnt = bb.pc_cnt[g, self.loc]
-        pc = np.where(cnt > 0, bb.pc_sum[g, self.loc] / np.maximum(cnt, 1), mean)
-        est = np.where(allowed, np.maximum(pc * (1.0 - v), 1e-9), np.inf)
-        starts = self.offsets[:-1]
-        m1 = np.minimum.reduceat(est, starts)
-        first = np.flatnonzero(est == m1[self.gid])
-        first = first[np.unique(self.gid[first], return_index=True)[1]]
-        rest = est.copy()
-        rest[first] = np.inf
-        m2 = np.minimum.reduceat(rest, starts)
-        return np.where(np.isfinite(m2), m1 * m2, m1)
 
     def root_start(self) -> None:
         """Start the next LP from the previous search's root basis (statuses of the model's columns and rows)."""
@@ -686,6 +657,130 @@ class _Search:
                         nodes=self.nodes, solver=NAME, message="limit", info=info)
 
 
+@njit(cache=True)
+def _kept_dual_bound(b, R, lo, hi):
+    """``max_i b_i + sum_k min(R_ik lo_k, R_ik hi_k)`` (a zero ``R_ik`` adds 0, an unfilled row ``b_i = -inf``)."""
+    best = -np.inf
+    for i in range(b.size):
+        if not b[i] > -np.inf:
+            continue
+        s = b[i]
+        for k in range(lo.size):
+            r = R[i, k]
+            if r > 0.0:
+                s += r * lo[k]
+            elif r < 0.0:
+                s += r * hi[k]
+        if s > best:
+            best = s
+    return best
+
+
+@njit(cache=True)
+def _first_pivot(Ap, Ai, Ax, n, m, Binv, k, status, lo, hi, d, up, down):
+    """Driebeek's penalties of the basic column in row ``k`` of a dense basis (:mod:`mmps.solvers.dualsimplex`:
+    ``M = [A  -I]``, ``x_B = -B^-1 M_N x_N``): ``(up r_up, down r_down)``, ``r`` the smallest ``|d_q| /
+    |alpha_q|`` over the nonbasics off their bound that move the column up (down); ``inf`` without one."""
+    r_up, r_dn = np.inf, np.inf
+    for q in range(n + m):
+        st = status[q]
+        if st == 0 or lo[q] == hi[q]:  # basic or fixed
+            continue
+        if q < n:
+            a = 0.0
+            for p in range(Ap[q], Ap[q + 1]):
+                a += Binv[k, Ai[p]] * Ax[p]
+            g = -a  # the column per unit rise of q
+        else:
+            g = Binv[k, q - n]  # a logical's column is -e_i
+        if g == 0.0:
+            continue
+        if st == 3:  # free at zero: either way, at no cost
+            r_up, r_dn = 0.0, 0.0
+            continue
+        c = max(d[q], 0.0) if st == 1 else max(-d[q], 0.0)  # the wrong sign (in tolerance) counts as 0
+        e = g if st == 1 else -g  # the column per unit move of q off its bound
+        rate = c / abs(g)
+        if e > 0.0:
+            r_up = min(r_up, rate)
+        else:
+            r_dn = min(r_dn, rate)
+    return (up * r_up if up > 0.0 else 0.0), (down * r_dn if down > 0.0 else 0.0)
+
+
+#: the branching rules as :func:`_branch_step` codes
+BRANCHING = {"pseudocost": 0, "fractional": 1, "order": 2}
+
+
+@njit(cache=True)
+def _branch_step(v, offsets, loc, assign, free_arr, pc_sum, pc_cnt, mean, rule, tol):
+    """:meth:`_Search.group_step` over the free groups' binaries ``v`` (``-1``: a mode not allowed):
+    ``(ok, assign, rounded, pick, score, worst)``. Per group the largest ``v`` (its fractionality ``1 -
+    max v``) and the first allowed mode reaching it (the rounded mode); a free group with one allowed mode
+    is assigned it; the pick is the free group with two or more allowed modes of the largest score: the
+    earliest (``order``), the fractionality (``fractional``) or, for ``pseudocost``, the product of the two
+    smallest estimated gains ``max(pc_j (1 - v_j), 1e-9)`` of its modes (``mean`` for a mode without
+    history; -1 for a group within ``tol`` of integral). ``ok`` is false when a free group has no mode."""
+    ng = offsets.size - 1
+    rounded = assign.copy()
+    out = assign.copy()
+    worst = 0.0
+    pick, best = -1, -np.inf
+    for g in range(ng):
+        s, e = offsets[g], offsets[g + 1]
+        vmax, first, count = -np.inf, -1, 0
+        for i in range(s, e):
+            if v[i] > vmax:
+                vmax = v[i]
+        for i in range(s, e):
+            if v[i] > -0.5:
+                count += 1
+                if first < 0 and v[i] == vmax:
+                    first = i
+        if assign[g] >= 0:
+            continue
+        if count == 0:
+            return False, out, rounded, -1, -np.inf, 0.0
+        if first >= 0:
+            rounded[g] = loc[first]
+        frac = 1.0 - vmax
+        if frac > worst:
+            worst = frac
+        if count == 1:
+            out[g] = rounded[g]
+            continue
+        if rule == 2:
+            if pick < 0:
+                pick, best = g, frac
+            continue
+        if rule == 1:
+            score = frac
+        elif frac > tol:
+            m1, m2, at = np.inf, np.inf, -1
+            for i in range(s, e):
+                if v[i] <= -0.5:
+                    continue
+                c = pc_cnt[free_arr[g], loc[i]]
+                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
+                est = max(pc * (1.0 - v[i]), 1e-9)
+                if est < m1:
+                    m1, at = est, i
+            for i in range(s, e):
+                if v[i] <= -0.5 or i == at:
+                    continue
+                c = pc_cnt[free_arr[g], loc[i]]
+                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
+                est = max(pc * (1.0 - v[i]), 1e-9)
+                if est < m2:
+                    m2 = est
+            score = m1 * m2 if np.isfinite(m2) else m1
+        else:
+            score = -1.0
+        if score > best:
+            pick, best = g, score
+    return True, out, rounded, pick, best, worst
+
+
 def _as_vector(start, n: int) -> np.ndarray | None:
     if start is None:
         return None
@@ -721,11 +816,13 @@ def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.
 
 
 class _NodeLp:
-    """The node LPs of one search on one ``Highs`` LP, loaded by :meth:`load` at the search's column
-    bounds (``reduce``: without the columns those bounds fix, whose values move into the row bounds and
-    the objective's constant, and without the rows that hold on the whole box) and solved with changed
-    column bounds; points and reduced costs come back in model columns (0 for a dropped column).
-    After an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
+    """The node LPs of one search, loaded by :meth:`load` at the search's column bounds (``reduce``: without
+    the columns those bounds fix, whose values move into the row bounds and the objective's constant, and
+    without the rows that hold on the whole box) and solved with changed column bounds; points and reduced
+    costs come back in model columns (0 for a dropped column). HiGHS solves the root (from the previous
+    root's basis) and whatever the dense dual simplex (``dense``) reports it cannot settle; the dense
+    kernel solves the other nodes from the basis it holds or is given (:meth:`use_basis`). On the HiGHS
+    path, after an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
     aborted solve)."""
 
     def __init__(self, model, threads: int = 1):
@@ -737,16 +834,20 @@ class _NodeLp:
             self.h.setOptionValue(key, value)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.iterations = self.solves = 0
-        self.sol = None  # the last optimal LP's HighsSolution (for :meth:`penalties`)
+        self.iterations = self.last_iterations = self.solves = 0
+        self.sol = None  # the last optimal HiGHS solution (for :meth:`penalties`)
+        self.solver = None  # who solved the last LP: "dense" or "highs"
         self.limit = 2**31 - 1
+        self.dense = None  # the DenseDualLp of the loaded LP, when the dense kernel solves its nodes
+        self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
+        self.highs_runs = 0  # node LPs HiGHS solved
+        self.pool: list = []  # the dense kernel's snapshot buffers, kept from one search to the next
 
-    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
+             dense: bool = False) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
-        import highspy
-
         a = self.a
         if reduce:
             fixed = lo == hi
@@ -763,33 +864,63 @@ class _NodeLp:
         J, A = a.indices, a.data
         shift = np.bincount(self.row_of, A * xf[J], a.num_rows)  # the fixed columns' activity per row
         nz = (rmap[self.row_of] >= 0) & (cmap[J] >= 0)
-        lp = highspy.HighsLp()
-        lp.num_col_, lp.num_row_ = int(cols.size), int(rows.size)
-        lp.col_cost_ = np.asarray(a.cost, float)[cols]
-        lp.col_lower_, lp.col_upper_ = lo[cols], hi[cols]
-        lp.row_lower_ = np.asarray(a.row_lo, float)[rows] - shift[rows]
-        lp.row_upper_ = np.asarray(a.row_hi, float)[rows] - shift[rows]
-        lp.offset_ = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
-        lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-        lp.a_matrix_.start_ = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]],
-                                                                         minlength=rows.size))]).astype(np.int32)
-        lp.a_matrix_.index_ = cmap[J[nz]].astype(np.int32)
-        lp.a_matrix_.value_ = np.asarray(A, float)[nz]
-        self.h.passModel(lp)
+        cost = np.asarray(a.cost, float)[cols]
+        row_lo = np.asarray(a.row_lo, float)[rows] - shift[rows]
+        row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
+        start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
+        index, value = cmap[J[nz]], np.asarray(A, float)[nz]
         self.cols, self.rows, self.xf, self.cmap = cols, rows, xf, cmap
-        # the bounds the LP holds: columns then rows (``lo``, ``hi`` are views of the columns' part)
-        self.lower, self.upper = np.concatenate([lo[cols], lp.row_lower_]), np.concatenate([hi[cols], lp.row_upper_])
-        self.lo, self.hi = self.lower[:cols.size], self.upper[:cols.size]
+        self.row_lo, self.row_hi = row_lo, row_hi
+        self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
+        self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
         self.basis, self.last_ok = None, True
+        self.loaded = (cost, row_lo, row_hi, start, index, value)
+        self.h_lo = None  # HiGHS holds this LP only once it is asked to solve one (:meth:`_highs`)
+        self.dense = None
+        if dense:
+            from scipy.sparse import csr_matrix
+
+            from mmps.solvers.dualsimplex import DenseDualLp
+
+            csc = csr_matrix((value, index, start), shape=(rows.size, cols.size)).tocsc()
+            csc.sort_indices()
+            tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
+            self.dense = DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols,
+                                     pool=self.pool)
+        else:
+            self._highs()
+
+    def _highs(self):
+        """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""
+        if self.h_lo is None:
+            import highspy
+
+            cost, row_lo, row_hi, start, index, value = self.loaded
+            lp = highspy.HighsLp()
+            lp.num_col_, lp.num_row_ = int(self.cols.size), int(self.rows.size)
+            lp.col_cost_ = cost
+            lp.col_lower_, lp.col_upper_ = self.lo, self.hi
+            lp.row_lower_, lp.row_upper_ = row_lo, row_hi
+            lp.offset_ = self.offset
+            lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+            lp.a_matrix_.start_ = start.astype(np.int32)
+            lp.a_matrix_.index_ = index.astype(np.int32)
+            lp.a_matrix_.value_ = value
+            self.h.passModel(lp)
+            self.h_lo, self.h_hi = self.lo.copy(), self.hi.copy()  # the bounds HiGHS holds
+        return self.h
 
     def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
-        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns), passing HiGHS only
-        those that differ."""
-        lo, hi = lo[self.cols], hi[self.cols]
-        moved = np.flatnonzero((lo != self.lo) | (hi != self.hi))
+        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns)."""
+        self.lo, self.hi = lo[self.cols], hi[self.cols]
+
+    def _sync_highs(self) -> None:
+        """Pass HiGHS the bounds that differ from those it holds."""
+        self._highs()
+        moved = np.flatnonzero((self.lo != self.h_lo) | (self.hi != self.h_hi))
         if moved.size:
-            self.h.changeColsBounds(moved.size, moved.astype(np.int32), lo[moved], hi[moved])
-            self.lo[moved], self.hi[moved] = lo[moved], hi[moved]
+            self.h.changeColsBounds(moved.size, moved.astype(np.int32), self.lo[moved], self.hi[moved])
+            self.h_lo[moved], self.h_hi[moved] = self.lo[moved], self.hi[moved]
 
     def cutoff(self, value: float) -> None:
         """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
@@ -797,9 +928,16 @@ class _NodeLp:
             self.h.setOptionValue("objective_bound", float(value))
             self.bound = value
 
+    def keep(self):
+        """The basis of the last (optimal) solve, to start a later solve from (:meth:`use_basis`)."""
+        return self.dense.snapshot() if self.dense is not None and self.dense.ready else self.basis
+
     def use_basis(self, basis) -> None:
-        """Start the next solve from ``basis`` (a ``HighsBasis`` of this LP)."""
-        self.h.setBasis(basis)
+        """Start the next solve from ``basis`` (from :meth:`keep`)."""
+        if self.dense is not None and not hasattr(basis, "col_status"):
+            self.dense.restore(basis)
+        else:
+            self.h.setBasis(basis)
         self.last_ok = True
 
     def model_basis(self) -> tuple[np.ndarray, np.ndarray]:
@@ -810,14 +948,33 @@ class _NodeLp:
         S = highspy.HighsBasisStatus
         cs = np.full(self.a.num_cols, int(S.kLower), np.int8)
         rs = np.full(self.a.num_rows, int(S.kBasic), np.int8)
-        cs[self.cols] = [v.value for v in self.basis.col_status]
-        rs[self.rows] = [v.value for v in self.basis.row_status]
+        if self.dense is not None and self.dense.ready:
+            from mmps.solvers.dualsimplex import HIGHS_STATUS
+
+            status = HIGHS_STATUS[self.dense.status]
+            n = self.cols.size
+            cs[self.cols], rs[self.rows] = status[:n], status[n:]
+        else:
+            cs[self.cols] = [v.value for v in self.basis.col_status]
+            rs[self.rows] = [v.value for v in self.basis.row_status]
         return cs, rs
 
     def use_model_basis(self, cs: np.ndarray, rs: np.ndarray) -> None:
-        """Start the next solve from statuses of the model's columns and rows, restricted to this LP's
-        (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
+        """Start the next solve from statuses of the model's columns and rows, restricted to this LP's: the
+        dense kernel's when they make a basis of this LP (as many basic as rows, nonsingular) and it holds
+        none yet, else HiGHS's (an alien basis: HiGHS completes or trims it to a basis of this LP)."""
         import highspy
+
+        k = self.dense
+        if k is not None:
+            if k.ready:
+                return  # the basis of this search's first LP is nearer than the last search's root
+            from mmps.solvers.dualsimplex import status_from_codes
+
+            status = status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))
+            head = np.flatnonzero(status == 0)
+            if head.size == k.m and k.load_basis(head, status):
+                return
 
         S = highspy.HighsBasisStatus
         table = [S(v) for v in range(int(max(cs.max(), rs.max())) + 1)]
@@ -825,7 +982,8 @@ class _NodeLp:
         b.col_status = [table[v] for v in cs[self.cols].tolist()]
         b.row_status = [table[v] for v in rs[self.rows].tolist()]
         b.alien, b.valid = True, True
-        self.use_basis(b)
+        self._highs().setBasis(b)
+        self.last_ok = True
 
     def iteration_limit(self, limit: int | None) -> None:
         value = int(limit) if limit is not None else 2**31 - 1
@@ -843,8 +1001,39 @@ class _NodeLp:
         [A, -I]``; the move times the smallest ``|r_q| / |alpha_q|`` over the nonbasics ``q`` (columns and
         row activities, not fixed, off their bound) that move ``c`` the right way (the dual step that
         keeps the reduced costs' signs: a dual feasible point of the moved LP); none: that side is
-        infeasible (``inf``). At most ``rows`` tableau rows (the first basic columns; the others gain 0).
-        ``None`` when HiGHS has no factorization of the basis."""
+        infeasible (``inf``). A reduced cost of the wrong sign (inside the dual feasibility tolerance) and
+        a free nonbasic's count as 0. At most ``rows`` tableau rows (the first basic columns; the others
+        gain 0). From the dense kernel's ``B^-1`` when it solved the last LP, else from HiGHS's
+        factorization; ``None`` when neither holds it."""
+        k = self.dense
+        if self.solver == "dense" and k is not None and k.ready and k.fresh:
+            from mmps.solvers.dualsimplex import AT_LOWER, AT_UPPER, AT_ZERO
+
+            local = self.cmap[np.asarray(cols, np.int64)]
+            gain_up, gain_down = np.zeros(local.size), np.zeros(local.size)
+            done = 0
+            for i, c in enumerate(local.tolist()):
+                st = k.status[c] if c >= 0 else -1
+                if c < 0 or k.lo[c] == k.hi[c]:  # a column the search's bounds fix
+                    gain_up[i] = gain_down[i] = np.inf
+                elif st == AT_LOWER:
+                    gain_up[i], gain_down[i] = max(k.d[c], 0.0) * up[i], np.inf
+                elif st == AT_UPPER:
+                    gain_up[i], gain_down[i] = np.inf, max(-k.d[c], 0.0) * down[i]
+                elif st == AT_ZERO:
+                    continue
+                elif rows is None or done < rows:
+                    done += 1
+                    pos = int(np.flatnonzero(k.head == c)[0])
+                    gain_up[i], gain_down[i] = _first_pivot(k.Ap, k.Ai, k.Ax, k.n, k.m, k.Binv, pos, k.status, k.lo,
+                                                            k.hi, k.d, float(up[i]), float(down[i]))
+            return gain_up, gain_down
+        if self.solver == "highs":
+            return self._highs_penalties(cols, up, down, rows)
+        return None
+
+    def _highs_penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray, rows: int | None):
+        """:meth:`penalties` from HiGHS's factorization of its last (optimal) LP."""
         h, n = self.h, self.cols.size
         st, basic = h.getBasicVariables()
         if st != _ok():
@@ -869,12 +1058,11 @@ class _NodeLp:
         val = np.concatenate([self.x, sol.row_value])  # columns, then row activities
         nb = np.ones(val.size, bool)
         nb[np.where(basic >= 0, basic, n - 1 - basic)] = False
-        rise, fall = nb & (val < self.upper), nb & (val > self.lower)
+        rise = nb & (val < np.concatenate([self.hi, self.row_hi]))
+        fall = nb & (val > np.concatenate([self.lo, self.row_lo]))
         sign = rise.astype(float) - fall  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
         both = rise & fall  # free nonbasics (at 0 between infinite bounds) move either way
-        # the objective per unit move off its bound; a reduced cost of the wrong sign (inside the dual
-        # feasibility tolerance) and a free nonbasic's count as 0
-        rc = np.maximum(sign * np.concatenate([self.rc, sol.row_dual]), 0.0)
+        rc = np.maximum(sign * np.concatenate([self.rc, sol.row_dual]), 0.0)  # objective per unit move
         for i, k in tableau[:rows]:
             st1, row = h.getReducedRow(k)
             st2, binv = h.getBasisInverseRow(k)
@@ -890,16 +1078,48 @@ class _NodeLp:
         return gain_up, gain_down
 
     def solve(self, retry: bool = True):
+        """``(status, value, x, reduced costs)``: ``optimal`` (the value a lower bound on the LP exact to the
+        tolerances), ``infeasible``, ``cut`` (the LP is worth at least the cutoff), ``limit`` (the iteration
+        limit), or HiGHS's status text."""
+        k = self.dense
+        self.solves += 1
+        self.solver = None
+        if k is not None and k.ready:
+            from mmps.solvers import dualsimplex as ds
+
+            k.set_column_bounds(self.lo, self.hi)
+            cap = min(self.limit, DENSE_ITERATIONS)
+            code, it, bound = k.solve(self.bound - self.offset, cap)
+            self.iterations += it
+            self.last_iterations = it
+            if code == ds.OPTIMAL and np.isfinite(bound):
+                x, rc = self.xf.copy(), np.zeros(self.xf.size)
+                n = self.cols.size
+                x[self.cols], rc[self.cols] = k.x[:n], k.d[:n]
+                self.solver = "dense"
+                return "optimal", bound + self.offset, x, rc
+            if code == ds.CUT:
+                return "cut", np.inf, None, None
+            if code == ds.INFEASIBLE and bound > INFEASIBLE_SLOPE:
+                return "infeasible", np.inf, None, None
+            if code == ds.LIMIT and self.limit <= DENSE_ITERATIONS:
+                return "limit", np.nan, None, None
+            self.fallbacks += 1
+        return self._solve_highs(retry)
+
+    def _solve_highs(self, retry: bool):
         import highspy
 
         h = self.h
+        self.highs_runs += 1
+        self._sync_highs()
         if self.basis is not None and not self.last_ok:
             h.setBasis(self.basis)
         h.run()
-        self.solves += 1
         ms = h.getModelStatus()
         info = h.getInfo()
-        self.iterations += int(info.simplex_iteration_count)
+        self.last_iterations = int(info.simplex_iteration_count)
+        self.iterations += self.last_iterations
         M = highspy.HighsModelStatus
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
@@ -908,6 +1128,9 @@ class _NodeLp:
             self.x, self.rc = np.asarray(sol.col_value), np.asarray(sol.col_dual)
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
             x[self.cols], rc[self.cols] = self.x, self.rc
+            if self.dense is not None:
+                self._dense_from_highs()
+            self.solver = "highs"
             return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
@@ -918,5 +1141,13 @@ class _NodeLp:
         if retry:  # numerical trouble from a warm basis: once more from scratch
             h.clearSolver()
             self.basis, self.last_ok = None, True
-            return self.solve(retry=False)
+            return self._solve_highs(retry=False)
         return h.modelStatusToString(ms), np.nan, None, None
+
+    def _dense_from_highs(self) -> None:
+        """Hand HiGHS's optimal basis to the dense kernel (its basis is then :attr:`basis`)."""
+        from mmps.solvers.dualsimplex import status_from_highs
+
+        n = self.cols.size
+        head = np.array([v if v >= 0 else n - 1 - v for v in self.h.getBasicVariables()[1]], np.int64)
+        self.dense.load_basis(head, status_from_highs(self.basis.col_status, self.basis.row_status))
