@@ -677,35 +677,67 @@ def _kept_dual_bound(b, R, lo, hi):
 
 
 @njit(cache=True)
-def _first_pivot(Ap, Ai, Ax, n, m, Binv, k, status, lo, hi, d, up, down):
-    """Driebeek's penalties of the basic column in row ``k`` of a dense basis (:mod:`mmps.solvers.dualsimplex`:
-    ``M = [A  -I]``, ``x_B = -B^-1 M_N x_N``): ``(up r_up, down r_down)``, ``r`` the smallest ``|d_q| /
-    |alpha_q|`` over the nonbasics off their bound that move the column up (down); ``inf`` without one."""
-    r_up, r_dn = np.inf, np.inf
-    for q in range(n + m):
-        st = status[q]
-        if st == 0 or lo[q] == hi[q]:  # basic or fixed
-            continue
-        if q < n:
-            a = 0.0
-            for p in range(Ap[q], Ap[q + 1]):
-                a += Binv[k, Ai[p]] * Ax[p]
-            g = -a  # the column per unit rise of q
+def _ray_bound(Ap, Ai, Ax, n, m, Binv, k, lo, hi, d, col, side, tol_d):
+    """The best Lagrangian bound along the dual simplex ray that moves the basic column ``col`` (row ``k`` of a
+    dense basis, :mod:`mmps.solvers.dualsimplex`: ``M = [A  -I]``, ``d = c - M'y``) up to ``lo_col = 1``
+    (``side = 1``) or down to ``hi_col = 0`` (``side = -1``): ``max_t L(d + side t alpha)`` over ``t >= 0``,
+    ``alpha = e_k' B^-1 M`` and ``L(d) = sum_j min(d_j lo_j, d_j hi_j)`` on the moved box (valid for any
+    ``t``: weak duality). Its first piece is Driebeek's penalty, the rest crosses the boxed columns' bound
+    flips. ``-inf`` when the ray starts against an infinite bound, ``inf`` when it never turns down (the
+    moved LP is infeasible). As :func:`mmps.solvers.dualsimplex._lagrangian`, a ``|d_j| <= tol_d`` against
+    an infinite bound counts as 0."""
+    total = n + m
+    a = np.empty(total)
+    for q in range(n):
+        s = 0.0
+        for p in range(Ap[q], Ap[q + 1]):
+            s += Binv[k, Ai[p]] * Ax[p]
+        a[q] = side * s
+    for i in range(m):
+        a[n + i] = -side * Binv[k, i]  # a logical's column is -e_i
+    a[col] = float(side)  # exactly: col is basic in row k
+    L, slope = 0.0, 0.0
+    tb = np.empty(total)
+    cap = np.empty(total)
+    nb = 0
+    for j in range(total):
+        l, h = lo[j], hi[j]
+        if j == col:
+            if side > 0:
+                l = 1.0
+            else:
+                h = 0.0
+        dj, aj = d[j], a[j]
+        if j == col:
+            dj = 0.0
+        if dj > 0.0 or (dj == 0.0 and aj > 0.0):
+            b = l
+        elif dj < 0.0 or aj < 0.0:
+            b = h
         else:
-            g = Binv[k, q - n]  # a logical's column is -e_i
-        if g == 0.0:
+            continue  # d_j = alpha_j = 0
+        if not np.isfinite(b):
+            if abs(dj) > tol_d or aj != 0.0:
+                return -np.inf
             continue
-        if st == 3:  # free at zero: either way, at no cost
-            r_up, r_dn = 0.0, 0.0
-            continue
-        c = max(d[q], 0.0) if st == 1 else max(-d[q], 0.0)  # the wrong sign (in tolerance) counts as 0
-        e = g if st == 1 else -g  # the column per unit move of q off its bound
-        rate = c / abs(g)
-        if e > 0.0:
-            r_up = min(r_up, rate)
-        else:
-            r_dn = min(r_dn, rate)
-    return (up * r_up if up > 0.0 else 0.0), (down * r_dn if down > 0.0 else 0.0)
+        L += dj * b
+        slope += aj * b
+        if dj * aj < 0.0:  # d_j reaches 0 at t = -d_j / alpha_j, then takes the other bound
+            tb[nb] = -dj / aj
+            cap[nb] = abs(aj) * (h - l)
+            nb += 1
+    if slope <= 0.0:
+        return L
+    order = np.argsort(tb[:nb])
+    t = 0.0
+    for r in range(nb):
+        q = order[r]
+        L += slope * (tb[q] - t)
+        t = tb[q]
+        slope -= cap[q]
+        if slope <= 0.0:
+            return L
+    return np.inf
 
 
 #: the branching rules as :func:`_branch_step` codes
@@ -793,6 +825,13 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     if v.shape != (n,):
         raise SolverError(f"modebb: the start must be a vector of {n} values or (index, values), got shape {v.shape}")
     return v
+
+
+def _lagrangian_value(k) -> float:
+    """The dense kernel's Lagrangian ``L(y)`` at its current duals and box (its bound, without the offset)."""
+    from mmps.solvers.dualsimplex import _lagrangian
+
+    return float(_lagrangian(k.d, k.lo, k.hi, k.n + k.m, k.tol_d))
 
 
 def _ok():
@@ -1007,26 +1046,25 @@ class _NodeLp:
         factorization; ``None`` when neither holds it."""
         k = self.dense
         if self.solver == "dense" and k is not None and k.ready and k.fresh:
-            from mmps.solvers.dualsimplex import AT_LOWER, AT_UPPER, AT_ZERO
+            from mmps.solvers.dualsimplex import BASIC
 
             local = self.cmap[np.asarray(cols, np.int64)]
             gain_up, gain_down = np.zeros(local.size), np.zeros(local.size)
+            base = _lagrangian_value(k)
             done = 0
             for i, c in enumerate(local.tolist()):
-                st = k.status[c] if c >= 0 else -1
                 if c < 0 or k.lo[c] == k.hi[c]:  # a column the search's bounds fix
                     gain_up[i] = gain_down[i] = np.inf
-                elif st == AT_LOWER:
-                    gain_up[i], gain_down[i] = max(k.d[c], 0.0) * up[i], np.inf
-                elif st == AT_UPPER:
-                    gain_up[i], gain_down[i] = np.inf, max(-k.d[c], 0.0) * down[i]
-                elif st == AT_ZERO:
-                    continue
+                elif k.status[c] != BASIC:  # nonbasic: the column moves itself (the box's Lagrangian)
+                    gain_up[i] = max(k.d[c], 0.0) * up[i] if k.x[c] < k.hi[c] else np.inf
+                    gain_down[i] = max(-k.d[c], 0.0) * down[i] if k.x[c] > k.lo[c] else np.inf
                 elif rows is None or done < rows:
                     done += 1
                     pos = int(np.flatnonzero(k.head == c)[0])
-                    gain_up[i], gain_down[i] = _first_pivot(k.Ap, k.Ai, k.Ax, k.n, k.m, k.Binv, pos, k.status, k.lo,
-                                                            k.hi, k.d, float(up[i]), float(down[i]))
+                    for side, move, out in ((1, up[i], gain_up), (-1, down[i], gain_down)):
+                        if move > 0.0:
+                            out[i] = max(_ray_bound(k.Ap, k.Ai, k.Ax, k.n, k.m, k.Binv, pos, k.lo, k.hi, k.d, c, side,
+                                                    k.tol_d) - base, 0.0)
             return gain_up, gain_down
         if self.solver == "highs":
             return self._highs_penalties(cols, up, down, rows)
