@@ -12,7 +12,7 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
     python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
-    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,first-pivot penalties"
+    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,strong branching (16 groups)"
 
 ``--closed-loop`` runs the fast preset with HiGHS and with ``ModeBBBackend`` as ``ctrl.backend``
 (the MIP session's back-end hook) on the same states (those of the HiGHS loop), interleaved per
@@ -133,9 +133,7 @@ ABLATION = {"defaults": {}, "node LPs by HiGHS": {"lp": "highs"}, "fractional br
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
             "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
-            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16},
-            "first-pivot penalties": {"penalties": True},
-            "first-pivot penalties (every branching)": {"penalties": True, "penalty_gate": 0.0}}
+            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:
@@ -161,8 +159,7 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> lis
         c, ss = 1e3 * np.array(t[name]), sols[name]
         out.append(f"| {label} | {name} | {np.median(c):.1f} | {np.percentile(c, 95):.1f} | {c.sum():.0f} | "
                    f"{sum(s.status == 'optimal' for s in ss)}/{len(ss)} | {sum(s.nodes for s in ss)} | "
-                   f"{sum(s.info['lps'] for s in ss)} | {sum(s.info['iterations'] for s in ss)} | "
-                   f"{sum(s.info['penalty_closed'] for s in ss)} |")
+                   f"{sum(s.info['lps'] for s in ss)} | {sum(s.info['iterations'] for s in ss)} |")
     return out
 
 
@@ -231,11 +228,9 @@ def main(argv=None) -> int:
                                          args.time_limit):
                 print(line, flush=True)
     if args.ablation:
-        print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations and children closed by "
-              "first-pivot penalties summed over the steps)\n")
-        print("| case | levers | CPU median ms | CPU p95 ms | CPU sum ms | proven | nodes | LPs | simplex iterations | "
-              "closed by penalties |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+        print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations summed over the steps)\n")
+        print("| case | levers | CPU median ms | CPU p95 ms | CPU sum ms | proven | nodes | LPs | simplex iterations |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for label, ctrl, shots in recorded:
             for line in ablation_rows(label, ctrl, shots, args.time_limit,
                                       None if args.levers is None else args.levers.split(",")):

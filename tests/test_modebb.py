@@ -94,18 +94,12 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
                      st.sampled_from([None, (2, 1)]), st.sampled_from([1, 2, 3]), st.booleans())
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
                                   {"reduce": False}, {"strong": 4, "strong_iterations": 3},
                                   {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
-                                  {"probe_after": None}, {"penalties": True, "penalty_gate": 0.0},
-                                  {"penalties": True},
-                                  {"penalties": True, "branching": "fractional", "penalty_gate": 0.0},
-                                  {"penalties": True, "strong": 4, "strong_iterations": 3, "penalty_gate": 0.0},
-                                  {"penalties": True, "penalty_gate": 2.0, "root_basis": False},
-                                  {"lp": "highs"}, {"lp": "highs", "strong": 4},
-                                  {"lp": "highs", "penalties": True, "penalty_gate": 0.0}]))
+                                  {"probe_after": None}, {"lp": "highs"}, {"lp": "highs", "strong": 4}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
@@ -139,8 +133,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
     bb = ModeBB(a, groups, shift=len(groups) // mpc.horizon)  # pseudocosts follow the shifted horizon
-    pen = {"penalties": start_seed % 3 > 0, "penalty_gate": 0.0}
-    cold = bb.solve(None, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4, **pen))
+    cold = bb.solve(None, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     rng = np.random.default_rng(start_seed)
     cols = np.concatenate(groups)
     if kind == "garbage":
@@ -153,14 +146,14 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
         if start is None:
             start = np.zeros(a.num_cols)
             start[cols] = vals
-    warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4, **pen))
+    warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
     assert warm.status == cold.status
     if cold.status == "optimal":
         _same_optimum(a, groups, warm, cold)
     # a second problem on the same persistent object (new x0 and reference): same as a fresh object
     mpc.set_initial_state(rng.uniform(-2, 2, nx))  # written into the model in place
     mpc.set_reference(rng.uniform(-3, 3, (mpc.horizon, nx)))
-    again = bb.solve(warm.x if warm.x is not None else None, ModeBBOptions(time_limit=60.0, **pen))
+    again = bb.solve(warm.x if warm.x is not None else None, ModeBBOptions(time_limit=60.0))
     fresh = _modebb(a, groups, ModeBBOptions(time_limit=60.0))
     assert again.status == fresh.status
     if fresh.status == "optimal":
@@ -168,12 +161,12 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
 
 
 @settings(max_examples=40, deadline=None)
-@given(problems, st.integers(1, 6), st.booleans())
-def test_optimal_only_when_the_bound_meets_the_incumbent(case, node_limit, penalties):
+@given(problems, st.integers(1, 6))
+def test_optimal_only_when_the_bound_meets_the_incumbent(case, node_limit):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, 1, (2, 2), (2, 1), 2, squeeze)
     best, _ = _brute_force(a, groups)
-    sol = _modebb(a, groups, ModeBBOptions(node_limit=node_limit, penalties=penalties, penalty_gate=0.0))
+    sol = _modebb(a, groups, ModeBBOptions(node_limit=node_limit))
     assert sol.status in ("optimal", "infeasible", "time_limit_feasible", "time_limit_infeasible")
     if sol.status == "optimal":
         assert _close(sol.objective, best)
@@ -184,74 +177,6 @@ def test_optimal_only_when_the_bound_meets_the_incumbent(case, node_limit, penal
         assert a.violation(sol.x) <= 1e-7
         assert sol.gap >= 0.0
     assert sol.nodes <= node_limit
-
-
-def _fresh_lp_value(a, lo, hi) -> float:
-    """The LP of model ``a`` at column bounds ``[lo, hi]`` on a fresh HiGHS object (``inf``: infeasible)."""
-    import highspy
-
-    from mmps.solvers.highs import lp_of, new_highs
-
-    h = new_highs(SolveOptions(threads=1, highs_options=TIGHT))
-    lp = lp_of(a, integer=False)
-    lp.col_lower_, lp.col_upper_ = lo, hi
-    h.passModel(lp)
-    h.run()
-    ms = h.getModelStatus()
-    if ms == highspy.HighsModelStatus.kInfeasible:
-        return np.inf
-    assert ms == highspy.HighsModelStatus.kOptimal
-    return h.getInfo().objective_function_value
-
-
-def _check_penalties(a, groups, rng, nodes: int) -> dict:
-    """At ``nodes`` random nodes (random groups fixed to random modes; the LP loaded at the model's bounds,
-    solved by HiGHS, then at the node's by HiGHS or by the dense kernel from HiGHS's basis), the first-pivot
-    penalty of every mode binary, up (``d >= 1``) and down (``d <= 0``), never exceeds that LP's value on a
-    fresh HiGHS object, and an infinite one means that LP is infeasible. Returns how many penalties were
-    informative (above the node's value), from HiGHS and from the dense kernel."""
-    informative = {"highs": 0, "dense": 0}
-    cols = np.concatenate(groups)
-    bb = ModeBB(a, groups)
-    lp = bb._lp
-    for _ in range(nodes):
-        lo, hi = np.array(a.lb, float), np.array(a.ub, float)
-        lp.load(lo.copy(), hi.copy(), bool(rng.random() < 0.7), dense=bool(rng.random() < 0.6))
-        if lp.solve()[0] != "optimal":
-            continue
-        for g in groups:
-            if rng.random() < 0.3 and np.any(hi[g] > 0.5):
-                j = rng.choice(np.flatnonzero(hi[g] > 0.5))
-                lo[g], hi[g] = 0.0, 0.0
-                lo[g[j]] = hi[g[j]] = 1.0
-        lp.set_bounds(lo, hi)
-        st, v, x, _ = lp.solve()
-        if st != "optimal":
-            continue
-        up, down = 1.0 - x[cols], x[cols]
-        gains = lp.penalties(cols, up, down)
-        for i, c in enumerate(cols):
-            for move, side in ((up[i], 0), (down[i], 1)):
-                if move <= 1e-6 or lo[c] == hi[c]:
-                    continue
-                L, H = lo.copy(), hi.copy()
-                if side == 0:
-                    L[c] = 1.0
-                else:
-                    H[c] = 0.0
-                true = _fresh_lp_value(a, L, H)
-                pen = v + gains[side][i]
-                assert pen <= true + 1e-7 * (1.0 + abs(true)), (c, side, v, pen, true)
-                informative[lp.solver] += pen > v + 1e-7 * (1.0 + abs(v))
-    return informative
-
-
-@settings(max_examples=30, deadline=None)
-@given(problems, st.integers(0, 2**31 - 1))
-def test_first_pivot_penalties_never_exceed_the_child_lp(case, node_seed):
-    seed, nx, modes, cmodes, horizon, squeeze = case
-    mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
-    _check_penalties(a, groups, np.random.default_rng(node_seed), 3)
 
 
 def test_bad_groups_are_refused_with_a_clear_message():
@@ -308,7 +233,6 @@ def test_recorded_vehicle_states(controller):
     a = ctrl.model
     assert sorted(map(tuple, one_hot_groups(a))) == sorted(map(tuple, groups))
     bb = ModeBB(a, groups, shift=len(groups) // Np)
-    informative = {"highs": 0, "dense": 0}
     for k in (0, 12, 25, 33):
         ctrl.step(k, ref.states[k], ref.window(k, Np))
         *data, start = rec.shots[-1]
@@ -323,11 +247,6 @@ def test_recorded_vehicle_states(controller):
         assert _close(warm.objective, cold.objective) and _close(warm.objective, entry.objective)
         assert _close(warm.objective, ref_milp.objective)
         assert _close(warm.objective, best), (k, warm.objective, best)
-        pen = bb.solve(start, ModeBBOptions(time_limit=60.0, penalties=True, penalty_gate=0.0))
-        assert pen.status == "optimal" and _close(pen.objective, best)
-        for path, count in _check_penalties(a, groups, np.random.default_rng(k), 3).items():
-            informative[path] += count
-    assert min(informative.values()) > 0, informative  # the penalty checks are not vacuous on either path
 
 
 @settings(max_examples=50, deadline=None)

@@ -15,8 +15,6 @@ incumbent within the gap ``max(abs_gap, mip_gap |J|)``. Levers (all exact):
   reduced cost ``r > J - b`` cannot be 1 in an improving point of the subtree (LP duality:
   ``J' >= b + r``), so it is fixed to 0 there;
 - the dual simplex stops as soon as its objective passes the cutoff (HiGHS ``objective_bound``);
-- *first-pivot penalties* (``penalties``, off): a child's bound raised by Driebeek's penalty from its
-  parent's optimal basis (:meth:`_NodeLp.penalties`), closing it without an LP at the cutoff;
 - depth first, the incumbent's mode first, then by the LP's value of the binaries.
 
 Statuses as in :mod:`mmps.solvers.base`: ``optimal`` only when every node is closed (the bound met
@@ -59,8 +57,6 @@ REDUNDANT_TOL = 1e-12
 ZERO_RC = 1e-12
 #: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
 INTEGRAL_TOL = 1e-9
-#: a first-pivot penalty declares a child infeasible (no entering candidate) only across a move of at least this
-PENALTY_MOVE = 1e-6
 #: reduced costs are trusted to this (HiGHS's dual feasibility tolerance is 1e-7): a binary is fixed
 #: only when ``r > J - b + RC_MARGIN (1 + |J|)``
 RC_MARGIN = 1e-6
@@ -78,10 +74,7 @@ class ModeBBOptions:
     the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
     bounds fix and the rows that hold on the step's box); ``lp``: who solves the node LPs after the root
     (``"dense"``: :mod:`mmps.solvers.dualsimplex` from the parent's basis, HiGHS for the root and for
-    anything it cannot settle; ``"highs"``: HiGHS throughout); ``penalties`` (a child's bound raised by
-    the first-pivot penalties of its parent's optimal basis, so that it is closed without an LP when that
-    reaches the cutoff; computed only when some child's pseudocost estimate is at least
-    ``penalty_gate`` times the gap to the cutoff, ``0``: always)."""
+    anything it cannot settle; ``"highs"``: HiGHS throughout)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -98,8 +91,6 @@ class ModeBBOptions:
     reduce: bool = True
     strong: int = 0
     strong_iterations: int | None = 50
-    penalties: bool = False
-    penalty_gate: float = 1.0
     threads: int = 1
     lp: str = "dense"
 
@@ -269,7 +260,7 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
-        self.probed = self.probe_passes = self.penalty_closed = self.penalty_calls = 0
+        self.probed = self.probe_passes = 0
         self.it0 = bb._lp.iterations
         self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
         self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
@@ -408,10 +399,6 @@ class _Search:
                 return self.finish("limit", bound=min(e[2] for e in stack))
             assign, off, bound, parent, branch = stack.pop()
             if bound >= self.best - self.tol():
-                if branch is not None and branch[2] < self.best - self.tol():
-                    self.penalty_closed += 1  # closed by its first-pivot penalty: recorded as a cut LP would be
-                    g, j, pval, dist = branch
-                    self.record(g, j, (self.best if np.isfinite(self.best) else bound) - pval, dist)
                 continue
             bounds = self.node_bounds(assign, off)
             if opt.propagate:
@@ -440,12 +427,12 @@ class _Search:
             if opt.parent_basis and parent is not None and parent is not last:
                 self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
             st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
-            solves = self.bb._lp.solves
             last = None
             if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
                 g, j, pval, dist = branch
-                self.record(g, j, (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval,
-                            dist)
+                gain = (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval
+                self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
+                self.bb.pc_cnt[g, j] += 1
             if root and st == "optimal":
                 self.bb.root_basis = self.bb._lp.model_basis()
                 self.root_iterations = self.bb._lp.last_iterations
@@ -477,15 +464,12 @@ class _Search:
             if pick < 0:  # every free group down to one mode: one child, the leaf
                 stack.append([assign, off, val, last, None])
                 continue
-            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
-            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
-            child_bound = np.full(e0 - s0, val)
-            if opt.penalties and self.bb._lp.solves == solves and self.worth_penalties(pick, pick_vals, val):
-                child_bound = self.penalty_bounds(s0, pick_vals, val)  # the LP still holds this node's basis
             if worst <= INTEGRAL_TOL or best_frac < 0:
                 self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
                 if val >= self.best - self.tol():
                     continue
+            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
+            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
             order = [int(j) for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
             if self.pref is not None and self.pref[pick] in order:
                 order.remove(self.pref[pick])
@@ -494,53 +478,8 @@ class _Search:
             for j in reversed(order):  # the first child is explored first
                 child = assign.copy()
                 child[pick] = j
-                stack.append([child, off, child_bound[j], last, (g, j, val, 1.0 - pick_vals[j])])
+                stack.append([child, off, val, last, (g, j, val, 1.0 - pick_vals[j])])
         return self.finish("done")
-
-    def record(self, g: int, j: int, gain: float, dist: float) -> None:
-        """A branching's bound gain per unit moved, into the pseudocosts of group ``g``, mode ``j``."""
-        if np.isfinite(gain):
-            self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
-            self.bb.pc_cnt[g, j] += 1
-
-    def worth_penalties(self, i: int, v: np.ndarray, val: float) -> bool:
-        """Whether some child of free group ``i`` (LP values ``v``, ``-1`` not allowed) has a pseudocost
-        estimate ``pc_j (1 - v_j)`` of at least ``penalty_gate`` times the gap to the cutoff (a child far
-        from it is rarely closed by its penalty, which costs a tableau row)."""
-        if self.opt.penalty_gate <= 0.0:
-            return True
-        if not np.isfinite(self.best):
-            return False
-        bb, g = self.bb, self.free[i]
-        cnt = bb.pc_cnt[g, :v.size]
-        known = bb.pc_cnt > 0
-        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
-        pc = np.where(cnt > 0, bb.pc_sum[g, :v.size] / np.maximum(cnt, 1), mean)
-        est = np.where(v > -0.5, pc * (1.0 - v), 0.0)
-        return float(est.max()) >= self.opt.penalty_gate * (self.best - self.tol() - val)
-
-    def penalty_bounds(self, s0: int, v: np.ndarray, val: float) -> np.ndarray:
-        """Lower bounds on the LPs of the children of the group whose binaries are ``bcols[s0:s0 + len(v)]``
-        (``v``: their LP values, ``-1`` for a mode not allowed), from the first-pivot penalties of this
-        node's optimal LP (worth ``val``): child ``j`` lies in ``d_j >= 1`` and in every ``d_i <= 0``, so
-        its LP is worth at least ``val + max((1 - v_j) up_j, max_i v_i down_i)`` (:meth:`_NodeLp.penalties`;
-        infinite slopes only across a move of at least ``PENALTY_MOVE``), less ``RC_MARGIN (1 + |val|)``."""
-        allowed = v > -0.5
-        out = np.full(v.size, val)
-        # two modes: d_1 = 1 - d_0 on the one-hot row, so one tableau row gives both children's bounds
-        up, down = np.where(allowed, 1.0 - v, 0.0), np.where(allowed, v, 0.0)
-        gains = self.bb._lp.penalties(self.bcols[s0:s0 + v.size], up, down,
-                                      1 if np.count_nonzero(allowed) == 2 else None)
-        if gains is None:
-            return out
-        # an infinite gain (the child infeasible) only across a move of at least PENALTY_MOVE
-        gu, gd = (np.where(np.isinf(g) & (m <= PENALTY_MOVE), 0.0, np.where(m > INTEGRAL_TOL, g, 0.0))
-                  for g, m in zip(gains, (up, down), strict=True))
-        self.penalty_calls += 1
-        for j in np.flatnonzero(allowed):
-            other = np.delete(gd, j)
-            out[j] = val + max(gu[j], other.max(initial=0.0)) - RC_MARGIN * (1.0 + abs(val))
-        return np.maximum(out, val)
 
     def group_step(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray):
         """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
@@ -639,8 +578,7 @@ class _Search:
         info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps,
                 "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations,
-                "propagated": self.propagated, "probed": self.probed, "penalty_closed": self.penalty_closed,
-                "penalty_calls": self.penalty_calls}
+                "propagated": self.propagated, "probed": self.probed}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
@@ -674,70 +612,6 @@ def _kept_dual_bound(b, R, lo, hi):
         if s > best:
             best = s
     return best
-
-
-@njit(cache=True)
-def _ray_bound(Ap, Ai, Ax, n, m, Binv, k, lo, hi, d, col, side, tol_d):
-    """The best Lagrangian bound along the dual simplex ray that moves the basic column ``col`` (row ``k`` of a
-    dense basis, :mod:`mmps.solvers.dualsimplex`: ``M = [A  -I]``, ``d = c - M'y``) up to ``lo_col = 1``
-    (``side = 1``) or down to ``hi_col = 0`` (``side = -1``): ``max_t L(d + side t alpha)`` over ``t >= 0``,
-    ``alpha = e_k' B^-1 M`` and ``L(d) = sum_j min(d_j lo_j, d_j hi_j)`` on the moved box (valid for any
-    ``t``: weak duality). Its first piece is Driebeek's penalty, the rest crosses the boxed columns' bound
-    flips. ``-inf`` when the ray starts against an infinite bound, ``inf`` when it never turns down (the
-    moved LP is infeasible). As :func:`mmps.solvers.dualsimplex._lagrangian`, a ``|d_j| <= tol_d`` against
-    an infinite bound counts as 0."""
-    total = n + m
-    a = np.empty(total)
-    for q in range(n):
-        s = 0.0
-        for p in range(Ap[q], Ap[q + 1]):
-            s += Binv[k, Ai[p]] * Ax[p]
-        a[q] = side * s
-    for i in range(m):
-        a[n + i] = -side * Binv[k, i]  # a logical's column is -e_i
-    a[col] = float(side)  # exactly: col is basic in row k
-    L, slope = 0.0, 0.0
-    tb = np.empty(total)
-    cap = np.empty(total)
-    nb = 0
-    for j in range(total):
-        l, h = lo[j], hi[j]
-        if j == col:
-            if side > 0:
-                l = 1.0
-            else:
-                h = 0.0
-        dj, aj = d[j], a[j]
-        if j == col:
-            dj = 0.0
-        if dj > 0.0 or (dj == 0.0 and aj > 0.0):
-            b = l
-        elif dj < 0.0 or aj < 0.0:
-            b = h
-        else:
-            continue  # d_j = alpha_j = 0
-        if not np.isfinite(b):
-            if abs(dj) > tol_d or aj != 0.0:
-                return -np.inf
-            continue
-        L += dj * b
-        slope += aj * b
-        if dj * aj < 0.0:  # d_j reaches 0 at t = -d_j / alpha_j, then takes the other bound
-            tb[nb] = -dj / aj
-            cap[nb] = abs(aj) * (h - l)
-            nb += 1
-    if slope <= 0.0:
-        return L
-    order = np.argsort(tb[:nb])
-    t = 0.0
-    for r in range(nb):
-        q = order[r]
-        L += slope * (tb[q] - t)
-        t = tb[q]
-        slope -= cap[q]
-        if slope <= 0.0:
-            return L
-    return np.inf
 
 
 #: the branching rules as :func:`_branch_step` codes
@@ -827,19 +701,6 @@ def _as_vector(start, n: int) -> np.ndarray | None:
     return v
 
 
-def _lagrangian_value(k) -> float:
-    """The dense kernel's Lagrangian ``L(y)`` at its current duals and box (its bound, without the offset)."""
-    from mmps.solvers.dualsimplex import _lagrangian
-
-    return float(_lagrangian(k.d, k.lo, k.hi, k.n + k.m, k.tol_d))
-
-
-def _ok():
-    import highspy
-
-    return highspy.HighsStatus.kOk
-
-
 def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Rows that hold at every point of the box ``[lo, hi]``: the activity range ``[sum_j min(a_ij lo_j,
     a_ij hi_j), sum_j max(...)]`` inside ``[row_lo, row_hi]`` to ``REDUNDANT_TOL (1 + |bound|)``; rows
@@ -873,9 +734,7 @@ class _NodeLp:
             self.h.setOptionValue(key, value)
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
-        self.iterations = self.last_iterations = self.solves = 0
-        self.sol = None  # the last optimal HiGHS solution (for :meth:`penalties`)
-        self.solver = None  # who solved the last LP: "dense" or "highs"
+        self.iterations = self.last_iterations = 0
         self.limit = 2**31 - 1
         self.dense = None  # the DenseDualLp of the loaded LP, when the dense kernel solves its nodes
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
@@ -908,8 +767,7 @@ class _NodeLp:
         row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
         start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
-        self.cols, self.rows, self.xf, self.cmap = cols, rows, xf, cmap
-        self.row_lo, self.row_hi = row_lo, row_hi
+        self.cols, self.rows, self.xf = cols, rows, xf
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
         self.basis, self.last_ok = None, True
@@ -1030,98 +888,11 @@ class _NodeLp:
             self.h.setOptionValue("simplex_iteration_limit", value)
             self.limit = value
 
-    def penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray,
-                  rows: int | None = None) -> tuple[np.ndarray, np.ndarray] | None:
-        """Dual bounds from the last LP, which must be optimal and still loaded (value ``v``): per model
-        column ``c`` of ``cols``, ``(gain_up, gain_down)`` such that the LP with ``x_c >= x*_c + up_c`` is
-        worth at least ``v + gain_up`` (with ``x_c <= x*_c - down_c``: ``v + gain_down``). A nonbasic ``c``
-        moves itself: its reduced cost times the move (``inf`` when it cannot move that way). A basic
-        ``c``: Driebeek's penalty, the first dual simplex pivot on its tableau row ``alpha = e_k' B^-1
-        [A, -I]``; the move times the smallest ``|r_q| / |alpha_q|`` over the nonbasics ``q`` (columns and
-        row activities, not fixed, off their bound) that move ``c`` the right way (the dual step that
-        keeps the reduced costs' signs: a dual feasible point of the moved LP); none: that side is
-        infeasible (``inf``). A reduced cost of the wrong sign (inside the dual feasibility tolerance) and
-        a free nonbasic's count as 0. At most ``rows`` tableau rows (the first basic columns; the others
-        gain 0). From the dense kernel's ``B^-1`` when it solved the last LP, else from HiGHS's
-        factorization; ``None`` when neither holds it."""
-        k = self.dense
-        if self.solver == "dense" and k is not None and k.ready and k.fresh:
-            from mmps.solvers.dualsimplex import BASIC
-
-            local = self.cmap[np.asarray(cols, np.int64)]
-            gain_up, gain_down = np.zeros(local.size), np.zeros(local.size)
-            base = _lagrangian_value(k)
-            done = 0
-            for i, c in enumerate(local.tolist()):
-                if c < 0 or k.lo[c] == k.hi[c]:  # a column the search's bounds fix
-                    gain_up[i] = gain_down[i] = np.inf
-                elif k.status[c] != BASIC:  # nonbasic: the column moves itself (the box's Lagrangian)
-                    gain_up[i] = max(k.d[c], 0.0) * up[i] if k.x[c] < k.hi[c] else np.inf
-                    gain_down[i] = max(-k.d[c], 0.0) * down[i] if k.x[c] > k.lo[c] else np.inf
-                elif rows is None or done < rows:
-                    done += 1
-                    pos = int(np.flatnonzero(k.head == c)[0])
-                    for side, move, out in ((1, up[i], gain_up), (-1, down[i], gain_down)):
-                        if move > 0.0:
-                            out[i] = max(_ray_bound(k.Ap, k.Ai, k.Ax, k.n, k.m, k.Binv, pos, k.lo, k.hi, k.d, c, side,
-                                                    k.tol_d) - base, 0.0)
-            return gain_up, gain_down
-        if self.solver == "highs":
-            return self._highs_penalties(cols, up, down, rows)
-        return None
-
-    def _highs_penalties(self, cols: np.ndarray, up: np.ndarray, down: np.ndarray, rows: int | None):
-        """:meth:`penalties` from HiGHS's factorization of its last (optimal) LP."""
-        h, n = self.h, self.cols.size
-        st, basic = h.getBasicVariables()
-        if st != _ok():
-            return None
-        local = self.cmap[np.asarray(cols, np.int64)]
-        gain_up, gain_down = np.zeros(local.size), np.zeros(local.size)
-        tableau = []
-        for i, c in enumerate(local.tolist()):
-            if c < 0:  # a column the search's bounds fix
-                gain_up[i] = gain_down[i] = np.inf
-                continue
-            k = np.flatnonzero(basic == c)
-            if k.size:
-                tableau.append((i, int(k[0])))
-                continue
-            r, x = float(self.rc[c]), float(self.x[c])  # nonbasic: the column moves itself
-            gain_up[i] = max(r, 0.0) * up[i] if x < self.hi[c] else np.inf
-            gain_down[i] = max(-r, 0.0) * down[i] if x > self.lo[c] else np.inf
-        if not tableau or rows == 0:
-            return gain_up, gain_down
-        sol = self.sol
-        val = np.concatenate([self.x, sol.row_value])  # columns, then row activities
-        nb = np.ones(val.size, bool)
-        nb[np.where(basic >= 0, basic, n - 1 - basic)] = False
-        rise = nb & (val < np.concatenate([self.hi, self.row_hi]))
-        fall = nb & (val > np.concatenate([self.lo, self.row_lo]))
-        sign = rise.astype(float) - fall  # +1: the nonbasic can only rise, -1: only fall, 0: fixed, basic or free
-        both = rise & fall  # free nonbasics (at 0 between infinite bounds) move either way
-        rc = np.maximum(sign * np.concatenate([self.rc, sol.row_dual]), 0.0)  # objective per unit move
-        for i, k in tableau[:rows]:
-            st1, row = h.getReducedRow(k)
-            st2, binv = h.getBasisInverseRow(k)
-            if st1 != _ok() or st2 != _ok():
-                return None
-            g = np.concatenate([-row, binv])  # x_c per unit rise of each nonbasic
-            e = g * sign  # x_c per unit move of each nonbasic in its feasible direction
-            with np.errstate(divide="ignore", invalid="ignore"):
-                rate = rc / np.abs(g)
-            free = both & (g != 0.0)
-            for ok, move, out in ((e > 0, up[i], gain_up), (e < 0, down[i], gain_down)):
-                out[i] = move * rate[ok | free].min(initial=np.inf) if move > 0.0 else 0.0
-        return gain_up, gain_down
-
     def solve(self, retry: bool = True):
         """``(status, value, x, reduced costs)``: ``optimal`` (the value a lower bound on the LP exact to the
         tolerances), ``infeasible``, ``cut`` (the LP is worth at least the cutoff), ``limit`` (the iteration
         limit), or HiGHS's status text."""
         k = self.dense
-        self.solves += 1
-        self.solver = None
         if k is not None and k.ready:
             from mmps.solvers import dualsimplex as ds
 
@@ -1134,7 +905,6 @@ class _NodeLp:
                 x, rc = self.xf.copy(), np.zeros(self.xf.size)
                 n = self.cols.size
                 x[self.cols], rc[self.cols] = k.x[:n], k.d[:n]
-                self.solver = "dense"
                 return "optimal", bound + self.offset, x, rc
             if code == ds.CUT:
                 return "cut", np.inf, None, None
@@ -1162,13 +932,11 @@ class _NodeLp:
         self.last_ok = ms == M.kOptimal
         if ms == M.kOptimal:
             self.basis = h.getBasis()
-            sol = self.sol = h.getSolution()
-            self.x, self.rc = np.asarray(sol.col_value), np.asarray(sol.col_dual)
+            sol = h.getSolution()
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
-            x[self.cols], rc[self.cols] = self.x, self.rc
+            x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
             if self.dense is not None:
                 self._dense_from_highs()
-            self.solver = "highs"
             return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
