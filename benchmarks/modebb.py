@@ -12,6 +12,7 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
     python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
+    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,strong branching (16 groups)"
 
 ``--closed-loop`` runs the fast preset with HiGHS and with ``ModeBBBackend`` as ``ctrl.backend``
 (the MIP session's back-end hook) on the same states (those of the HiGHS loop), interleaved per
@@ -135,26 +136,30 @@ ABLATION = {"defaults": {}, "node LPs by HiGHS": {"lp": "highs"}, "fractional br
             "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16}}
 
 
-def ablation_rows(label: str, ctrl, shots, time_limit: float) -> list[str]:
-    """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` each, steps in order);
-    nodes, LPs and simplex iterations summed over the steps (these do not depend on the machine's speed)."""
+def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:
+    """modebb with one lever changed, on the recorded steps (a fresh ``ModeBB`` per lever set, steps in
+    order, the lever sets interleaved step by step so that they share the machine's load); nodes, LPs
+    and simplex iterations summed over the steps (these do not depend on the machine's speed).
+    ``names``: the rows of ``ABLATION`` to run (all if ``None``)."""
     groups = mode_groups(ctrl.mpc)
     a = ctrl.model
-    out = []
-    for name, levers in ABLATION.items():
-        levers = dict(levers)
-        bb = ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
-        t, sols = [], []
-        for shot in shots:
-            for k in KEYS:
-                getattr(a, k)[:] = shot[k]
+    sets = {name: dict(levers) for name, levers in ABLATION.items() if names is None or name in names}
+    bbs = {name: ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
+           for name, levers in sets.items()}
+    t, sols = {name: [] for name in sets}, {name: [] for name in sets}
+    for shot in shots:
+        for k in KEYS:
+            getattr(a, k)[:] = shot[k]
+        for name, levers in sets.items():
             c0 = time.process_time()
-            sols.append(bb.solve(shot["start"], ModeBBOptions(time_limit=time_limit, **levers)))
-            t.append(time.process_time() - c0)
-        t = 1e3 * np.array(t)
-        out.append(f"| {label} | {name} | {np.median(t):.1f} | {np.percentile(t, 95):.1f} | "
-                   f"{sum(s.status == 'optimal' for s in sols)}/{len(sols)} | {sum(s.nodes for s in sols)} | "
-                   f"{sum(s.info['lps'] for s in sols)} | {sum(s.info['iterations'] for s in sols)} |")
+            sols[name].append(bbs[name].solve(shot["start"], ModeBBOptions(time_limit=time_limit, **levers)))
+            t[name].append(time.process_time() - c0)
+    out = []
+    for name in sets:
+        c, ss = 1e3 * np.array(t[name]), sols[name]
+        out.append(f"| {label} | {name} | {np.median(c):.1f} | {np.percentile(c, 95):.1f} | {c.sum():.0f} | "
+                   f"{sum(s.status == 'optimal' for s in ss)}/{len(ss)} | {sum(s.nodes for s in ss)} | "
+                   f"{sum(s.info['lps'] for s in ss)} | {sum(s.info['iterations'] for s in ss)} |")
     return out
 
 
@@ -197,7 +202,11 @@ def main(argv=None) -> int:
     ap.add_argument("--time-limit", type=float, default=5.0, help="per step and back end (s)")
     ap.add_argument("--closed-loop", action="store_true")
     ap.add_argument("--ablation", action="store_true", help="modebb's levers one at a time on the recorded steps")
+    ap.add_argument("--levers", help="with --ablation: only these rows (comma-separated names of ABLATION)")
     args = ap.parse_args(argv)
+    unknown = set() if args.levers is None else set(args.levers.split(",")) - set(ABLATION)
+    if unknown:
+        ap.error(f"--levers: unknown rows {sorted(unknown)}; known: {', '.join(ABLATION)}")
     from importlib.metadata import version
 
     print(f"# modebb vs HiGHS on the same per-step MILPs: maneuver 2, time limit {args.time_limit} s per step, "
@@ -220,10 +229,11 @@ def main(argv=None) -> int:
                 print(line, flush=True)
     if args.ablation:
         print("\n## modebb's levers, one at a time (CPU ms; nodes, LPs, simplex iterations summed over the steps)\n")
-        print("| case | levers | CPU median ms | CPU p95 ms | proven | nodes | LPs | simplex iterations |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("| case | levers | CPU median ms | CPU p95 ms | CPU sum ms | proven | nodes | LPs | simplex iterations |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for label, ctrl, shots in recorded:
-            for line in ablation_rows(label, ctrl, shots, args.time_limit):
+            for line in ablation_rows(label, ctrl, shots, args.time_limit,
+                                      None if args.levers is None else args.levers.split(",")):
                 print(line, flush=True)
     load = os.getloadavg()
     print(f"\nload average {load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end")
