@@ -70,15 +70,24 @@ def _kernel(A, c, lo, hi, rlo, rhi, h):
     return k
 
 
+def _started(rng):
+    """A random LP with HiGHS's optimal basis loaded into the kernel, ``(data, kernel)``; ``None`` when
+    HiGHS finds no optimum."""
+    data = _random_lp(rng)
+    h = _highs(*data)
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    return data, _kernel(*data, h)
+
+
 @settings(max_examples=150, deadline=None)
 @given(st.integers(0, 10**6))
 def test_node_lps_agree_with_highs(seed):
     rng = np.random.default_rng(seed)
-    A, c, lo, hi, rlo, rhi = _random_lp(rng)
-    h = _highs(A, c, lo, hi, rlo, rhi)
-    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+    started = _started(rng)
+    if started is None:
         return
-    k = _kernel(A, c, lo, hi, rlo, rhi, h)
+    (A, c, lo, hi, rlo, rhi), k = started
     n = A.shape[1]
     root = k.snapshot()
     for _ in range(4):  # a chain of children, each from its parent's basis, then back to the root's
@@ -124,12 +133,10 @@ def test_node_lps_agree_with_highs(seed):
 
 def test_a_kept_basis_restores_the_same_answer():
     rng = np.random.default_rng(7)
-    for _ in range(20):
-        A, c, lo, hi, rlo, rhi = _random_lp(rng)
-        h = _highs(A, c, lo, hi, rlo, rhi)
-        if h.getModelStatus() == highspy.HighsModelStatus.kOptimal:
-            break
-    k = _kernel(A, c, lo, hi, rlo, rhi, h)
+    started = None
+    while started is None:
+        started = _started(rng)
+    (A, c, lo, hi, rlo, rhi), k = started
     kept = k.snapshot()
     first = k.solve()
     n = A.shape[1]
@@ -146,11 +153,10 @@ def test_most_node_lps_are_settled_without_handing_back():
     rng = np.random.default_rng(11)
     settled = handed = 0
     while settled + handed < 300:
-        A, c, lo, hi, rlo, rhi = _random_lp(rng)
-        h = _highs(A, c, lo, hi, rlo, rhi)
-        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        started = _started(rng)
+        if started is None:
             continue
-        k = _kernel(A, c, lo, hi, rlo, rhi, h)
+        (A, c, lo, hi, rlo, rhi), k = started
         n = A.shape[1]
         lo2, hi2 = lo.copy(), hi.copy()
         j = int(rng.integers(n))

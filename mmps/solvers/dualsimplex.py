@@ -31,7 +31,8 @@ FAST = {"reassoc", "contract", "nsz", "arcp"}
 OPTIMAL, CUT, INFEASIBLE, LIMIT, DUAL_INFEASIBLE, STALLED, SINGULAR = range(7)
 #: column status
 BASIC, AT_LOWER, AT_UPPER, AT_ZERO = 0, 1, 2, 3
-#: an optimum is declared when the point's objective is within this (relative) of the bound ``L(y)``
+#: an optimum is declared when the complementarity gap (nonbasic columns on the side their reduced cost
+#: does not ask for, times their range) is within this (relative) of the bound ``L(y)``
 GAP_TOL = 1e-10
 #: rounds of bound flips that close such a gap before the LP is handed back
 CLEANUPS = 5
@@ -89,8 +90,9 @@ def _primal(Ap, Ai, Ax, n, m, head, status, Binv, x):
 
 @njit(cache=True, fastmath=FAST)
 def _lagrangian(d, lo, hi, total, tol_d):
-    """``sum_j min(d_j lo_j, d_j hi_j)``; a ``|d_j| <= tol_d`` against an infinite bound counts as 0 (the
-    dual feasibility tolerance), a larger one makes it ``-inf``."""
+    """``sum_j min(d_j lo_j, d_j hi_j)``; a ``|d_j| <= tol_d`` (the dual feasibility tolerance) against an
+    infinite bound is taken at the column's other bound (0 without one), as if it were 0 there: the
+    point's own term, so that an optimum's bound equals its objective; a larger one makes it ``-inf``."""
     s = 0.0
     for j in range(total):
         dj = d[j]
@@ -98,9 +100,11 @@ def _lagrangian(d, lo, hi, total, tol_d):
             continue
         b = lo[j] if dj > 0.0 else hi[j]
         if not np.isfinite(b):
-            if abs(dj) <= tol_d:
+            if abs(dj) > tol_d:
+                return -np.inf
+            b = hi[j] if dj > 0.0 else lo[j]
+            if not np.isfinite(b):
                 continue
-            return -np.inf
         s += dj * b
     return s
 
@@ -193,6 +197,19 @@ def _row_norms(Binv, m, w):
         for i in range(m):
             s += Binv[k, i] * Binv[k, i]
         w[k] = s
+
+
+@njit(cache=True, fastmath=FAST)
+def _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
+    """``B^-1`` recomputed from the basis, and with it the weights, the basic values, the duals and the
+    reduced costs; ``False`` when the basis is near singular."""
+    if _refactor(Ap, Ai, Ax, n, m, head, Binv) > 1e-6:
+        return False
+    _row_norms(Binv, m, w)
+    _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
+    y[:] = _duals(head, cost, Binv, m)
+    _reduced(Ap, Ai, Ax, n, m, cost, y, d)
+    return True
 
 
 @njit(cache=True, fastmath=FAST)
@@ -302,10 +319,17 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             continue
         if r < 0:
             bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
-            primal = 0.0
+            gap = 0.0  # complementarity: what the nonbasic columns on the wrong side leave between c'x and L(y)
             for j in range(total):
-                primal += cost[j] * x[j]
-            if primal - bound <= GAP_TOL * (1.0 + abs(bound)):
+                st = status[j]
+                if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0):
+                    if np.isfinite(lo[j]) and np.isfinite(hi[j]):
+                        gap += abs(d[j]) * (hi[j] - lo[j])
+                    elif abs(d[j]) > tol_d:
+                        gap = np.inf
+                elif st == AT_ZERO and abs(d[j]) > tol_d:
+                    gap = np.inf
+            if gap <= GAP_TOL * (1.0 + abs(bound)):
                 return OPTIMAL, it, bound
             # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for,
             # over a wide range; flip the boxed ones and go on, give up on the others
@@ -316,9 +340,9 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
                     continue
                 if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0) or st == AT_ZERO:
                     if not (np.isfinite(lo[j]) and np.isfinite(hi[j])):
-                        if d[j] != 0.0:
+                        if abs(d[j]) > tol_d:
                             return STALLED, it, 0.0
-                        continue
+                        continue  # within the tolerance, taken at its bound by the Lagrangian: no part of the gap
                     status[j] = AT_UPPER if d[j] < 0.0 else AT_LOWER
                     flipped = True
             cleanups += 1
@@ -398,14 +422,9 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
         if abs(col[r] - alpha[q]) > 1e-7 * (1.0 + abs(alpha[q])) or abs(col[r]) < PIVOT_TOL:
             if updates == 0:
                 return SINGULAR, it, 0.0
-            err = _refactor(Ap, Ai, Ax, n, m, head, Binv)
-            if err > 1e-6:
+            if not _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
                 return SINGULAR, it, 0.0
             updates = 0
-            _row_norms(Binv, m, w)
-            _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
-            y[:] = _duals(head, cost, Binv, m)
-            _reduced(Ap, Ai, Ax, n, m, cost, y, d)
             continue
         # --- primal step: the leaving variable to its violated bound ---------------------------------
         bound = lo[leave] if s > 0 else hi[leave]
@@ -445,14 +464,9 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
         updates += 1
         fresh = False
         if updates >= REFACTOR:
-            err = _refactor(Ap, Ai, Ax, n, m, head, Binv)
-            if err > 1e-6:
+            if not _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
                 return SINGULAR, it, 0.0
             updates = 0
-            _row_norms(Binv, m, w)
-            _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
-            y[:] = _duals(head, cost, Binv, m)
-            _reduced(Ap, Ai, Ax, n, m, cost, y, d)
         if obj >= cutoff and not checked_cutoff:
             # the running dual objective says the cutoff is passed: confirm with the exact Lagrangian
             bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
