@@ -63,10 +63,9 @@ def _random_lp(rng):
 def _kernel(A, c, lo, hi, rlo, rhi, h):
     C = sp.csc_matrix(A)
     k = DenseDualLp(C.indptr, C.indices, C.data, c, lo, hi, rlo, rhi)
-    n = A.shape[1]
-    head = np.array([v if v >= 0 else n - 1 - v for v in h.getBasicVariables()[1]])
     b = h.getBasis()
-    assert k.load_basis(head, status_from_highs(b.col_status, b.row_status))
+    status = status_from_highs(b.col_status, b.row_status)
+    assert k.load_basis(np.flatnonzero(status == 0), status)
     return k
 
 
@@ -166,3 +165,16 @@ def test_most_node_lps_are_settled_without_handing_back():
         handed += code in HANDED_BACK
         settled += code not in HANDED_BACK
     assert handed <= 0.05 * (settled + handed), (handed, settled)
+
+
+def test_a_basis_that_is_not_one_is_refused():
+    rng = np.random.default_rng(3)
+    started = None
+    while started is None:
+        started = _started(rng)
+    (A, *_), k = started
+    m, total = A.shape[0], sum(A.shape)
+    head, status = k.head.copy(), k.status.copy()
+    for bad in (head[:-1], np.r_[head[:-1], head[0]], np.r_[head[:-1], total]):
+        assert not k.load_basis(bad, status) and not k.ready
+    assert k.load_basis(head, status) and k.ready and m == head.size

@@ -546,7 +546,13 @@ class DenseDualLp:
 
     def load_basis(self, head: np.ndarray, status: np.ndarray) -> bool:
         """Take the basis with basic columns ``head`` (logicals ``n + i``) and the nonbasic ``status``;
-        ``False`` (and no basis) when it is singular."""
+        ``False`` (and no basis) when it is not ``m`` distinct columns or singular."""
+        head = np.asarray(head, np.int64)
+        total = self.n + self.m
+        if head.shape != (self.m,) or (self.m and (head.min() < 0 or head.max() >= total)) or \
+                np.unique(head).size != self.m or np.asarray(status).shape != (total,):
+            self.ready = self.fresh = self.x_valid = False
+            return False
         self.head[:] = head
         self.status[:] = status
         self.status[self.head] = BASIC

@@ -954,6 +954,7 @@ class _NodeLp:
         """Hand HiGHS's optimal basis to the dense kernel (its basis is then :attr:`basis`)."""
         from mmps.solvers.dualsimplex import status_from_highs
 
-        n = self.cols.size
-        head = np.array([v if v >= 0 else n - 1 - v for v in self.h.getBasicVariables()[1]], np.int64)
-        self.dense.load_basis(head, status_from_highs(self.basis.col_status, self.basis.row_status))
+        status = status_from_highs(self.basis.col_status, self.basis.row_status)
+        # the basic columns from the statuses, not getBasicVariables (HiGHS 1.16 can crash there when it
+        # solved an LP without a factorization)
+        self.dense.load_basis(np.flatnonzero(status == 0), status)
