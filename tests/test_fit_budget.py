@@ -118,4 +118,6 @@ def test_cli_fits_a_named_grid_c_model_reproducibly(tmp_path):
         texts.append("\n".join(ln for ln in text.splitlines() if "seconds" not in ln and "--out" not in ln))
     assert texts[0] == texts[1]
     assert "anchor_runs: T-BMP on maneuvers 3 at mu mu0" in texts[0]
+    digest = [ln.split(":", 1)[1].strip() for ln in texts[0].splitlines() if "anchor_digest:" in ln]
+    assert len(digest) == 1 and len(digest[0]) == 16  # the file names the anchors it was fitted on
     assert main(["fit", str(SPEC), "--model", "C,T", "--name", "X"]) == 2

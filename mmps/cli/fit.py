@@ -246,7 +246,18 @@ def _anchors(args, settings):
     runs = [(c, m, mu) for c in names for mu in mus for m in maneuvers]
     settings.anchor_runs = f"{','.join(names)} on maneuvers {','.join(map(str, maneuvers))} at mu " + \
         ",".join("mu0" if mu is None else f"{mu:g}" for mu in mus)
-    return closed_loop_anchors(args.spec, runs, problem=problem)
+    anchors = closed_loop_anchors(args.spec, runs, problem=problem)
+    settings.anchor_digest = anchor_digest(anchors)
+    return anchors
+
+
+def anchor_digest(anchors) -> str:
+    """SHA-256 (first 16 hex digits) of the anchor rows as float64, C order."""
+    import hashlib
+
+    import numpy as np
+
+    return hashlib.sha256(np.ascontiguousarray(anchors, dtype=np.float64).tobytes()).hexdigest()[:16]
 
 
 def _progress(total: int, desc: str):

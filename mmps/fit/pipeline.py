@@ -73,6 +73,9 @@ class FitSettings:
     x_noise: float = 0.03
     u_spread: float = 0.3
     anchor_runs: str | None = None
+    #: grid C: a digest of the anchor rows (a refit reproduces a file only on the same anchors, and they
+    #: follow the anchor controllers' closed loops)
+    anchor_digest: str | None = None
     #: grid C's T-grid share: trajectories kept inside this band of the first state, e.g. ``(14, 48)``
     #: (the speeds the maneuvers drive at), or None for the whole box
     band: tuple[float, float] | None = None
