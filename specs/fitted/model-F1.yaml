@@ -60,6 +60,7 @@ fit:
     x_noise: 0.01
     u_spread: 0.15
     anchor_runs: NL-1,T-BMP on maneuvers 1,2,3,4,5 at mu mu0,0.7
+    anchor_digest: d291776687196669
     band: null
     multistep: 10
     multistep_segments: 4000
@@ -112,7 +113,7 @@ fit:
           rmse_pct_jH: {vx: 0.64179, vy: 1.156331, r: 2.722711}
           n: 124
     grid: C
-    seconds: 163.86
+    seconds: 44.12
     samples: 20000
     modes:
       vx: [1, 1]
