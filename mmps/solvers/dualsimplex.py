@@ -4,7 +4,8 @@ The LP ``min c'x  s.t.  row_lo <= A x <= row_hi,  lo <= x <= hi`` in computation
 ``s = A x`` are columns ``n .. n+m-1`` of ``M = [A  -I]``, ``M z = 0`` with ``z = (x, s)`` boxed by
 ``(lo, row_lo), (hi, row_hi)``. The basis inverse is kept dense and explicit (``m`` is a few hundred at
 most) and updated by one rank-one eta step per pivot; it is recomputed from the basis after ``REFACTOR``
-pivots or when the pivot element from the row and from the column disagree.
+pivots or when the pivot element from the row and from the column disagree, through the basic
+structurals only (:func:`_refactor`).
 
 A node differs from its parent in column bounds only, so the parent's optimal basis stays dual feasible
 (boxed columns flip to the bound their reduced cost asks for) and the dual simplex goes on from it:
@@ -14,9 +15,11 @@ two-pass ratio test.
 What the search may rely on, whatever the arithmetic's rounding: a node's *bound* is the Lagrangian
 ``L(y) = sum_j min(d_j lo_j, d_j hi_j)`` over every column of ``M`` (``d = c - M'y``, recomputed from ``y``),
 a lower bound on the LP for any ``y``; a node is *cut* only when that bound reaches the cutoff; it is
-*infeasible* only when the dual ray's asymptotic slope ``sum_j min(e_j lo_j, e_j hi_j)`` is positive.
-Anything else the kernel cannot settle is reported (``DUAL_INFEASIBLE``, ``STALLED``, ``SINGULAR``) for the
-caller to solve another way.
+*infeasible* only when the dual ray's asymptotic slope ``sum_j min(e_j lo_j, e_j hi_j)`` is positive; an
+*optimum* only when the nonbasic columns on the wrong side of their reduced cost leave less than ``GAP_TOL``
+between the point's objective and ``L(y)`` (a reduced cost within the dual tolerance against an infinite
+bound counts at the column's own bound, as HiGHS's duals would). Anything else the kernel cannot settle
+is reported (``DUAL_INFEASIBLE``, ``STALLED``, ``SINGULAR``) for the caller to solve another way.
 """
 
 from __future__ import annotations
