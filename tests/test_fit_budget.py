@@ -120,4 +120,28 @@ def test_cli_fits_a_named_grid_c_model_reproducibly(tmp_path):
     assert "anchor_runs: T-BMP on maneuvers 3 at mu mu0" in texts[0]
     digest = [ln.split(":", 1)[1].strip() for ln in texts[0].splitlines() if "anchor_digest:" in ln]
     assert len(digest) == 1 and len(digest[0]) == 16  # the file names the anchors it was fitted on
+    # the anchors saved, then read back instead of the loops: the same model
+    saved = tmp_path / "anchors.csv"
+    assert main([*args, "--out", str(tmp_path / "c"), "--save-anchors", str(saved)]) == 0
+    assert main([*args, "--out", str(tmp_path / "d"), "--anchors-file", str(saved)]) == 0
+    text = (tmp_path / "d" / "model-C-test.yaml").read_text()
+    keep = [ln for ln in text.splitlines() if "seconds" not in ln and "--out" not in ln and "anchor_runs" not in ln]
+    assert keep == [ln for ln in texts[0].splitlines() if "anchor_runs" not in ln]
+    assert f"anchor_digest: {digest[0]}" in text and "anchor_runs: file anchors.csv" in text
+
+
+@pytest.mark.parametrize("content, message", [
+    (None, "no such file"),
+    ("vx,vy\n1,2\n", "expected the columns"),
+    ("vx,vy,r,Fxf,Fxr,delta\n1,2,3,4,5\n", "line 2: 5 values"),
+    ("vx,vy,r,Fxf,Fxr,delta\n1,2,x,4,5,6\n", "line 2, column 'r': expected a number"),
+    ("vx,vy,r,Fxf,Fxr,delta\n", "no anchor rows"),
+])
+def test_a_bad_anchors_file_is_named_with_what_is_wrong(tmp_path, capsys, content, message):
+    path = tmp_path / "anchors.csv"
+    if content is not None:
+        path.write_text(content)
+    assert main(["fit", str(SPEC), "--model", "C", "--anchors-file", str(path), "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
     assert main(["fit", str(SPEC), "--model", "C,T", "--name", "X"]) == 2

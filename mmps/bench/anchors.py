@@ -2,12 +2,15 @@
 
 ``closed_loop_anchors(spec, runs)`` runs each ``(controller, maneuver, mu)`` of ``runs`` (``mu = None``:
 the spec's friction) over the whole maneuver and stacks the rows ``(x_k, u_k)``; with deterministic
-controllers (no time budget) the rows, and so every fit on them, are deterministic.
+controllers (no time budget) the rows, and so every fit on them, are deterministic. They follow the
+controllers, so a fit that must not move with them reads its rows from a file (``write_anchors`` /
+``read_anchors``, ``mmps fit --save-anchors`` / ``--anchors-file``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -40,3 +43,44 @@ def closed_loop_anchors(spec: str, runs: Sequence[tuple[str, int, float | None]]
                           x0=ref.states[0])
         rows.append(np.hstack([res.states[:-1], res.inputs]))
     return np.vstack(rows)
+
+
+def write_anchors(path: str | Path, anchors: np.ndarray, names: Sequence[str]) -> None:
+    """The anchor rows as CSV: a header of the state and input ``names``, one row per ``(x_k, u_k)`` (17
+    significant digits: reading them back gives the same floats)."""
+    lines = [",".join(names)] + [",".join(f"{v:.17g}" for v in row) for row in np.asarray(anchors, float)]
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
+def read_anchors(path: str | Path, names: Sequence[str]) -> np.ndarray:
+    """Anchor rows from a CSV of :func:`write_anchors` (columns in any order, every name required); errors
+    name the file, the line and the column."""
+    import csv
+
+    from mmps.errors import MmpsError
+
+    p = Path(path)
+    if not p.is_file():
+        raise MmpsError(f"--anchors-file {p}: no such file")
+    rows = list(csv.reader(p.read_text().splitlines()))
+    if not rows:
+        raise MmpsError(f"{p}: empty (expected a header {','.join(names)} and rows of numbers)")
+    header = [c.strip() for c in rows[0]]
+    missing = [n for n in names if n not in header]
+    if missing or len(set(header)) != len(header):
+        raise MmpsError(f"{p}: line 1: expected the columns {', '.join(names)} once each, found {', '.join(header)}")
+    index = [header.index(n) for n in names]
+    out = np.empty((len(rows) - 1, len(names)))
+    for i, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            raise MmpsError(f"{p}: line {i}: {len(row)} values, expected {len(header)}")
+        for j, (name, k) in enumerate(zip(names, index, strict=True)):
+            try:
+                out[i - 2, j] = float(row[k])
+            except ValueError:
+                raise MmpsError(f"{p}: line {i}, column {name!r}: expected a number") from None
+            if not np.isfinite(out[i - 2, j]):
+                raise MmpsError(f"{p}: line {i}, column {name!r}: expected a finite number")
+    if not len(out):
+        raise MmpsError(f"{p}: no anchor rows after the header")
+    return out

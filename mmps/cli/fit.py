@@ -35,6 +35,10 @@ def register(subparsers) -> None:
     p.add_argument("--anchor-mu", default="none,0.7", help="grid C: plant frictions of the anchor loops (default "
                    "%(default)s)")
     p.add_argument("--anchor-maneuvers", default=None, help="grid C: maneuvers of the anchor loops (default: all)")
+    p.add_argument("--anchors-file", default=None, metavar="CSV",
+                   help="grid C: read the anchor rows (x, u) from this CSV (a header of the states and inputs) "
+                   "instead of running the anchor loops: the fit then does not move with those controllers")
+    p.add_argument("--save-anchors", default=None, metavar="CSV", help="grid C: write the anchor rows used here")
     p.add_argument("--closed-loop-noise", default="0.03,0.3", metavar="X,U",
                    help="grid C: state noise (state ranges) and input spread (input half-ranges) around the anchors "
                    "(default %(default)s)")
@@ -222,16 +226,27 @@ def context(args: argparse.Namespace):
         output_dir(args.plot, "--plot")
     anchors = None
     if any(g in ANCHORED_GRIDS for g in grids):
-        anchors = _anchors(args, settings)
+        anchors = _anchors(args, settings, problem)
+        if args.save_anchors:
+            from mmps.bench.anchors import write_anchors
+
+            write_anchors(args.save_anchors, anchors, problem.state_names + problem.input_names)
     return FitContext(problem, settings, anchors=anchors), grids, kinds, bands, out
 
 
-def _anchors(args, settings):
-    """The closed-loop rows (x, u) grid C samples around: ``--anchors`` on every maneuver at ``--anchor-mu``."""
-    from mmps.bench.anchors import closed_loop_anchors
+def _anchors(args, settings, fit_problem):
+    """The closed-loop rows (x, u) grid C samples around: ``--anchors`` on every maneuver at ``--anchor-mu``,
+    or the rows of ``--anchors-file``."""
+    from mmps.bench.anchors import closed_loop_anchors, read_anchors
     from mmps.mpc.factory import controller_names, unknown
     from mmps.spec import load
     from mmps.system.maneuvers import MANEUVERS
+
+    if args.anchors_file:
+        anchors = read_anchors(args.anchors_file, fit_problem.state_names + fit_problem.input_names)
+        settings.anchor_runs = f"file {Path(args.anchors_file).name} ({len(anchors)} rows)"
+        settings.anchor_digest = anchor_digest(anchors)
+        return anchors
 
     problem = load(args.spec)
     names = [c.strip() for c in args.anchors.split(",") if c.strip()]

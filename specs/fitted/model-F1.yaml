@@ -1,4 +1,4 @@
-# member 1 of the MMPS model family F (vx in [5, 27)) fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name F --bands vx=27,37 --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10`
+# member 1 of the MMPS model family F (vx in [5, 27)) fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name F --bands vx=27,37 --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10 --anchors-file specs/fitted/anchors-C.csv`
 outputs:
   vx:
     variables: [vx, vy, r, Fxf, Fxr, delta]
@@ -59,7 +59,7 @@ fit:
     closed_loop_length: 10
     x_noise: 0.01
     u_spread: 0.15
-    anchor_runs: NL-1,T-BMP on maneuvers 1,2,3,4,5 at mu mu0,0.7
+    anchor_runs: file anchors-C.csv (800 rows)
     anchor_digest: d291776687196669
     band: null
     multistep: 10
@@ -113,7 +113,7 @@ fit:
           rmse_pct_jH: {vx: 0.64179, vy: 1.156331, r: 2.722711}
           n: 124
     grid: C
-    seconds: 44.12
+    seconds: 48.98
     samples: 20000
     modes:
       vx: [1, 1]

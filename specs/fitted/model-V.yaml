@@ -1,4 +1,4 @@
-# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name V --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10`
+# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name V --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10 --anchors-file specs/fitted/anchors-C.csv`
 outputs:
   vx:
     variables: [vx, vy, r, Fxf, Fxr, delta]
@@ -59,7 +59,7 @@ fit:
     closed_loop_length: 10
     x_noise: 0.01
     u_spread: 0.15
-    anchor_runs: NL-1,T-BMP on maneuvers 1,2,3,4,5 at mu mu0,0.7
+    anchor_runs: file anchors-C.csv (800 rows)
     anchor_digest: d291776687196669
     band: null
     multistep: 10
@@ -128,7 +128,7 @@ fit:
           rmse_pct_jH: {vx: 0.406728, vy: 2.57405, r: 2.473102}
           n: 310
     grid: C
-    seconds: 32.39
+    seconds: 59.65
     samples: 20000
     modes:
       vx: [1, 1]
