@@ -1,11 +1,11 @@
-# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --restarts 10 --closed-loop-noise 0.01,0.15`
+# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --restarts 10 --closed-loop-noise 0.01,0.15 --anchors-file specs/fitted/anchors-C.csv`
 outputs:
   vx:
     variables: [vx, vy, r, Fxf, Fxr, delta]
     plus:
       A:
-      - [1.0005670565792033, 0.0, 0.0, 2.5560382654296944e-05, 2.600469956875553e-05, 0.0]
-      b: [-0.05260722224377014]
+      - [1.0005317288480784, 0.0, 0.0, 2.4442197849173365e-05, 2.6410379653376658e-05, 0.0]
+      b: [-0.054636696081776105]
     minus:
       A:
       - [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -14,8 +14,8 @@ outputs:
     variables: [vx, vy, r, Fxf, Fxr, delta]
     plus:
       A:
-      - [0.0, 0.9199792808513394, -0.5957309754884652, 0.0, 0.0, 0.2928350378464603]
-      b: [9.277670525301967e-18]
+      - [0.0, 0.9206691123852747, -0.5915736537721508, 0.0, 0.0, 0.28921921920262395]
+      b: [-1.2860440317276218e-18]
     minus:
       A:
       - [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -24,14 +24,14 @@ outputs:
     variables: [vx, vy, r, Fxf, Fxr, delta]
     plus:
       A:
-      - [0.0, 0.004911475220881768, 0.6850195968125722, 0.0, 0.0, 1.7858123559924046]
-      - [-6.54872432561903e-06, 0.05431907202082135, 0.7523285448163233, -6.790845683825395e-06, 1.9337983413042367e-06, -0.1139257356750296]
-      b: [1.376988428603268e-07, -0.1955897147295832]
+      - [0.0, 0.00580539133887332, 0.6848435535112019, 0.0, 0.0, 1.7555034905639872]
+      - [2.079255001300385e-05, 0.05455471478990278, 0.7527824930450455, -6.929841714520313e-06, 2.068502574364614e-06, -0.1212854045485751]
+      b: [1.014525983045173e-06, -0.19888348180678686]
     minus:
       A:
       - [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      - [-6.801872514069312e-06, -0.04940917817315084, -0.06732228902302309, -6.791278307592427e-06, 1.932846561795041e-06, 1.899761291552711]
-      b: [0.0, -0.19558364270977283]
+      - [2.0573087167129124e-05, -0.048746254848947, -0.06796518905223178, -6.932335981615833e-06, 2.069490260680448e-06, 1.876700271550308]
+      b: [0.0, -0.19885235834547244]
 fit:
   method: MmpsRegressor on increments (mmps.fit)
   grid: C
@@ -59,47 +59,50 @@ fit:
     closed_loop_length: 10
     x_noise: 0.01
     u_spread: 0.15
-    anchor_runs: NL-1,T-BMP on maneuvers 1,2,3,4,5 at mu mu0,0.7
+    anchor_runs: file anchors-C.csv (800 rows)
+    anchor_digest: d291776687196669
     band: null
+    multistep: 0
+    multistep_segments: 4000
   report:
     held_out_T:
-      vx: {rmse: 0.033755, max: 0.109946, rmse_pct: 0.07501, max_pct: 0.244325}
-      vy: {rmse: 0.164414, max: 0.617984, rmse_pct: 0.822072, max_pct: 3.089921}
-      r: {rmse: 0.039311, max: 0.213333, rmse_pct: 3.275928, max_pct: 17.77776}
+      vx: {rmse: 0.033584, max: 0.107457, rmse_pct: 0.074632, max_pct: 0.238793}
+      vy: {rmse: 0.164493, max: 0.621506, rmse_pct: 0.822465, max_pct: 3.107531}
+      r: {rmse: 0.039328, max: 0.213876, rmse_pct: 3.277332, max_pct: 17.823011}
       n: 4000
     maneuvers_all:
-      vx: {rmse: 0.023972, max: 0.039286, rmse_pct: 0.053272, max_pct: 0.087302}
-      vy: {rmse: 0.072914, max: 0.183529, rmse_pct: 0.364571, max_pct: 0.917647}
-      r: {rmse: 0.011964, max: 0.034199, rmse_pct: 0.997038, max_pct: 2.849912}
+      vx: {rmse: 0.022964, max: 0.040359, rmse_pct: 0.051032, max_pct: 0.089687}
+      vy: {rmse: 0.072568, max: 0.182618, rmse_pct: 0.362842, max_pct: 0.913091}
+      r: {rmse: 0.011708, max: 0.034289, rmse_pct: 0.97564, max_pct: 2.8574}
       n: 355
     maneuvers:
       '1':
-        vx: {rmse: 0.033115, max: 0.03716, rmse_pct: 0.073589, max_pct: 0.082579}
-        vy: {rmse: 0.02639, max: 0.051294, rmse_pct: 0.131948, max_pct: 0.256468}
-        r: {rmse: 0.005994, max: 0.012016, rmse_pct: 0.499464, max_pct: 1.001335}
+        vx: {rmse: 0.031042, max: 0.034795, rmse_pct: 0.068981, max_pct: 0.077323}
+        vy: {rmse: 0.026492, max: 0.051522, rmse_pct: 0.132458, max_pct: 0.257612}
+        r: {rmse: 0.005951, max: 0.012103, rmse_pct: 0.495903, max_pct: 1.008588}
         n: 71
       '2':
-        vx: {rmse: 0.025109, max: 0.032857, rmse_pct: 0.055799, max_pct: 0.073016}
-        vy: {rmse: 0.065556, max: 0.1512, rmse_pct: 0.327779, max_pct: 0.756002}
-        r: {rmse: 0.011626, max: 0.034199, rmse_pct: 0.968871, max_pct: 2.849912}
+        vx: {rmse: 0.021797, max: 0.030878, rmse_pct: 0.048438, max_pct: 0.068617}
+        vy: {rmse: 0.06587, max: 0.151898, rmse_pct: 0.329351, max_pct: 0.759492}
+        r: {rmse: 0.011658, max: 0.034289, rmse_pct: 0.971484, max_pct: 2.8574}
         n: 71
       '3':
-        vx: {rmse: 0.022101, max: 0.039286, rmse_pct: 0.049113, max_pct: 0.087302}
-        vy: {rmse: 0.081896, max: 0.132501, rmse_pct: 0.409481, max_pct: 0.662505}
-        r: {rmse: 0.012637, max: 0.033519, rmse_pct: 1.053122, max_pct: 2.793211}
+        vx: {rmse: 0.022079, max: 0.039923, rmse_pct: 0.049065, max_pct: 0.088717}
+        vy: {rmse: 0.081306, max: 0.131239, rmse_pct: 0.406529, max_pct: 0.656195}
+        r: {rmse: 0.011725, max: 0.032809, rmse_pct: 0.97711, max_pct: 2.734119}
         n: 71
       '4':
-        vx: {rmse: 0.013854, max: 0.02427, rmse_pct: 0.030787, max_pct: 0.053933}
-        vy: {rmse: 0.09365, max: 0.183529, rmse_pct: 0.468248, max_pct: 0.917647}
-        r: {rmse: 0.018645, max: 0.033862, rmse_pct: 1.553728, max_pct: 2.821794}
+        vx: {rmse: 0.01479, max: 0.027837, rmse_pct: 0.032867, max_pct: 0.061861}
+        vy: {rmse: 0.093028, max: 0.182618, rmse_pct: 0.465139, max_pct: 0.913091}
+        r: {rmse: 0.018794, max: 0.033217, rmse_pct: 1.566172, max_pct: 2.768085}
         n: 71
       '5':
-        vx: {rmse: 0.021585, max: 0.039221, rmse_pct: 0.047966, max_pct: 0.087159}
-        vy: {rmse: 0.078174, max: 0.117202, rmse_pct: 0.390872, max_pct: 0.58601}
-        r: {rmse: 0.006108, max: 0.011709, rmse_pct: 0.509024, max_pct: 0.975773}
+        vx: {rmse: 0.022178, max: 0.040359, rmse_pct: 0.049285, max_pct: 0.089687}
+        vy: {rmse: 0.077623, max: 0.116153, rmse_pct: 0.388117, max_pct: 0.580763}
+        r: {rmse: 0.00483, max: 0.009999, rmse_pct: 0.402527, max_pct: 0.83324}
         n: 71
     grid: C
-    seconds: 118.88
+    seconds: 24.73
     samples: 20000
     modes:
       vx: [1, 1]
