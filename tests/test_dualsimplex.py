@@ -65,7 +65,7 @@ def _kernel(A, c, lo, hi, rlo, rhi, h):
     k = DenseDualLp(C.indptr, C.indices, C.data, c, lo, hi, rlo, rhi)
     b = h.getBasis()
     status = status_from_highs(b.col_status, b.row_status)
-    assert k.load_basis(np.flatnonzero(status == 0), status)
+    assert k.load_basis(status)
     return k
 
 
@@ -174,7 +174,11 @@ def test_a_basis_that_is_not_one_is_refused():
         started = _started(rng)
     (A, *_), k = started
     m, total = A.shape[0], sum(A.shape)
-    head, status = k.head.copy(), k.status.copy()
-    for bad in (head[:-1], np.r_[head[:-1], head[0]], np.r_[head[:-1], total]):
-        assert not k.load_basis(bad, status) and not k.ready
-    assert k.load_basis(head, status) and k.ready and m == head.size
+    status = k.status.copy()
+    basic, nonbasic = np.flatnonzero(status == 0), np.flatnonzero(status != 0)
+    one_less, one_more = status.copy(), status.copy()
+    one_less[basic[0]] = 1
+    one_more[nonbasic[0]] = 0
+    for bad in (status[:-1], one_less, one_more):  # a status of another size, m - 1 and m + 1 basic columns
+        assert not k.load_basis(bad) and not k.ready
+    assert k.load_basis(status) and k.ready and m == basic.size and total == status.size

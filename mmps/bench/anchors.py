@@ -45,6 +45,13 @@ def closed_loop_anchors(spec: str, runs: Sequence[tuple[str, int, float | None]]
     return np.vstack(rows)
 
 
+def anchor_digest(anchors: np.ndarray) -> str:
+    """SHA-256 (first 16 hex digits) of the anchor rows as float64, C order: what a fit file records."""
+    import hashlib
+
+    return hashlib.sha256(np.ascontiguousarray(anchors, dtype=np.float64).tobytes()).hexdigest()[:16]
+
+
 def write_anchors(path: str | Path, anchors: np.ndarray, names: Sequence[str]) -> None:
     """The anchor rows as CSV: a header of the state and input ``names``, one row per ``(x_k, u_k)`` (17
     significant digits: reading them back gives the same floats)."""

@@ -226,10 +226,11 @@ def context(args: argparse.Namespace):
         output_dir(args.plot, "--plot")
     anchors = None
     if any(g in ANCHORED_GRIDS for g in grids):
-        anchors = _anchors(args, settings, problem)
-        if args.save_anchors:
-            from mmps.bench.anchors import write_anchors
+        from mmps.bench.anchors import anchor_digest, write_anchors
 
+        anchors = _anchors(args, settings, problem)
+        settings.anchor_digest = anchor_digest(anchors)
+        if args.save_anchors:
             write_anchors(args.save_anchors, anchors, problem.state_names + problem.input_names)
     return FitContext(problem, settings, anchors=anchors), grids, kinds, bands, out
 
@@ -245,7 +246,6 @@ def _anchors(args, settings, fit_problem):
     if args.anchors_file:
         anchors = read_anchors(args.anchors_file, fit_problem.state_names + fit_problem.input_names)
         settings.anchor_runs = f"file {Path(args.anchors_file).name} ({len(anchors)} rows)"
-        settings.anchor_digest = anchor_digest(anchors)
         return anchors
 
     problem = load(args.spec)
@@ -261,18 +261,7 @@ def _anchors(args, settings, fit_problem):
     runs = [(c, m, mu) for c in names for mu in mus for m in maneuvers]
     settings.anchor_runs = f"{','.join(names)} on maneuvers {','.join(map(str, maneuvers))} at mu " + \
         ",".join("mu0" if mu is None else f"{mu:g}" for mu in mus)
-    anchors = closed_loop_anchors(args.spec, runs, problem=problem)
-    settings.anchor_digest = anchor_digest(anchors)
-    return anchors
-
-
-def anchor_digest(anchors) -> str:
-    """SHA-256 (first 16 hex digits) of the anchor rows as float64, C order."""
-    import hashlib
-
-    import numpy as np
-
-    return hashlib.sha256(np.ascontiguousarray(anchors, dtype=np.float64).tobytes()).hexdigest()[:16]
+    return closed_loop_anchors(args.spec, runs, problem=problem)
 
 
 def _progress(total: int, desc: str):

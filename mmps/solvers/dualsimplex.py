@@ -74,6 +74,19 @@ def _reduced(Ap, Ai, Ax, n, m, cost, y, d):
 
 
 @njit(cache=True, fastmath=FAST)
+def _at_bounds(status, lo, hi, x, total):
+    """The nonbasic columns at the bound their status names (0 for a free one)."""
+    for j in range(total):
+        st = status[j]
+        if st == AT_LOWER:
+            x[j] = lo[j]
+        elif st == AT_UPPER:
+            x[j] = hi[j]
+        elif st == AT_ZERO:
+            x[j] = 0.0
+
+
+@njit(cache=True, fastmath=FAST)
 def _primal(Ap, Ai, Ax, n, m, head, status, Binv, x):
     """Basic values from the nonbasic ones: ``x_B = -B^-1 M_N x_N``."""
     v = np.zeros(m)
@@ -280,14 +293,7 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
                 for k in range(m):
                     x[head[k]] += Binv[k, j - n] * dx
     else:
-        for j in range(total):
-            st = status[j]
-            if st == AT_LOWER:
-                x[j] = lo[j]
-            elif st == AT_UPPER:
-                x[j] = hi[j]
-            elif st == AT_ZERO:
-                x[j] = 0.0
+        _at_bounds(status, lo, hi, x, total)
         _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
     alpha = np.zeros(total)
     col = np.zeros(m)
@@ -351,11 +357,7 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             cleanups += 1
             if not flipped or cleanups > CLEANUPS:
                 return STALLED, it, 0.0
-            for j in range(total):
-                if status[j] == AT_LOWER:
-                    x[j] = lo[j]
-                elif status[j] == AT_UPPER:
-                    x[j] = hi[j]
+            _at_bounds(status, lo, hi, x, total)
             _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
             obj = bound
             continue
@@ -479,7 +481,7 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
 
 
 def refactor(Ap, Ai, Ax, n: int, m: int, head: np.ndarray, Binv: np.ndarray) -> float:
-    """Recompute ``B^-1`` of the basis ``head`` in place; returns ``max |B^-1 B - I|``."""
+    """Recompute ``B^-1`` of the basis ``head`` in place; returns the residual of :func:`_refactor`."""
     return float(_refactor(Ap, Ai, Ax, n, m, head, Binv))
 
 
@@ -547,18 +549,16 @@ class DenseDualLp:
     def set_column_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
         self.lo[:self.n], self.hi[:self.n] = lo, hi
 
-    def load_basis(self, head: np.ndarray, status: np.ndarray) -> bool:
-        """Take the basis with basic columns ``head`` (logicals ``n + i``) and the nonbasic ``status``;
-        ``False`` (and no basis) when it is not ``m`` distinct columns or singular."""
-        head = np.asarray(head, np.int64)
-        total = self.n + self.m
-        if head.shape != (self.m,) or (self.m and (head.min() < 0 or head.max() >= total)) or \
-                np.unique(head).size != self.m or np.asarray(status).shape != (total,):
+    def load_basis(self, status: np.ndarray) -> bool:
+        """Take the basis of ``status`` (its ``BASIC`` columns, logicals ``n + i``, in any order); ``False``
+        (and no basis) when it has not ``n + m`` entries with ``m`` basic, or is singular."""
+        status = np.asarray(status)
+        head = np.flatnonzero(status == BASIC)
+        if status.shape != (self.n + self.m,) or head.size != self.m:
             self.ready = self.fresh = self.x_valid = False
             return False
         self.head[:] = head
         self.status[:] = status
-        self.status[self.head] = BASIC
         try:
             err = refactor(self.Ap, self.Ai, self.Ax, self.n, self.m, self.head, self.Binv)
         except np.linalg.LinAlgError:  # numba's inv raises on a singular matrix
@@ -598,5 +598,5 @@ class DenseDualLp:
 def warm() -> None:
     """Compile (or load from numba's cache) the kernels on a one-row LP, outside any timed solve."""
     lp = DenseDualLp(np.array([0, 1]), np.array([0]), np.array([1.0]), [1.0], [0.0], [1.0], [0.5], [np.inf])
-    if lp.load_basis(np.array([1]), np.array([AT_LOWER, BASIC], np.int8)):
+    if lp.load_basis(np.array([AT_LOWER, BASIC], np.int8)):
         lp.solve()

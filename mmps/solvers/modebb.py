@@ -32,6 +32,7 @@ import numpy as np
 from numba import njit
 
 from mmps.errors import SolverError
+from mmps.solvers import dualsimplex as ds
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
 from mmps.solvers.propagate import RowPropagator
 
@@ -144,9 +145,7 @@ class ModeBB:
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(model, threads)
         self._prop = RowPropagator(model)
-        from mmps.solvers.dualsimplex import warm
-
-        warm()  # the dense kernel compiled (or loaded from numba's cache) here, not inside a timed search
+        ds.warm()  # the dense kernel compiled (or loaded from numba's cache) here, not inside a timed search
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -777,13 +776,11 @@ class _NodeLp:
         if dense:
             from scipy.sparse import csr_matrix
 
-            from mmps.solvers.dualsimplex import DenseDualLp
-
             csc = csr_matrix((value, index, start), shape=(rows.size, cols.size)).tocsc()
             csc.sort_indices()
             tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
-            self.dense = DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols,
-                                     pool=self.pool)
+            self.dense = ds.DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi,
+                                        *tols, pool=self.pool)
         else:
             self._highs()
 
@@ -846,9 +843,7 @@ class _NodeLp:
         cs = np.full(self.a.num_cols, int(S.kLower), np.int8)
         rs = np.full(self.a.num_rows, int(S.kBasic), np.int8)
         if self.dense is not None and self.dense.ready:
-            from mmps.solvers.dualsimplex import HIGHS_STATUS
-
-            status = HIGHS_STATUS[self.dense.status]
+            status = ds.HIGHS_STATUS[self.dense.status]
             n = self.cols.size
             cs[self.cols], rs[self.rows] = status[:n], status[n:]
         else:
@@ -866,11 +861,7 @@ class _NodeLp:
         if k is not None:
             if k.ready:
                 return  # the basis of this search's first LP is nearer than the last search's root
-            from mmps.solvers.dualsimplex import status_from_codes
-
-            status = status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))
-            head = np.flatnonzero(status == 0)
-            if head.size == k.m and k.load_basis(head, status):
+            if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))):
                 return
 
         S = highspy.HighsBasisStatus
@@ -894,8 +885,6 @@ class _NodeLp:
         limit), or HiGHS's status text."""
         k = self.dense
         if k is not None and k.ready:
-            from mmps.solvers import dualsimplex as ds
-
             k.set_column_bounds(self.lo, self.hi)
             cap = min(self.limit, DENSE_ITERATIONS)
             code, it, bound = k.solve(self.bound - self.offset, cap)
@@ -952,9 +941,6 @@ class _NodeLp:
 
     def _dense_from_highs(self) -> None:
         """Hand HiGHS's optimal basis to the dense kernel (its basis is then :attr:`basis`)."""
-        from mmps.solvers.dualsimplex import status_from_highs
-
-        status = status_from_highs(self.basis.col_status, self.basis.row_status)
         # the basic columns from the statuses, not getBasicVariables (HiGHS 1.16 can crash there when it
         # solved an LP without a factorization)
-        self.dense.load_basis(np.flatnonzero(status == 0), status)
+        self.dense.load_basis(ds.status_from_highs(self.basis.col_status, self.basis.row_status))
