@@ -2,15 +2,18 @@
 
 The LP ``min c'x  s.t.  row_lo <= A x <= row_hi,  lo <= x <= hi`` in computational form: the ``m`` logicals
 ``s = A x`` are columns ``n .. n+m-1`` of ``M = [A  -I]``, ``M z = 0`` with ``z = (x, s)`` boxed by
-``(lo, row_lo), (hi, row_hi)``. The basis inverse is kept dense and explicit (``m`` is a few hundred at
-most) and updated by one rank-one eta step per pivot; it is recomputed from the basis after ``REFACTOR``
-pivots or when the pivot element from the row and from the column disagree, through the basic
-structurals only (:func:`_refactor`).
+``(lo, row_lo), (hi, row_hi)``. A basis is a set ``S`` of basic structurals and ``L`` of rows whose logical is
+basic; with ``R`` the other rows (``|R| = |S|``) the basis inverse is carried by the dense inverse of its
+structural kernel alone, ``K = A[R, S]^-1``: ``B z = b`` is ``z_S = K b_R``, ``z_L = A[L, S] z_S - b_L``, and
+``B' y = c_B`` is ``y_R = K' c_S``, ``y_L = 0``. ``K`` is a few hundred square at most and a pivot changes it
+by one rank-one step (a row of ``A[R, S]`` replaced, a column replaced, or the kernel grown or shrunk by one
+when a logical leaves or enters); it is recomputed from the basis after ``REFACTOR`` pivots or when the pivot
+element from the row and from the column disagree.
 
 A node differs from its parent in column bounds only, so the parent's optimal basis stays dual feasible
 (boxed columns flip to the bound their reduced cost asks for) and the dual simplex goes on from it:
-the leaving row by exact dual steepest edge (the row norms of ``B^-1``, kept in the update), Harris's
-two-pass ratio test.
+the leaving row by dual steepest edge (the squared row norms of ``B^-1``, exact at every recomputation and
+updated by Forrest and Goldfarb's recurrence in between), Harris's two-pass ratio test.
 
 What the search may rely on, whatever the arithmetic's rounding: a node's *bound* is the Lagrangian
 ``L(y) = sum_j min(d_j lo_j, d_j hi_j)`` over every column of ``M`` (``d = c - M'y``, recomputed from ``y``),
@@ -43,23 +46,284 @@ CLEANUPS = 5
 HIGHS_STATUS = np.array([1, 0, 2, 3], np.int8)
 #: ours of HiGHS's (kNonbasic 4 as a free nonbasic at zero)
 _FROM_HIGHS = np.array([AT_LOWER, BASIC, AT_UPPER, AT_ZERO, AT_ZERO], np.int8)
-#: pivots between two recomputations of the basis inverse
+#: pivots between two recomputations of the kernel inverse
 REFACTOR = 60
 #: a reduced cost or ray entry this small counts as 0 against an infinite bound
 ZERO = 1e-12
 #: smallest pivot magnitude the ratio test accepts
 PIVOT_TOL = 1e-9
+#: floor of an updated steepest-edge weight (the recurrence can round below a row's true norm)
+MIN_WEIGHT = 1e-12
+
+
+# --- the kernel inverse K = A[R, S]^-1 and what it gives --------------------------------------------
+@njit(cache=True, fastmath=FAST)
+def _factor(Ap, Ai, Ax, n, m, status, K, Sc, Rr, posS, posR, dim):
+    """The partition of ``status`` (``Sc``: the basic structurals, ``Rr``: the rows whose logical is
+    nonbasic, ``posS`` / ``posR`` their places, -1 elsewhere) and ``K = A[Rr, Sc]^-1``; returns the residual
+    ``max |K (A[R, S] v) - v|`` of a fixed vector (``inf`` when the partition is not a basis)."""
+    s = 0
+    for j in range(n):
+        posS[j] = -1
+        if status[j] == BASIC:
+            if s >= K.shape[0]:
+                return np.inf
+            Sc[s] = j
+            posS[j] = s
+            s += 1
+    r = 0
+    for i in range(m):
+        posR[i] = -1
+        if status[n + i] != BASIC:
+            if r >= s:
+                return np.inf
+            Rr[r] = i
+            posR[i] = r
+            r += 1
+    if r != s:
+        return np.inf
+    dim[0] = s
+    if s == 0:
+        return 0.0
+    A1 = np.zeros((s, s))
+    for t in range(s):
+        j = Sc[t]
+        for p in range(Ap[j], Ap[j + 1]):
+            u = posR[Ai[p]]
+            if u >= 0:
+                A1[u, t] = Ax[p]
+    W = np.linalg.inv(A1)
+    K[:s, :s] = W
+    v = np.sin(np.arange(s) + 1.0)
+    return np.abs(W @ (A1 @ v) - v).max()
 
 
 @njit(cache=True, fastmath=FAST)
-def _duals(head, cost, Binv, m):
-    y = np.zeros(m)
-    for k in range(m):
-        c = cost[head[k]]
+def _kernel_times(K, s, b, out):
+    """``out = K b`` (length ``s``)."""
+    for t in range(s):
+        acc = 0.0
+        Kt = K[t]
+        for u in range(s):
+            acc += Kt[u] * b[u]
+        out[t] = acc
+
+
+@njit(cache=True, fastmath=FAST)
+def _logical_part(Ap, Ai, Ax, m, Sc, posR, s, zS, zL):
+    """``zL[i] = A[i, S] zS`` for the rows ``i`` whose logical is basic."""
+    for i in range(m):
+        if posR[i] < 0:
+            zL[i] = 0.0
+    for t in range(s):
+        z = zS[t]
+        if z != 0.0:
+            j = Sc[t]
+            for p in range(Ap[j], Ap[j + 1]):
+                i = Ai[p]
+                if posR[i] < 0:
+                    zL[i] += Ax[p] * z
+
+
+@njit(cache=True, fastmath=FAST)
+def _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL):
+    """``B^-1 M_q``: ``cS[t]`` for the structural ``Sc[t]``, ``cL[i]`` for the logical of a row in ``L``."""
+    if q < n:
+        for t in range(s):
+            cS[t] = 0.0
+        for p in range(Ap[q], Ap[q + 1]):
+            u = posR[Ai[p]]
+            if u >= 0:
+                a = Ax[p]
+                for t in range(s):
+                    cS[t] += K[t, u] * a
+        _logical_part(Ap, Ai, Ax, m, Sc, posR, s, cS, cL)
+        for p in range(Ap[q], Ap[q + 1]):
+            i = Ai[p]
+            if posR[i] < 0:
+                cL[i] -= Ax[p]
+    else:  # M_q = -e_i with i in R
+        u = posR[q - n]
+        for t in range(s):
+            cS[t] = -K[t, u]
+        _logical_part(Ap, Ai, Ax, m, Sc, posR, s, cS, cL)
+
+
+@njit(cache=True, fastmath=FAST)
+def _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho):
+    """``rho = e_r' B^-1`` of the basic column ``leave`` over the rows (``rhoR``: its entries on ``R``)."""
+    for i in range(m):
+        rho[i] = 0.0
+    if leave < n:
+        Kt = K[posS[leave]]
+        for u in range(s):
+            rhoR[u] = Kt[u]
+    else:  # the logical of row i: [A[i, S] K, -e_i]
+        i = leave - n
+        for u in range(s):
+            rhoR[u] = 0.0
+        for p in range(Rp[i], Rp[i + 1]):
+            t = posS[Rj[p]]
+            if t >= 0:
+                a = Rx[p]
+                Kt = K[t]
+                for u in range(s):
+                    rhoR[u] += a * Kt[u]
+        rho[i] = -1.0
+    for u in range(s):
+        rho[Rr[u]] = rhoR[u]
+
+
+@njit(cache=True, fastmath=FAST)
+def _rank_one(K, s, p, q):
+    """``K += p q'`` on the leading ``s x s`` block."""
+    for t in range(s):
+        f = p[t]
+        if f != 0.0:
+            Kt = K[t]
+            for u in range(s):
+                Kt[u] += f * q[u]
+
+
+@njit(cache=True, fastmath=FAST)
+def _change_basis(n, leave, q, K, Sc, Rr, posS, posR, dim, cS, cL, rhoR, tp, tq):
+    """``K`` and the partition after ``q`` replaces ``leave`` (``cS, cL``: ``B^-1 M_q``; ``rhoR``: the leaving
+    row on ``R``): a column of ``A[R, S]`` replaced, the kernel shrunk (a logical enters), grown (a logical
+    leaves) or a row replaced (both logicals)."""
+    s = dim[0]
+    if leave < n:
+        tr = posS[leave]
+        if q < n:  # structural for structural: K' = K - (cS - e_tr) K[tr] / cS[tr]
+            piv = cS[tr]
+            for u in range(s):
+                tq[u] = K[tr, u]
+            for t in range(s):
+                tp[t] = -cS[t] / piv
+            tp[tr] = (1.0 - piv) / piv
+            _rank_one(K, s, tp, tq)
+            Sc[tr] = q
+            posS[q] = tr
+        else:  # the logical of row i enters: row i and structural `leave` leave the kernel
+            i = q - n
+            ui = posR[i]
+            kv = K[tr, ui]
+            for t in range(s):
+                tp[t] = -K[t, ui] / kv
+            for u in range(s):
+                tq[u] = K[tr, u]
+            _rank_one(K, s, tp, tq)
+            last = s - 1
+            if tr != last:
+                for u in range(s):
+                    K[tr, u] = K[last, u]
+                Sc[tr] = Sc[last]
+                posS[Sc[tr]] = tr
+            if ui != last:
+                for t in range(last):
+                    K[t, ui] = K[t, last]
+                Rr[ui] = Rr[last]
+                posR[Rr[ui]] = ui
+            posR[i] = -1
+            dim[0] = last
+        posS[leave] = -1
+        return
+    i0 = leave - n
+    if q < n:  # a logical leaves for a structural: the bordered inverse, Schur complement -cL[i0]
+        sigma = -cL[i0]
+        for t in range(s):
+            tp[t] = cS[t] / sigma
+        _rank_one(K, s, tp, rhoR)
+        for t in range(s):
+            K[t, s] = -tp[t]
+        for u in range(s):
+            K[s, u] = -rhoR[u] / sigma
+        K[s, s] = 1.0 / sigma
+        Sc[s] = q
+        posS[q] = s
+        Rr[s] = i0
+        posR[i0] = s
+        dim[0] = s + 1
+        return
+    i1 = q - n  # logical for logical: row i1 of A[R, S] becomes row i0 (Sherman-Morrison)
+    u1 = posR[i1]
+    piv = rhoR[u1]
+    for t in range(s):
+        tp[t] = -K[t, u1] / piv
+    for u in range(s):
+        tq[u] = rhoR[u]
+    tq[u1] -= 1.0
+    _rank_one(K, s, tp, tq)
+    Rr[u1] = i0
+    posR[i0] = u1
+    posR[i1] = -1
+
+
+@njit(cache=True, fastmath=FAST)
+def _basic_logicals(Rp, Rj, Rx, n, m, posR, x):
+    """The basic logicals from their definition, ``s_i = A[i, :] x``."""
+    for i in range(m):
+        if posR[i] < 0:
+            acc = 0.0
+            for p in range(Rp[i], Rp[i + 1]):
+                acc += Rx[p] * x[Rj[p]]
+            x[n + i] = acc
+
+
+@njit(cache=True, fastmath=FAST)
+def _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x):
+    """Basic values from the nonbasic ones: ``A[R, S] x_S = s_R - A[R, N] x_N``, then the basic logicals."""
+    v = np.zeros(m)
+    for j in range(n):
+        if status[j] != BASIC and x[j] != 0.0:
+            for p in range(Ap[j], Ap[j + 1]):
+                v[Ai[p]] += Ax[p] * x[j]
+    b = np.empty(s)
+    for u in range(s):
+        i = Rr[u]
+        b[u] = x[n + i] - v[i]
+    xs = np.empty(s)
+    _kernel_times(K, s, b, xs)
+    for t in range(s):
+        x[Sc[t]] = xs[t]
+    _basic_logicals(Rp, Rj, Rx, n, m, posR, x)
+
+
+@njit(cache=True, fastmath=FAST)
+def _duals(m, cost, K, Sc, Rr, s, y):
+    """``y_R = K' c_S``, ``y_L = 0``."""
+    for i in range(m):
+        y[i] = 0.0
+    for t in range(s):
+        c = cost[Sc[t]]
         if c != 0.0:
-            for i in range(m):
-                y[i] += c * Binv[k, i]
-    return y
+            Kt = K[t]
+            for u in range(s):
+                y[Rr[u]] += c * Kt[u]
+
+
+@njit(cache=True, fastmath=FAST)
+def _weights(Rp, Rj, Rx, n, m, K, Sc, posS, posR, s, w):
+    """Exact steepest-edge weights: ``||K[t]||^2`` for the structural ``Sc[t]``, ``1 + ||A[i, S] K||^2`` for
+    the logical of row ``i`` in ``L``."""
+    for t in range(s):
+        Kt = K[t]
+        acc = 0.0
+        for u in range(s):
+            acc += Kt[u] * Kt[u]
+        w[Sc[t]] = acc
+    row = np.empty(s)
+    for i in range(m):
+        if posR[i] >= 0:
+            continue
+        row[:] = 0.0
+        for p in range(Rp[i], Rp[i + 1]):
+            t = posS[Rj[p]]
+            if t >= 0:
+                a = Rx[p]
+                Kt = K[t]
+                for u in range(s):
+                    row[u] += a * Kt[u]
+        w[n + i] = 1.0 + np.dot(row, row)
 
 
 @njit(cache=True, fastmath=FAST)
@@ -84,24 +348,6 @@ def _at_bounds(status, lo, hi, x, total):
             x[j] = hi[j]
         elif st == AT_ZERO:
             x[j] = 0.0
-
-
-@njit(cache=True, fastmath=FAST)
-def _primal(Ap, Ai, Ax, n, m, head, status, Binv, x):
-    """Basic values from the nonbasic ones: ``x_B = -B^-1 M_N x_N``."""
-    v = np.zeros(m)
-    for j in range(n):
-        if status[j] != BASIC and x[j] != 0.0:
-            for p in range(Ap[j], Ap[j + 1]):
-                v[Ai[p]] += Ax[p] * x[j]
-    for i in range(m):
-        if status[n + i] != BASIC:
-            v[i] -= x[n + i]
-    for k in range(m):
-        s = 0.0
-        for i in range(m):
-            s -= Binv[k, i] * v[i]
-        x[head[k]] = s
 
 
 @njit(cache=True, fastmath=FAST)
@@ -134,118 +380,51 @@ def _eligible(st, a):
 
 
 @njit(cache=True, fastmath=FAST)
-def _refactor(Ap, Ai, Ax, n, m, head, Binv):
-    """``B^-1`` through the structural part only: with ``S`` the basic structurals, ``R2`` the rows whose
-    logical is basic and ``R1`` the others (``|R1| = |S|``), ``W = A[R1, S]^-1`` gives the rows of ``B^-1``:
-    ``[W, 0]`` for the structurals and ``[A[i, S] W, -e_i]`` for the logical of row ``i``. Returns the
-    residual ``max |B^-1 (B v) - v|`` of a fixed vector (``inf`` when the partition does not fit)."""
-    in_r2 = np.zeros(m, np.bool_)
-    sp = np.empty(m, np.int64)  # basis positions of the structurals
-    k = 0
-    for p in range(m):
-        j = head[p]
-        if j >= n:
-            in_r2[j - n] = True
-        else:
-            sp[k] = p
-            k += 1
-    r1 = np.empty(k, np.int64)
-    pos = np.full(m, -1, np.int64)  # a row's place in R1
-    c = 0
-    for i in range(m):
-        if not in_r2[i]:
-            if c >= k:
-                return np.inf
-            r1[c] = i
-            pos[i] = c
-            c += 1
-    if c != k:
-        return np.inf
-    Binv[:, :] = 0.0
-    if k:
-        A1 = np.zeros((k, k))
-        for a in range(k):
-            j = head[sp[a]]
-            for q in range(Ap[j], Ap[j + 1]):
-                b = pos[Ai[q]]
-                if b >= 0:
-                    A1[b, a] = Ax[q]
-        W = np.linalg.inv(A1)
-        for a in range(k):
-            for b in range(k):
-                Binv[sp[a], r1[b]] = W[a, b]
-    for p in range(m):
-        j = head[p]
-        if j >= n:
-            Binv[p, j - n] = -1.0
-    if k:
-        # the row of the logical of i: sum_a A[i, S_a] W[a, :] at R1's columns (A[i, S] read by columns)
-        lpos = np.full(m, -1, np.int64)
-        for p in range(m):
-            if head[p] >= n:
-                lpos[head[p] - n] = p
-        for a in range(k):
-            j = head[sp[a]]
-            for q in range(Ap[j], Ap[j + 1]):
-                i = Ai[q]
-                if in_r2[i]:
-                    p = lpos[i]
-                    v = Ax[q]
-                    for b in range(k):
-                        Binv[p, r1[b]] += v * W[a, b]
-    # the residual of a fixed vector: B^-1 (B v) - v
-    v = np.sin(np.arange(m) + 1.0)
-    Bv = np.zeros(m)
-    for p in range(m):
-        j = head[p]
-        if j < n:
-            for q in range(Ap[j], Ap[j + 1]):
-                Bv[Ai[q]] += Ax[q] * v[p]
-        else:
-            Bv[j - n] -= v[p]
-    return np.abs(Binv @ Bv - v).max()
-
-
-@njit(cache=True, fastmath=FAST)
-def _row_norms(Binv, m, w):
-    for k in range(m):
-        s = 0.0
-        for i in range(m):
-            s += Binv[k, i] * Binv[k, i]
-        w[k] = s
-
-
-@njit(cache=True, fastmath=FAST)
-def _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
-    """``B^-1`` recomputed from the basis, and with it the weights, the basic values, the duals and the
+def _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
+    """``K`` recomputed from the basis, and with it the weights, the basic values, the duals and the
     reduced costs; ``False`` when the basis is near singular."""
-    if _refactor(Ap, Ai, Ax, n, m, head, Binv) > 1e-6:
+    if _factor(Ap, Ai, Ax, n, m, status, K, Sc, Rr, posS, posR, dim) > 1e-6:
         return False
-    _row_norms(Binv, m, w)
-    _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
-    y[:] = _duals(head, cost, Binv, m)
+    s = dim[0]
+    _weights(Rp, Rj, Rx, n, m, K, Sc, posS, posR, s, w)
+    _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)
+    _duals(m, cost, K, Sc, Rr, s, y)
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
     return True
 
 
 @njit(cache=True, fastmath=FAST)
-def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d):
+def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d):
     """``L(y)`` with ``d`` recomputed from ``y`` (the basic columns' entries taken as 0)."""
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-    for k in range(m):
-        d[head[k]] = 0.0
+    for j in range(n + m):
+        if status[j] == BASIC:
+            d[j] = 0.0
     return _lagrangian(d, lo, hi, n + m, tol_d)
 
 
 @njit(cache=True, fastmath=FAST)
-def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_duals, x_valid, cutoff, max_iter,
-          tol_p, tol_d):
-    """Dual simplex from the basis ``(head, status, B^-1)`` with its duals ``y``, reduced costs ``d`` and
-    steepest-edge weights ``w`` (recomputed first when ``fresh_duals`` is false) at bounds ``lo, hi`` (all
-    ``n + m`` columns); ``x_valid``: ``x`` is this basis's point at other bounds (only the moved columns are
-    carried through ``B^-1``). Updates the basis, ``y, d, w`` and the point ``x`` in place. Returns ``(code,
-    iterations, bound)``: ``bound`` is ``L(y)`` for ``OPTIMAL`` and ``CUT``, the ray slope for ``INFEASIBLE``."""
+def _infeasibility(x, lo, hi, j, tol_p):
+    """How far the basic ``x_j`` is outside its bounds (0 inside, to ``tol_p`` relative)."""
+    v = x[j]
+    if v < lo[j] - tol_p * (1.0 + abs(lo[j])):
+        return lo[j] - v
+    if v > hi[j] + tol_p * (1.0 + abs(hi[j])):
+        return v - hi[j]
+    return 0.0
+
+
+@njit(cache=True, fastmath=FAST)
+def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, fresh_duals,
+          x_valid, cutoff, max_iter, tol_p, tol_d):
+    """Dual simplex from the basis ``status`` with its kernel ``(K, Sc, Rr, posS, posR, dim)``, duals ``y``,
+    reduced costs ``d`` and steepest-edge weights ``w`` (recomputed first when ``fresh_duals`` is false) at
+    bounds ``lo, hi`` (all ``n + m`` columns); ``x_valid``: ``x`` is this basis's point at other bounds (only
+    the moved columns are carried through ``K``). Updates the basis, ``y, d, w`` and the point ``x`` in place.
+    Returns ``(code, iterations, bound)``: ``bound`` is ``L(y)`` for ``OPTIMAL`` and ``CUT``, the ray slope
+    for ``INFEASIBLE``."""
     total = n + m
+    cap = K.shape[0]
     for j in range(total):  # nonbasic values at their bounds
         st = status[j]
         if st == BASIC:
@@ -258,9 +437,10 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             st = AT_LOWER if np.isfinite(lo[j]) else AT_UPPER
         status[j] = st
     if not fresh_duals:
-        y[:] = _duals(head, cost, Binv, m)
+        s = dim[0]
+        _duals(m, cost, K, Sc, Rr, s, y)
         _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-        _row_norms(Binv, m, w)
+        _weights(Rp, Rj, Rx, n, m, K, Sc, posS, posR, s, w)
     for j in range(total):  # dual feasibility: boxed columns go to the bound their reduced cost asks for
         st = status[j]
         if st == BASIC or lo[j] == hi[j]:
@@ -273,7 +453,9 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             if not np.isfinite(lo[j]):
                 return DUAL_INFEASIBLE, 0, 0.0
             status[j] = AT_LOWER
-    if x_valid:  # x_B follows the nonbasic columns that moved: x_B -= B^-1 M_j dx_j
+    if x_valid:  # x_S follows the nonbasic columns that moved: x_S -= K (M_N dx_N)_R
+        b = np.zeros(m)
+        moved = False
         for j in range(total):
             st = status[j]
             if st == BASIC:
@@ -283,20 +465,34 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             if dx == 0.0:
                 continue
             x[j] = v
+            moved = True
             if j < n:
                 for p in range(Ap[j], Ap[j + 1]):
-                    f = Ax[p] * dx
-                    i = Ai[p]
-                    for k in range(m):
-                        x[head[k]] -= Binv[k, i] * f
+                    b[Ai[p]] += Ax[p] * dx
             else:
-                for k in range(m):
-                    x[head[k]] += Binv[k, j - n] * dx
+                b[j - n] -= dx
+        if moved:
+            s = dim[0]
+            bR = np.empty(s)
+            for u in range(s):
+                bR[u] = b[Rr[u]]
+            dS = np.empty(s)
+            _kernel_times(K, s, bR, dS)
+            for t in range(s):
+                x[Sc[t]] -= dS[t]
+            _basic_logicals(Rp, Rj, Rx, n, m, posR, x)
     else:
         _at_bounds(status, lo, hi, x, total)
-        _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
+        _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, dim[0], x)
     alpha = np.zeros(total)
-    col = np.zeros(m)
+    rho = np.zeros(m)
+    rhoR = np.zeros(cap)
+    cS = np.zeros(cap)
+    cL = np.zeros(m)
+    tS = np.zeros(cap)
+    tL = np.zeros(m)
+    tp = np.zeros(cap)
+    tq = np.zeros(cap)
     it = 0
     updates = 0
     obj = 0.0
@@ -305,29 +501,30 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             obj += d[j] * x[j]
     checked_cutoff = False
     cleanups = 0
-    fresh = True  # x_B recomputed from B^-1 since the last pivot
+    fresh = True  # x_B recomputed from K since the last pivot
     while True:
-        # --- leaving row: the largest bound violation per steepest-edge weight -----------------------
-        r = -1
+        s = dim[0]
+        # --- leaving column: the largest bound violation per steepest-edge weight ---------------------
+        leave = -1
         worst = 0.0
         score = 0.0
-        for k in range(m):
-            j = head[k]
-            v = x[j]
-            if v < lo[j] - tol_p * (1.0 + abs(lo[j])):
-                e = lo[j] - v
-            elif v > hi[j] + tol_p * (1.0 + abs(hi[j])):
-                e = v - hi[j]
+        for t in range(s + m):
+            if t < s:
+                j = Sc[t]
             else:
-                continue
-            if e * e > score * w[k]:  # steepest edge: e^2 / ||e_k' B^-1||^2
-                score, worst, r = e * e / w[k], e, k
-        if r < 0 and not fresh:
-            _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)  # the basic values once more from B^-1
+                i = t - s
+                if posR[i] >= 0:
+                    continue
+                j = n + i
+            e = _infeasibility(x, lo, hi, j, tol_p)
+            if e > 0.0 and e * e > score * w[j]:  # steepest edge: e^2 / ||e_r' B^-1||^2
+                score, worst, leave = e * e / w[j], e, j
+        if leave < 0 and not fresh:
+            _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)  # once more from K
             fresh = True
             continue
-        if r < 0:
-            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
+        if leave < 0:
+            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d)
             gap = 0.0  # complementarity: what the nonbasic columns on the wrong side leave between c'x and L(y)
             for j in range(total):
                 st = status[j]
@@ -358,16 +555,15 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             if not flipped or cleanups > CLEANUPS:
                 return STALLED, it, 0.0
             _at_bounds(status, lo, hi, x, total)
-            _primal(Ap, Ai, Ax, n, m, head, status, Binv, x)
+            _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)
             obj = bound
             continue
         if it >= max_iter:
             return LIMIT, it, 0.0
-        leave = head[r]
-        s = 1.0 if x[leave] < lo[leave] else -1.0
+        sgn = 1.0 if x[leave] < lo[leave] else -1.0
         delta = worst
         # --- pivot row: alpha_j = (e_r' B^-1 M)_j ---------------------------------------------------
-        rho = Binv[r]
+        _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
         for j in range(n):
             if status[j] == BASIC:
                 alpha[j] = 0.0
@@ -384,16 +580,16 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             st = status[j]
             if st == BASIC or lo[j] == hi[j]:
                 continue
-            a = s * alpha[j]
+            a = sgn * alpha[j]
             if _eligible(st, a):
                 t = (abs(d[j]) + tol_d) / abs(a)
                 if t < theta_max:
                     theta_max = t
         if not np.isfinite(theta_max):
-            # dual unbounded: the ray y - s t rho; its asymptotic slope proves infeasibility when positive
+            # dual unbounded: the ray y - sgn t rho; its asymptotic slope proves infeasibility when positive
             slope = 0.0
             for j in range(total):
-                e = s * alpha[j] if status[j] != BASIC else (s if j == leave else 0.0)
+                e = sgn * alpha[j] if status[j] != BASIC else (sgn if j == leave else 0.0)
                 if e == 0.0:
                     continue
                 b = lo[j] if e > 0.0 else hi[j]
@@ -409,37 +605,47 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
             st = status[j]
             if st == BASIC or lo[j] == hi[j]:
                 continue
-            a = s * alpha[j]
+            a = sgn * alpha[j]
             if _eligible(st, a) and abs(d[j]) / abs(a) <= theta_max and abs(a) > best:
                 best, q = abs(a), j
-        t = abs(d[q]) / best
+        t_dual = abs(d[q]) / best
         # --- column of the entering variable: B^-1 M_q ----------------------------------------------
-        if q < n:
-            col[:] = 0.0
-            for p in range(Ap[q], Ap[q + 1]):
-                i = Ai[p]
-                a = Ax[p]
-                for k in range(m):
-                    col[k] += Binv[k, i] * a
-        else:
-            for k in range(m):
-                col[k] = -Binv[k, q - n]
-        if abs(col[r] - alpha[q]) > 1e-7 * (1.0 + abs(alpha[q])) or abs(col[r]) < PIVOT_TOL:
+        _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL)
+        piv = cS[posS[leave]] if leave < n else cL[leave - n]
+        if abs(piv - alpha[q]) > 1e-7 * (1.0 + abs(alpha[q])) or abs(piv) < PIVOT_TOL:
             if updates == 0:
                 return SINGULAR, it, 0.0
-            if not _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
+            if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
             updates = 0
             continue
+        # --- steepest-edge weights: w_k - 2 (c_k / piv) tau_k + (c_k / piv)^2 w_r, tau = B^-1 rho' ----------
+        _kernel_times(K, s, rhoR, tS)
+        _logical_part(Ap, Ai, Ax, m, Sc, posR, s, tS, tL)
+        wr = w[leave]
+        for t in range(s):
+            j = Sc[t]
+            if j != leave and cS[t] != 0.0:
+                f = cS[t] / piv
+                w[j] = max(w[j] - 2.0 * f * tS[t] + f * f * wr, MIN_WEIGHT)
+        for i in range(m):
+            j = n + i
+            if posR[i] < 0 and j != leave and cL[i] != 0.0:
+                f = cL[i] / piv
+                w[j] = max(w[j] - 2.0 * f * tL[i] + f * f * wr, MIN_WEIGHT)
+        w[q] = max(wr / (piv * piv), MIN_WEIGHT)
         # --- primal step: the leaving variable to its violated bound ---------------------------------
-        bound = lo[leave] if s > 0 else hi[leave]
-        theta = (x[leave] - bound) / col[r]
-        for k in range(m):
-            x[head[k]] -= theta * col[k]
+        bound = lo[leave] if sgn > 0 else hi[leave]
+        theta = (x[leave] - bound) / piv
+        for t in range(s):
+            x[Sc[t]] -= theta * cS[t]
+        for i in range(m):
+            if posR[i] < 0:
+                x[n + i] -= theta * cL[i]
         x[q] += theta
         x[leave] = bound
-        # --- dual step: y - s t rho, d + s t alpha ------------------------------------------------------
-        st_ = s * t
+        # --- dual step: y - sgn t rho, d + sgn t alpha --------------------------------------------------
+        st_ = sgn * t_dual
         for i in range(m):
             y[i] -= st_ * rho[i]
         for j in range(total):
@@ -447,42 +653,29 @@ def solve(Ap, Ai, Ax, n, m, cost, lo, hi, head, status, Binv, y, d, w, x, fresh_
                 d[j] += st_ * alpha[j]
         d[q] = 0.0
         d[leave] = st_
-        obj += t * delta
-        # --- basis change: one eta step on B^-1, the row norms with it ---------------------------------
-        row = rho / col[r]
-        Binv[r] = row
-        w[r] = np.dot(row, row)
-        for k in range(m):
-            if k != r and col[k] != 0.0:
-                f = col[k]
-                Bk = Binv[k]
-                acc = 0.0
-                for i in range(m):
-                    v = Bk[i] - f * row[i]
-                    Bk[i] = v
-                    acc += v * v
-                w[k] = acc
-        head[r] = q
+        obj += t_dual * delta
+        # --- basis change: one rank-one step on K ------------------------------------------------------
+        _change_basis(n, leave, q, K, Sc, Rr, posS, posR, dim, cS, cL, rhoR, tp, tq)
         status[q] = BASIC
-        status[leave] = AT_LOWER if s > 0 else AT_UPPER
+        status[leave] = AT_LOWER if sgn > 0 else AT_UPPER
         it += 1
         updates += 1
         fresh = False
         if updates >= REFACTOR:
-            if not _rebuild(Ap, Ai, Ax, n, m, cost, head, status, Binv, y, d, w, x):
+            if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
             updates = 0
         if obj >= cutoff and not checked_cutoff:
             # the running dual objective says the cutoff is passed: confirm with the exact Lagrangian
-            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, head, y, d, tol_d)
+            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d)
             if bound_now >= cutoff:
                 return CUT, it, bound_now
             checked_cutoff = True  # rounding: check again only at the end
 
 
-def refactor(Ap, Ai, Ax, n: int, m: int, head: np.ndarray, Binv: np.ndarray) -> float:
-    """Recompute ``B^-1`` of the basis ``head`` in place; returns the residual of :func:`_refactor`."""
-    return float(_refactor(Ap, Ai, Ax, n, m, head, Binv))
+def refactor(lp: DenseDualLp) -> float:
+    """Recompute the kernel inverse of ``lp``'s basis in place; returns the residual of :func:`_factor`."""
+    return float(_factor(lp.Ap, lp.Ai, lp.Ax, lp.n, lp.m, lp.status, lp.K, lp.Sc, lp.Rr, lp.posS, lp.posR, lp.dim))
 
 
 def status_from_highs(col_status, row_status) -> np.ndarray:
@@ -496,24 +689,35 @@ def status_from_codes(codes: np.ndarray) -> np.ndarray:
 
 
 class _Basis:
-    """A kept basis in buffers from a pool (fresh ``m x m`` arrays cost page faults); the buffers go back to
-    the pool when the basis is dropped. The pool outlives one LP: its buffers fit any LP up to their size."""
+    """A kept basis in buffers from a pool (fresh arrays of the kernel's size cost page faults); the buffers go
+    back to the pool when the basis is dropped. The pool outlives one LP: its buffers fit any LP up to their
+    size."""
 
-    __slots__ = ("head", "status", "Binv", "y", "d", "w", "x", "fresh", "x_valid", "_pool", "_bufs")
+    __slots__ = ("s", "status", "Sc", "Rr", "posS", "posR", "K", "y", "d", "w", "x", "fresh", "x_valid", "_pool",
+                 "_bufs")
 
-    def __init__(self, pool: list, m: int, total: int):
+    def __init__(self, pool: list, s: int, n: int, m: int):
         self._pool = pool
+        total = n + m
         bufs = None
+        need = (2 * s + total, total, s * s + m + 3 * total)
         for i in range(len(pool) - 1, -1, -1):
-            if pool[i][0].size >= m and pool[i][1].size >= total:
+            if all(buf.size >= k for buf, k in zip(pool[i], need, strict=True)):
                 bufs = pool.pop(i)
                 break
         if bufs is None:
-            cap = m + m // 8 + 8
-            bufs = (np.empty(cap, np.int64), np.empty(cap + total - m, np.int8), np.empty(cap * cap))
+            cap = s + s // 8 + 8
+            bufs = (np.empty(2 * cap + total, np.int64), np.empty(total, np.int8),
+                    np.empty(cap * cap + m + 3 * total))
         self._bufs = bufs
-        self.head, self.status, self.Binv = bufs[0][:m], bufs[1][:total], bufs[2][:m * m].reshape(m, m)
-        self.y, self.d, self.w, self.x = np.empty(m), np.empty(total), np.empty(m), np.empty(total)
+        ints, self.status, floats = bufs[0], bufs[1][:total], bufs[2]
+        self.s = s
+        self.Sc, self.Rr, self.posS, self.posR = ints[:s], ints[s:2 * s], ints[2 * s:2 * s + n], \
+            ints[2 * s + n:2 * s + total]
+        self.K = floats[:s * s].reshape(s, s)
+        o = s * s
+        self.y, self.d, self.w, self.x = floats[o:o + m], floats[o + m:o + m + total], \
+            floats[o + m + total:o + m + 2 * total], floats[o + m + 2 * total:o + m + 3 * total]
 
     def __del__(self):
         self._pool.append(self._bufs)
@@ -521,8 +725,8 @@ class _Basis:
 
 class DenseDualLp:
     """One LP ``min c'x, row_lo <= A x <= row_hi, lo <= x <= hi`` (``A`` as CSC arrays) for :func:`solve`: its
-    bounds, the basis ``(head, status, B^-1)`` and the point. ``snapshot`` / ``restore`` copy a basis (a node's
-    parent basis is a few pivots from the node's)."""
+    bounds, the basis (``status`` and its kernel inverse) and the point. ``snapshot`` / ``restore`` copy a basis
+    (a node's parent basis is a few pivots from the node's)."""
 
     def __init__(self, indptr, indices, data, cost, lo, hi, row_lo, row_hi, tol_p: float = 1e-9,
                  tol_d: float = 1e-9, pool: list | None = None):
@@ -530,53 +734,63 @@ class DenseDualLp:
         self.Ai = np.asarray(indices, np.int64)
         self.Ax = np.asarray(data, float)
         self.n, self.m = len(self.Ap) - 1, len(row_lo)
-        self.cost = np.concatenate([np.asarray(cost, float), np.zeros(self.m)])
+        n, m = self.n, self.m
+        order = np.argsort(self.Ai, kind="stable")  # the same matrix by rows
+        self.Rp = np.concatenate([[0], np.cumsum(np.bincount(self.Ai, minlength=m))]).astype(np.int64)
+        self.Rj = np.repeat(np.arange(n, dtype=np.int64), np.diff(self.Ap))[order]
+        self.Rx = self.Ax[order]
+        self.cost = np.concatenate([np.asarray(cost, float), np.zeros(m)])
         self.lo = np.concatenate([np.asarray(lo, float), np.asarray(row_lo, float)])
         self.hi = np.concatenate([np.asarray(hi, float), np.asarray(row_hi, float)])
-        self.head = np.zeros(self.m, np.int64)
-        self.status = np.full(self.n + self.m, AT_LOWER, np.int8)
-        self.Binv = np.zeros((self.m, self.m))
-        self.x = np.zeros(self.n + self.m)
-        self.d = np.zeros(self.n + self.m)
-        self.y = np.zeros(self.m)
-        self.w = np.ones(self.m)
+        cap = min(n, m)
+        self.status = np.full(n + m, AT_LOWER, np.int8)
+        self.K = np.zeros((cap, cap))
+        self.Sc, self.Rr = np.zeros(cap, np.int64), np.zeros(cap, np.int64)
+        self.posS, self.posR = np.full(n, -1, np.int64), np.full(m, -1, np.int64)
+        self.dim = np.zeros(1, np.int64)  # |S|, the kernel's order
+        self.x = np.zeros(n + m)
+        self.d = np.zeros(n + m)
+        self.y = np.zeros(m)
+        self.w = np.ones(n + m)
         self.fresh = False  # y, d, w belong to the loaded basis
         self.x_valid = False  # x is the loaded basis's point (at the last solve's bounds)
         self.tol_p, self.tol_d = tol_p, tol_d
         self.ready = False  # a basis is loaded
-        self._pool = [] if pool is None else pool  # free (head, status, B^-1) buffers for snapshots
+        self._pool = [] if pool is None else pool  # free buffers for snapshots
 
     def set_column_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
         self.lo[:self.n], self.hi[:self.n] = lo, hi
 
     def load_basis(self, status: np.ndarray) -> bool:
-        """Take the basis of ``status`` (its ``BASIC`` columns, logicals ``n + i``, in any order); ``False``
-        (and no basis) when it has not ``n + m`` entries with ``m`` basic, or is singular."""
+        """Take the basis of ``status`` (``m`` of its ``n + m`` entries ``BASIC``); ``False`` (and no basis)
+        when it is not one, or is singular."""
         status = np.asarray(status)
-        head = np.flatnonzero(status == BASIC)
-        if status.shape != (self.n + self.m,) or head.size != self.m:
-            self.ready = self.fresh = self.x_valid = False
+        self.ready = self.fresh = self.x_valid = False
+        if status.shape != (self.n + self.m,) or np.count_nonzero(status == BASIC) != self.m:
             return False
-        self.head[:] = head
         self.status[:] = status
         try:
-            err = refactor(self.Ap, self.Ai, self.Ax, self.n, self.m, self.head, self.Binv)
+            err = refactor(self)
         except np.linalg.LinAlgError:  # numba's inv raises on a singular matrix
             err = np.inf
         self.ready = bool(err <= 1e-6)
-        self.fresh = self.x_valid = False
         return self.ready
 
     def snapshot(self) -> _Basis:
-        """A copy of the basis, in a buffer from this LP's pool (fresh ``m x m`` arrays cost page faults)."""
-        b = _Basis(self._pool, self.m, self.n + self.m)
-        b.head[:], b.status[:], b.Binv[:, :] = self.head, self.status, self.Binv
+        """A copy of the basis, in a buffer from this LP's pool."""
+        s = int(self.dim[0])
+        b = _Basis(self._pool, s, self.n, self.m)
+        b.status[:], b.Sc[:], b.Rr[:], b.K[:, :] = self.status, self.Sc[:s], self.Rr[:s], self.K[:s, :s]
+        b.posS[:], b.posR[:] = self.posS, self.posR
         b.y[:], b.d[:], b.w[:], b.x[:] = self.y, self.d, self.w, self.x
         b.fresh, b.x_valid = self.fresh, self.x_valid
         return b
 
     def restore(self, snap: _Basis) -> None:
-        self.head[:], self.status[:], self.Binv[:, :] = snap.head, snap.status, snap.Binv
+        s = snap.s
+        self.dim[0] = s
+        self.status[:], self.Sc[:s], self.Rr[:s], self.K[:s, :s] = snap.status, snap.Sc, snap.Rr, snap.K
+        self.posS[:], self.posR[:] = snap.posS, snap.posR
         self.y[:], self.d[:], self.w[:], self.x[:] = snap.y, snap.d, snap.w, snap.x
         self.ready, self.fresh, self.x_valid = True, snap.fresh, snap.x_valid
 
@@ -584,10 +798,11 @@ class DenseDualLp:
         """``(code, iterations, bound)`` of :func:`solve` from the loaded basis; the point is ``x[:n]``,
         the reduced costs ``d[:n]``."""
         try:
-            code, it, bound = solve(self.Ap, self.Ai, self.Ax, self.n, self.m, self.cost, self.lo, self.hi, self.head,
-                                    self.status, self.Binv, self.y, self.d, self.w, self.x, self.fresh, self.x_valid,
-                                    float(cutoff), int(max_iter), self.tol_p, self.tol_d)
-        except np.linalg.LinAlgError:  # a singular basis met by a recomputation of B^-1
+            code, it, bound = solve(self.Ap, self.Ai, self.Ax, self.Rp, self.Rj, self.Rx, self.n, self.m, self.cost,
+                                    self.lo, self.hi, self.status, self.K, self.Sc, self.Rr, self.posS, self.posR,
+                                    self.dim, self.y, self.d, self.w, self.x, self.fresh, self.x_valid, float(cutoff),
+                                    int(max_iter), self.tol_p, self.tol_d)
+        except np.linalg.LinAlgError:  # a singular basis met by a recomputation of K
             code, it, bound = SINGULAR, 0, 0.0
         self.fresh = self.x_valid = True
         if code in (SINGULAR, STALLED, DUAL_INFEASIBLE):

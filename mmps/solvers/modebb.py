@@ -266,9 +266,11 @@ class _Search:
         self.n_duals = 0
         self.best_x: np.ndarray | None = None
         self.best = np.inf
+        self.cut = np.inf  # a node is closed when its bound reaches this: the incumbent less the gap
 
-    def tol(self) -> float:
-        return max(self.opt.abs_gap, self.opt.mip_gap * abs(self.best)) if np.isfinite(self.best) else 0.0
+    def set_incumbent(self, x: np.ndarray) -> None:
+        self.best_x, self.best = x, self.a.objective(x)
+        self.cut = self.best - max(self.opt.abs_gap, self.opt.mip_gap * abs(self.best))
 
     def run(self, start) -> Solution:
         a, bb = self.a, self.bb
@@ -338,18 +340,13 @@ class _Search:
                 return False
         if self.a.violation(w) > START_TOL * (1.0 + np.abs(w).max()):
             return False
-        self.best_x, self.best = w, self.a.objective(w)
+        self.set_incumbent(w)
         return True
 
     # --- nodes -----------------------------------------------------------------------------------
     def node_bounds(self, assign: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of every column at the node: the step's, with the node's mode binaries set."""
-        mode = assign[self.gid]  # per binary: its group's assigned mode, -1 if free
-        hi = np.where(mode >= 0, self.loc == mode, np.where(off, 0.0, self.ub0))
-        lo = np.where(mode >= 0, hi, 0.0)
-        LO, HI = self.base_lo.copy(), self.base_hi.copy()
-        LO[self.bcols], HI[self.bcols] = lo, hi
-        return LO, HI
+        return _node_bounds(self.base_lo, self.base_hi, self.bcols, self.gid, self.loc, self.ub0, assign, off)
 
     def solve_node(self, assign: np.ndarray, off: np.ndarray, cutoff: bool = True, bounds=None):
         """``(status, bound, x, reduced costs)`` of the node's LP; status 'cut' when it passed the cutoff.
@@ -357,13 +354,11 @@ class _Search:
         lo, hi = self.node_bounds(assign, off) if bounds is None else bounds
         lp = self.bb._lp
         lp.set_bounds(lo, hi)
-        lp.cutoff(self.best - self.tol() if cutoff and np.isfinite(self.best) else np.inf)
+        lp.cutoff(self.cut if cutoff else np.inf)
         self.lps += 1
         out = lp.solve()
         if out[0] == "optimal" and self.opt.dual_bounds:
-            r = np.where(np.abs(out[3]) <= ZERO_RC, 0.0, out[3])
-            i = self.n_duals % DUALS_KEPT
-            self.dual_b[i], self.dual_r[i] = out[1] - float(r @ out[2]), r
+            _keep_duals(self.dual_b, self.dual_r, self.n_duals % DUALS_KEPT, out[1], out[3], out[2])
             self.n_duals += 1
         return out
 
@@ -385,7 +380,7 @@ class _Search:
         for i, c in enumerate(self.fcols):
             x[c] = 0.0
             x[c[modes[i]]] = 1.0
-        self.best_x, self.best = x, self.a.objective(x)
+        self.set_incumbent(x)
 
     def search(self) -> Solution:
         n = len(self.free)
@@ -397,18 +392,18 @@ class _Search:
                     (opt.node_limit is not None and self.nodes >= opt.node_limit):
                 return self.finish("limit", bound=min(e[2] for e in stack))
             assign, off, bound, parent, branch = stack.pop()
-            if bound >= self.best - self.tol():
+            if bound >= self.cut:
                 continue
             bounds = self.node_bounds(assign, off)
             if opt.propagate:
-                ok, plo, phi = self.bb._prop.run(*bounds, cutoff=self.best - self.tol() if np.isfinite(self.best)
+                ok, plo, phi = self.bb._prop.run(*bounds, cutoff=self.cut if np.isfinite(self.best)
                                                   else None, rounds=opt.propagate)
                 if not ok:
                     self.propagated += 1
                     continue
                 bounds = (plo, phi)
                 off = off | (phi[self.bcols] < 0.5)
-            if self.n_duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.best - self.tol():
+            if self.n_duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.cut:
                 self.dual_pruned += 1
                 continue
             if opt.probe_after is not None and self.nodes == opt.probe_after and not self.probe_passes:
@@ -439,7 +434,7 @@ class _Search:
                 continue
             if st != "optimal":
                 return self.finish("error", f"node LP: {st}")
-            if val >= self.best - self.tol():
+            if val >= self.cut:
                 continue
             free = np.flatnonzero(assign < 0)
             if free.size == 0:  # a leaf: every group fixed, the LP is exact
@@ -465,7 +460,7 @@ class _Search:
                 continue
             if worst <= INTEGRAL_TOL or best_frac < 0:
                 self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
-                if val >= self.best - self.tol():
+                if val >= self.cut:
                     continue
             s0, e0 = self.offsets[pick], self.offsets[pick + 1]
             pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
@@ -486,10 +481,8 @@ class _Search:
         when some free group has no allowed mode."""
         bb = self.bb
         v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
-        known = bb.pc_cnt > 0
-        mean = float((bb.pc_sum[known] / bb.pc_cnt[known]).mean()) if known.any() else 1.0
         ok, assign, rounded, pick, score, worst = _branch_step(
-            v, self.offsets, self.loc, assign, self.free_arr, bb.pc_sum, bb.pc_cnt, mean,
+            v, self.offsets, self.loc, assign, self.free_arr, bb.pc_sum, bb.pc_cnt,
             BRANCHING[self.opt.branching], INTEGRAL_TOL)
         return (assign, rounded, pick, score, worst) if ok else None
 
@@ -566,7 +559,7 @@ class _Search:
                 self.bb._lp.iteration_limit(self.opt.probe_iterations)
                 st, val, _, _ = self.solve_node(assign, none)
                 self.bb._lp.iteration_limit(None)
-                if st in ("infeasible", "cut") or (st == "optimal" and val >= self.best - self.tol()):
+                if st in ("infeasible", "cut") or (st == "optimal" and val >= self.cut):
                     self.ub0[s + j] = 0.0
                     self.probed += 1
                     found = True
@@ -613,19 +606,55 @@ def _kept_dual_bound(b, R, lo, hi):
     return best
 
 
+@njit(cache=True)
+def _node_bounds(base_lo, base_hi, bcols, gid, loc, ub0, assign, off):
+    """The search's base bounds with the free groups' binaries set by the node: 1 / 0 in an assigned group,
+    ``[0, 0]`` for a mode off in the subtree, ``[0, ub0]`` otherwise."""
+    lo, hi = base_lo.copy(), base_hi.copy()
+    for k in range(bcols.size):
+        mode = assign[gid[k]]
+        if mode >= 0:
+            v = 1.0 if loc[k] == mode else 0.0
+            lo[bcols[k]] = hi[bcols[k]] = v
+        else:
+            lo[bcols[k]] = 0.0
+            hi[bcols[k]] = 0.0 if off[k] else ub0[k]
+    return lo, hi
+
+
+@njit(cache=True)
+def _keep_duals(b, R, i, value, rc, x):
+    """Ring slot ``i`` of the kept duals: the reduced costs ``r`` (below ``ZERO_RC`` as 0) and the constant
+    ``value - r'x`` of the Lagrangian ``value + r'(z - x)``."""
+    c = value
+    for k in range(rc.size):
+        r = rc[k] if abs(rc[k]) > ZERO_RC else 0.0
+        R[i, k] = r
+        c -= r * x[k]
+    b[i] = c
+
+
 #: the branching rules as :func:`_branch_step` codes
 BRANCHING = {"pseudocost": 0, "fractional": 1, "order": 2}
 
 
 @njit(cache=True)
-def _branch_step(v, offsets, loc, assign, free_arr, pc_sum, pc_cnt, mean, rule, tol):
+def _branch_step(v, offsets, loc, assign, free_arr, pc_sum, pc_cnt, rule, tol):
     """:meth:`_Search.group_step` over the free groups' binaries ``v`` (``-1``: a mode not allowed):
     ``(ok, assign, rounded, pick, score, worst)``. Per group the largest ``v`` (its fractionality ``1 -
     max v``) and the first allowed mode reaching it (the rounded mode); a free group with one allowed mode
     is assigned it; the pick is the free group with two or more allowed modes of the largest score: the
     earliest (``order``), the fractionality (``fractional``) or, for ``pseudocost``, the product of the two
     smallest estimated gains ``max(pc_j (1 - v_j), 1e-9)`` of its modes (``mean`` for a mode without
-    history; -1 for a group within ``tol`` of integral). ``ok`` is false when a free group has no mode."""
+    history, the mean pseudocost of those with one, 1 without any; -1 for a group within ``tol`` of integral).
+    ``ok`` is false when a free group has no mode."""
+    total, known = 0.0, 0
+    for g in range(pc_cnt.shape[0]):
+        for j in range(pc_cnt.shape[1]):
+            if pc_cnt[g, j] > 0:
+                total += pc_sum[g, j] / pc_cnt[g, j]
+                known += 1
+    mean = total / known if known else 1.0
     ng = offsets.size - 1
     rounded = assign.copy()
     out = assign.copy()
