@@ -12,7 +12,7 @@ p95 (ms), steps proven optimal, median nodes, and the largest objective differen
     python benchmarks/modebb.py --cases tbmp10 --steps 40 --rounds 3
     python benchmarks/modebb.py --closed-loop                    # also modebb as the controller's back end
     python benchmarks/modebb.py --cases tbmp10 --ablation        # modebb's levers one at a time
-    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,strong branching (16 groups)"
+    python benchmarks/modebb.py --cases syn --ablation --levers "defaults,no dual bounds"
 
 ``--closed-loop`` runs the fast preset with HiGHS and with ``ModeBBBackend`` as ``ctrl.backend``
 (the MIP session's back-end hook) on the same states (those of the HiGHS loop), interleaved per
@@ -128,12 +128,10 @@ def rows(name: str, res) -> list[str]:
 
 
 #: one-lever changes against the defaults (``--ablation``)
-ABLATION = {"defaults": {}, "node LPs by HiGHS": {"lp": "highs"}, "fractional branching": {"branching": "fractional"},
+ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
-            "propagation (4 rounds)": {"propagate": 4}, "root probing at once": {"probe_after": 0},
-            "root probing after 50 nodes": {"probe_after": 50}, "pseudocosts not shifted": {"shift": 0},
-            "full node LP (not reduced)": {"reduce": False}, "strong branching (16 groups)": {"strong": 16}}
+            "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:

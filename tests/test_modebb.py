@@ -95,11 +95,10 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
-@given(problems, st.sampled_from([{}, {"propagate": 4}, {"branching": "order", "dual_bounds": False},
+@given(problems, st.sampled_from([{}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
-                                  {"reduce": False}, {"strong": 4, "strong_iterations": 3},
-                                  {"branching": "fractional", "probe_after": 0}, {"probe_after": 2},
-                                  {"probe_after": None}, {"lp": "highs"}, {"lp": "highs", "strong": 4}]))
+                                  {"reduce": False}, {"branching": "fractional"},
+                                  {"parent_basis": False, "node_limit": 10**6}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, horizon, squeeze)
@@ -133,7 +132,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
     seed, nx, modes, cmodes, horizon, squeeze = case
     mpc, a, groups = _small(seed, nx, modes, cmodes, min(horizon, 2), squeeze)
     bb = ModeBB(a, groups, shift=len(groups) // mpc.horizon)  # pseudocosts follow the shifted horizon
-    cold = bb.solve(None, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
+    cold = bb.solve(None, ModeBBOptions(time_limit=60.0, dual_bounds=start_seed % 2 == 0))
     rng = np.random.default_rng(start_seed)
     cols = np.concatenate(groups)
     if kind == "garbage":
@@ -146,7 +145,7 @@ def test_warm_start_never_changes_the_optimum(case, start_seed, kind):
         if start is None:
             start = np.zeros(a.num_cols)
             start[cols] = vals
-    warm = bb.solve(start, ModeBBOptions(time_limit=60.0, propagate=start_seed % 2 * 4))
+    warm = bb.solve(start, ModeBBOptions(time_limit=60.0, dual_bounds=start_seed % 2 == 0))
     assert warm.status == cold.status
     if cold.status == "optimal":
         _same_optimum(a, groups, warm, cold)
@@ -239,7 +238,7 @@ def test_recorded_vehicle_states(controller):
         for key, value in zip(KEYS, data, strict=True):
             getattr(a, key)[:] = value
         warm = bb.solve(start, ModeBBOptions(time_limit=60.0))
-        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0, lp="highs"))  # and the node LPs by HiGHS
+        cold = _modebb(a, groups, ModeBBOptions(time_limit=60.0, parent_basis=False, root_basis=False))  # cold
         entry = solve(a, SolveOptions(time_limit=60.0, mip_gap=1e-9), (np.arange(a.num_cols), start))
         best, _ = _brute_force(a, groups)
         ref_milp = _highs_milp(a)

@@ -37,6 +37,8 @@ FAST = {"reassoc", "contract", "nsz", "arcp"}
 OPTIMAL, CUT, INFEASIBLE, LIMIT, DUAL_INFEASIBLE, STALLED, SINGULAR = range(7)
 #: column status
 BASIC, AT_LOWER, AT_UPPER, AT_ZERO = 0, 1, 2, 3
+#: entries of :attr:`DenseDualLp.flags`
+READY, FRESH, X_VALID = 0, 1, 2
 #: an optimum is declared when the complementarity gap (nonbasic columns on the side their reduced cost
 #: does not ask for, times their range) is within this (relative) of the bound ``L(y)``
 GAP_TOL = 1e-10
@@ -688,48 +690,13 @@ def status_from_codes(codes: np.ndarray) -> np.ndarray:
     return _FROM_HIGHS[np.asarray(codes, np.int64)]
 
 
-class _Basis:
-    """A kept basis in buffers from a pool (fresh arrays of the kernel's size cost page faults); the buffers go
-    back to the pool when the basis is dropped. The pool outlives one LP: its buffers fit any LP up to their
-    size."""
-
-    __slots__ = ("s", "status", "Sc", "Rr", "posS", "posR", "K", "y", "d", "w", "x", "fresh", "x_valid", "_pool",
-                 "_bufs")
-
-    def __init__(self, pool: list, s: int, n: int, m: int):
-        self._pool = pool
-        total = n + m
-        bufs = None
-        need = (2 * s + total, total, s * s + m + 3 * total)
-        for i in range(len(pool) - 1, -1, -1):
-            if all(buf.size >= k for buf, k in zip(pool[i], need, strict=True)):
-                bufs = pool.pop(i)
-                break
-        if bufs is None:
-            cap = s + s // 8 + 8
-            bufs = (np.empty(2 * cap + total, np.int64), np.empty(total, np.int8),
-                    np.empty(cap * cap + m + 3 * total))
-        self._bufs = bufs
-        ints, self.status, floats = bufs[0], bufs[1][:total], bufs[2]
-        self.s = s
-        self.Sc, self.Rr, self.posS, self.posR = ints[:s], ints[s:2 * s], ints[2 * s:2 * s + n], \
-            ints[2 * s + n:2 * s + total]
-        self.K = floats[:s * s].reshape(s, s)
-        o = s * s
-        self.y, self.d, self.w, self.x = floats[o:o + m], floats[o + m:o + m + total], \
-            floats[o + m + total:o + m + 2 * total], floats[o + m + 2 * total:o + m + 3 * total]
-
-    def __del__(self):
-        self._pool.append(self._bufs)
-
-
 class DenseDualLp:
     """One LP ``min c'x, row_lo <= A x <= row_hi, lo <= x <= hi`` (``A`` as CSC arrays) for :func:`solve`: its
     bounds, the basis (``status`` and its kernel inverse) and the point. ``snapshot`` / ``restore`` copy a basis
     (a node's parent basis is a few pivots from the node's)."""
 
     def __init__(self, indptr, indices, data, cost, lo, hi, row_lo, row_hi, tol_p: float = 1e-9,
-                 tol_d: float = 1e-9, pool: list | None = None):
+                 tol_d: float = 1e-9):
         self.Ap = np.asarray(indptr, np.int64)
         self.Ai = np.asarray(indices, np.int64)
         self.Ax = np.asarray(data, float)
@@ -752,11 +719,12 @@ class DenseDualLp:
         self.d = np.zeros(n + m)
         self.y = np.zeros(m)
         self.w = np.ones(n + m)
-        self.fresh = False  # y, d, w belong to the loaded basis
-        self.x_valid = False  # x is the loaded basis's point (at the last solve's bounds)
-        self.tol_p, self.tol_d = tol_p, tol_d
-        self.ready = False  # a basis is loaded
-        self._pool = [] if pool is None else pool  # free buffers for snapshots
+        self.flags = np.zeros(3, np.int64)  # READY: a basis is loaded; FRESH: y, d, w are its; X_VALID: x is its
+        self.tol_p, self.tol_d = tol_p, tol_d  # point (at the last solve's bounds); shared with compiled callers
+
+    ready = property(lambda self: bool(self.flags[READY]), lambda self, v: self.flags.__setitem__(READY, v))
+    fresh = property(lambda self: bool(self.flags[FRESH]), lambda self, v: self.flags.__setitem__(FRESH, v))
+    x_valid = property(lambda self: bool(self.flags[X_VALID]), lambda self, v: self.flags.__setitem__(X_VALID, v))
 
     def set_column_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
         self.lo[:self.n], self.hi[:self.n] = lo, hi
@@ -776,23 +744,19 @@ class DenseDualLp:
         self.ready = bool(err <= 1e-6)
         return self.ready
 
-    def snapshot(self) -> _Basis:
-        """A copy of the basis, in a buffer from this LP's pool."""
+    def snapshot(self) -> tuple:
+        """A copy of the basis and what goes with it (duals, reduced costs, weights, point, flags)."""
         s = int(self.dim[0])
-        b = _Basis(self._pool, s, self.n, self.m)
-        b.status[:], b.Sc[:], b.Rr[:], b.K[:, :] = self.status, self.Sc[:s], self.Rr[:s], self.K[:s, :s]
-        b.posS[:], b.posR[:] = self.posS, self.posR
-        b.y[:], b.d[:], b.w[:], b.x[:] = self.y, self.d, self.w, self.x
-        b.fresh, b.x_valid = self.fresh, self.x_valid
-        return b
+        return tuple(v.copy() for v in (self.status, self.Sc[:s], self.Rr[:s], self.posS, self.posR, self.K[:s, :s],
+                                        self.dim, self.y, self.d, self.w, self.x, self.flags))
 
-    def restore(self, snap: _Basis) -> None:
-        s = snap.s
-        self.dim[0] = s
-        self.status[:], self.Sc[:s], self.Rr[:s], self.K[:s, :s] = snap.status, snap.Sc, snap.Rr, snap.K
-        self.posS[:], self.posR[:] = snap.posS, snap.posR
-        self.y[:], self.d[:], self.w[:], self.x[:] = snap.y, snap.d, snap.w, snap.x
-        self.ready, self.fresh, self.x_valid = True, snap.fresh, snap.x_valid
+    def restore(self, snap: tuple) -> None:
+        """Go back to a :meth:`snapshot`."""
+        status, Sc, Rr, posS, posR, K, dim, y, d, w, x, flags = snap
+        s = int(dim[0])
+        self.status[:], self.Sc[:s], self.Rr[:s], self.posS[:], self.posR[:], self.K[:s, :s] = status, Sc, Rr, posS, \
+            posR, K
+        self.dim[:], self.y[:], self.d[:], self.w[:], self.x[:], self.flags[:] = dim, y, d, w, x, flags
 
     def solve(self, cutoff: float = np.inf, max_iter: int = 10_000) -> tuple[int, int, float]:
         """``(code, iterations, bound)`` of :func:`solve` from the loaded basis; the point is ``x[:n]``,

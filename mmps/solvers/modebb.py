@@ -29,12 +29,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from mmps.errors import SolverError
 from mmps.solvers import dualsimplex as ds
+from mmps.solvers import modetree as mt
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
-from mmps.solvers.propagate import RowPropagator
 
 NAME = "modebb"
 CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
@@ -42,25 +41,12 @@ CAPABILITIES = Capabilities(integer=True, quadratic_rows=False, nonlinear=False)
 #: ~1e-9 relative; the default 1e-7 lets a vertex sit 1e-9 below the optimum)
 LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_condition_check": False,
               "primal_feasibility_tolerance": 1e-9, "dual_feasibility_tolerance": 1e-9}
-#: most dual simplex iterations of the dense kernel per node LP before HiGHS takes the node over
-DENSE_ITERATIONS = 500
-#: the dense kernel's dual ray proves a node LP infeasible when its slope exceeds this
-INFEASIBLE_SLOPE = 1e-9
 #: a start is taken as the incumbent without an LP when its rows and bounds hold to this
 START_TOL = 1e-9
-#: rounds of root probing (each over every free group's other modes)
-PROBE_PASSES = 2
-#: how many solved nodes' duals :meth:`_Search.dual_bound` tries on an open node
+#: how many solved nodes' duals the kept-duals bound tries on an open node (``dual_bounds``)
 DUALS_KEPT = 6
 #: a row is left out of a search's LP when it holds to this (relative) on the whole box
 REDUNDANT_TOL = 1e-12
-#: reduced costs this small are taken as 0 in the Lagrangian bound (columns without finite bounds)
-ZERO_RC = 1e-12
-#: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
-INTEGRAL_TOL = 1e-9
-#: reduced costs are trusted to this (HiGHS's dual feasibility tolerance is 1e-7): a binary is fixed
-#: only when ``r > J - b + RC_MARGIN (1 + |J|)``
-RC_MARGIN = 1e-6
 
 
 @dataclass(frozen=True)
@@ -69,13 +55,10 @@ class ModeBBOptions:
     is within ``max(abs_gap, mip_gap |J|)`` of the incumbent ``J``), ``node_limit``; the levers:
     ``reduced_cost_fixing``; ``dual_bounds`` (open nodes closed by the Lagrangian bound of the last
     solved nodes' duals, no LP); ``root_basis`` (the previous search's root basis starts the root LP);
-    ``propagate`` (rounds of row bound propagation with the objective cutoff per node, 0 = off:
-    T-BMP, Np = 10, fewer nodes on the easy steps but more time per step, docs/modebb.md);
-    ``branching`` (``"fractional"``: the least decided group, ``"order"``: the first free group in
-    the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the step's
-    bounds fix and the rows that hold on the step's box); ``lp``: who solves the node LPs after the root
-    (``"dense"``: :mod:`mmps.solvers.dualsimplex` from the parent's basis, HiGHS for the root and for
-    anything it cannot settle; ``"highs"``: HiGHS throughout)."""
+    ``parent_basis`` (a node's LP starts from its parent's optimal basis, else from the last LP's);
+    ``branching`` (``"pseudocost"``; ``"fractional"``: the least decided group, ``"order"``: the first free
+    group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
+    step's bounds fix and the rows that hold on the step's box)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -84,16 +67,10 @@ class ModeBBOptions:
     reduced_cost_fixing: bool = True
     dual_bounds: bool = True
     root_basis: bool = True
-    propagate: int = 0
     parent_basis: bool = True
-    probe_after: int | None = None
-    probe_iterations: int | None = 30
     branching: str = "pseudocost"
     reduce: bool = True
-    strong: int = 0
-    strong_iterations: int | None = 50
     threads: int = 1
-    lp: str = "dense"
 
     def __post_init__(self) -> None:
         if self.time_limit is not None and not self.time_limit > 0:
@@ -101,9 +78,7 @@ class ModeBBOptions:
         if not 0 <= self.mip_gap < 1 or not self.abs_gap >= 0:
             raise SolverError(f"modebb: gaps must be mip_gap in [0, 1) and abs_gap >= 0, got {self.mip_gap}, "
                               f"{self.abs_gap}")
-        if self.lp not in ("dense", "highs"):
-            raise SolverError(f"modebb: lp must be 'dense' or 'highs', got {self.lp!r}")
-        if self.branching not in ("fractional", "order", "pseudocost"):
+        if self.branching not in BRANCHING:
             raise SolverError(f"modebb: branching must be 'fractional', 'order' or 'pseudocost', got "
                               f"{self.branching!r}")
 
@@ -144,8 +119,8 @@ class ModeBB:
             raise SolverError(f"modebb: integer columns {uncovered[:5].tolist()} are in no mode group; modebb "
                               "branches on one-hot mode groups only")
         self._lp = _NodeLp(model, threads)
-        self._prop = RowPropagator(model)
-        ds.warm()  # the dense kernel compiled (or loaded from numba's cache) here, not inside a timed search
+        self.tree = mt.Tree()  # the node loop's arrays, its kept-basis store reused from search to search
+        mt.warm()  # the kernels compiled (or loaded from numba's cache) here, not inside a timed search
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -258,8 +233,7 @@ class _Search:
     def __init__(self, bb: ModeBB, opt: ModeBBOptions, t0: float, deadline: float | None):
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
-        self.nodes = self.lps = self.dual_pruned = self.root_iterations = self.propagated = 0
-        self.probed = self.probe_passes = 0
+        self.nodes = self.lps = self.dual_pruned = self.root_iterations = 0
         self.it0 = bb._lp.iterations
         self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
         self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
@@ -301,7 +275,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, dense=self.opt.lp == "dense")
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
@@ -314,14 +288,12 @@ class _Search:
         self.fixed_cols = gc[fixed[gof]]
         self.fixed_vals = self.base_lo[self.fixed_cols]
         self.ub0 = ub[self.bcols].copy()
-        if self.opt.propagate:
-            bb._prop.refresh()
-        self.pref = None  # the incumbent's mode per free group (depth first toward it)
+        self.pref = self.start_modes = None  # the incumbent's mode per free group (depth first toward it)
         if start_vec is not None and free:
-            modes = np.array([int(np.argmax(start_vec[c])) for c in self.fcols])
+            modes = np.array([int(np.argmax(start_vec[c])) for c in self.fcols], np.int64)
             self.pref = modes
             if not self.take_start(start_vec, modes):
-                self.leaf(modes)
+                self.start_modes = modes  # its LP is the search's first
         return self.search()
 
     def _fix(self, groups: np.ndarray, on: np.ndarray) -> None:
@@ -343,234 +315,86 @@ class _Search:
         self.set_incumbent(w)
         return True
 
-    # --- nodes -----------------------------------------------------------------------------------
-    def node_bounds(self, assign: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Bounds of every column at the node: the step's, with the node's mode binaries set."""
-        return _node_bounds(self.base_lo, self.base_hi, self.bcols, self.gid, self.loc, self.ub0, assign, off)
-
-    def solve_node(self, assign: np.ndarray, off: np.ndarray, cutoff: bool = True, bounds=None):
-        """``(status, bound, x, reduced costs)`` of the node's LP; status 'cut' when it passed the cutoff.
-        An optimal LP's duals are kept for :meth:`dual_bound`."""
-        lo, hi = self.node_bounds(assign, off) if bounds is None else bounds
-        lp = self.bb._lp
-        lp.set_bounds(lo, hi)
-        lp.cutoff(self.cut if cutoff else np.inf)
-        self.lps += 1
-        out = lp.solve()
-        if out[0] == "optimal" and self.opt.dual_bounds:
-            _keep_duals(self.dual_b, self.dual_r, self.n_duals % DUALS_KEPT, out[1], out[3], out[2])
-            self.n_duals += 1
-        return out
-
-    def dual_bound(self, lo: np.ndarray, hi: np.ndarray) -> float:
-        """A lower bound on the LP of a node with column bounds ``[lo, hi]`` from the kept duals of
-        solved nodes (same rows, other bounds): ``b + sum_k (min(r_k lo_k, r_k hi_k) - r_k x*_k)``, the
-        Lagrangian of a dual-feasible point (reduced costs below ``ZERO_RC`` count as 0)."""
-        return _kept_dual_bound(self.dual_b, self.dual_r, lo, hi) - RC_MARGIN * (1.0 + abs(self.best))
-
-    def leaf(self, modes: np.ndarray) -> None:
-        """Evaluate one full mode assignment (an incumbent candidate)."""
-        st, val, x, _ = self.solve_node(modes, np.zeros(self.bcols.size, bool), cutoff=True)
-        if st == "optimal" and val < self.best:
-            self.accept(x, modes)
-
-    def accept(self, x: np.ndarray, modes: np.ndarray) -> None:
-        x = np.array(x, float)
-        x[self.fixed_cols] = self.fixed_vals
-        for i, c in enumerate(self.fcols):
-            x[c] = 0.0
-            x[c[modes[i]]] = 1.0
-        self.set_incumbent(x)
-
+    # --- the tree ------------------------------------------------------------------------------------
     def search(self) -> Solution:
-        n = len(self.free)
-        stack = [[np.full(n, -1), np.zeros(self.bcols.size, bool), -np.inf, None, None]]
-        last = None  # the basis the LP holds now (that of the last optimal node)
-        opt = self.opt
-        while stack:
-            if (self.deadline is not None and time.perf_counter() > self.deadline) or \
-                    (opt.node_limit is not None and self.nodes >= opt.node_limit):
-                return self.finish("limit", bound=min(e[2] for e in stack))
-            assign, off, bound, parent, branch = stack.pop()
-            if bound >= self.cut:
+        """The compiled node loop (:mod:`mmps.solvers.modetree`) from the root, and whatever it hands back:
+        the clock at its yields, node LPs its dense kernel cannot settle (HiGHS solves them)."""
+        bb, lp, opt = self.bb, self.bb._lp, self.opt
+        k = lp.dense
+        tree = bb.tree.start(len(self.free), self.bcols.size, int(np.diff(self.offsets).max(initial=1)), k,
+                             self.dual_b, self.dual_r)
+        I, F, stack, cur = tree.I, tree.F, tree.stack, tree.cur
+        F[mt.BEST], F[mt.CUT_AT], F[mt.ABS_GAP], F[mt.MIP_GAP] = self.best, self.cut, opt.abs_gap, opt.mip_gap
+        F[mt.OFFSET], F[mt.MODEL_OFFSET] = lp.offset, float(self.a.offset)
+        best_x = np.zeros(self.a.num_cols) if self.best_x is None else np.array(self.best_x, float)
+        n, nb = len(self.free), self.bcols.size
+        none = np.zeros(nb, np.bool_)
+        mt.push_entry(stack, I, np.full(n, -1, np.int64), none, -np.inf, mt.NODE)  # the root
+        if self.start_modes is not None:  # the start's modes, evaluated before anything else
+            mt.push_entry(stack, I, self.start_modes, none, -np.inf, mt.LEAF)
+        if opt.root_basis:
+            self.root_start()  # the previous search's root: a near basis
+        search = (self.base_lo, self.base_hi, self.bcols, self.gid, self.loc, self.ub0, self.offsets, self.free_arr,
+                  self.fixed_cols, self.fixed_vals, np.asarray(self.a.cost, float), bb.pc_sum, bb.pc_cnt,
+                  BRANCHING[opt.branching], best_x)
+        cur[4][:] = self.pref if self.pref is not None else -1
+        lp_t = (k.Ap, k.Ai, k.Ax, k.Rp, k.Rj, k.Rx, k.n, k.m, k.cost, k.lo, k.hi, lp.cols, lp.xf, k.tol_p, k.tol_d)
+        kernel = (k.status, k.K, k.Sc, k.Rr, k.posS, k.posR, k.dim, k.y, k.d, k.w, k.x, k.flags)
+        levers = np.array([opt.parent_basis, opt.dual_bounds, opt.reduced_cost_fixing], np.int64)
+        node_limit = -1 if opt.node_limit is None else int(opt.node_limit)
+        lo, hi = np.empty(self.a.num_cols), np.empty(self.a.num_cols)
+        xm, rcm = np.empty(self.a.num_cols), np.empty(self.a.num_cols)
+        status = "done"
+        while True:
+            ev = mt.run(lp_t, search, kernel, tree.store, stack, cur, I, F, levers, node_limit, lo, hi, xm, rcm)
+            if ev == mt.YIELD:
+                if self.deadline is not None and time.perf_counter() > self.deadline:
+                    status = "limit"
+                    break
                 continue
-            bounds = self.node_bounds(assign, off)
-            if opt.propagate:
-                ok, plo, phi = self.bb._prop.run(*bounds, cutoff=self.cut if np.isfinite(self.best)
-                                                  else None, rounds=opt.propagate)
-                if not ok:
-                    self.propagated += 1
-                    continue
-                bounds = (plo, phi)
-                off = off | (phi[self.bcols] < 0.5)
-            if self.n_duals and np.isfinite(self.best) and self.dual_bound(*bounds) >= self.cut:
-                self.dual_pruned += 1
-                continue
-            if opt.probe_after is not None and self.nodes == opt.probe_after and not self.probe_passes:
-                for _ in range(PROBE_PASSES):
-                    if not self.probe():
-                        break
-                stack.append([assign, off, bound, None, None])  # bounds again, with the new fixings
-                continue
-            if self.probed and np.any(self.ub0[self.bcols_of(assign)] < 0.5):
-                continue  # a mode probing proved worse than the incumbent
-            self.nodes += 1
-            root = self.nodes == 1
-            if root and opt.root_basis:
-                self.root_start()  # the previous search's root: a near basis
-            if opt.parent_basis and parent is not None and parent is not last:
-                self.bb._lp.use_basis(parent)  # the parent's optimum is a few pivots from the child's
-            st, val, x, rc = self.solve_node(assign, off, bounds=bounds)
-            last = None
-            if branch is not None:  # the bound gain of this branching, per unit moved, for the pseudocosts
-                g, j, pval, dist = branch
-                gain = (val if st == "optimal" else self.best if np.isfinite(self.best) else pval) - pval
-                self.bb.pc_sum[g, j] += max(gain, 0.0) / max(dist, 1e-6)
-                self.bb.pc_cnt[g, j] += 1
-            if root and st == "optimal":
-                self.bb.root_basis = self.bb._lp.model_basis()
-                self.root_iterations = self.bb._lp.last_iterations
-            if st in ("infeasible", "cut"):
-                continue
-            if st != "optimal":
+            if ev != mt.LP:
+                status = {mt.DONE: "done", mt.LIMIT: "limit"}[ev]
+                break
+            lp.set_bounds(lo, hi)  # the node LP the kernel could not settle: HiGHS from its last basis
+            lp.cutoff(F[mt.CUT_AT])
+            st, val, x, rc = lp.solve_highs()
+            I[mt.LAST_ITERATIONS] = lp.last_iterations
+            outcome = {"optimal": mt.OPTIMAL, "infeasible": mt.INFEASIBLE, "cut": mt.CUT}.get(st, mt.FAILED)
+            if outcome == mt.OPTIMAL:
+                xm[:], rcm[:] = x, rc
+            if mt.resume(search, kernel, tree.store, stack, cur, I, F, levers, outcome, val, xm, rcm) == mt.ERROR:
+                self.record(tree, best_x)
                 return self.finish("error", f"node LP: {st}")
-            if val >= self.cut:
-                continue
-            free = np.flatnonzero(assign < 0)
-            if free.size == 0:  # a leaf: every group fixed, the LP is exact
-                self.accept(x, assign)
-                continue
-            if opt.parent_basis:
-                last = self.bb._lp.keep()  # this node's basis, for its children
-            xb = x[self.bcols]
-            if opt.reduced_cost_fixing and np.isfinite(self.best):
-                gap = self.best - val + RC_MARGIN * (1.0 + abs(self.best))
-                off = off | ((rc[self.bcols] > gap) & (xb < INTEGRAL_TOL))
-            # per free group: the LP's binaries, the modes still allowed
-            step = self.group_step(assign, off, xb)
-            if step is not None and opt.strong and step[2] >= 0:
-                known, off = self.strong_branch(step[0], off, xb, val, last)
-                if known:  # the pseudocosts (and exclusions) of strong branching decide the pick
-                    step = self.group_step(assign, off, xb)
-            if step is None:  # a group without an allowed mode
-                continue
-            assign, rounded, pick, best_frac, worst = step
-            if pick < 0:  # every free group down to one mode: one child, the leaf
-                stack.append([assign, off, val, last, None])
-                continue
-            if worst <= INTEGRAL_TOL or best_frac < 0:
-                self.leaf(rounded)  # the LP point is integral: its modes' exact LP as an incumbent
-                if val >= self.cut:
-                    continue
-            s0, e0 = self.offsets[pick], self.offsets[pick + 1]
-            pick_vals = np.where(off[s0:e0] | (self.ub0[s0:e0] < 0.5), -1.0, xb[s0:e0])
-            order = [int(j) for j in np.argsort(-pick_vals, kind="stable") if pick_vals[j] > -0.5]
-            if self.pref is not None and self.pref[pick] in order:
-                order.remove(self.pref[pick])
-                order.insert(0, int(self.pref[pick]))
-            g = self.free[pick]
-            for j in reversed(order):  # the first child is explored first
-                child = assign.copy()
-                child[pick] = j
-                stack.append([child, off, val, last, (g, j, val, 1.0 - pick_vals[j])])
+            if I[mt.ROOT] == 2:  # the root's basis is HiGHS's only
+                bb.root_basis = lp.model_basis()
+                I[mt.ROOT] = 3
+        self.record(tree, best_x)
+        if status == "limit":
+            return self.finish("limit", bound=float(stack[2][:I[mt.TOP]].min(initial=np.inf)))
         return self.finish("done")
 
-    def group_step(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray):
-        """From a node LP's binaries ``xb``: groups left with one allowed mode assigned, the rounded
-        modes, the group to branch on (``-1``: none) and its score, the largest fractionality; ``None``
-        when some free group has no allowed mode."""
-        bb = self.bb
-        v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
-        ok, assign, rounded, pick, score, worst = _branch_step(
-            v, self.offsets, self.loc, assign, self.free_arr, bb.pc_sum, bb.pc_cnt,
-            BRANCHING[self.opt.branching], INTEGRAL_TOL)
-        return (assign, rounded, pick, score, worst) if ok else None
-
-    def strong_branch(self, assign: np.ndarray, off: np.ndarray, xb: np.ndarray, val: float, basis):
-        """Pseudocosts for groups without history: each allowed mode of up to ``strong`` of the most
-        fractional such groups fixed alone at this node, its LP solved from the node's basis with at
-        most ``strong_iterations`` iterations; the bound gain per unit moved is recorded, and a mode whose
-        LP is infeasible or reaches the cutoff is off for this subtree. ``(any recorded, off)``."""
-        bb, opt, lp = self.bb, self.opt, self.bb._lp
-        v = np.where(off | (self.ub0 < 0.5), -1.0, xb)
-        allowed = v > -0.5
-        g = self.free_arr[self.gid]
-        unknown = allowed & (bb.pc_cnt[g, self.loc] == 0) & (assign[self.gid] < 0)
-        frac = 1.0 - np.maximum.reduceat(v, self.offsets[:-1])
-        cand = np.flatnonzero((np.add.reduceat(unknown, self.offsets[:-1]) > 0) & (frac > INTEGRAL_TOL))
-        if cand.size == 0:
-            return False, off
-        off = off.copy()
-        for i in cand[np.argsort(-frac[cand], kind="stable")][:opt.strong]:
-            for e in range(self.offsets[i], self.offsets[i + 1]):
-                if not allowed[e]:
-                    continue
-                child = assign.copy()
-                child[i] = self.loc[e]
-                if basis is not None:
-                    lp.use_basis(basis)
-                lp.iteration_limit(opt.strong_iterations)
-                st, cval, _, _ = self.solve_node(child, off)
-                lp.iteration_limit(None)
-                if st in ("infeasible", "cut"):
-                    off[e] = True
-                    cval = self.best if np.isfinite(self.best) else val
-                elif st != "optimal":
-                    continue
-                bb.pc_sum[self.free[i], self.loc[e]] += max(cval - val, 0.0) / max(1.0 - v[e], 1e-6)
-                bb.pc_cnt[self.free[i], self.loc[e]] += 1
-        if basis is not None:
-            lp.use_basis(basis)
-        return True, off
+    def record(self, tree, best_x: np.ndarray) -> None:
+        """The loop's counters, incumbent and root basis into this search and the LP."""
+        I, bb, lp = tree.I, self.bb, self.bb._lp
+        self.nodes, self.lps, self.dual_pruned = int(I[mt.NODES]), int(I[mt.LPS]), int(I[mt.DUAL_PRUNED])
+        self.root_iterations = int(I[mt.ROOT_ITERATIONS])
+        lp.iterations += int(I[mt.ITERATIONS])
+        lp.fallbacks += int(I[mt.HANDED_BACK])
+        if I[mt.ROOT] == 1:
+            bb.root_basis = lp.model_basis(tree.cur[7])
+        if np.isfinite(tree.F[mt.BEST]):
+            self.set_incumbent(best_x)
 
     def root_start(self) -> None:
         """Start the next LP from the previous search's root basis (statuses of the model's columns and rows)."""
         if self.bb.root_basis is not None:
             self.bb._lp.use_model_basis(*self.bb.root_basis)
 
-    def bcols_of(self, assign: np.ndarray) -> np.ndarray:
-        """Positions in ``bcols`` of the assigned modes' binaries."""
-        i = np.flatnonzero(assign >= 0)
-        return self.offsets[i] + assign[i]
-
-    def probe(self) -> bool:
-        """Root probing: each mode ``j`` of a free group that is not the incumbent's, fixed alone at the
-        root (the other groups free, the modes probed off before excluded); if that LP is infeasible or
-        reaches the cutoff, no improving point has mode ``j``: it is off for the rest of the search.
-        Returns whether some mode went off."""
-        self.probe_passes += 1
-        if not np.isfinite(self.best):
-            return False
-        n = len(self.free)
-        none = np.zeros(self.bcols.size, bool)
-        found = False
-        for i in range(n):
-            s, e = self.offsets[i], self.offsets[i + 1]
-            for j in range(e - s):
-                if self.ub0[s + j] < 0.5 or (self.pref is not None and j == self.pref[i]):
-                    continue
-                if np.count_nonzero(self.ub0[s:e] > 0.5) < 2:
-                    break
-                if self.deadline is not None and time.perf_counter() > self.deadline:
-                    return False
-                assign = np.full(n, -1)
-                assign[i] = j
-                self.root_start()
-                self.bb._lp.iteration_limit(self.opt.probe_iterations)
-                st, val, _, _ = self.solve_node(assign, none)
-                self.bb._lp.iteration_limit(None)
-                if st in ("infeasible", "cut") or (st == "optimal" and val >= self.cut):
-                    self.ub0[s + j] = 0.0
-                    self.probed += 1
-                    found = True
-        return found
-
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
         info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps,
                 "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
-                "root_iterations": self.root_iterations,
-                "propagated": self.propagated, "probed": self.probed}
+                "root_iterations": self.root_iterations}
         if how == "error":
             return Solution("error", time=t, nodes=self.nodes, solver=NAME, message=message, info=info)
         if how == "infeasible" or (how == "done" and self.best_x is None):
@@ -587,132 +411,8 @@ class _Search:
                         nodes=self.nodes, solver=NAME, message="limit", info=info)
 
 
-@njit(cache=True)
-def _kept_dual_bound(b, R, lo, hi):
-    """``max_i b_i + sum_k min(R_ik lo_k, R_ik hi_k)`` (a zero ``R_ik`` adds 0, an unfilled row ``b_i = -inf``)."""
-    best = -np.inf
-    for i in range(b.size):
-        if not b[i] > -np.inf:
-            continue
-        s = b[i]
-        for k in range(lo.size):
-            r = R[i, k]
-            if r > 0.0:
-                s += r * lo[k]
-            elif r < 0.0:
-                s += r * hi[k]
-        if s > best:
-            best = s
-    return best
-
-
-@njit(cache=True)
-def _node_bounds(base_lo, base_hi, bcols, gid, loc, ub0, assign, off):
-    """The search's base bounds with the free groups' binaries set by the node: 1 / 0 in an assigned group,
-    ``[0, 0]`` for a mode off in the subtree, ``[0, ub0]`` otherwise."""
-    lo, hi = base_lo.copy(), base_hi.copy()
-    for k in range(bcols.size):
-        mode = assign[gid[k]]
-        if mode >= 0:
-            v = 1.0 if loc[k] == mode else 0.0
-            lo[bcols[k]] = hi[bcols[k]] = v
-        else:
-            lo[bcols[k]] = 0.0
-            hi[bcols[k]] = 0.0 if off[k] else ub0[k]
-    return lo, hi
-
-
-@njit(cache=True)
-def _keep_duals(b, R, i, value, rc, x):
-    """Ring slot ``i`` of the kept duals: the reduced costs ``r`` (below ``ZERO_RC`` as 0) and the constant
-    ``value - r'x`` of the Lagrangian ``value + r'(z - x)``."""
-    c = value
-    for k in range(rc.size):
-        r = rc[k] if abs(rc[k]) > ZERO_RC else 0.0
-        R[i, k] = r
-        c -= r * x[k]
-    b[i] = c
-
-
-#: the branching rules as :func:`_branch_step` codes
+#: the branching rules as :func:`mmps.solvers.modetree.branch_step` codes
 BRANCHING = {"pseudocost": 0, "fractional": 1, "order": 2}
-
-
-@njit(cache=True)
-def _branch_step(v, offsets, loc, assign, free_arr, pc_sum, pc_cnt, rule, tol):
-    """:meth:`_Search.group_step` over the free groups' binaries ``v`` (``-1``: a mode not allowed):
-    ``(ok, assign, rounded, pick, score, worst)``. Per group the largest ``v`` (its fractionality ``1 -
-    max v``) and the first allowed mode reaching it (the rounded mode); a free group with one allowed mode
-    is assigned it; the pick is the free group with two or more allowed modes of the largest score: the
-    earliest (``order``), the fractionality (``fractional``) or, for ``pseudocost``, the product of the two
-    smallest estimated gains ``max(pc_j (1 - v_j), 1e-9)`` of its modes (``mean`` for a mode without
-    history, the mean pseudocost of those with one, 1 without any; -1 for a group within ``tol`` of integral).
-    ``ok`` is false when a free group has no mode."""
-    total, known = 0.0, 0
-    for g in range(pc_cnt.shape[0]):
-        for j in range(pc_cnt.shape[1]):
-            if pc_cnt[g, j] > 0:
-                total += pc_sum[g, j] / pc_cnt[g, j]
-                known += 1
-    mean = total / known if known else 1.0
-    ng = offsets.size - 1
-    rounded = assign.copy()
-    out = assign.copy()
-    worst = 0.0
-    pick, best = -1, -np.inf
-    for g in range(ng):
-        s, e = offsets[g], offsets[g + 1]
-        vmax, first, count = -np.inf, -1, 0
-        for i in range(s, e):
-            if v[i] > vmax:
-                vmax = v[i]
-        for i in range(s, e):
-            if v[i] > -0.5:
-                count += 1
-                if first < 0 and v[i] == vmax:
-                    first = i
-        if assign[g] >= 0:
-            continue
-        if count == 0:
-            return False, out, rounded, -1, -np.inf, 0.0
-        if first >= 0:
-            rounded[g] = loc[first]
-        frac = 1.0 - vmax
-        if frac > worst:
-            worst = frac
-        if count == 1:
-            out[g] = rounded[g]
-            continue
-        if rule == 2:
-            if pick < 0:
-                pick, best = g, frac
-            continue
-        if rule == 1:
-            score = frac
-        elif frac > tol:
-            m1, m2, at = np.inf, np.inf, -1
-            for i in range(s, e):
-                if v[i] <= -0.5:
-                    continue
-                c = pc_cnt[free_arr[g], loc[i]]
-                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
-                est = max(pc * (1.0 - v[i]), 1e-9)
-                if est < m1:
-                    m1, at = est, i
-            for i in range(s, e):
-                if v[i] <= -0.5 or i == at:
-                    continue
-                c = pc_cnt[free_arr[g], loc[i]]
-                pc = pc_sum[free_arr[g], loc[i]] / c if c > 0 else mean
-                est = max(pc * (1.0 - v[i]), 1e-9)
-                if est < m2:
-                    m2 = est
-            score = m1 * m2 if np.isfinite(m2) else m1
-        else:
-            score = -1.0
-        if score > best:
-            pick, best = g, score
-    return True, out, rounded, pick, best, worst
 
 
 def _as_vector(start, n: int) -> np.ndarray | None:
@@ -746,12 +446,11 @@ def redundant_rows(a, row_of: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.
 class _NodeLp:
     """The node LPs of one search, loaded by :meth:`load` at the search's column bounds (``reduce``: without
     the columns those bounds fix, whose values move into the row bounds and the objective's constant, and
-    without the rows that hold on the whole box) and solved with changed column bounds; points and reduced
-    costs come back in model columns (0 for a dropped column). HiGHS solves the root (from the previous
-    root's basis) and whatever the dense dual simplex (``dense``) reports it cannot settle; the dense
-    kernel solves the other nodes from the basis it holds or is given (:meth:`use_basis`). On the HiGHS
-    path, after an infeasible or cut-off LP the last optimal basis is restored (HiGHS keeps a basis of the
-    aborted solve)."""
+    without the rows that hold on the whole box). The dense kernel (:attr:`dense`) solves them in the compiled
+    node loop; HiGHS solves what the kernel reports it cannot settle, from its own last basis (after an
+    infeasible or cut-off LP, from the last optimal one: HiGHS keeps a basis of the aborted solve), and hands
+    an optimal basis back to the kernel. Points and reduced costs come back in model columns (0 for a dropped
+    column)."""
 
     def __init__(self, model, threads: int = 1):
         from mmps.solvers.highs import new_highs
@@ -763,22 +462,21 @@ class _NodeLp:
         self.row_of = np.repeat(np.arange(model.num_rows), np.diff(model.indptr)).astype(np.int32)
         self.basis, self.last_ok, self.bound = None, True, np.inf
         self.iterations = self.last_iterations = 0
-        self.limit = 2**31 - 1
-        self.dense = None  # the DenseDualLp of the loaded LP, when the dense kernel solves its nodes
+        self.dense = None  # the DenseDualLp of the loaded LP
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
         self.highs_runs = 0  # node LPs HiGHS solved
-        self.pool: list = []  # the dense kernel's snapshot buffers, kept from one search to the next
 
-    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
-             dense: bool = False) -> None:
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
+        from scipy.sparse import csr_matrix
+
         a = self.a
         if reduce:
             fixed = lo == hi
             if fixed.all():
-                fixed[0] = False  # an LP of one (fixed) column: HiGHS decides the rows' feasibility
+                fixed[0] = False  # an LP of one (fixed) column: the LP decides the rows' feasibility
             rows = np.flatnonzero(~(redundant_rows(a, self.row_of, lo, hi) if holds is None else holds))
         else:
             fixed = np.zeros(a.num_cols, bool)
@@ -797,21 +495,14 @@ class _NodeLp:
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
         self.cols, self.rows, self.xf = cols, rows, xf
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
-        self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds the LP holds
+        self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds of the next HiGHS solve
         self.basis, self.last_ok = None, True
         self.loaded = (cost, row_lo, row_hi, start, index, value)
         self.h_lo = None  # HiGHS holds this LP only once it is asked to solve one (:meth:`_highs`)
-        self.dense = None
-        if dense:
-            from scipy.sparse import csr_matrix
-
-            csc = csr_matrix((value, index, start), shape=(rows.size, cols.size)).tocsc()
-            csc.sort_indices()
-            tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
-            self.dense = ds.DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi,
-                                        *tols, pool=self.pool)
-        else:
-            self._highs()
+        csc = csr_matrix((value, index, start), shape=(rows.size, cols.size)).tocsc()
+        csc.sort_indices()
+        tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
+        self.dense = ds.DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols)
 
     def _highs(self):
         """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""
@@ -846,35 +537,26 @@ class _NodeLp:
             self.h_lo[moved], self.h_hi[moved] = self.lo[moved], self.hi[moved]
 
     def cutoff(self, value: float) -> None:
-        """Stop the dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
+        """Stop HiGHS's dual simplex once the objective passes ``value`` (the LP is then worth no more)."""
         if value != self.bound:
             self.h.setOptionValue("objective_bound", float(value))
             self.bound = value
 
-    def keep(self):
-        """The basis of the last (optimal) solve, to start a later solve from (:meth:`use_basis`)."""
-        return self.dense.snapshot() if self.dense is not None and self.dense.ready else self.basis
-
-    def use_basis(self, basis) -> None:
-        """Start the next solve from ``basis`` (from :meth:`keep`)."""
-        if self.dense is not None and not hasattr(basis, "col_status"):
-            self.dense.restore(basis)
-        else:
-            self.h.setBasis(basis)
-        self.last_ok = True
-
-    def model_basis(self) -> tuple[np.ndarray, np.ndarray]:
-        """The last optimal basis as statuses of the model's columns and rows (a dropped column
-        nonbasic at its value, a dropped row's slack basic): a start for an LP with other drops."""
+    def model_basis(self, status: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """A basis as statuses of the model's columns and rows (a dropped column nonbasic at its value, a
+        dropped row's slack basic): ``status`` (the kernel's codes of this LP's columns and logicals), else
+        the last optimal one; a start for an LP with other drops."""
         import highspy
 
         S = highspy.HighsBasisStatus
         cs = np.full(self.a.num_cols, int(S.kLower), np.int8)
         rs = np.full(self.a.num_rows, int(S.kBasic), np.int8)
-        if self.dense is not None and self.dense.ready:
-            status = ds.HIGHS_STATUS[self.dense.status]
+        if status is None and self.dense.ready:
+            status = self.dense.status
+        if status is not None:
+            codes = ds.HIGHS_STATUS[status]
             n = self.cols.size
-            cs[self.cols], rs[self.rows] = status[:n], status[n:]
+            cs[self.cols], rs[self.rows] = codes[:n], codes[n:]
         else:
             cs[self.cols] = [v.value for v in self.basis.col_status]
             rs[self.rows] = [v.value for v in self.basis.row_status]
@@ -887,12 +569,10 @@ class _NodeLp:
         import highspy
 
         k = self.dense
-        if k is not None:
-            if k.ready:
-                return  # the basis of this search's first LP is nearer than the last search's root
-            if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))):
-                return
-
+        if k.ready:
+            return  # the basis of this search's first LP is nearer than the last search's root
+        if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))):
+            return
         S = highspy.HighsBasisStatus
         table = [S(v) for v in range(int(max(cs.max(), rs.max())) + 1)]
         b = highspy.HighsBasis()
@@ -902,38 +582,10 @@ class _NodeLp:
         self._highs().setBasis(b)
         self.last_ok = True
 
-    def iteration_limit(self, limit: int | None) -> None:
-        value = int(limit) if limit is not None else 2**31 - 1
-        if value != self.limit:
-            self.h.setOptionValue("simplex_iteration_limit", value)
-            self.limit = value
-
-    def solve(self, retry: bool = True):
-        """``(status, value, x, reduced costs)``: ``optimal`` (the value a lower bound on the LP exact to the
-        tolerances), ``infeasible``, ``cut`` (the LP is worth at least the cutoff), ``limit`` (the iteration
-        limit), or HiGHS's status text."""
-        k = self.dense
-        if k is not None and k.ready:
-            k.set_column_bounds(self.lo, self.hi)
-            cap = min(self.limit, DENSE_ITERATIONS)
-            code, it, bound = k.solve(self.bound - self.offset, cap)
-            self.iterations += it
-            self.last_iterations = it
-            if code == ds.OPTIMAL and np.isfinite(bound):
-                x, rc = self.xf.copy(), np.zeros(self.xf.size)
-                n = self.cols.size
-                x[self.cols], rc[self.cols] = k.x[:n], k.d[:n]
-                return "optimal", bound + self.offset, x, rc
-            if code == ds.CUT:
-                return "cut", np.inf, None, None
-            if code == ds.INFEASIBLE and bound > INFEASIBLE_SLOPE:
-                return "infeasible", np.inf, None, None
-            if code == ds.LIMIT and self.limit <= DENSE_ITERATIONS:
-                return "limit", np.nan, None, None
-            self.fallbacks += 1
-        return self._solve_highs(retry)
-
-    def _solve_highs(self, retry: bool):
+    def solve_highs(self, retry: bool = True):
+        """HiGHS on the LP at the current bounds: ``(status, value, x, reduced costs)``, status ``optimal``,
+        ``infeasible``, ``cut`` (worth at least the cutoff) or HiGHS's status text; an optimal basis goes to
+        the dense kernel."""
         import highspy
 
         h = self.h
@@ -953,23 +605,16 @@ class _NodeLp:
             sol = h.getSolution()
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
             x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
-            if self.dense is not None:
-                self._dense_from_highs()
+            # the basic columns from the statuses, not getBasicVariables (HiGHS 1.16 can crash there when
+            # it solved an LP without a factorization)
+            self.dense.load_basis(ds.status_from_highs(self.basis.col_status, self.basis.row_status))
             return "optimal", float(info.objective_function_value), x, rc
         if ms == M.kInfeasible:
             return "infeasible", np.inf, None, None
         if ms == M.kObjectiveBound:
             return "cut", np.inf, None, None
-        if ms == M.kIterationLimit and self.limit < 2**31 - 1:
-            return "limit", np.nan, None, None
         if retry:  # numerical trouble from a warm basis: once more from scratch
             h.clearSolver()
             self.basis, self.last_ok = None, True
-            return self._solve_highs(retry=False)
+            return self.solve_highs(retry=False)
         return h.modelStatusToString(ms), np.nan, None, None
-
-    def _dense_from_highs(self) -> None:
-        """Hand HiGHS's optimal basis to the dense kernel (its basis is then :attr:`basis`)."""
-        # the basic columns from the statuses, not getBasicVariables (HiGHS 1.16 can crash there when it
-        # solved an LP without a factorization)
-        self.dense.load_basis(ds.status_from_highs(self.basis.col_status, self.basis.row_status))
