@@ -19,8 +19,13 @@ after it. Integer state ``I`` and float state ``F`` by the indices below.
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
+from pathlib import Path
+
 import numpy as np
 from numba import njit
+from numba.core.registry import CPUDispatcher
 
 from mmps.solvers import dualsimplex as ds
 
@@ -546,3 +551,20 @@ def warm() -> None:
     work = [np.zeros(2) for _ in range(4)]
     run(lp_t, search, kernel, tree.store, tree.stack, tree.cur, tree.I, tree.F, levers, -1, *work)
     resume(search, kernel, tree.store, tree.stack, tree.cur, tree.I, tree.F, levers, CUT, np.inf, work[2], work[3])
+
+
+def _drop_stale_cache() -> None:
+    """numba keys the cache of this module's functions by this file alone, but they compile the kernel of
+    :mod:`mmps.solvers.dualsimplex` into themselves: a cache built against another kernel file is flushed."""
+    stamp = hashlib.sha256(Path(ds.__file__).read_bytes()).hexdigest()
+    kernels = [f for f in globals().values() if isinstance(f, CPUDispatcher)]
+    marker = Path(run._cache.cache_path) / "modetree.kernel-stamp"
+    if marker.is_file() and marker.read_text() == stamp:
+        return
+    for f in kernels:
+        f._cache.flush()
+    with contextlib.suppress(OSError):  # a read-only cache directory: numba does not cache there either
+        marker.write_text(stamp)
+
+
+_drop_stale_cache()
