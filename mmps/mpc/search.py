@@ -1,5 +1,6 @@
 """The incumbent stage of the fast preset: a feasible MILP point from the LP with the modes fixed,
-improved by a mode-switching local search, each move one LP on a persistent warm-started HiGHS LP.
+improved by a mode-switching local search, each move one LP from the last one's basis
+(:class:`mmps.solvers.fixedlp.FixedModeLp`).
 
 The fixed-mode LP's solution is feasible for the MILP (its binaries are integral and every row
 holds), so it is a valid incumbent and a full MIP start. Where its modes come from: the shifted
@@ -237,9 +238,9 @@ class ModeSearch:
         if np.any(binaries < lo - 0.5) or np.any(binaries > hi + 0.5):
             return None, 0.0  # a mode fixed off by the tightening
         if self._lp is None:
-            from mmps.solvers.highs import PersistentLp
+            from mmps.solvers.fixedlp import FixedModeLp
 
-            self._lp = PersistentLp(self.model, self.threads)
+            self._lp = FixedModeLp(self.model, self.int_cols, self.threads)
         if not self._synced:
             self._lp.sync()
             self._synced = True

@@ -37,8 +37,9 @@ FAST = {"reassoc", "contract", "nsz", "arcp"}
 OPTIMAL, CUT, INFEASIBLE, LIMIT, DUAL_INFEASIBLE, STALLED, SINGULAR = range(7)
 #: column status
 BASIC, AT_LOWER, AT_UPPER, AT_ZERO = 0, 1, 2, 3
-#: entries of :attr:`DenseDualLp.flags`
-READY, FRESH, X_VALID = 0, 1, 2
+#: entries of :attr:`DenseDualLp.flags`: a basis is loaded; ``y, d, w`` are its; ``x`` is its point (at the
+#: last solve's bounds); pivots since ``K`` was last computed from the basis
+READY, FRESH, X_VALID, UPDATES = 0, 1, 2, 3
 #: an optimum is declared when the complementarity gap (nonbasic columns on the side their reduced cost
 #: does not ask for, times their range) is within this (relative) of the bound ``L(y)``
 GAP_TOL = 1e-10
@@ -353,10 +354,12 @@ def _at_bounds(status, lo, hi, x, total):
 
 
 @njit(cache=True, fastmath=FAST)
-def _lagrangian(d, lo, hi, total, tol_d):
-    """``sum_j min(d_j lo_j, d_j hi_j)``; a ``|d_j| <= tol_d`` (the dual feasibility tolerance) against an
-    infinite bound is taken at the column's other bound (0 without one), as if it were 0 there: the
-    point's own term, so that an optimum's bound equals its objective; a larger one makes it ``-inf``."""
+def _lagrangian(d, lo, hi, status, total, tol_d):
+    """``sum_j min(d_j lo_j, d_j hi_j)``, ``-inf`` when some ``d_j`` leans on an infinite bound. Two reduced
+    costs count as 0 there: a basic column's up to ``tol_d`` (0 in exact arithmetic; what is left is the
+    rounding of ``y``), a nonbasic column's up to ``ZERO``. (Counting a nonbasic one up to the dual tolerance,
+    as HiGHS's duals would, let a node bound pass the LP's optimum by ``tol_d`` times the column's range, seen
+    at 1e-7 relative on F-BMP's fixed-mode LPs.)"""
     s = 0.0
     for j in range(total):
         dj = d[j]
@@ -364,11 +367,9 @@ def _lagrangian(d, lo, hi, total, tol_d):
             continue
         b = lo[j] if dj > 0.0 else hi[j]
         if not np.isfinite(b):
-            if abs(dj) > tol_d:
+            if abs(dj) > (tol_d if status[j] == BASIC else ZERO):
                 return -np.inf
-            b = hi[j] if dj > 0.0 else lo[j]
-            if not np.isfinite(b):
-                continue
+            continue
         s += dj * b
     return s
 
@@ -396,13 +397,12 @@ def _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, 
 
 
 @njit(cache=True, fastmath=FAST)
-def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d):
-    """``L(y)`` with ``d`` recomputed from ``y`` (the basic columns' entries taken as 0)."""
+def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, s, y, d, tol_d):
+    """``L(y)`` over every column at the basis's duals ``y = B^-T c_B`` recomputed from ``K`` (the updated ones
+    drift), ``d`` recomputed from ``y``: valid for any ``y``, and tight at an optimal basis."""
+    _duals(m, cost, K, Sc, Rr, s, y)
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-    for j in range(n + m):
-        if status[j] == BASIC:
-            d[j] = 0.0
-    return _lagrangian(d, lo, hi, n + m, tol_d)
+    return _lagrangian(d, lo, hi, status, n + m, tol_d)
 
 
 @njit(cache=True, fastmath=FAST)
@@ -417,14 +417,28 @@ def _infeasibility(x, lo, hi, j, tol_p):
 
 
 @njit(cache=True, fastmath=FAST)
-def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, fresh_duals,
-          x_valid, cutoff, max_iter, tol_p, tol_d):
+def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags,
+          cutoff, max_iter, tol_p, tol_d):
+    """:func:`_iterate` with the basis's ``flags``: after it ``y, d, w`` and ``x`` are the basis's, unless it
+    gave the basis up (``SINGULAR``, ``STALLED``, ``DUAL_INFEASIBLE``: no basis is loaded then)."""
+    code, it, bound = _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d,
+                               w, x, flags, cutoff, max_iter, tol_p, tol_d)
+    flags[FRESH] = flags[X_VALID] = 1
+    if code in (SINGULAR, STALLED, DUAL_INFEASIBLE):
+        flags[READY] = flags[FRESH] = flags[X_VALID] = 0
+    return code, it, bound
+
+
+@njit(cache=True, fastmath=FAST)
+def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags,
+             cutoff, max_iter, tol_p, tol_d):
     """Dual simplex from the basis ``status`` with its kernel ``(K, Sc, Rr, posS, posR, dim)``, duals ``y``,
-    reduced costs ``d`` and steepest-edge weights ``w`` (recomputed first when ``fresh_duals`` is false) at
-    bounds ``lo, hi`` (all ``n + m`` columns); ``x_valid``: ``x`` is this basis's point at other bounds (only
-    the moved columns are carried through ``K``). Updates the basis, ``y, d, w`` and the point ``x`` in place.
-    Returns ``(code, iterations, bound)``: ``bound`` is ``L(y)`` for ``OPTIMAL`` and ``CUT``, the ray slope
-    for ``INFEASIBLE``."""
+    reduced costs ``d`` and steepest-edge weights ``w`` (recomputed first unless ``flags[FRESH]``) at
+    bounds ``lo, hi`` (all ``n + m`` columns); ``flags[X_VALID]``: ``x`` is this basis's point at other bounds
+    (only the moved columns are carried through ``K``); ``K`` is recomputed from the basis every ``REFACTOR``
+    pivots, counted in ``flags[UPDATES]`` from one call to the next. Updates the basis, ``y, d, w`` and the
+    point ``x`` in place. Returns ``(code, iterations, bound)``: ``bound`` is ``L(y)`` for ``OPTIMAL`` and
+    ``CUT``, the ray slope for ``INFEASIBLE``."""
     total = n + m
     cap = K.shape[0]
     for j in range(total):  # nonbasic values at their bounds
@@ -438,7 +452,7 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
         elif st == AT_ZERO and (np.isfinite(lo[j]) or np.isfinite(hi[j])):
             st = AT_LOWER if np.isfinite(lo[j]) else AT_UPPER
         status[j] = st
-    if not fresh_duals:
+    if not flags[FRESH]:
         s = dim[0]
         _duals(m, cost, K, Sc, Rr, s, y)
         _reduced(Ap, Ai, Ax, n, m, cost, y, d)
@@ -455,7 +469,7 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
             if not np.isfinite(lo[j]):
                 return DUAL_INFEASIBLE, 0, 0.0
             status[j] = AT_LOWER
-    if x_valid:  # x_S follows the nonbasic columns that moved: x_S -= K (M_N dx_N)_R
+    if flags[X_VALID]:  # x_S follows the nonbasic columns that moved: x_S -= K (M_N dx_N)_R
         b = np.zeros(m)
         moved = False
         for j in range(total):
@@ -496,7 +510,6 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
     tp = np.zeros(cap)
     tq = np.zeros(cap)
     it = 0
-    updates = 0
     obj = 0.0
     for j in range(total):  # c'x = d_N x_N at a basic solution
         if status[j] != BASIC:
@@ -526,18 +539,18 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
             fresh = True
             continue
         if leave < 0:
-            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d)
+            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
             gap = 0.0  # complementarity: what the nonbasic columns on the wrong side leave between c'x and L(y)
             for j in range(total):
                 st = status[j]
                 if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0):
                     if np.isfinite(lo[j]) and np.isfinite(hi[j]):
                         gap += abs(d[j]) * (hi[j] - lo[j])
-                    elif abs(d[j]) > tol_d:
+                    elif abs(d[j]) > ZERO:
                         gap = np.inf
-                elif st == AT_ZERO and abs(d[j]) > tol_d:
+                elif st == AT_ZERO and abs(d[j]) > ZERO:
                     gap = np.inf
-            if gap <= GAP_TOL * (1.0 + abs(bound)):
+            if np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound)):
                 return OPTIMAL, it, bound
             # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for,
             # over a wide range; flip the boxed ones and go on, give up on the others
@@ -548,9 +561,9 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
                     continue
                 if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0) or st == AT_ZERO:
                     if not (np.isfinite(lo[j]) and np.isfinite(hi[j])):
-                        if abs(d[j]) > tol_d:
+                        if abs(d[j]) > ZERO:
                             return STALLED, it, 0.0
-                        continue  # within the tolerance, taken at its bound by the Lagrangian: no part of the gap
+                        continue  # as 0 in the Lagrangian: no part of the gap
                     status[j] = AT_UPPER if d[j] < 0.0 else AT_LOWER
                     flipped = True
             cleanups += 1
@@ -615,11 +628,11 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
         _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL)
         piv = cS[posS[leave]] if leave < n else cL[leave - n]
         if abs(piv - alpha[q]) > 1e-7 * (1.0 + abs(alpha[q])) or abs(piv) < PIVOT_TOL:
-            if updates == 0:
+            if flags[UPDATES] == 0:
                 return SINGULAR, it, 0.0
             if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
-            updates = 0
+            flags[UPDATES] = 0
             continue
         # --- steepest-edge weights: w_k - 2 (c_k / piv) tau_k + (c_k / piv)^2 w_r, tau = B^-1 rho' ----------
         _kernel_times(K, s, rhoR, tS)
@@ -661,15 +674,15 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
         status[q] = BASIC
         status[leave] = AT_LOWER if sgn > 0 else AT_UPPER
         it += 1
-        updates += 1
+        flags[UPDATES] += 1
         fresh = False
-        if updates >= REFACTOR:
+        if flags[UPDATES] >= REFACTOR:
             if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
-            updates = 0
+            flags[UPDATES] = 0
         if obj >= cutoff and not checked_cutoff:
             # the running dual objective says the cutoff is passed: confirm with the exact Lagrangian
-            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, y, d, tol_d)
+            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
             if bound_now >= cutoff:
                 return CUT, it, bound_now
             checked_cutoff = True  # rounding: check again only at the end
@@ -719,8 +732,8 @@ class DenseDualLp:
         self.d = np.zeros(n + m)
         self.y = np.zeros(m)
         self.w = np.ones(n + m)
-        self.flags = np.zeros(3, np.int64)  # READY: a basis is loaded; FRESH: y, d, w are its; X_VALID: x is its
-        self.tol_p, self.tol_d = tol_p, tol_d  # point (at the last solve's bounds); shared with compiled callers
+        self.flags = np.zeros(4, np.int64)  # READY, FRESH, X_VALID, UPDATES (shared with compiled callers)
+        self.tol_p, self.tol_d = tol_p, tol_d
 
     ready = property(lambda self: bool(self.flags[READY]), lambda self, v: self.flags.__setitem__(READY, v))
     fresh = property(lambda self: bool(self.flags[FRESH]), lambda self, v: self.flags.__setitem__(FRESH, v))
@@ -733,7 +746,7 @@ class DenseDualLp:
         """Take the basis of ``status`` (``m`` of its ``n + m`` entries ``BASIC``); ``False`` (and no basis)
         when it is not one, or is singular."""
         status = np.asarray(status)
-        self.ready = self.fresh = self.x_valid = False
+        self.flags[:] = 0
         if status.shape != (self.n + self.m,) or np.count_nonzero(status == BASIC) != self.m:
             return False
         self.status[:] = status
@@ -764,13 +777,11 @@ class DenseDualLp:
         try:
             code, it, bound = solve(self.Ap, self.Ai, self.Ax, self.Rp, self.Rj, self.Rx, self.n, self.m, self.cost,
                                     self.lo, self.hi, self.status, self.K, self.Sc, self.Rr, self.posS, self.posR,
-                                    self.dim, self.y, self.d, self.w, self.x, self.fresh, self.x_valid, float(cutoff),
+                                    self.dim, self.y, self.d, self.w, self.x, self.flags, float(cutoff),
                                     int(max_iter), self.tol_p, self.tol_d)
         except np.linalg.LinAlgError:  # a singular basis met by a recomputation of K
             code, it, bound = SINGULAR, 0, 0.0
-        self.fresh = self.x_valid = True
-        if code in (SINGULAR, STALLED, DUAL_INFEASIBLE):
-            self.ready = self.fresh = self.x_valid = False
+            self.flags[:] = 0
         return int(code), int(it), float(bound)
 
 

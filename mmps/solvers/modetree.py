@@ -212,8 +212,7 @@ def _keep(kernel, store, I):
     f[m + total:m + 2 * total] = w
     f[m + 2 * total:m + 3 * total] = x
     s_meta[slot, 0] = s
-    s_meta[slot, 1] = flags[ds.FRESH]
-    s_meta[slot, 2] = flags[ds.X_VALID]
+    s_meta[slot, 1:] = flags[1:]
     s_count[slot] = 0
     return slot
 
@@ -241,8 +240,7 @@ def _restore(kernel, store, slot):
     w[:] = f[m + total:m + 2 * total]
     x[:] = f[m + 2 * total:m + 3 * total]
     flags[ds.READY] = 1
-    flags[ds.FRESH] = s_meta[slot, 1]
-    flags[ds.X_VALID] = s_meta[slot, 2]
+    flags[1:] = s_meta[slot, 1:]  # FRESH, X_VALID, UPDATES
 
 
 @njit(cache=True)
@@ -457,13 +455,10 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
         cutoff = F[CUT_AT] if np.isfinite(best) else np.inf
         try:
             code, it, bound = ds.solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, status, K, Sc, Rr, posS, posR,
-                                       dim, y, d, w, x, flags[ds.FRESH] != 0, flags[ds.X_VALID] != 0,
-                                       cutoff - F[OFFSET], DENSE_ITERATIONS, tol_p, tol_d)
+                                       dim, y, d, w, x, flags, cutoff - F[OFFSET], DENSE_ITERATIONS, tol_p, tol_d)
         except Exception:  # a singular basis met by a recomputation of K (numba's inv raises)
             code, it, bound = ds.SINGULAR, 0, 0.0
-        flags[ds.FRESH] = flags[ds.X_VALID] = 1
-        if code == ds.SINGULAR or code == ds.STALLED or code == ds.DUAL_INFEASIBLE:
-            flags[ds.READY] = flags[ds.FRESH] = flags[ds.X_VALID] = 0
+            flags[:] = 0
         I[ITERATIONS] += it
         I[LAST_ITERATIONS] = it
         if code == ds.OPTIMAL and np.isfinite(bound):
@@ -521,7 +516,7 @@ class Tree:
             self.size = tuple(max(q, h) for q, h in zip(need, self.size or (0,) * 5, strict=True))
             slots, width, ints, floats_k, floats = self.size
             self.store = (np.zeros((slots, width), np.int8), np.zeros((slots, ints), np.int64),
-                          np.zeros((slots, floats_k)), np.zeros((slots, floats)), np.zeros((slots, 3), np.int64),
+                          np.zeros((slots, floats_k)), np.zeros((slots, floats)), np.zeros((slots, 4), np.int64),
                           np.zeros(slots, np.int64), np.zeros(slots, np.int64))
         s_count, s_free = self.store[5], self.store[6]
         s_count[:] = 0
