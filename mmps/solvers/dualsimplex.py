@@ -286,9 +286,31 @@ def _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x):
         b[u] = x[n + i] - v[i]
     xs = np.empty(s)
     _kernel_times(K, s, b, xs)
+    for t in range(s):  # one step of iterative refinement: K is an updated inverse, exact only to its drift
+        j = Sc[t]
+        for p in range(Ap[j], Ap[j + 1]):
+            u = posR[Ai[p]]
+            if u >= 0:
+                b[u] -= Ax[p] * xs[t]
+    dx = np.empty(s)
+    _kernel_times(K, s, b, dx)
     for t in range(s):
-        x[Sc[t]] = xs[t]
+        x[Sc[t]] = xs[t] + dx[t]
     _basic_logicals(Rp, Rj, Rx, n, m, posR, x)
+
+
+@njit(cache=True, fastmath=FAST)
+def _tight_rows_hold(Rp, Rj, Rx, n, m, posR, x, tol_p):
+    """Whether every row whose logical is nonbasic has ``A[i, :] x`` at that logical's value (to ``tol_p``
+    relative): the point's feasibility where it rests on ``K`` being the inverse."""
+    for i in range(m):
+        if posR[i] >= 0:
+            acc = 0.0
+            for p in range(Rp[i], Rp[i + 1]):
+                acc += Rx[p] * x[Rj[p]]
+            if abs(acc - x[n + i]) > tol_p * (1.0 + abs(x[n + i])):
+                return False
+    return True
 
 
 @njit(cache=True, fastmath=FAST)
@@ -516,6 +538,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
             obj += d[j] * x[j]
     checked_cutoff = False
     cleanups = 0
+    rebuilt = False  # K recomputed because the point missed a tight row
     fresh = True  # x_B recomputed from K since the last pivot
     while True:
         s = dim[0]
@@ -537,6 +560,14 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
         if leave < 0 and not fresh:
             _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)  # once more from K
             fresh = True
+            continue
+        if leave < 0 and not _tight_rows_hold(Rp, Rj, Rx, n, m, posR, x, tol_p):
+            if rebuilt:  # even from a recomputed K: the basis is too ill-conditioned to trust
+                return STALLED, it, 0.0
+            if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
+                return SINGULAR, it, 0.0
+            flags[UPDATES] = 0
+            rebuilt = True
             continue
         if leave < 0:
             bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
