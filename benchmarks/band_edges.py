@@ -14,7 +14,8 @@ validation maneuvers (:func:`mmps.system.maneuvers.validation_maneuvers`: varian
 sizes and speeds scaled, none of them a benchmark reference), every variant at nominal friction and those of
 maneuvers 3 and 5 at ``mu = 0.7`` beside NL-1 and NL-1 + offset. A candidate's score is the number of runs
 meeting the issue's rule (nominal: mean < 2 %; mu 0.7: mean within 1.2x the better NL-1), ties broken by the
-mean of the means; the best score is the closed-loop choice::
+mean of the means (then the median CPU ms per step); the best score is the closed-loop choice
+(:class:`controller_choice.Validation`, which also judges any controller string)::
 
     python benchmarks/band_edges.py                              # the shipped family F's settings
     python benchmarks/band_edges.py --edges "none;27,37;28,40" --json out.json
@@ -38,8 +39,6 @@ sys.path.insert(0, str(ROOT))
 #: the shipped family's fit options (docs/hybridization.md, "Model family by speed band")
 FIT = ["--model", "C", "--restarts", "10", "--closed-loop-noise", "0.01,0.15", "--multistep", "10"]
 CANDIDATES = "none;27,37;28,40;25,35;30,40;24,38"
-#: the issue's rule per closed loop (benchmarks/model_accuracy.py): nominal below 2 %, mu 0.7 within 1.2x NL-1
-TARGET_IDEAL, TARGET_RATIO = 2.0, 1.2
 
 
 def main(argv=None) -> int:
@@ -78,21 +77,23 @@ def main(argv=None) -> int:
         held, man = fam["held_out"], fam["multistep"]
         rows.append({"edges": edges, "rows_per_member": fam["rows_per_member"], "held_out": held, "maneuvers": man,
                      "seconds": time.process_time() - t0})
-        label = ", ".join(f"{e:g}" for e in edges) or "none (one model)"
-        print(f"| {label} | {fam['rows_per_member']} | {held['loss']:.5f} | {held['rmse_pct_j1']['r']:.3f} / "
+        print(f"| {_label(edges)} | {fam['rows_per_member']} | {held['loss']:.5f} | {held['rmse_pct_j1']['r']:.3f} / "
               f"{held['rmse_pct_jH']['r']:.2f} | {man['loss']:.5f} | {man['rmse_pct_jH']['r']:.2f} | "
               f"{rows[-1]['seconds']:.0f} |", flush=True)
     best = min(rows, key=lambda r: r["held_out"]["loss"])
     print(f"\nlowest held-out loss: edges {best['edges'] or 'none'} ({best['held_out']['loss']:.5f})")
     if args.closed_loop:
-        judge = Validation(args.spec, args.controller, args.per_maneuver, args.validation_seed)
+        from controller_choice import Validation, ranked
+
+        judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
         print(f"\n# closed loops of {args.controller} on {len(judge.cases)} validation runs "
               f"({args.per_maneuver} variants per maneuver, seed {args.validation_seed})\n")
-        print(judge.header())
+        print(judge.header("edges"))
         for row, members in zip(rows, families, strict=True):
-            row["closed_loop"] = judge.score(args.select, row["edges"], members)
-            print(judge.line(row), flush=True)
-        pick = max(rows, key=lambda r: (r["closed_loop"]["met"], -r["closed_loop"]["mean"]))
+            problem = with_family(judge.problem, args.controller, args.select, row["edges"], members)
+            row["closed_loop"] = judge.score(args.controller, problem)
+            print(judge.line(_label(row["edges"]), row["closed_loop"]), flush=True)
+        pick = rows[ranked(dict(enumerate(r["closed_loop"] for r in rows)))[0]]
         print(f"\nclosed-loop choice: edges {pick['edges'] or 'none'} ({pick['closed_loop']['met']} of "
               f"{len(judge.cases)} runs meet the rule, mean of means {pick['closed_loop']['mean']:.2f} %)")
     if args.json:
@@ -100,64 +101,21 @@ def main(argv=None) -> int:
     return 0
 
 
-class Validation:
-    """The validation closed loops: variants of every maneuver at nominal friction, those of 3 and 5 at
-    ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
+def _label(edges: list[float]) -> str:
+    return ", ".join(f"{e:g}" for e in edges) or "none (one model)"
 
-    def __init__(self, spec: str, controller: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10):
-        from model_accuracy import CASES, track, variant
 
-        from mmps.bench.runner import problem_and_system
-        from mmps.mpc.factory import make_controller
-        from mmps.system.maneuvers import validation_maneuvers
+def with_family(problem, controller: str, select: str, edges: list[float], members):
+    """``problem`` with the model of ``controller`` replaced by the family of ``members`` on ``select``."""
+    from dataclasses import replace
 
-        self.spec, self.steps, self.horizon, self.track = spec, steps, horizon, track
-        self.problem, system = problem_and_system(spec)
-        self.name, self.options = variant(controller)
-        generated = validation_maneuvers(system, per_maneuver, seed=seed)
-        mu_offset, offset_maneuvers = CASES["offset"]
-        self.cases = [(None, g) for g in generated] + [(mu_offset, g) for g in generated
-                                                       if g.maneuver.number in offset_maneuvers]
-        self.nl = {}
-        for c in ("NL-1", "NL-1+offset"):
-            name, opts = variant(c)
-            ctrl = make_controller(self.problem, name, horizon, system=system, jit=True, **opts)
-            self.nl[c] = [track(self.problem, ctrl, g.reference(), spec, "single-track", mu, steps)["mean"]
-                          if mu is not None else None for mu, g in self.cases]
+    from model_accuracy import variant
 
-    def score(self, select: str, edges: list[float], members) -> dict:
-        """The candidate's closed loops: per run the mean error, whether it meets the rule; the count and mean."""
-        from dataclasses import replace
+    from mmps.spec.problem import ModelFamily
 
-        from mmps.mpc.factory import make_controller
-        from mmps.spec.problem import ModelFamily
-
-        p = self.problem
-        model = p.controllers[self.name].model
-        fam = ModelFamily(model, select, p.state_names.index(select), tuple(edges), tuple(members))
-        problem = replace(p, model_families={**p.model_families, model: fam})
-        means, met = [], []
-        for i, (mu, g) in enumerate(self.cases):
-            ctrl = make_controller(problem, self.name, self.horizon, **self.options)
-            e = self.track(problem, ctrl, g.reference(), self.spec, "single-track", mu, self.steps)["mean"]
-            ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())
-            means.append(e)
-            met.append(bool(ok))
-        return {"means": means, "met_runs": met, "met": int(sum(met)), "mean": float(sum(means) / len(means))}
-
-    def header(self) -> str:
-        labels = [f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
-                  for mu, g in self.cases]
-        return ("| edges | " + " | ".join(labels) + " | met | mean |\n|---|" + "---|" * len(labels) + "---|---|\n"
-                "| NL-1 / NL-1 + offset | " + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}"
-                                                      for a, b in zip(*self.nl.values(), strict=True)) + " | | |")
-
-    @staticmethod
-    def line(row: dict) -> str:
-        c = row["closed_loop"]
-        cells = " | ".join(f"{e:.2f}{'' if ok else ' x'}" for e, ok in zip(c["means"], c["met_runs"], strict=True))
-        label = ", ".join(f"{e:g}" for e in row["edges"]) or "none (one model)"
-        return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} |"
+    model = problem.controllers[variant(controller)[0]].model
+    fam = ModelFamily(model, select, problem.state_names.index(select), tuple(edges), tuple(members))
+    return replace(problem, model_families={**problem.model_families, model: fam})
 
 
 if __name__ == "__main__":

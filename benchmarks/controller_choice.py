@@ -1,0 +1,169 @@
+"""The best hybrid controller chosen without the test (issue 17): candidates judged on validation closed loops.
+
+A candidate is any hybrid controller string of ``benchmarks/model_accuracy.py`` (model or family, constraint
+approximation, estimator settings: ``V-BMP+offset``, ``F-BMP+offset+gain=1+decay=0.8``, ``U-BMP+offset+realtime``).
+Each tracks the validation maneuvers (:func:`mmps.system.maneuvers.validation_maneuvers`: variants of the five
+with their sizes and speeds scaled, none of them a benchmark reference), every variant at nominal friction and
+those of maneuvers 3 and 5 at ``mu = 0.7`` beside NL-1 and NL-1 + offset, ``Np = 10``, 40 steps, the same loop
+as the benchmark (:func:`model_accuracy.track`). A run meets the issue's rule when its mean tracking error is
+below 2 % (nominal) or within 1.2x the better NL-1 (mu 0.7). The ranking, fixed before any run: most runs
+meeting the rule, then the lower mean of the means, then the lower median CPU ms per step; the first is the
+choice, to be run on the test afterwards (``benchmarks/model_accuracy.py``)::
+
+    python benchmarks/controller_choice.py                                   # the default candidates
+    python benchmarks/controller_choice.py --candidates V-BMP+offset,F-BMP+offset --json out.json
+
+``benchmarks/band_edges.py --closed-loop`` judges band edges of a family with the same :class:`Validation`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # model_accuracy, also when imported from elsewhere
+
+#: the candidates, fixed before the run: every model / family with the estimator, V and F on a gain x decay grid
+CANDIDATES = ",".join([
+    "V-BMP", "F-BMP", "T-BMP+offset", "T-BMP+offset+gain=1+decay=0.8", "U-BMP+offset", "C-BMP+offset",
+    "F-BMP+offset", "F-BMP+offset+gain=1+decay=0.8",
+    *(f"V-BMP+offset+gain={g}+decay={d}" for g in ("0.25", "0.5", "1") for d in ("0.6", "0.8", "1")),
+])
+#: the issue's rule per closed loop (benchmarks/model_accuracy.py): nominal below 2 %, mu 0.7 within 1.2x NL-1
+TARGET_IDEAL, TARGET_RATIO = 2.0, 1.2
+
+
+def parse_candidates(text: str, problem) -> list[str]:
+    """The comma-separated candidate strings, each checked before any closed loop runs: a known suffix
+    (:func:`model_accuracy.variant`), a controller of the spec, a hybrid one (the rule compares against NL-1),
+    no duplicates."""
+    from model_accuracy import variant
+
+    out = [c.strip() for c in text.split(",")]
+    if not all(out):
+        raise SystemExit(f"--candidates {text!r}: an empty candidate (two commas, or one at an end)")
+    for c in out:
+        name, _ = variant(c)
+        if name not in problem.controllers:
+            hybrid = sorted(k for k, v in problem.controllers.items() if v.target != "nlp")
+            raise SystemExit(f"candidate {c!r}: no controller {name!r} in the spec (hybrid ones: {', '.join(hybrid)})")
+        if problem.controllers[name].target == "nlp":
+            raise SystemExit(f"candidate {c!r}: {name!r} is an NL controller; the rule compares hybrid ones against "
+                             "NL-1")
+    dup = sorted({c for c in out if out.count(c) > 1})
+    if dup:
+        raise SystemExit(f"candidate {dup[0]!r} given twice")
+    return out
+
+
+def ranked(scores: dict[str, dict]) -> list[str]:
+    """The candidates best first: most runs meeting the rule, then the lower mean of the means, then the lower
+    median CPU ms per step."""
+    return sorted(scores, key=lambda c: (-scores[c]["met"], scores[c]["mean"], scores[c]["cpu_median_ms"]))
+
+
+class Validation:
+    """The validation closed loops: variants of every maneuver at nominal friction, those of 3 and 5 at
+    ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
+
+    def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10):
+        from model_accuracy import CASES, track, variant
+
+        from mmps.bench.runner import problem_and_system
+        from mmps.mpc.factory import make_controller
+        from mmps.system.maneuvers import validation_maneuvers
+
+        self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
+        self.problem, system = problem_and_system(spec)
+        generated = validation_maneuvers(system, per_maneuver, seed=seed)
+        mu_offset, offset_maneuvers = CASES["offset"]
+        self.cases = [(None, g) for g in generated] + [(mu_offset, g) for g in generated
+                                                       if g.maneuver.number in offset_maneuvers]
+        self.nl = {}
+        for c in ("NL-1", "NL-1+offset"):
+            name, opts = variant(c)
+            ctrl = make_controller(self.problem, name, horizon, system=system, jit=True, **opts)
+            self.nl[c] = [track(self.problem, ctrl, g.reference(), spec, "single-track", mu, steps)["mean"]
+                          if mu is not None else None for mu, g in self.cases]
+
+    def score(self, controller: str, problem=None) -> dict:
+        """The closed loops of ``controller`` (a model_accuracy controller string) in ``problem`` (default the
+        spec's): per run the mean error, whether it meets the rule, its median CPU ms per step; the count of
+        runs meeting the rule, the mean of the means and the median of the runs' median CPU ms."""
+        import numpy as np
+
+        from mmps.mpc.factory import make_controller
+
+        problem = self.problem if problem is None else problem
+        name, options = self.variant(controller)
+        means, met, cpu = [], [], []
+        for i, (mu, g) in enumerate(self.cases):
+            ctrl = make_controller(problem, name, self.horizon, **options)  # one per run: no state carries over
+            r = self.track(problem, ctrl, g.reference(), self.spec, "single-track", mu, self.steps)
+            e = r["mean"]
+            ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())
+            means.append(e)
+            met.append(bool(ok))
+            cpu.append(r["cpu_median_ms"])
+        return {"means": means, "met_runs": met, "cpu_ms": cpu, "met": int(sum(met)),
+                "mean": float(np.mean(means)), "cpu_median_ms": float(np.median(cpu))}
+
+    def labels(self) -> list[str]:
+        return [f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
+                for mu, g in self.cases]
+
+    def header(self, what: str) -> str:
+        labels = self.labels()
+        return (f"| {what} | " + " | ".join(labels) + " | met | mean | CPU ms |\n|---|" + "---|" * len(labels)
+                + "---|---|---|\n| NL-1 / NL-1 + offset | "
+                + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}" for a, b in zip(*self.nl.values(), strict=True))
+                + " | | | |")
+
+    @staticmethod
+    def line(label: str, c: dict) -> str:
+        cells = " | ".join(f"{e:.2f}{'' if ok else ' x'}" for e, ok in zip(c["means"], c["met_runs"], strict=True))
+        return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} | {c['cpu_median_ms']:.0f} |"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
+    ap.add_argument("--candidates", default=CANDIDATES,
+                    help="comma-separated controller strings (default: %(default)s)")
+    ap.add_argument("--per-maneuver", type=int, default=3, help="validation variants per maneuver (default 3)")
+    ap.add_argument("--validation-seed", type=int, default=0)
+    ap.add_argument("--json", default=None, metavar="FILE")
+    args = ap.parse_args(argv)
+
+    from mmps.spec import load
+
+    candidates = parse_candidates(args.candidates, load(args.spec))
+    judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
+    print(f"# {len(candidates)} candidates on {len(judge.cases)} validation runs ({args.per_maneuver} variants per "
+          f"maneuver, seed {args.validation_seed}); mean tracking error %, x: the run misses the rule\n")
+    print(judge.header("candidate"), flush=True)
+    scores = {}
+    for c in candidates:
+        scores[c] = judge.score(c)
+        print(judge.line(c, scores[c]), flush=True)
+    order = ranked(scores)
+    print("\nranking (most runs meeting the rule, then the lower mean of means, then the lower median CPU ms):")
+    for i, c in enumerate(order, 1):
+        s = scores[c]
+        print(f"{i:2d}. {c}: {s['met']} of {len(judge.cases)}, mean {s['mean']:.2f} %, {s['cpu_median_ms']:.0f} ms")
+    print(f"\nchoice: {order[0]}")
+    if args.json:
+        Path(args.json).write_text(json.dumps({"cases": judge.labels(), "nl": judge.nl, "scores": scores,
+                                               "ranking": order}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
