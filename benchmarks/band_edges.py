@@ -83,16 +83,16 @@ def main(argv=None) -> int:
     best = min(rows, key=lambda r: r["held_out"]["loss"])
     print(f"\nlowest held-out loss: edges {best['edges'] or 'none'} ({best['held_out']['loss']:.5f})")
     if args.closed_loop:
-        from controller_choice import Validation, ranked
+        from controller_choice import Validation, header, line, ranked
 
         judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
         print(f"\n# closed loops of {args.controller} on {len(judge.cases)} validation runs "
               f"({args.per_maneuver} variants per maneuver, seed {args.validation_seed})\n")
-        print(judge.header("edges"))
+        print(header("edges", judge.labels(), judge.nl))
         for row, members in zip(rows, families, strict=True):
             problem = with_family(judge.problem, args.controller, args.select, row["edges"], members)
             row["closed_loop"] = judge.score(args.controller, problem)
-            print(judge.line(_label(row["edges"]), row["closed_loop"]), flush=True)
+            print(line(_label(row["edges"]), row["closed_loop"]), flush=True)
         pick = rows[ranked(dict(enumerate(r["closed_loop"] for r in rows)))[0]]
         print(f"\nclosed-loop choice: edges {pick['edges'] or 'none'} ({pick['closed_loop']['met']} of "
               f"{len(judge.cases)} runs meet the rule, mean of means {pick['closed_loop']['mean']:.2f} %)")

@@ -30,12 +30,11 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # model_accuracy, also when imported from elsewhere
 
-#: the candidates, fixed before the run: every model / family with the estimator, V and F on a gain x decay grid
-CANDIDATES = ",".join([
-    "V-BMP", "F-BMP", "T-BMP+offset", "T-BMP+offset+gain=1+decay=0.8", "U-BMP+offset", "C-BMP+offset",
-    "F-BMP+offset", "F-BMP+offset+gain=1+decay=0.8",
-    *(f"V-BMP+offset+gain={g}+decay={d}" for g in ("0.25", "0.5", "1") for d in ("0.6", "0.8", "1")),
-])
+#: the candidates, fixed before the run: every model / family with the estimator's defaults, V and F (the two
+#: that met six or seven targets on the test) each on the same gain x decay grid
+GRID = [f"+offset+gain={g}+decay={d}" for g in ("0.25", "0.5", "1") for d in ("0.6", "0.8", "1")]
+CANDIDATES = ",".join(["V-BMP", "F-BMP", "T-BMP+offset", "T-BMP+offset+gain=1+decay=0.8", "U-BMP+offset",
+                       "C-BMP+offset", *(f"{m}{g}" for m in ("V-BMP", "F-BMP") for g in GRID)])
 #: the issue's rule per closed loop (benchmarks/model_accuracy.py): nominal below 2 %, mu 0.7 within 1.2x NL-1
 TARGET_IDEAL, TARGET_RATIO = 2.0, 1.2
 
@@ -119,17 +118,49 @@ class Validation:
         return [f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
                 for mu, g in self.cases]
 
-    def header(self, what: str) -> str:
-        labels = self.labels()
-        return (f"| {what} | " + " | ".join(labels) + " | met | mean | CPU ms |\n|---|" + "---|" * len(labels)
-                + "---|---|---|\n| NL-1 / NL-1 + offset | "
-                + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}" for a, b in zip(*self.nl.values(), strict=True))
-                + " | | | |")
 
-    @staticmethod
-    def line(label: str, c: dict) -> str:
-        cells = " | ".join(f"{e:.2f}{'' if ok else ' x'}" for e, ok in zip(c["means"], c["met_runs"], strict=True))
-        return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} | {c['cpu_median_ms']:.0f} |"
+def header(what: str, labels: list[str], nl: dict[str, list]) -> str:
+    """The table's head and its NL-1 / NL-1 + offset row (the mu 0.7 runs' references)."""
+    return (f"| {what} | " + " | ".join(labels) + " | met | mean | CPU ms |\n|---|" + "---|" * len(labels)
+            + "---|---|---|\n| NL-1 / NL-1 + offset | "
+            + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}" for a, b in zip(*nl.values(), strict=True))
+            + " | | | |")
+
+
+def line(label: str, c: dict) -> str:
+    """One candidate's row: every run's mean (x: misses the rule), the count, the mean of means, the CPU ms."""
+    cells = " | ".join(f"{e:.2f}{'' if ok else ' x'}" for e, ok in zip(c["means"], c["met_runs"], strict=True))
+    return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} | {c['cpu_median_ms']:.0f} |"
+
+
+def merged(parts: list[dict]) -> dict:
+    """Saved runs (``--json``) of disjoint candidate sets joined into one, refused unless they ran the same
+    validation cases with the same NL references (the rule's denominators)."""
+    out = {"cases": parts[0]["cases"], "nl": parts[0]["nl"], "scores": {}}
+    for i, p in enumerate(parts):
+        if p["cases"] != out["cases"] or p["nl"] != out["nl"]:
+            raise SystemExit(f"--merge: part {i + 1} ran other validation cases or NL references than part 1")
+        for c, s in p["scores"].items():
+            if c in out["scores"]:
+                raise SystemExit(f"--merge: candidate {c!r} is in two parts")
+            out["scores"][c] = s
+    return out
+
+
+def report(run: dict, note: str) -> list[str]:
+    """The table of every candidate and the ranking; returns the ranking."""
+    print(f"# {len(run['scores'])} candidates on {len(run['cases'])} validation runs ({note}); mean tracking error %, "
+          "x: the run misses the rule\n")
+    print(header("candidate", run["cases"], run["nl"]))
+    for c, s in run["scores"].items():
+        print(line(c, s))
+    order = ranked(run["scores"])
+    print("\nranking (most runs meeting the rule, then the lower mean of means, then the lower median CPU ms):")
+    for i, c in enumerate(order, 1):
+        s = run["scores"][c]
+        print(f"{i:2d}. {c}: {s['met']} of {len(run['cases'])}, mean {s['mean']:.2f} %, {s['cpu_median_ms']:.0f} ms")
+    print(f"\nchoice: {order[0]}")
+    return order
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -140,28 +171,29 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--per-maneuver", type=int, default=3, help="validation variants per maneuver (default 3)")
     ap.add_argument("--validation-seed", type=int, default=0)
     ap.add_argument("--json", default=None, metavar="FILE")
+    ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
+                    help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
     args = ap.parse_args(argv)
 
-    from mmps.spec import load
+    if args.merge:
+        run = merged([json.loads(Path(f).read_text()) for f in args.merge])
+        note = f"merged from {len(args.merge)} runs"
+    else:
+        from mmps.spec import load
 
-    candidates = parse_candidates(args.candidates, load(args.spec))
-    judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
-    print(f"# {len(candidates)} candidates on {len(judge.cases)} validation runs ({args.per_maneuver} variants per "
-          f"maneuver, seed {args.validation_seed}); mean tracking error %, x: the run misses the rule\n")
-    print(judge.header("candidate"), flush=True)
-    scores = {}
-    for c in candidates:
-        scores[c] = judge.score(c)
-        print(judge.line(c, scores[c]), flush=True)
-    order = ranked(scores)
-    print("\nranking (most runs meeting the rule, then the lower mean of means, then the lower median CPU ms):")
-    for i, c in enumerate(order, 1):
-        s = scores[c]
-        print(f"{i:2d}. {c}: {s['met']} of {len(judge.cases)}, mean {s['mean']:.2f} %, {s['cpu_median_ms']:.0f} ms")
-    print(f"\nchoice: {order[0]}")
+        candidates = parse_candidates(args.candidates, load(args.spec))
+        judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
+        print(header("candidate", judge.labels(), judge.nl), flush=True)
+        scores = {}
+        for c in candidates:
+            scores[c] = judge.score(c)
+            print(line(c, scores[c]), flush=True)
+        run = {"cases": judge.labels(), "nl": judge.nl, "scores": scores}
+        note = f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}"
+        print()
+    run["ranking"] = report(run, note)
     if args.json:
-        Path(args.json).write_text(json.dumps({"cases": judge.labels(), "nl": judge.nl, "scores": scores,
-                                               "ranking": order}, indent=2))
+        Path(args.json).write_text(json.dumps(run, indent=2))
     return 0
 
 

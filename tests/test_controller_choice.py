@@ -1,0 +1,53 @@
+"""benchmarks/controller_choice.py: candidate strings checked before any closed loop, the fixed ranking, and the
+merge of saved runs (the closed loops themselves are the benchmark, not tested here)."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _module():
+    spec = importlib.util.spec_from_file_location("controller_choice", ROOT / "benchmarks" / "controller_choice.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+cc = _module()
+PROBLEM = SimpleNamespace(controllers={"NL-1": SimpleNamespace(target="nlp"), "V-BMP": SimpleNamespace(target="milp"),
+                                       "F-BMP": SimpleNamespace(target="milp")})
+
+
+def test_candidates_are_parsed_and_bad_ones_refused_by_name():
+    assert cc.parse_candidates(" V-BMP+offset+gain=1+decay=0.8 ,F-BMP", PROBLEM) == ["V-BMP+offset+gain=1+decay=0.8",
+                                                                                    "F-BMP"]
+    for text, words in [("V-BMP,X-BMP", "'X-BMP'"), ("NL-1+offset", "NL controller"), ("V-BMP,,F-BMP", "empty"),
+                        ("F-BMP,F-BMP", "twice"), ("V-BMP+gain=1", r"need \+offset"), ("V-BMP+offst", "'offst'")]:
+        with pytest.raises(SystemExit, match=words):
+            cc.parse_candidates(text, PROBLEM)
+
+
+def _score(met: int, mean: float, cpu: float) -> dict:
+    return {"met": met, "mean": mean, "cpu_median_ms": cpu}
+
+
+def test_ranking_is_met_runs_then_mean_then_cpu():
+    scores = {"a": _score(15, 1.0, 1), "b": _score(16, 3.0, 90), "c": _score(16, 2.0, 90), "d": _score(16, 2.0, 50)}
+    assert cc.ranked(scores) == ["d", "c", "b", "a"]
+
+
+def test_merge_joins_disjoint_runs_of_the_same_cases_only():
+    part = {"cases": ["mu0 m1", "mu 0.7 m3"], "nl": {"NL-1": [None, 8.0], "NL-1+offset": [None, 7.5]}}
+    a, b = {**part, "scores": {"x": _score(1, 1, 1)}}, {**part, "scores": {"y": _score(2, 1, 1)}}
+    assert list(cc.merged([a, b])["scores"]) == ["x", "y"]
+    with pytest.raises(SystemExit, match="two parts"):
+        cc.merged([a, a])
+    other = {**b, "nl": {"NL-1": [None, 8.1], "NL-1+offset": [None, 7.5]}}
+    with pytest.raises(SystemExit, match="other validation cases or NL references"):
+        cc.merged([a, other])
