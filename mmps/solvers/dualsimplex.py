@@ -49,7 +49,7 @@ CLEANUPS = 5
 HIGHS_STATUS = np.array([1, 0, 2, 3], np.int8)
 #: ours of HiGHS's (kNonbasic 4 as a free nonbasic at zero)
 _FROM_HIGHS = np.array([AT_LOWER, BASIC, AT_UPPER, AT_ZERO, AT_ZERO], np.int8)
-#: pivots between two recomputations of the kernel inverse
+#: pivots between two recomputations of the kernel inverse, at least (or |S|, the kernel's order)
 REFACTOR = 60
 #: a reduced cost or ray entry this small counts as 0 against an infinite bound
 ZERO = 1e-12
@@ -707,7 +707,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
         it += 1
         flags[UPDATES] += 1
         fresh = False
-        if flags[UPDATES] >= REFACTOR:
+        if flags[UPDATES] >= max(REFACTOR, dim[0]):  # a recomputation costs |S|^3, a pivot |S|^2
             if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
             flags[UPDATES] = 0
