@@ -153,6 +153,20 @@ def _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL):
 
 
 @njit(cache=True, fastmath=FAST)
+def _row_times_kernel(Rp, Rj, Rx, i, K, posS, s, out):
+    """``out = A[i, S] K`` (length ``s``): the logical of row ``i``'s row of ``B^-1`` on ``R``."""
+    for u in range(s):
+        out[u] = 0.0
+    for p in range(Rp[i], Rp[i + 1]):
+        t = posS[Rj[p]]
+        if t >= 0:
+            a = Rx[p]
+            Kt = K[t]
+            for u in range(s):
+                out[u] += a * Kt[u]
+
+
+@njit(cache=True, fastmath=FAST)
 def _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho):
     """``rho = e_r' B^-1`` of the basic column ``leave`` over the rows (``rhoR``: its entries on ``R``)."""
     for i in range(m):
@@ -163,15 +177,7 @@ def _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho):
             rhoR[u] = Kt[u]
     else:  # the logical of row i: [A[i, S] K, -e_i]
         i = leave - n
-        for u in range(s):
-            rhoR[u] = 0.0
-        for p in range(Rp[i], Rp[i + 1]):
-            t = posS[Rj[p]]
-            if t >= 0:
-                a = Rx[p]
-                Kt = K[t]
-                for u in range(s):
-                    rhoR[u] += a * Kt[u]
+        _row_times_kernel(Rp, Rj, Rx, i, K, posS, s, rhoR)
         rho[i] = -1.0
     for u in range(s):
         rho[Rr[u]] = rhoR[u]
@@ -338,17 +344,9 @@ def _weights(Rp, Rj, Rx, n, m, K, Sc, posS, posR, s, w):
         w[Sc[t]] = acc
     row = np.empty(s)
     for i in range(m):
-        if posR[i] >= 0:
-            continue
-        row[:] = 0.0
-        for p in range(Rp[i], Rp[i + 1]):
-            t = posS[Rj[p]]
-            if t >= 0:
-                a = Rx[p]
-                Kt = K[t]
-                for u in range(s):
-                    row[u] += a * Kt[u]
-        w[n + i] = 1.0 + np.dot(row, row)
+        if posR[i] < 0:
+            _row_times_kernel(Rp, Rj, Rx, i, K, posS, s, row)
+            w[n + i] = 1.0 + np.dot(row, row)
 
 
 @njit(cache=True, fastmath=FAST)
