@@ -30,6 +30,9 @@ class ModeSearch:
         self.int_cols = mpc.integer_cols
         self._lp = None
         self._synced = False
+        from mmps.solvers.dualsimplex import warm
+
+        warm()  # the fixed-mode LPs' kernel compiled (or loaded from numba's cache) with the controller, not in a step
 
     def reset(self) -> None:
         """Drop the persistent LP and its basis (a new closed loop starts cold, as a new controller)."""

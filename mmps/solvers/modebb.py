@@ -205,6 +205,7 @@ class ModeBBBackend:
     def __init__(self, shift: int = 0, **levers):
         self.shift, self.levers = int(shift), levers
         self.bb: ModeBB | None = None
+        mt.warm()  # the kernels compiled (or loaded from numba's cache) with the controller, not in its first step
 
     def solve(self, model, options: ModeBBOptions | SolveOptions | None = None, start=None) -> Solution:
         if not isinstance(options, ModeBBOptions):
