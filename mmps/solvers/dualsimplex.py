@@ -417,10 +417,28 @@ def _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, 
 
 
 @njit(cache=True, fastmath=FAST)
+def _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y):
+    """One step of iterative refinement on ``y_R``: ``y_R += K' (c_S - A[:, S]' y)``."""
+    r = np.empty(s)
+    for t in range(s):
+        j = Sc[t]
+        acc = cost[j]
+        for p in range(Ap[j], Ap[j + 1]):
+            acc -= Ax[p] * y[Ai[p]]
+        r[t] = acc
+    for t in range(s):
+        if r[t] != 0.0:
+            Kt = K[t]
+            for u in range(s):
+                y[Rr[u]] += r[t] * Kt[u]
+
+
+@njit(cache=True, fastmath=FAST)
 def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, s, y, d, tol_d):
     """``L(y)`` over every column at the basis's duals ``y = B^-T c_B`` recomputed from ``K`` (the updated ones
     drift), ``d`` recomputed from ``y``: valid for any ``y``, and tight at an optimal basis."""
     _duals(m, cost, K, Sc, Rr, s, y)
+    _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y)
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
     return _lagrangian(d, lo, hi, status, n + m, tol_d)
 
@@ -569,10 +587,14 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
             continue
         if leave < 0:
             bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
-            gap = 0.0  # complementarity: what the nonbasic columns on the wrong side leave between c'x and L(y)
-            for j in range(total):
+            gap = 0.0  # complementarity: what the columns leave between c'x and L(y), the basic ones at the
+            for j in range(total):  # rounding of y, the nonbasic ones on the wrong side of their reduced cost
                 st = status[j]
-                if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0):
+                if st == BASIC:
+                    b = lo[j] if d[j] > 0.0 else hi[j]
+                    if d[j] != 0.0 and np.isfinite(b):
+                        gap += d[j] * (x[j] - b)
+                elif (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0):
                     if np.isfinite(lo[j]) and np.isfinite(hi[j]):
                         gap += abs(d[j]) * (hi[j] - lo[j])
                     elif abs(d[j]) > ZERO:
