@@ -9,7 +9,7 @@ import highspy
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from mmps.solvers.dualsimplex import (
@@ -81,6 +81,7 @@ def _started(rng):
 
 @settings(max_examples=150, deadline=None)
 @given(st.integers(0, 10**6))
+@example(9353)  # columns over 3e4: the basic columns' rounding-level reduced costs must count in the gap
 def test_node_lps_agree_with_highs(seed):
     rng = np.random.default_rng(seed)
     started = _started(rng)
