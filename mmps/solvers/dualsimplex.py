@@ -53,6 +53,8 @@ _FROM_HIGHS = np.array([AT_LOWER, BASIC, AT_UPPER, AT_ZERO, AT_ZERO], np.int8)
 REFACTOR = 60
 #: a reduced cost or ray entry this small counts as 0 against an infinite bound
 ZERO = 1e-12
+#: a dual ray proves an LP infeasible when its asymptotic slope exceeds this (the callers' test of ``INFEASIBLE``)
+INFEASIBLE_SLOPE = 1e-9
 #: smallest pivot magnitude the ratio test accepts
 PIVOT_TOL = 1e-9
 #: floor of an updated steepest-edge weight (the recurrence can round below a row's true norm)

@@ -18,8 +18,6 @@ import numpy as np
 
 from mmps.solvers import dualsimplex as ds
 
-#: the kernel's dual ray proves a fixing infeasible when its slope exceeds this
-INFEASIBLE_SLOPE = 1e-9
 #: most dual simplex iterations of the kernel per LP before HiGHS takes it over
 ITERATIONS = 1000
 
@@ -88,7 +86,7 @@ class FixedModeLp:
                 x = np.zeros(a.num_cols)
                 x[self.cont], x[self.int_cols] = k.x[:n], v
                 return x, time.perf_counter() - t0
-            if code == ds.INFEASIBLE and bound > INFEASIBLE_SLOPE:
+            if code == ds.INFEASIBLE and bound > ds.INFEASIBLE_SLOPE:
                 return None, time.perf_counter() - t0
         self.fallbacks += 1
         if self.stale:

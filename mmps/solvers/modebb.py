@@ -465,7 +465,6 @@ class _NodeLp:
         self.iterations = self.last_iterations = 0
         self.dense = None  # the DenseDualLp of the loaded LP
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
-        self.highs_runs = 0  # node LPs HiGHS solved
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
@@ -590,7 +589,6 @@ class _NodeLp:
         import highspy
 
         h = self.h
-        self.highs_runs += 1
         self._sync_highs()
         if self.basis is not None and not self.last_ok:
             h.setBasis(self.basis)

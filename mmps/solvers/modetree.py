@@ -49,8 +49,6 @@ N_FLOATS = 6
 YIELD_NODES = 16
 #: most dual simplex iterations of the kernel per node LP before the caller takes the node over
 DENSE_ITERATIONS = 500
-#: the kernel's dual ray proves a node LP infeasible when its slope exceeds this
-INFEASIBLE_SLOPE = 1e-9
 #: a binary counts as integral within this distance of 0 / 1 (then the rounded modes are tried)
 INTEGRAL_TOL = 1e-9
 #: reduced costs are trusted to this: a binary is fixed only when ``r > J - b + RC_MARGIN (1 + |J|)``, and the
@@ -470,7 +468,7 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
             outcome, val = OPTIMAL, bound + F[OFFSET]
         elif code == ds.CUT:
             outcome, val = CUT, np.inf
-        elif code == ds.INFEASIBLE and bound > INFEASIBLE_SLOPE:
+        elif code == ds.INFEASIBLE and bound > ds.INFEASIBLE_SLOPE:
             outcome, val = INFEASIBLE, np.inf
         else:
             I[HANDED_BACK] += 1
