@@ -131,7 +131,8 @@ def rows(name: str, res) -> list[str]:
 ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
-            "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False}}
+            "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False},
+            "no aggregation": {"aggregate": False}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mmps.errors import SolverError
+from mmps.solvers import aggregate as agg
 from mmps.solvers import dualsimplex as ds
 from mmps.solvers import modetree as mt
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
@@ -58,7 +59,8 @@ class ModeBBOptions:
     ``parent_basis`` (a node's LP starts from its parent's optimal basis, else from the last LP's);
     ``branching`` (``"pseudocost"``; ``"fractional"``: the least decided group, ``"order"``: the first free
     group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
-    step's bounds fix and the rows that hold on the step's box)."""
+    step's bounds fix and the rows that hold on the step's box); ``aggregate`` (continuous columns substituted
+    out by their equality rows, :mod:`mmps.solvers.aggregate`)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -70,6 +72,7 @@ class ModeBBOptions:
     parent_basis: bool = True
     branching: str = "pseudocost"
     reduce: bool = True
+    aggregate: bool = True
     threads: int = 1
 
     def __post_init__(self) -> None:
@@ -121,6 +124,7 @@ class ModeBB:
         self._lp = _NodeLp(model, threads)
         self.tree = mt.Tree()  # the node loop's arrays, its kept-basis store reused from search to search
         mt.warm()  # the kernels compiled (or loaded from numba's cache) here, not inside a timed search
+        agg.warm()
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -206,6 +210,7 @@ class ModeBBBackend:
         self.shift, self.levers = int(shift), levers
         self.bb: ModeBB | None = None
         mt.warm()  # the kernels compiled (or loaded from numba's cache) with the controller, not in its first step
+        agg.warm()
 
     def solve(self, model, options: ModeBBOptions | SolveOptions | None = None, start=None) -> Solution:
         if not isinstance(options, ModeBBOptions):
@@ -276,7 +281,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         self.fcols = [bb.groups[g] for g in free]
@@ -384,6 +389,7 @@ class _Search:
         if I[mt.ROOT] == 1:
             bb.root_basis = lp.model_basis(tree.cur[7])
         if np.isfinite(tree.F[mt.BEST]):
+            lp.complete(best_x)
             self.set_incumbent(best_x)
 
     def root_start(self) -> None:
@@ -466,10 +472,12 @@ class _NodeLp:
         self.dense = None  # the DenseDualLp of the loaded LP
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
 
-    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None) -> None:
+    def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
+             aggregate: bool = True) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
-        box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given."""
+        box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given;
+        ``aggregate``: continuous columns substituted out by their equality rows (:mod:`mmps.solvers.aggregate`)."""
         from scipy.sparse import csr_matrix
 
         a = self.a
@@ -493,6 +501,14 @@ class _NodeLp:
         row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
         start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
+        self.agg = None  # the substitution of mmps.solvers.aggregate: (substituted model columns, beta, G)
+        pick = agg.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) if aggregate \
+            else None
+        if pick is not None and (pick >= 0).any():
+            start, index, value, row_lo, row_hi, keep, sub, self.bound_rows, beta, gp, gi, gv = agg.substitute(
+                start, index, value, row_lo, row_hi, lo[cols], hi[cols], pick)
+            self.agg = (cols[sub], beta, gp, gi, gv)
+            cols, cost = cols[keep], cost[keep]
         self.cols, self.rows, self.xf = cols, rows, xf
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds of the next HiGHS solve
@@ -503,6 +519,11 @@ class _NodeLp:
         csc.sort_indices()
         tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
         self.dense = ds.DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols)
+
+    def complete(self, x: np.ndarray) -> None:
+        """Fill in the columns the aggregation substituted out of ``x`` (model columns), from the others."""
+        if self.agg is not None:
+            agg.complete(x, self.cols, *self.agg)
 
     def _highs(self):
         """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""
@@ -560,6 +581,10 @@ class _NodeLp:
         else:
             cs[self.cols] = [v.value for v in self.basis.col_status]
             rs[self.rows] = [v.value for v in self.basis.row_status]
+        if self.agg is not None:  # a substituted column's status is its bound row's; its equality row is at bound
+            bound_rows = self.rows[self.bound_rows]
+            cs[self.agg[0]] = rs[bound_rows]
+            rs[bound_rows] = int(S.kLower)
         return cs, rs
 
     def use_model_basis(self, cs: np.ndarray, rs: np.ndarray) -> None:
@@ -571,13 +596,16 @@ class _NodeLp:
         k = self.dense
         if k.ready:
             return  # the basis of this search's first LP is nearer than the last search's root
-        if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rs[self.rows]]))):
+        rows = rs[self.rows]
+        if self.agg is not None:  # a bound row takes its substituted column's status
+            rows[self.bound_rows] = cs[self.agg[0]]
+        if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rows]))):
             return
         S = highspy.HighsBasisStatus
         table = [S(v) for v in range(int(max(cs.max(), rs.max())) + 1)]
         b = highspy.HighsBasis()
         b.col_status = [table[v] for v in cs[self.cols].tolist()]
-        b.row_status = [table[v] for v in rs[self.rows].tolist()]
+        b.row_status = [table[v] for v in rows.tolist()]
         b.alien, b.valid = True, True
         self._highs().setBasis(b)
         self.last_ok = True

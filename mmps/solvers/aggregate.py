@@ -1,0 +1,182 @@
+"""Continuous columns substituted out of an LP by its equality rows (a presolve step of modebb's node LPs).
+
+An equality row ``a_i'x = b_i`` with a continuous, costless column ``j`` gives ``x_j = beta_j + Gamma_j x``
+(``beta_j = b_i / a_ij``, ``Gamma_jk = -a_ik / a_ij`` for ``k != j``). Put into every other row, it removes the
+column, and row ``i`` becomes the bound row ``lo_j - beta_j <= Gamma_j x <= hi_j - beta_j`` (whose activity
+is ``x_j - beta_j``; an empty bound row when ``x_j`` is free). A column is taken only when it sits in one
+equality row alone and one per row, so no substituted column appears in another's ``Gamma``: the
+substitution is one pass over the rows, the LP's optimum and feasibility are unchanged, and ``x_j`` comes
+back exactly from the others. Node bounds move only integer columns, which are never substituted, so the
+reduced LP serves every node of a search. On the MMPS-MPC models these are the predicted states,
+``x(k+1) = y+ - y-``: a third fewer basic columns in the node LPs' kernel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+#: a column is substituted only through a coefficient at least this share of its row's largest
+PIVOT_SHARE = 0.01
+#: entries this small relative to the largest term summed into them are rounding residues of a cancellation
+RESIDUE = 1e-14
+
+
+@njit(cache=True)
+def choose(indptr, indices, data, row_lo, row_hi, cost, integer):
+    """Per row the column it substitutes out (-1: none): for an equality row of two or more entries, among its
+    continuous costless columns in no other equality row with a coefficient at least ``PIVOT_SHARE`` of the
+    row's largest, the one of least fill (Markowitz: its other rows times the row's other entries; then the
+    larger coefficient)."""
+    m, n = row_lo.size, cost.size
+    eq = np.zeros(m, np.bool_)
+    in_eq = np.zeros(n, np.int64)
+    col_nnz = np.zeros(n, np.int64)
+    for i in range(m):
+        for p in range(indptr[i], indptr[i + 1]):
+            col_nnz[indices[p]] += 1
+        if np.isfinite(row_lo[i]) and row_lo[i] == row_hi[i] and indptr[i + 1] - indptr[i] >= 2:
+            eq[i] = True
+            for p in range(indptr[i], indptr[i + 1]):
+                in_eq[indices[p]] += 1
+    pick = np.full(m, -1, np.int64)
+    for i in range(m):
+        if not eq[i]:
+            continue
+        top = 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            top = max(top, abs(data[p]))
+        others = indptr[i + 1] - indptr[i] - 1
+        fill, best = -1, 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            v = abs(data[p])
+            if integer[j] or cost[j] != 0.0 or in_eq[j] != 1 or v < PIVOT_SHARE * top:
+                continue
+            f = (col_nnz[j] - 1) * others
+            if fill < 0 or f < fill or (f == fill and v > best):
+                fill, best, pick[i] = f, v, j
+    return pick
+
+
+@njit(cache=True)
+def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
+    """The LP ``row_lo <= A x <= row_hi`` (CSR) with the columns ``pick`` names substituted out
+    (module docstring). Returns the reduced rows' CSR over the kept columns (``keep``: their old
+    indices, in order) with its row bounds, and the substitution ``x[sub] = beta + G x[keep]`` (``G`` as
+    CSR rows per substituted column, ``sub_row``: the row that defined it, which stays as its bound row)."""
+    m, n = row_lo.size, lo.size
+    col_sub = np.full(n, -1, np.int64)  # substituted column -> its place in sub
+    n_sub = 0
+    for i in range(m):
+        if pick[i] >= 0:
+            col_sub[pick[i]] = n_sub
+            n_sub += 1
+    new_col = np.full(n, -1, np.int64)
+    keep = np.empty(n - n_sub, np.int64)
+    t = 0
+    for j in range(n):
+        if col_sub[j] < 0:
+            new_col[j] = t
+            keep[t] = j
+            t += 1
+    sub = np.empty(n_sub, np.int64)
+    sub_row = np.empty(n_sub, np.int64)
+    beta = np.empty(n_sub)
+    g_ptr = np.zeros(n_sub + 1, np.int64)
+    g_idx = np.empty(data.size, np.int64)
+    g_val = np.empty(data.size)
+    q = 0
+    for i in range(m):
+        j = pick[i]
+        if j < 0:
+            continue
+        s = col_sub[j]
+        piv = 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            if indices[p] == j:
+                piv = data[p]
+        sub[s], sub_row[s], beta[s] = j, i, row_lo[i] / piv
+        for p in range(indptr[i], indptr[i + 1]):
+            if indices[p] != j:
+                g_idx[q] = new_col[indices[p]]
+                g_val[q] = -data[p] / piv
+                q += 1
+        g_ptr[s + 1] = q
+    # the rows: each substituted entry a_rj adds a_rj * (beta_j + G_j x); the defining rows become bound rows
+    acc = np.zeros(n - n_sub)
+    scale = np.zeros(n - n_sub)  # the largest term summed into each entry, for the residue test
+    mark = np.full(n - n_sub, -1, np.int64)
+    touched = np.empty(n - n_sub, np.int64)
+    out_ptr = np.zeros(m + 1, np.int64)
+    out_idx = np.empty(data.size + q * 4 + 16, np.int64)
+    out_val = np.empty(out_idx.size)
+    rlo, rhi = row_lo.copy(), row_hi.copy()
+    nnz = 0
+    for i in range(m):
+        nt = 0
+        j0 = pick[i]
+        if j0 >= 0:  # the bound row of the column it defines: lo_j - beta_j <= G_j x <= hi_j - beta_j
+            s = col_sub[j0]
+            rlo[i], rhi[i] = lo[j0] - beta[s], hi[j0] - beta[s]
+            for p in range(g_ptr[s], g_ptr[s + 1]):
+                c = g_idx[p]
+                mark[c], acc[c], scale[c] = i, g_val[p], abs(g_val[p])
+                touched[nt] = c
+                nt += 1
+        else:
+            for p in range(indptr[i], indptr[i + 1]):
+                j = indices[p]
+                a = data[p]
+                s = col_sub[j]
+                if s < 0:
+                    c = new_col[j]
+                    if mark[c] != i:
+                        mark[c], acc[c], scale[c] = i, 0.0, 0.0
+                        touched[nt] = c
+                        nt += 1
+                    acc[c] += a
+                    scale[c] = max(scale[c], abs(a))
+                    continue
+                rlo[i] -= a * beta[s]
+                rhi[i] -= a * beta[s]
+                for pp in range(g_ptr[s], g_ptr[s + 1]):
+                    c = g_idx[pp]
+                    v = a * g_val[pp]
+                    if mark[c] != i:
+                        mark[c], acc[c], scale[c] = i, 0.0, 0.0
+                        touched[nt] = c
+                        nt += 1
+                    acc[c] += v
+                    scale[c] = max(scale[c], abs(v))
+        if nnz + nt > out_idx.size:
+            grow = max(out_idx.size, nt) * 2
+            out_idx = np.concatenate((out_idx, np.empty(grow, np.int64)))
+            out_val = np.concatenate((out_val, np.empty(grow)))
+        order = np.sort(touched[:nt])
+        for c in order:
+            if abs(acc[c]) > RESIDUE * scale[c]:
+                out_idx[nnz] = c
+                out_val[nnz] = acc[c]
+                nnz += 1
+        out_ptr[i + 1] = nnz
+    return out_ptr, out_idx[:nnz], out_val[:nnz], rlo, rhi, keep, sub, sub_row, beta, g_ptr, g_idx[:q], g_val[:q]
+
+
+@njit(cache=True)
+def complete(x, cols, subs, beta, g_ptr, g_idx, g_val):
+    """``x[subs] = beta + G x[cols]`` in the caller's column indices (``cols``: the kept columns)."""
+    for s in range(subs.size):
+        v = beta[s]
+        for p in range(g_ptr[s], g_ptr[s + 1]):
+            v += g_val[p] * x[cols[g_idx[p]]]
+        x[subs[s]] = v
+
+
+def warm() -> None:
+    """Compile (or load from numba's cache) the kernels on ``x0 + x1 = 1`` with the argument types of a load."""
+    ptr, idx, val = np.array([0, 2]), np.array([0, 1]), np.array([1.0, 1.0])
+    one, lo, hi = np.ones(1), np.zeros(2), np.ones(2)
+    pick = choose(ptr, idx, val, one, one, np.zeros(2), np.zeros(2, np.bool_))
+    out = substitute(ptr, idx, val, one, one, lo, hi, pick)
+    complete(np.zeros(2), out[5], out[6], out[8], out[9], out[10], out[11])

@@ -1,0 +1,103 @@
+"""The substitution of mmps.solvers.aggregate leaves an LP's optimum and feasibility unchanged, and the
+substituted columns come back from the others as a point of the original LP (checked with HiGHS on
+random LPs); on an MMPS-MPC model it takes one column per dynamics row."""
+
+import highspy
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.sparse import csr_matrix
+from test_modebb import _small
+
+from mmps.solvers import aggregate as agg
+
+
+def _lp(mat, row_lo, row_hi, lo, hi, cost):
+    """HiGHS on ``min c'x, row_lo <= mat x <= row_hi, lo <= x <= hi``: ``(status, value, x)``."""
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("primal_feasibility_tolerance", 1e-10)
+    h.setOptionValue("dual_feasibility_tolerance", 1e-10)
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = mat.shape[1], mat.shape[0]
+    lp.col_cost_, lp.col_lower_, lp.col_upper_ = cost, lo, hi
+    lp.row_lower_, lp.row_upper_ = row_lo, row_hi
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.start_, lp.a_matrix_.index_, lp.a_matrix_.value_ = mat.indptr, mat.indices, mat.data
+    h.passModel(lp)
+    h.run()
+    ms = h.getModelStatus()
+    if ms != highspy.HighsModelStatus.kOptimal:
+        return h.modelStatusToString(ms), np.inf, None
+    return "optimal", h.getInfo().objective_function_value, np.array(h.getSolution().col_value)
+
+
+def _random_lp(seed: int):
+    """A random bounded LP with equality rows that define some continuous costless columns (as the dynamics
+    rows of an MMPS-MPC model define its states), some infinite bounds, integer-marked columns, and
+    often infeasible."""
+    rng = np.random.default_rng(seed)
+    n, m = int(rng.integers(3, 9)), int(rng.integers(2, 8))
+    dense = np.where(rng.random((m, n)) < 0.45, np.round(rng.normal(0, 2, (m, n)), 1), 0.0)
+    x0 = rng.uniform(-1, 1, n)
+    act = dense @ x0
+    width = rng.uniform(0, 2, m)
+    row_lo, row_hi = act - width * rng.random(m), act + width * rng.random(m)
+    eq = rng.random(m) < 0.5
+    row_hi[eq] = row_lo[eq] = np.round(row_lo[eq], 1) + rng.choice([0.0, 3.0], eq.sum(), p=[0.8, 0.2])
+    row_lo[rng.random(m) < 0.1] = -np.inf
+    lo, hi = -rng.uniform(0.5, 3, n), rng.uniform(0.5, 3, n)
+    lo[rng.random(n) < 0.2] = -np.inf
+    hi[rng.random(n) < 0.2] = np.inf
+    cost = np.where(rng.random(n) < 0.5, 0.0, np.round(rng.normal(0, 1, n), 1))
+    # keep it bounded: a cost on an infinite side gets a finite bound there
+    lo[(cost > 0) & ~np.isfinite(lo)] = -5.0
+    hi[(cost < 0) & ~np.isfinite(hi)] = 5.0
+    integer = rng.random(n) < 0.2
+    return csr_matrix(dense), row_lo, row_hi, lo, hi, cost, integer
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_substitution_keeps_the_lp(seed):
+    mat, row_lo, row_hi, lo, hi, cost, integer = _random_lp(seed)
+    mat.sort_indices()
+    pick = agg.choose(mat.indptr.astype(np.int64), mat.indices.astype(np.int64), mat.data, row_lo, row_hi, cost,
+                      integer)
+    for i in np.flatnonzero(pick >= 0):
+        j = pick[i]
+        assert row_lo[i] == row_hi[i] and not integer[j] and cost[j] == 0.0 and mat[i, j] != 0.0
+    want = _lp(mat, row_lo, row_hi, lo, hi, cost)
+    if not (pick >= 0).any():
+        return
+    ptr, idx, val, rlo, rhi, keep, sub, sub_row, beta, gp, gi, gv = agg.substitute(
+        mat.indptr.astype(np.int64), mat.indices.astype(np.int64), mat.data, row_lo, row_hi, lo, hi, pick)
+    assert np.array_equal(np.sort(np.concatenate([keep, sub])), np.arange(mat.shape[1]))
+    reduced = csr_matrix((val, idx, ptr), shape=(mat.shape[0], keep.size))
+    got = _lp(reduced, rlo, rhi, lo[keep], hi[keep], cost[keep])
+    assert got[0] == want[0], (got[0], want[0])
+    if want[0] != "optimal":
+        return
+    assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+    x = np.zeros(mat.shape[1])
+    x[keep] = got[2]
+    agg.complete(x, keep, sub, beta, gp, gi, gv)
+    act = mat @ x
+    scale = 1.0 + np.abs(mat).max() * (1.0 + np.abs(x).max())
+    assert np.all(act >= row_lo - 1e-8 * scale) and np.all(act <= row_hi + 1e-8 * scale)
+    assert np.all(x >= lo - 1e-8 * scale) and np.all(x <= hi + 1e-8 * scale)
+    assert abs(cost @ x - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+
+
+def test_one_state_per_dynamics_row():
+    """On an MMPS-MPC model every dynamics row ``x(k+1) = y+ - y-`` substitutes one of its columns out, never
+    a binary or a costly column."""
+    mpc, a, groups = _small(3, 2, (2, 2), (2, 1), 3, False)
+    m = a.matrix().tocsr()
+    m.sort_indices()
+    pick = agg.choose(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, np.asarray(a.row_lo, float),
+                      np.asarray(a.row_hi, float), np.asarray(a.cost, float), np.asarray(a.is_int, bool))
+    dyn = np.array([".dyn" in name for name in a.row_names])
+    assert dyn.sum() == 2 * 3 and np.all(pick[dyn] >= 0)
+    subs = pick[pick >= 0]
+    assert not np.isin(subs, np.concatenate(groups)).any() and np.all(np.asarray(a.cost)[subs] == 0.0)
