@@ -1,7 +1,8 @@
 """The fixed-mode LPs of the incumbent stage (mmps.solvers.fixedlp): every fixing's optimum equals a fresh
 HiGHS solve of the same LP (1e-9 relative), infeasible fixings are reported as such, and so along a closed
-loop of F-BMP, whose fixed-mode LPs have reduced costs of ~1e-9 on columns without an upper bound (where
-counting them as 0 let the kernel's bound pass the optimum by 1e-7 relative)."""
+loop of F-BMP, whose fixed-mode LPs have reduced costs of ~1e-12 to 1e-9 on columns without an upper bound
+(counting them as 0 let the kernel's bound pass the optimum by up to 1e-7 relative: a costless column, an
+input's l1 term of weight 0, can move by 1e4 there), and where the kernel settles most of them itself."""
 
 from pathlib import Path
 
@@ -77,13 +78,18 @@ def test_fixed_mode_lps_along_an_f_bmp_loop():
     fixedlp.FixedModeLp.solve = checked
     try:
         plant, x = SystemPlant(system), ref.states[0].copy()
-        for k in range(4):
+        settled = total = 0
+        for k in range(12):
             res = ctrl.step(k, x, ref.window(k, 10))
             checks, seen[:] = list(seen), []
             for lp, cols, vals in checks:  # again, from where the loop left the kernel, against HiGHS
                 lp.sync()  # the model as the step left it (the incumbent stage syncs at each change)
+                handed_back = lp.fallbacks
                 _agree(lp, lp.a, cols, vals)
+                settled += lp.fallbacks == handed_back
+                total += 1
             seen.clear()
             x = plant.step(k, x, res.u)
     finally:
         fixedlp.FixedModeLp.solve = solve
+    assert total > 50 and settled > total / 2, (settled, total)

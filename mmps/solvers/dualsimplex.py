@@ -45,6 +45,8 @@ READY, FRESH, X_VALID, UPDATES = 0, 1, 2, 3
 GAP_TOL = 1e-10
 #: rounds of bound flips that close such a gap before the LP is handed back
 CLEANUPS = 5
+#: primal simplex pivots that close such a gap on unboxed columns before the LP is handed back
+PRIMAL_CLEANUPS = 20
 #: HiGHS's basis status codes (kLower 0, kBasic 1, kUpper 2, kZero 3) of ours, indexed by our status
 HIGHS_STATUS = np.array([1, 0, 2, 3], np.int8)
 #: ours of HiGHS's (kNonbasic 4 as a free nonbasic at zero)
@@ -308,6 +310,59 @@ def _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x):
 
 
 @njit(cache=True, fastmath=FAST)
+def _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha):
+    """``alpha_j = (e_r' B^-1 M)_j`` over the nonbasic columns of ``M = [A  -I]`` (0 for the basic ones)."""
+    for j in range(n):
+        if status[j] == BASIC:
+            alpha[j] = 0.0
+            continue
+        a = 0.0
+        for p in range(Ap[j], Ap[j + 1]):
+            a += rho[Ai[p]] * Ax[p]
+        alpha[j] = a
+    for i in range(m):
+        alpha[n + i] = 0.0 if status[n + i] == BASIC else -rho[i]
+
+
+@njit(cache=True, fastmath=FAST)
+def _primal_ratio(Ap, Ai, Ax, n, m, q, up, K, Sc, posR, s, lo, hi, x, cS, cL, tol_p):
+    """The basic column that leaves when the nonbasic ``q`` enters moving up (``up``) or down, by Harris's
+    two-pass primal ratio test on ``x_B - t c`` (``c = sign B^-1 M_q``, into ``cS, cL``); ``(leave, sgn)`` with
+    ``sgn`` +1 when it leaves at its lower bound, -1 at its upper; ``(-1, 0)`` when no basic column limits it."""
+    _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL)
+    sign = 1.0 if up else -1.0
+    theta_max = np.inf
+    for t in range(s + m):
+        if t < s:
+            j, c = Sc[t], cS[t]
+        else:
+            if posR[t - s] >= 0:
+                continue
+            j, c = n + t - s, cL[t - s]
+        e = sign * c
+        if e > PIVOT_TOL and np.isfinite(lo[j]):
+            theta_max = min(theta_max, (x[j] - lo[j] + tol_p * (1.0 + abs(lo[j]))) / e)
+        elif e < -PIVOT_TOL and np.isfinite(hi[j]):
+            theta_max = min(theta_max, (hi[j] + tol_p * (1.0 + abs(hi[j])) - x[j]) / -e)
+    if not np.isfinite(theta_max):
+        return -1, 0.0
+    leave, sgn, best = -1, 0.0, 0.0
+    for t in range(s + m):
+        if t < s:
+            j, c = Sc[t], cS[t]
+        else:
+            if posR[t - s] >= 0:
+                continue
+            j, c = n + t - s, cL[t - s]
+        e = sign * c
+        if e > PIVOT_TOL and np.isfinite(lo[j]) and max(x[j] - lo[j], 0.0) / e <= theta_max and e > best:
+            leave, sgn, best = j, 1.0, e
+        elif e < -PIVOT_TOL and np.isfinite(hi[j]) and max(hi[j] - x[j], 0.0) / -e <= theta_max and -e > best:
+            leave, sgn, best = j, -1.0, -e
+    return leave, sgn
+
+
+@njit(cache=True, fastmath=FAST)
 def _tight_rows_hold(Rp, Rj, Rx, n, m, posR, x, tol_p):
     """Whether every row whose logical is nonbasic has ``A[i, :] x`` at that logical's value (to ``tol_p``
     relative): the point's feasibility where it rests on ``K`` being the inverse."""
@@ -376,8 +431,10 @@ def _at_bounds(status, lo, hi, x, total):
 
 
 @njit(cache=True, fastmath=FAST)
-def _lagrangian(d, lo, hi, status, total, tol_d):
-    """``sum_j min(d_j lo_j, d_j hi_j)``, ``-inf`` when some ``d_j`` leans on an infinite bound. Two reduced
+def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
+    """``sum_j min(d_j lo_j, d_j hi_j)``, an infinite bound replaced by its stand-in ``ilo, ihi`` (a bound that
+    holds at some optimum, :func:`mmps.solvers.presolve.implied_bounds`), ``-inf`` when some ``d_j`` leans on
+    a bound infinite in both. Two reduced
     costs count as 0 there: a basic column's up to ``tol_d`` (0 in exact arithmetic; what is left is the
     rounding of ``y``), a nonbasic column's up to ``ZERO``. (Counting a nonbasic one up to the dual tolerance,
     as HiGHS's duals would, let a node bound pass the LP's optimum by ``tol_d`` times the column's range, seen
@@ -388,6 +445,8 @@ def _lagrangian(d, lo, hi, status, total, tol_d):
         if dj == 0.0:
             continue
         b = lo[j] if dj > 0.0 else hi[j]
+        if not np.isfinite(b):
+            b = ilo[j] if dj > 0.0 else ihi[j]
         if not np.isfinite(b):
             if abs(dj) > (tol_d if status[j] == BASIC else ZERO):
                 return -np.inf
@@ -436,13 +495,13 @@ def _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y):
 
 
 @njit(cache=True, fastmath=FAST)
-def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, s, y, d, tol_d):
+def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, s, y, d, tol_d):
     """``L(y)`` over every column at the basis's duals ``y = B^-T c_B`` recomputed from ``K`` (the updated ones
     drift), ``d`` recomputed from ``y``: valid for any ``y``, and tight at an optimal basis."""
     _duals(m, cost, K, Sc, Rr, s, y)
     _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y)
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-    return _lagrangian(d, lo, hi, status, n + m, tol_d)
+    return _lagrangian(d, lo, hi, ilo, ihi, status, n + m, tol_d)
 
 
 @njit(cache=True, fastmath=FAST)
@@ -457,12 +516,12 @@ def _infeasibility(x, lo, hi, j, tol_p):
 
 
 @njit(cache=True, fastmath=FAST)
-def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags,
-          cutoff, max_iter, tol_p, tol_d):
+def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x,
+          flags, cutoff, max_iter, tol_p, tol_d):
     """:func:`_iterate` with the basis's ``flags``: after it ``y, d, w`` and ``x`` are the basis's, unless it
     gave the basis up (``SINGULAR``, ``STALLED``, ``DUAL_INFEASIBLE``: no basis is loaded then)."""
-    code, it, bound = _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d,
-                               w, x, flags, cutoff, max_iter, tol_p, tol_d)
+    code, it, bound = _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, posS, posR,
+                               dim, y, d, w, x, flags, cutoff, max_iter, tol_p, tol_d)
     flags[FRESH] = flags[X_VALID] = 1
     if code in (SINGULAR, STALLED, DUAL_INFEASIBLE):
         flags[READY] = flags[FRESH] = flags[X_VALID] = 0
@@ -470,8 +529,8 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, p
 
 
 @njit(cache=True, fastmath=FAST)
-def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags,
-             cutoff, max_iter, tol_p, tol_d):
+def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x,
+             flags, cutoff, max_iter, tol_p, tol_d):
     """Dual simplex from the basis ``status`` with its kernel ``(K, Sc, Rr, posS, posR, dim)``, duals ``y``,
     reduced costs ``d`` and steepest-edge weights ``w`` (recomputed first unless ``flags[FRESH]``) at
     bounds ``lo, hi`` (all ``n + m`` columns); ``flags[X_VALID]``: ``x`` is this basis's point at other bounds
@@ -558,8 +617,12 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
     cleanups = 0
     rebuilt = False  # K recomputed because the point missed a tight row
     fresh = True  # x_B recomputed from K since the last pivot
+    primal_pivots = 0  # cleanup pivots of the primal simplex (an unboxed column with a wrong-side reduced cost)
+    t_dual = delta = step = 0.0
+    q = -1
     while True:
         s = dim[0]
+        primal = False
         # --- leaving column: the largest bound violation per steepest-edge weight ---------------------
         leave = -1
         worst = 0.0
@@ -588,95 +651,102 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
             rebuilt = True
             continue
         if leave < 0:
-            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
-            gap = 0.0  # complementarity: what the columns leave between c'x and L(y), the basic ones at the
-            for j in range(total):  # rounding of y, the nonbasic ones on the wrong side of their reduced cost
-                st = status[j]
-                if st == BASIC:
-                    b = lo[j] if d[j] > 0.0 else hi[j]
-                    if d[j] != 0.0 and np.isfinite(b):
-                        gap += d[j] * (x[j] - b)
-                elif (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0):
-                    if np.isfinite(lo[j]) and np.isfinite(hi[j]):
-                        gap += abs(d[j]) * (hi[j] - lo[j])
-                    elif abs(d[j]) > ZERO:
-                        gap = np.inf
-                elif st == AT_ZERO and abs(d[j]) > ZERO:
+            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
+            gap = 0.0  # complementarity: c'x - L(y) column by column, d_j x_j - min(d_j lo_j, d_j hi_j) (infinite
+            for j in range(total):  # bounds by their stand-ins): the basic ones at the rounding of y, the nonbasic
+                dj = d[j]  # ones on the wrong side of their reduced cost
+                if dj == 0.0:
+                    continue
+                b = lo[j] if dj > 0.0 else hi[j]
+                if not np.isfinite(b):
+                    b = ilo[j] if dj > 0.0 else ihi[j]
+                if np.isfinite(b):
+                    gap += dj * (x[j] - b)
+                elif abs(dj) > (tol_d if status[j] == BASIC else ZERO):
                     gap = np.inf
             if np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound)):
                 return OPTIMAL, it, bound
-            # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for,
-            # over a wide range; flip the boxed ones and go on, give up on the others
+            # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for; the
+            # boxed ones flip to their other bound, else the worst unboxed one enters the basis (a primal pivot)
             flipped = False
+            enter, largest = -1, 0.0
             for j in range(total):
                 st = status[j]
                 if st == BASIC or lo[j] == hi[j]:
                     continue
                 if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0) or st == AT_ZERO:
                     if not (np.isfinite(lo[j]) and np.isfinite(hi[j])):
-                        if abs(d[j]) > ZERO:
-                            return STALLED, it, 0.0
-                        continue  # as 0 in the Lagrangian: no part of the gap
+                        # its part of the gap, over the stand-in bounds (a free column's below ZERO: none)
+                        b = ilo[j] if d[j] > 0.0 else ihi[j]
+                        part = d[j] * (x[j] - b) if np.isfinite(b) else (np.inf if abs(d[j]) > ZERO else 0.0)
+                        if part > largest:
+                            enter, largest = j, part
+                        continue
                     status[j] = AT_UPPER if d[j] < 0.0 else AT_LOWER
                     flipped = True
-            cleanups += 1
-            if not flipped or cleanups > CLEANUPS:
+            if flipped:
+                cleanups += 1
+                if cleanups > CLEANUPS:
+                    return STALLED, it, 0.0
+                _at_bounds(status, lo, hi, x, total)
+                _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)
+                obj = bound
+                continue
+            if enter < 0 or primal_pivots >= PRIMAL_CLEANUPS:
                 return STALLED, it, 0.0
-            _at_bounds(status, lo, hi, x, total)
-            _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)
-            obj = bound
-            continue
+            primal_pivots += 1
+            primal = True
+            q = enter
+            leave, sgn = _primal_ratio(Ap, Ai, Ax, n, m, q, d[q] < 0.0, K, Sc, posR, s, lo, hi, x, cS, cL, tol_p)
+            if leave < 0:
+                return STALLED, it, 0.0
+            _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
+            _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha)
+            step = -d[q] / alpha[q]  # the dual step that zeroes d_q
         if it >= max_iter:
             return LIMIT, it, 0.0
-        sgn = 1.0 if x[leave] < lo[leave] else -1.0
-        delta = worst
-        # --- pivot row: alpha_j = (e_r' B^-1 M)_j ---------------------------------------------------
-        _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
-        for j in range(n):
-            if status[j] == BASIC:
-                alpha[j] = 0.0
-                continue
-            a = 0.0
-            for p in range(Ap[j], Ap[j + 1]):
-                a += rho[Ai[p]] * Ax[p]
-            alpha[j] = a
-        for i in range(m):
-            alpha[n + i] = 0.0 if status[n + i] == BASIC else -rho[i]
-        # --- Harris ratio test over the columns that keep d dual feasible as t grows --------------------
-        theta_max = np.inf
-        for j in range(total):
-            st = status[j]
-            if st == BASIC or lo[j] == hi[j]:
-                continue
-            a = sgn * alpha[j]
-            if _eligible(st, a):
-                t = (abs(d[j]) + tol_d) / abs(a)
-                if t < theta_max:
-                    theta_max = t
-        if not np.isfinite(theta_max):
-            # dual unbounded: the ray y - sgn t rho; its asymptotic slope proves infeasibility when positive
-            slope = 0.0
+        if not primal:  # a dual iteration: the leaving row's infeasibility, the entering column by the ratio test
+            sgn = 1.0 if x[leave] < lo[leave] else -1.0
+            delta = worst
+            # --- pivot row: alpha_j = (e_r' B^-1 M)_j ---------------------------------------------------
+            _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
+            _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha)
+            # --- Harris ratio test over the columns that keep d dual feasible as t grows --------------------
+            theta_max = np.inf
             for j in range(total):
-                e = sgn * alpha[j] if status[j] != BASIC else (sgn if j == leave else 0.0)
-                if e == 0.0:
+                st = status[j]
+                if st == BASIC or lo[j] == hi[j]:
                     continue
-                b = lo[j] if e > 0.0 else hi[j]
-                if not np.isfinite(b):
-                    if abs(e) <= ZERO:
+                a = sgn * alpha[j]
+                if _eligible(st, a):
+                    t = (abs(d[j]) + tol_d) / abs(a)
+                    if t < theta_max:
+                        theta_max = t
+            if not np.isfinite(theta_max):
+                # dual unbounded: the ray y - sgn t rho; its asymptotic slope proves infeasibility when positive
+                slope = 0.0
+                for j in range(total):
+                    e = sgn * alpha[j] if status[j] != BASIC else (sgn if j == leave else 0.0)
+                    if e == 0.0:
                         continue
-                    return STALLED, it, 0.0
-                slope += e * b
-            return INFEASIBLE, it, slope
-        q = -1
-        best = 0.0
-        for j in range(total):
-            st = status[j]
-            if st == BASIC or lo[j] == hi[j]:
-                continue
-            a = sgn * alpha[j]
-            if _eligible(st, a) and abs(d[j]) / abs(a) <= theta_max and abs(a) > best:
-                best, q = abs(a), j
-        t_dual = abs(d[q]) / best
+                    b = lo[j] if e > 0.0 else hi[j]
+                    if not np.isfinite(b):
+                        if abs(e) <= ZERO:
+                            continue
+                        return STALLED, it, 0.0
+                    slope += e * b
+                return INFEASIBLE, it, slope
+            q = -1
+            best = 0.0
+            for j in range(total):
+                st = status[j]
+                if st == BASIC or lo[j] == hi[j]:
+                    continue
+                a = sgn * alpha[j]
+                if _eligible(st, a) and abs(d[j]) / abs(a) <= theta_max and abs(a) > best:
+                    best, q = abs(a), j
+            t_dual = abs(d[q]) / best
+            step = sgn * t_dual
         # --- column of the entering variable: B^-1 M_q ----------------------------------------------
         _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL)
         piv = cS[posS[leave]] if leave < n else cL[leave - n]
@@ -713,7 +783,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
         x[q] += theta
         x[leave] = bound
         # --- dual step: y - sgn t rho, d + sgn t alpha --------------------------------------------------
-        st_ = sgn * t_dual
+        st_ = step
         for i in range(m):
             y[i] -= st_ * rho[i]
         for j in range(total):
@@ -721,7 +791,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
                 d[j] += st_ * alpha[j]
         d[q] = 0.0
         d[leave] = st_
-        obj += t_dual * delta
+        if not primal:
+            obj += t_dual * delta
         # --- basis change: one rank-one step on K ------------------------------------------------------
         _change_basis(n, leave, q, K, Sc, Rr, posS, posR, dim, cS, cL, rhoR, tp, tq)
         status[q] = BASIC
@@ -733,9 +804,9 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, status, K, Sc, Rr, posS
             if not _rebuild(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, status, K, Sc, Rr, posS, posR, dim, y, d, w, x):
                 return SINGULAR, it, 0.0
             flags[UPDATES] = 0
-        if obj >= cutoff and not checked_cutoff:
+        if not primal and obj >= cutoff and not checked_cutoff:
             # the running dual objective says the cutoff is passed: confirm with the exact Lagrangian
-            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, status, K, Sc, Rr, dim[0], y, d, tol_d)
+            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
             if bound_now >= cutoff:
                 return CUT, it, bound_now
             checked_cutoff = True  # rounding: check again only at the end
@@ -775,6 +846,7 @@ class DenseDualLp:
         self.cost = np.concatenate([np.asarray(cost, float), np.zeros(m)])
         self.lo = np.concatenate([np.asarray(lo, float), np.asarray(row_lo, float)])
         self.hi = np.concatenate([np.asarray(hi, float), np.asarray(row_hi, float)])
+        self.ilo, self.ihi = self.lo.copy(), self.hi.copy()  # stand-ins for the infinite bounds (:meth:`imply`)
         cap = min(n, m)
         self.status = np.full(n + m, AT_LOWER, np.int8)
         self.K = np.zeros((cap, cap))
@@ -794,6 +866,14 @@ class DenseDualLp:
 
     def set_column_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
         self.lo[:self.n], self.hi[:self.n] = lo, hi
+
+    def imply(self) -> None:
+        """Stand-ins for the infinite bounds at the current bounds, for the Lagrangian bound of this and of any
+        LP whose bounds lie inside them (:func:`mmps.solvers.presolve.implied_bounds`)."""
+        from mmps.solvers.presolve import implied_bounds
+
+        implied_bounds(self.Ap, self.Ai, self.Ax, self.Rp, self.Rj, self.Rx, self.n, self.m, self.cost, self.lo,
+                       self.hi, self.ilo, self.ihi)
 
     def load_basis(self, status: np.ndarray) -> bool:
         """Take the basis of ``status`` (``m`` of its ``n + m`` entries ``BASIC``); ``False`` (and no basis)
@@ -829,7 +909,8 @@ class DenseDualLp:
         the reduced costs ``d[:n]``."""
         try:
             code, it, bound = solve(self.Ap, self.Ai, self.Ax, self.Rp, self.Rj, self.Rx, self.n, self.m, self.cost,
-                                    self.lo, self.hi, self.status, self.K, self.Sc, self.Rr, self.posS, self.posR,
+                                    self.lo, self.hi, self.ilo, self.ihi, self.status, self.K, self.Sc, self.Rr,
+                                    self.posS, self.posR,
                                     self.dim, self.y, self.d, self.w, self.x, self.flags, float(cutoff),
                                     int(max_iter), self.tol_p, self.tol_d)
         except np.linalg.LinAlgError:  # a singular basis met by a recomputation of K

@@ -81,6 +81,7 @@ class FixedModeLp:
                                 v[self.int_at[a.indices[self.int_nz]]], a.num_rows)
             k.lo[:n], k.hi[:n] = a.lb[self.cont], a.ub[self.cont]
             k.lo[n:], k.hi[n:] = np.asarray(a.row_lo, float) - shift, np.asarray(a.row_hi, float) - shift
+            k.imply()  # the Lagrangian's stand-ins for the infinite bounds, at this fixing's row bounds
             code, _, bound = k.solve(np.inf, ITERATIONS)
             if code == ds.OPTIMAL:
                 x = np.zeros(a.num_cols)

@@ -31,9 +31,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from mmps.errors import SolverError
-from mmps.solvers import aggregate as agg
 from mmps.solvers import dualsimplex as ds
 from mmps.solvers import modetree as mt
+from mmps.solvers import presolve as agg
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
 
 NAME = "modebb"
@@ -60,7 +60,7 @@ class ModeBBOptions:
     ``branching`` (``"pseudocost"``; ``"fractional"``: the least decided group, ``"order"``: the first free
     group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
     step's bounds fix and the rows that hold on the step's box); ``aggregate`` (continuous columns substituted
-    out by their equality rows, :mod:`mmps.solvers.aggregate`)."""
+    out by their equality rows, :mod:`mmps.solvers.presolve`)."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -240,6 +240,7 @@ class _Search:
         self.bb, self.opt, self.t0, self.deadline = bb, opt, t0, deadline
         self.a = bb.a
         self.nodes = self.lps = self.dual_pruned = self.root_iterations = 0
+        self.handed_back: dict[str, int] = {}  # node LPs the dense kernel handed to HiGHS, by reason
         self.it0 = bb._lp.iterations
         self.dual_b = np.full(DUALS_KEPT, -np.inf)  # the last solved nodes' Lagrangian constants and
         self.dual_r = np.zeros((DUALS_KEPT, self.a.num_cols))  # reduced costs, a ring of DUALS_KEPT
@@ -344,7 +345,8 @@ class _Search:
                   self.fixed_cols, self.fixed_vals, np.asarray(self.a.cost, float), bb.pc_sum, bb.pc_cnt,
                   BRANCHING[opt.branching], best_x)
         cur[4][:] = self.pref if self.pref is not None else -1
-        lp_t = (k.Ap, k.Ai, k.Ax, k.Rp, k.Rj, k.Rx, k.n, k.m, k.cost, k.lo, k.hi, lp.cols, lp.xf, k.tol_p, k.tol_d)
+        lp_t = (k.Ap, k.Ai, k.Ax, k.Rp, k.Rj, k.Rx, k.n, k.m, k.cost, k.lo, k.hi, k.ilo, k.ihi, lp.cols, lp.xf, k.tol_p,
+                k.tol_d)
         kernel = (k.status, k.K, k.Sc, k.Rr, k.posS, k.posR, k.dim, k.y, k.d, k.w, k.x, k.flags)
         levers = np.array([opt.parent_basis, opt.dual_bounds, opt.reduced_cost_fixing], np.int64)
         node_limit = -1 if opt.node_limit is None else int(opt.node_limit)
@@ -361,6 +363,8 @@ class _Search:
             if ev != mt.LP:
                 status = {mt.DONE: "done", mt.LIMIT: "limit"}[ev]
                 break
+            why = HANDED_BACK_WHY.get(int(I[mt.HANDED_CODE]), "no basis")
+            self.handed_back[why] = self.handed_back.get(why, 0) + 1
             lp.set_bounds(lo, hi)  # the node LP the kernel could not settle: HiGHS from its last basis
             lp.cutoff(F[mt.CUT_AT])
             st, val, x, rc = lp.solve_highs()
@@ -399,7 +403,7 @@ class _Search:
 
     def finish(self, how: str, message: str = "", bound: float = -np.inf) -> Solution:
         t = time.perf_counter() - self.t0
-        info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps,
+        info = {"iterations": self.bb._lp.iterations - self.it0, "lps": self.lps, "handed_back": dict(self.handed_back),
                 "free_groups": len(getattr(self, "free", [])), "dual_pruned": self.dual_pruned,
                 "root_iterations": self.root_iterations}
         if how == "error":
@@ -417,6 +421,10 @@ class _Search:
         return Solution("time_limit_feasible", x=self.best_x, objective=self.best, gap=max(gap, 0.0), time=t,
                         nodes=self.nodes, solver=NAME, message="limit", info=info)
 
+
+#: why the dense kernel handed a node LP to HiGHS, by its return code (``info["handed_back"]`` counts them)
+HANDED_BACK_WHY = {ds.DUAL_INFEASIBLE: "dual infeasible start", ds.STALLED: "stalled", ds.SINGULAR: "singular",
+                   ds.LIMIT: "iteration limit", ds.INFEASIBLE: "weak infeasibility ray"}
 
 #: the branching rules as :func:`mmps.solvers.modetree.branch_step` codes
 BRANCHING = {"pseudocost": 0, "fractional": 1, "order": 2}
@@ -477,7 +485,7 @@ class _NodeLp:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given;
-        ``aggregate``: continuous columns substituted out by their equality rows (:mod:`mmps.solvers.aggregate`)."""
+        ``aggregate``: continuous columns substituted out by their equality rows (:mod:`mmps.solvers.presolve`)."""
         from scipy.sparse import csr_matrix
 
         a = self.a
@@ -501,7 +509,7 @@ class _NodeLp:
         row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
         start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
-        self.agg = None  # the substitution of mmps.solvers.aggregate: (substituted model columns, beta, G)
+        self.agg = None  # the substitution of mmps.solvers.presolve: (substituted model columns, beta, G)
         pick = agg.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) if aggregate \
             else None
         if pick is not None and (pick >= 0).any():
@@ -519,6 +527,7 @@ class _NodeLp:
         csc.sort_indices()
         tols = LP_OPTIONS["primal_feasibility_tolerance"], LP_OPTIONS["dual_feasibility_tolerance"]
         self.dense = ds.DenseDualLp(csc.indptr, csc.indices, csc.data, cost, self.lo, self.hi, row_lo, row_hi, *tols)
+        self.dense.imply()  # at the search's base box: they hold at every node
 
     def complete(self, x: np.ndarray) -> None:
         """Fill in the columns the aggregation substituted out of ``x`` (model columns), from the others."""

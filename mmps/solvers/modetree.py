@@ -38,10 +38,10 @@ OPTIMAL, INFEASIBLE, CUT, FAILED = range(4)
 #: the integer state: stack top, nodes, LPs, nodes closed by kept duals, the slot of the live basis, kept
 #: duals, free slots, root recorded (1: the kernel's statuses in ``root_status``, 2: ask the caller), the
 #: kernel's simplex iterations, its last LP's, LPs it handed back, nodes since the last yield, the root LP's
-#: iterations
+#: iterations, the kernel's code for the LP it handed back last (-1: it held no basis)
 (TOP, NODES, LPS, DUAL_PRUNED, LIVE, N_DUALS, N_FREE_SLOTS, ROOT, ITERATIONS, LAST_ITERATIONS, HANDED_BACK,
- SINCE_YIELD, ROOT_ITERATIONS) = range(13)
-N_INTS = 13
+ SINCE_YIELD, ROOT_ITERATIONS, HANDED_CODE) = range(14)
+N_INTS = 14
 #: the float state: incumbent value, closing threshold (incumbent less the gap), gaps, LP offset
 BEST, CUT_AT, ABS_GAP, MIP_GAP, OFFSET, MODEL_OFFSET = range(6)
 N_FLOATS = 6
@@ -407,7 +407,7 @@ def resume(search, kernel, store, stack, cur, I, F, levers, outcome, val, xm, rc
 def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi, xm, rcm):
     """The loop from the stack as it is, until an event (module docstring). At ``LP`` the current entry is in
     ``cur`` and its bounds (model columns) in ``lo, hi``."""
-    Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, cols, xf, tol_p, tol_d = lp
+    Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, kilo, kihi, cols, xf, tol_p, tol_d = lp
     base_lo, base_hi, bcols, gid, loc, ub0, offsets, free_arr, fixed_cols, fixed_vals, cost, pc_sum, pc_cnt, \
         rule, best_x = search
     status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags = kernel
@@ -446,14 +446,16 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
         _release(store, I, parent)
         I[LPS] += 1
         if not flags[ds.READY]:
+            I[HANDED_CODE] = -1
             return LP
         for k in range(n):
             klo[k] = lo[cols[k]]
             khi[k] = hi[cols[k]]
         cutoff = F[CUT_AT] if np.isfinite(best) else np.inf
         try:
-            code, it, bound = ds.solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, status, K, Sc, Rr, posS, posR,
-                                       dim, y, d, w, x, flags, cutoff - F[OFFSET], DENSE_ITERATIONS, tol_p, tol_d)
+            code, it, bound = ds.solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, kilo, kihi, status, K, Sc, Rr,
+                                       posS, posR, dim, y, d, w, x, flags, cutoff - F[OFFSET], DENSE_ITERATIONS, tol_p,
+                                       tol_d)
         except Exception:  # a singular basis met by a recomputation of K (numba's inv raises)
             code, it, bound = ds.SINGULAR, 0, 0.0
             flags[:] = 0
@@ -472,6 +474,7 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
             outcome, val = INFEASIBLE, np.inf
         else:
             I[HANDED_BACK] += 1
+            I[HANDED_CODE] = code
             return LP
         ev = resume(search, kernel, store, stack, cur, I, F, levers, outcome, val, xm, rcm)
         if ev != DONE:
@@ -535,8 +538,8 @@ def warm() -> None:
     search = (np.zeros(2), np.ones(2), ints, np.zeros(2, np.int64), ints.copy(), np.ones(2), np.array([0, 2]),
               np.zeros(1, np.int64), np.zeros(0, np.int64), np.zeros(0), np.array([1.0, 2.0]), np.zeros((1, 2)),
               np.zeros((1, 2)), 0, np.zeros(2))
-    lp_t = (lp.Ap, lp.Ai, lp.Ax, lp.Rp, lp.Rj, lp.Rx, lp.n, lp.m, lp.cost, lp.lo, lp.hi, ints.copy(), np.zeros(2),
-            lp.tol_p, lp.tol_d)
+    lp_t = (lp.Ap, lp.Ai, lp.Ax, lp.Rp, lp.Rj, lp.Rx, lp.n, lp.m, lp.cost, lp.lo, lp.hi, lp.ilo, lp.ihi, ints.copy(),
+            np.zeros(2), lp.tol_p, lp.tol_d)
     kernel = (lp.status, lp.K, lp.Sc, lp.Rr, lp.posS, lp.posR, lp.dim, lp.y, lp.d, lp.w, lp.x, lp.flags)
     levers = np.ones(3, np.int64)
     tree.F[BEST] = tree.F[CUT_AT] = np.inf

@@ -1,4 +1,4 @@
-"""The substitution of mmps.solvers.aggregate leaves an LP's optimum and feasibility unchanged, and the
+"""The substitution of mmps.solvers.presolve leaves an LP's optimum and feasibility unchanged, and the
 substituted columns come back from the others as a point of the original LP (checked with HiGHS on
 random LPs); on an MMPS-MPC model it takes one column per dynamics row."""
 
@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from scipy.sparse import csr_matrix
 from test_modebb import _small
 
-from mmps.solvers import aggregate as agg
+from mmps.solvers import presolve as agg
 
 
 def _lp(mat, row_lo, row_hi, lo, hi, cost):
@@ -101,3 +101,29 @@ def test_one_state_per_dynamics_row():
     assert dyn.sum() == 2 * 3 and np.all(pick[dyn] >= 0)
     subs = pick[pick >= 0]
     assert not np.isin(subs, np.concatenate(groups)).any() and np.all(np.asarray(a.cost)[subs] == 0.0)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_implied_bounds_hold_at_an_optimum(seed):
+    """The stand-ins for the infinite bounds, put in as bounds, leave the LP's optimum as it is (they hold
+    together at some optimum), and never move a finite bound."""
+    mat, row_lo, row_hi, lo, hi, cost, _ = _random_lp(seed)
+    csc, csr = mat.tocsc(), mat.tocsr()
+    csc.sort_indices()
+    csr.sort_indices()
+    n, m = mat.shape[1], mat.shape[0]
+    full_lo, full_hi = np.concatenate([lo, row_lo]), np.concatenate([hi, row_hi])
+    ilo, ihi = np.zeros(n + m), np.zeros(n + m)
+    agg.implied_bounds(csc.indptr.astype(np.int64), csc.indices.astype(np.int64), csc.data,
+                       csr.indptr.astype(np.int64), csr.indices.astype(np.int64), csr.data, n, m,
+                       np.concatenate([cost, np.zeros(m)]), full_lo, full_hi, ilo, ihi)
+    finite = np.isfinite(full_lo)
+    assert np.array_equal(ilo[finite], full_lo[finite])
+    finite = np.isfinite(full_hi)
+    assert np.array_equal(ihi[finite], full_hi[finite])
+    want = _lp(csr, row_lo, row_hi, lo, hi, cost)
+    got = _lp(csr, ilo[n:], ihi[n:], ilo[:n], ihi[:n], cost)
+    assert got[0] == want[0], (got[0], want[0])
+    if want[0] == "optimal":
+        assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))

@@ -1,14 +1,20 @@
-"""Continuous columns substituted out of an LP by its equality rows (a presolve step of modebb's node LPs).
+"""Presolve steps of modebb's node LPs, each leaving the LP's optimum unchanged for every node box inside
+the search's base box (node bounds move only integer columns, inside that box).
 
-An equality row ``a_i'x = b_i`` with a continuous, costless column ``j`` gives ``x_j = beta_j + Gamma_j x``
-(``beta_j = b_i / a_ij``, ``Gamma_jk = -a_ik / a_ij`` for ``k != j``). Put into every other row, it removes the
-column, and row ``i`` becomes the bound row ``lo_j - beta_j <= Gamma_j x <= hi_j - beta_j`` (whose activity
-is ``x_j - beta_j``; an empty bound row when ``x_j`` is free). A column is taken only when it sits in one
-equality row alone and one per row, so no substituted column appears in another's ``Gamma``: the
-substitution is one pass over the rows, the LP's optimum and feasibility are unchanged, and ``x_j`` comes
-back exactly from the others. Node bounds move only integer columns, which are never substituted, so the
-reduced LP serves every node of a search. On the MMPS-MPC models these are the predicted states,
-``x(k+1) = y+ - y-``: a third fewer basic columns in the node LPs' kernel.
+**Substitution.** An equality row ``a_i'x = b_i`` with a continuous, costless column ``j`` gives
+``x_j = beta_j + Gamma_j x`` (``beta_j = b_i / a_ij``, ``Gamma_jk = -a_ik / a_ij`` for ``k != j``). Put into every
+other row, it removes the column, and row ``i`` becomes the bound row ``lo_j - beta_j <= Gamma_j x <= hi_j -
+beta_j`` (whose activity is ``x_j - beta_j``; a free row when ``x_j`` is free). A column is taken only when
+it sits in one equality row alone and one per row, so no substituted column appears in another's
+``Gamma``: the substitution is one pass over the rows and ``x_j`` comes back exactly from the others. On the
+MMPS-MPC models these are the dynamics rows ``x(k+1) = y+ - y-``: fewer basic columns in the kernel.
+
+**Implied bounds.** The dense kernel's node bound is the Lagrangian ``L(y) = sum_j min(d_j lo_j, d_j hi_j)``;
+a reduced cost a rounding error on the wrong side of an infinite bound makes it ``-inf`` (or, counted as
+0, lets it pass the optimum by that error times how far the column can move). With a finite bound that
+holds at every optimum of every node's LP in its place, the term is exact: a costly structural's is the
+value its rows push it to at most, a logical's its row's activity over the base box with those
+(:func:`implied_bounds`). They enter the Lagrangian only, never the simplex's bounds.
 """
 
 from __future__ import annotations
@@ -20,6 +26,8 @@ from numba import njit
 PIVOT_SHARE = 0.01
 #: entries this small relative to the largest term summed into them are rounding residues of a cancellation
 RESIDUE = 1e-14
+#: an implied row bound is loosened by this, relative to the sum of the magnitudes it adds up
+IMPLIED_MARGIN = 1e-9
 
 
 @njit(cache=True)
@@ -173,6 +181,76 @@ def complete(x, cols, subs, beta, g_ptr, g_idx, g_val):
         x[subs[s]] = v
 
 
+@njit(cache=True)
+def _activity(Rp, Rj, Rx, i, skip, lo, hi):
+    """``(least, largest, least's size, largest's size)`` of row ``i``'s activity over the box ``[lo, hi]``
+    without column ``skip`` (a size: the sum of the magnitudes of the terms it adds up)."""
+    low, high, s_low, s_high = 0.0, 0.0, 0.0, 0.0
+    for p in range(Rp[i], Rp[i + 1]):
+        j = Rj[p]
+        if j == skip:
+            continue
+        u, v = Rx[p] * lo[j], Rx[p] * hi[j]
+        if u > v:
+            u, v = v, u
+        low += u
+        high += v
+        s_low += abs(u)
+        s_high += abs(v)
+    return low, high, s_low, s_high
+
+
+@njit(cache=True)
+def implied_bounds(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi):
+    """Finite stand-ins (into ``ilo, ihi``) for the infinite bounds of the LP's ``n + m`` columns (structurals,
+    then logicals) that hold together at some optimum, for the Lagrangian bound only (module docstring); a
+    bound without one stays infinite. A structural's infinite upper bound when its cost is nonnegative: at an
+    optimum it is no larger than the most its lower-bounding rows ask for, ``(side - rest) / a_ij`` at the
+    extreme ``rest`` activity (any more could be taken off: at every optimum for a positive cost, at some for
+    a zero one), and mirrored for an infinite lower bound with a nonpositive cost; a logical's: its row's
+    activity over the box with those stand-ins. Each loosened by ``IMPLIED_MARGIN`` relative to the
+    magnitudes it adds up."""
+    ilo[:] = lo
+    ihi[:] = hi
+    for j in range(n):
+        up = not np.isfinite(hi[j]) and cost[j] >= 0.0
+        down = not np.isfinite(lo[j]) and cost[j] <= 0.0 and not (up and cost[j] == 0.0)  # one way if costless
+        if not (up or down):
+            continue
+        # a costless column is brought to what its rows ask for at some optimum only: over the others' own
+        # bounds (so that no other such column's value enters), never over stand-ins
+        blo, bhi = (ilo, ihi) if cost[j] != 0.0 else (lo, hi)
+        top, bottom = lo[j], hi[j]  # the most it is pushed to from below, the least from above
+        s_top = s_bottom = 0.0
+        for p in range(Ap[j], Ap[j + 1]):
+            i, a = Ai[p], Ax[p]
+            low, high, s_low, s_high = _activity(Rp, Rj, Rx, i, j, blo, bhi)
+            # a x_j + rest in [lo_i, hi_i]: from below x_j >= (lo_i - rest) / a if a > 0, (hi_i - rest) / a if a < 0
+            side = lo[n + i] if a > 0.0 else hi[n + i]
+            if np.isfinite(side):
+                v = (side - (low if a > 0.0 else high)) / a  # the most it asks for: the least rest (a > 0)
+                if v > top:
+                    top, s_top = v, (abs(side) + (s_low if a > 0.0 else s_high)) / abs(a)
+            side = hi[n + i] if a > 0.0 else lo[n + i]
+            if np.isfinite(side):
+                v = (side - (high if a > 0.0 else low)) / a
+                if v < bottom:
+                    bottom, s_bottom = v, (abs(side) + (s_high if a > 0.0 else s_low)) / abs(a)
+        if up and np.isfinite(top):
+            ihi[j] = top + IMPLIED_MARGIN * (1.0 + abs(top) + s_top)
+        if down and np.isfinite(bottom):
+            ilo[j] = bottom - IMPLIED_MARGIN * (1.0 + abs(bottom) + s_bottom)
+    for i in range(m):
+        c = n + i
+        if np.isfinite(lo[c]) and np.isfinite(hi[c]):
+            continue
+        low, high, s_low, s_high = _activity(Rp, Rj, Rx, i, -1, ilo, ihi)
+        if not np.isfinite(lo[c]) and np.isfinite(low):
+            ilo[c] = low - IMPLIED_MARGIN * (1.0 + s_low)
+        if not np.isfinite(hi[c]) and np.isfinite(high):
+            ihi[c] = high + IMPLIED_MARGIN * (1.0 + s_high)
+
+
 def warm() -> None:
     """Compile (or load from numba's cache) the kernels on ``x0 + x1 = 1`` with the argument types of a load."""
     ptr, idx, val = np.array([0, 2]), np.array([0, 1]), np.array([1.0, 1.0])
@@ -180,3 +258,6 @@ def warm() -> None:
     pick = choose(ptr, idx, val, one, one, np.zeros(2), np.zeros(2, np.bool_))
     out = substitute(ptr, idx, val, one, one, lo, hi, pick)
     complete(np.zeros(2), out[5], out[6], out[8], out[9], out[10], out[11])
+    by_cols = np.array([0, 1, 2]), np.array([0, 0]), val
+    bounds = np.array([0.0, 0.0, -np.inf]), np.array([np.inf, 1.0, 1.0])
+    implied_bounds(*by_cols, ptr, idx, val, 2, 1, np.ones(3), *bounds, np.zeros(3), np.zeros(3))
