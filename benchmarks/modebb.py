@@ -38,7 +38,7 @@ from dataclasses import replace  # noqa: E402
 
 from mmps.mpc.hybrid import HybridController  # noqa: E402
 from mmps.solvers import highs  # noqa: E402
-from mmps.solvers.modebb import ModeBB, ModeBBBackend, ModeBBOptions, mode_groups  # noqa: E402
+from mmps.solvers.modebb import PSEUDOCOST_DECAY, ModeBB, ModeBBBackend, ModeBBOptions, mode_groups  # noqa: E402
 
 KEYS = ("cost", "lb", "ub", "row_lo", "row_hi", "data")
 
@@ -132,7 +132,7 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False},
-            "no aggregation": {"aggregate": False}}
+            "no aggregation": {"aggregate": False}, "pseudocosts not decayed": {"decay": 1.0}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:
@@ -143,8 +143,8 @@ def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> lis
     groups = mode_groups(ctrl.mpc)
     a = ctrl.model
     sets = {name: dict(levers) for name, levers in ABLATION.items() if names is None or name in names}
-    bbs = {name: ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon))
-           for name, levers in sets.items()}
+    bbs = {name: ModeBB(a, groups, 1, levers.pop("shift", len(groups) // ctrl.mpc.horizon),
+                        levers.pop("decay", PSEUDOCOST_DECAY)) for name, levers in sets.items()}
     t, sols = {name: [] for name in sets}, {name: [] for name in sets}
     for shot in shots:
         for k in KEYS:

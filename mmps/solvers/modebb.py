@@ -46,6 +46,9 @@ LP_OPTIONS = {"presolve": "off", "simplex_strategy": 1, "simplex_initial_conditi
 START_TOL = 1e-9
 #: how many solved nodes' duals the kept-duals bound tries on an open node (``dual_bounds``)
 DUALS_KEPT = 6
+#: the pseudocosts' history is scaled by this after each search (one search's observations outweigh it; 1 keeps
+#: it whole, 0 starts every search without one: docs/modebb.md, seventh session)
+PSEUDOCOST_DECAY = 0.1
 #: a row is left out of a search's LP when it holds to this (relative) on the whole box
 REDUNDANT_TOL = 1e-12
 
@@ -104,11 +107,14 @@ class ModeBB:
     loaded once; :meth:`solve` syncs it with the model's current data and searches (call it once per
     control step). Kept from one search to the next, none of which changes an optimum: the LP basis,
     the root basis and the pseudocosts, moved by ``shift`` groups (the groups of one control step,
-    when the groups are in step order) so that they follow the shifted horizon."""
+    when the groups are in step order) so that they follow the shifted horizon, their sums and counts
+    scaled by ``decay`` so that a search's own observations outweigh the history it starts from."""
 
-    def __init__(self, model, groups: Sequence[Sequence[int]], threads: int = 1, shift: int = 0):
+    def __init__(self, model, groups: Sequence[Sequence[int]], threads: int = 1, shift: int = 0,
+                 decay: float = PSEUDOCOST_DECAY):
         self.a = model
         self.shift = int(shift)  # groups per control step: the pseudocosts move this far after a search
+        self.decay = float(decay)  # and their history weighs this much against the next search's own
         self.groups = [np.asarray(g, np.int64) for g in groups]
         if not self.groups:
             raise SolverError("modebb: no mode groups given")
@@ -161,9 +167,10 @@ class ModeBB:
         t0 = time.perf_counter()
         deadline = None if opt.time_limit is None else t0 + opt.time_limit
         sol = _Search(self, opt, t0, deadline).run(start)
-        if self.shift:  # the next step's group g is this step's g + shift (the MPC's shifted horizon)
-            for pc in (self.pc_sum, self.pc_cnt):
+        for pc in (self.pc_sum, self.pc_cnt):
+            if self.shift:  # the next step's group g is this step's g + shift (the MPC's shifted horizon)
                 pc[:-self.shift] = pc[self.shift:].copy()
+            pc *= self.decay
         return sol
 
 
