@@ -331,15 +331,19 @@ def _primal_ratio(Ap, Ai, Ax, n, m, q, up, K, Sc, posR, s, lo, hi, x, cS, cL, to
     ``sgn`` +1 when it leaves at its lower bound, -1 at its upper; ``(-1, 0)`` when no basic column limits it."""
     _column(Ap, Ai, Ax, n, m, q, K, Sc, posR, s, cS, cL)
     sign = 1.0 if up else -1.0
-    theta_max = np.inf
+    cols, ent = np.empty(s + m, np.int64), np.empty(s + m)  # the basic columns and their entries of sign c
+    nb = 0
     for t in range(s + m):
         if t < s:
-            j, c = Sc[t], cS[t]
+            cols[nb], ent[nb] = Sc[t], sign * cS[t]
+        elif posR[t - s] < 0:
+            cols[nb], ent[nb] = n + t - s, sign * cL[t - s]
         else:
-            if posR[t - s] >= 0:
-                continue
-            j, c = n + t - s, cL[t - s]
-        e = sign * c
+            continue
+        nb += 1
+    theta_max = np.inf
+    for b in range(nb):
+        j, e = cols[b], ent[b]
         if e > PIVOT_TOL and np.isfinite(lo[j]):
             theta_max = min(theta_max, (x[j] - lo[j] + tol_p * (1.0 + abs(lo[j]))) / e)
         elif e < -PIVOT_TOL and np.isfinite(hi[j]):
@@ -347,14 +351,8 @@ def _primal_ratio(Ap, Ai, Ax, n, m, q, up, K, Sc, posR, s, lo, hi, x, cS, cL, to
     if not np.isfinite(theta_max):
         return -1, 0.0
     leave, sgn, best = -1, 0.0, 0.0
-    for t in range(s + m):
-        if t < s:
-            j, c = Sc[t], cS[t]
-        else:
-            if posR[t - s] >= 0:
-                continue
-            j, c = n + t - s, cL[t - s]
-        e = sign * c
+    for b in range(nb):
+        j, e = cols[b], ent[b]
         if e > PIVOT_TOL and np.isfinite(lo[j]) and max(x[j] - lo[j], 0.0) / e <= theta_max and e > best:
             leave, sgn, best = j, 1.0, e
         elif e < -PIVOT_TOL and np.isfinite(hi[j]) and max(hi[j] - x[j], 0.0) / -e <= theta_max and -e > best:

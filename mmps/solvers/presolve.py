@@ -68,6 +68,19 @@ def choose(indptr, indices, data, row_lo, row_hi, cost, integer):
 
 
 @njit(cache=True)
+def _add(i, c, v, mark, acc, scale, touched, nt):
+    """``v`` into entry ``c`` of row ``i``'s accumulator (started when ``mark`` says it is another row's);
+    returns how many entries the row has touched."""
+    if mark[c] != i:
+        mark[c], acc[c], scale[c] = i, 0.0, 0.0
+        touched[nt] = c
+        nt += 1
+    acc[c] += v
+    scale[c] = max(scale[c], abs(v))
+    return nt
+
+
+@njit(cache=True)
 def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
     """The LP ``row_lo <= A x <= row_hi`` (CSR) with the columns ``pick`` names substituted out
     (module docstring). Returns the reduced rows' CSR over the kept columns (``keep``: their old
@@ -138,25 +151,12 @@ def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
                 a = data[p]
                 s = col_sub[j]
                 if s < 0:
-                    c = new_col[j]
-                    if mark[c] != i:
-                        mark[c], acc[c], scale[c] = i, 0.0, 0.0
-                        touched[nt] = c
-                        nt += 1
-                    acc[c] += a
-                    scale[c] = max(scale[c], abs(a))
+                    nt = _add(i, new_col[j], a, mark, acc, scale, touched, nt)
                     continue
                 rlo[i] -= a * beta[s]
                 rhi[i] -= a * beta[s]
                 for pp in range(g_ptr[s], g_ptr[s + 1]):
-                    c = g_idx[pp]
-                    v = a * g_val[pp]
-                    if mark[c] != i:
-                        mark[c], acc[c], scale[c] = i, 0.0, 0.0
-                        touched[nt] = c
-                        nt += 1
-                    acc[c] += v
-                    scale[c] = max(scale[c], abs(v))
+                    nt = _add(i, g_idx[pp], a * g_val[pp], mark, acc, scale, touched, nt)
         if nnz + nt > out_idx.size:
             grow = max(out_idx.size, nt) * 2
             out_idx = np.concatenate((out_idx, np.empty(grow, np.int64)))
