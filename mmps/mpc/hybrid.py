@@ -125,6 +125,9 @@ class HybridController(PlanController):
         super().__init__(spec.name, horizon, np.clip(np.zeros(m), problem.lo[n:], problem.hi[n:]))
         ses = self.stages.session
         self.solver = ses.solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
+        if self.solver == "modebb" and "local_search" not in options:
+            # modebb's dive toward the start's modes finds what the local search would, for less (docs/modebb.md)
+            self.stages = self.stages.with_options(local_search=0)
         self.encoding = encoding
         tl = DEFAULT_TIME_LIMIT if ses.time_limit is None else max(float(ses.time_limit), MIN_SOLVER_TIME)
         self.options = SolveOptions(time_limit=tl, mip_gap=ses.mip_gap, threads=ses.threads,

@@ -222,7 +222,8 @@ def preset_stages(name: str, target: str = "milp") -> Stages:
 
     ``fast``: interval tightening with cutoff boxes, :data:`FAST_HIGHS` and :data:`FAST_SCIP`, the
     equilibrated model (MILP); for
-    MILP the fixed-mode LP incumbent with the local search; for MIQCP no start (its fixed-mode
+    MILP the fixed-mode LP incumbent with the local search (without it when the back end is ``modebb``,
+    whose own dive toward the start's modes costs less); for MIQCP no start (its fixed-mode
     problem is a QCP, not an LP, and SCIP completing a partial start cost more than it saved).
     ``paper``: no tightening, the shifted binaries, solver defaults.
     ``realtime`` (inexact, each step labelled): ``fast`` with the integer horizon ``Ni =``
