@@ -39,13 +39,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from mmps.encode import boxjit
 from mmps.errors import EncodeError
 from mmps.expr import Kripfganz, ModeSet
 from mmps.expr.affine import box_range
 
 #: a mode is fixed off only when another one beats it by more than this over the whole box
 DOMINANCE_TOL = 1e-9
-_INFS = np.array([-np.inf, np.inf])
 
 
 def pairwise(modes: ModeSet) -> tuple[np.ndarray, np.ndarray]:
@@ -126,78 +126,39 @@ def reachable_boxes(functions: Sequence[Kripfganz], index: Sequence[np.ndarray],
 
 
 class Propagator:
-    """:func:`reachable_boxes` with the per-state mode data stacked once (padded to the largest mode
-    counts), so one step of the interval propagation is a handful of array operations."""
+    """:func:`reachable_boxes` with the rows of every state's :func:`function_range` (its modes ``p_i``,
+    ``m_j`` and differences ``p_i - m_j``, over the function's own variables) in one row table, so one
+    step of the interval propagation is one compiled call (:mod:`mmps.encode.boxjit`) giving the same
+    floats as ``function_range`` state by state."""
 
     def __init__(self, functions: Sequence[Kripfganz], index: Sequence[np.ndarray], n: int, method: str = "interval"):
         if method not in ("interval", "lp"):
             raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
         self.functions, self.index, self.method = list(functions), [np.asarray(i) for i in index], method
-        nx = len(self.functions)
-        P = max(f.plus.count for f in functions)
-        Q = max(f.minus.count for f in functions)
-        self.Ap, self.bp = np.zeros((nx, P, n)), np.full((nx, P), -np.inf)
-        self.Am, self.bm = np.zeros((nx, Q, n)), np.full((nx, Q), -np.inf)
-        for s, (f, idx) in enumerate(zip(self.functions, self.index, strict=True)):
-            self.Ap[s, : f.plus.count][:, idx] = f.plus.A
-            self.bp[s, : f.plus.count] = f.plus.b
-            self.Am[s, : f.minus.count][:, idx] = f.minus.A
-            self.bm[s, : f.minus.count] = f.minus.b
-        self.Ad = self.Ap[:, :, None, :] - self.Am[:, None, :, :]  # (nx, P, Q, n): p_i - m_j
-        self.bd = self.bp[:, :, None] - np.where(np.isfinite(self.bm), self.bm, 0.0)[:, None, :]
-        vp = np.isfinite(self.bp)
-        vm = np.isfinite(self.bm)
-        self.valid_p, self.valid_m = vp, vm
-        self._stacked()
-
-    def _stacked(self) -> None:
-        """Every affine row of :meth:`ranges` (modes ``p``, ``m`` and differences ``p - m``) stacked,
-        split into positive and negative parts: one pair of matrix products per box. Padding rows get
-        an infinite constant that the reductions of :meth:`ranges` ignore: ``-inf`` for a missing
-        mode, and for a difference ``-inf`` where ``p_i`` is missing, else ``+inf`` where ``m_j`` is.
-
-        The two bounds share one set of reductions: with ``V = (lo, hi, -hi, -inf, +inf)`` of the rows,
-        ``lb = max(max_i plb_i - max_j mub_j, max_i min_j dlb_ij)`` and, as ``-min(a, b) = max(-a, -b)``
-        and ``-(a - b) = b - a`` exactly, ``-ub = max(max_j mlb_j - max_i pub_i, max_j min_i (-dub_ij))``,
-        both ``max(max_a X_a - max_b Y_b, max_a min_b D_ab)`` over entries gathered from ``V``
-        (padded to ``R = max(P, Q)`` with the neutral infinities)."""
-        nx, P, n = self.Ap.shape
-        Q = self.Am.shape[1]
-        vp, vm = self.valid_p, self.valid_m
-        bd = np.where(vm[:, None, :], self.bd, np.inf)
-        bd = np.where(vp[:, :, None], bd, -np.inf)
-        W = np.concatenate([self.Ap.reshape(-1, n), self.Am.reshape(-1, n), self.Ad.reshape(-1, n)])
-        self._b = np.concatenate([self.bp.ravel(), self.bm.ravel(), bd.ravel()])
-        self._pos, self._neg = np.maximum(W, 0.0), np.minimum(W, 0.0)
-        N, R = W.shape[0], max(P, Q)
-        NEG, POS = 3 * N, 3 * N + 1  # positions of -inf and +inf in V
-        prow = np.arange(nx * P).reshape(nx, P)
-        mrow = nx * P + np.arange(nx * Q).reshape(nx, Q)
-        drow = nx * (P + Q) + np.arange(nx * P * Q).reshape(nx, P, Q)
-        X, Y = np.full((2, nx, R), NEG), np.full((2, nx, R), NEG)
-        D = np.full((2, nx, R, R), NEG)
-        X[0, :, :P], Y[0, :, :Q] = prow, N + mrow  # lb: plb, mub, dlb[i, j]
-        D[0, :, :P, Q:] = POS
-        D[0, :, :P, :Q] = drow
-        X[1, :, :Q], Y[1, :, :P] = mrow, N + prow  # -ub: mlb, pub, -dub[i, j] at [j, i]
-        D[1, :, :Q, P:] = POS
-        D[1, :, :Q, :P] = 2 * N + drow.transpose(0, 2, 1)
-        self._gather = (X, Y, D)
-        self._shape = (nx, P, Q)
+        self.n = n
+        blocks, F = [], []
+        for f, idx in zip(self.functions, self.index, strict=True):
+            P, Q, at = f.plus.count, f.minus.count, sum(len(r[0]) for r in blocks)
+            F.append((at, P, at + P, Q, at + P + Q))
+            dA = (f.plus.A[:, None, :] - f.minus.A[None, :, :]).reshape(P * Q, -1)  # as function_range
+            db = (f.plus.b[:, None] - f.minus.b[None, :]).ravel()
+            blocks.append((np.concatenate([f.plus.A, f.minus.A, dA]), np.concatenate([f.plus.b, f.minus.b, db]), idx))
+        self.table = row_table(blocks)
+        self.F = np.array(F, np.int64)
 
     def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Enclosures of every ``f_s`` over the box ``[zlo, zhi]`` (full ``z``), shape ``(nx,)`` each."""
+        zlo, zhi = np.asarray(zlo, float), np.asarray(zhi, float)
         if self.method == "lp":
             out = [function_range(f, zlo[idx], zhi[idx], "lp") for f, idx in zip(self.functions, self.index,
                                                                                  strict=True)]
             return np.array([o[0] for o in out]), np.array([o[1] for o in out])
-        lo_all = self._b + self._pos @ zlo + self._neg @ zhi
-        hi_all = self._b + self._pos @ zhi + self._neg @ zlo
-        V = np.concatenate([lo_all, hi_all, -hi_all, _INFS])
-        X, Y, D = self._gather
-        mx = np.maximum.reduce  # ndarray.max without its Python wrapper
-        r = np.maximum(mx(V[X], 2) - mx(V[Y], 2), mx(np.minimum.reduce(V[D], 3), 2))  # (2, nx)
-        return r[0], -r[1]
+        R = self.table[0].shape[0]
+        lb, ub = np.empty(R), np.empty(R)
+        boxjit.row_ranges(*self.table, zlo, zhi, lb, ub)
+        out = np.empty(len(self.functions)), np.empty(len(self.functions))
+        boxjit.function_ranges(self.F, lb, ub, *out)
+        return out
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None,
               warm: tuple[np.ndarray, np.ndarray, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -205,12 +166,12 @@ class Propagator:
         ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``, one for all steps ``(nx,)`` or one per step
         ``(horizon, nx)`` (``d(k)``: the boxes shift by it, exact as ``f``'s ranges are); ``warm = (Xlo,
         Xhi, j)``: boxes of the same ``x0``, inputs and offset whose steps ``< j`` these bounds keep, so
-        propagation starts at step ``j``."""
+        propagation starts at step ``j``. Sets ``broken``: the first step set to the declared box (the
+        reachable set left it; ``horizon + 1``: none)."""
         x0 = np.asarray(x0, float).reshape(-1)
-        u_lo, u_hi = np.asarray(u_lo, float), np.asarray(u_hi, float)
         nx = x0.size
-        x_lo = np.broadcast_to(np.asarray(x_lo, float), (horizon + 1, nx))
-        x_hi = np.broadcast_to(np.asarray(x_hi, float), (horizon + 1, nx))
+        x_lo = np.ascontiguousarray(np.broadcast_to(np.asarray(x_lo, float), (horizon + 1, nx)))
+        x_hi = np.ascontiguousarray(np.broadcast_to(np.asarray(x_hi, float), (horizon + 1, nx)))
         Xlo, Xhi = np.empty((horizon + 1, nx)), np.empty((horizon + 1, nx))
         first = 0
         if warm is not None:
@@ -218,24 +179,38 @@ class Propagator:
             Xlo[: first + 1], Xhi[: first + 1] = warm[0][: first + 1], warm[1][: first + 1]
         else:
             Xlo[0] = Xhi[0] = x0
-        if offset is not None:
-            offset = np.broadcast_to(np.asarray(offset, float), (horizon, nx))
-        zlo, zhi = np.concatenate([x0, u_lo]), np.concatenate([x0, u_hi])  # the x part rewritten per step
-        self.broken = horizon + 1  # the first step set to the declared box (the reachable set left it)
-        for k in range(first, horizon):
-            if self.broken <= k:
-                Xlo[k + 1], Xhi[k + 1] = x_lo[k + 1], x_hi[k + 1]
-                continue
-            zlo[:nx], zhi[:nx] = Xlo[k], Xhi[k]
-            lb, ub = self.ranges(zlo, zhi)
-            if offset is not None:
-                lb, ub = lb + offset[k], ub + offset[k]
-            lo_k, hi_k = np.maximum(lb, x_lo[k + 1]), np.minimum(ub, x_hi[k + 1])
-            if (lo_k > hi_k).any():
-                self.broken = k + 1
-                lo_k, hi_k = x_lo[k + 1], x_hi[k + 1]
-            Xlo[k + 1], Xhi[k + 1] = lo_k, hi_k
+        offset = (np.zeros((0, nx)) if offset is None
+                  else np.ascontiguousarray(np.broadcast_to(np.asarray(offset, float), (horizon, nx))))
+        self.broken = self.run(np.asarray(u_lo, float), np.asarray(u_hi, float), offset, x_lo, x_hi, Xlo, Xhi, first)
         return Xlo, Xhi
+
+    def run(self, u_lo: np.ndarray, u_hi: np.ndarray, offset: np.ndarray, x_lo: np.ndarray, x_hi: np.ndarray,
+            Xlo: np.ndarray, Xhi: np.ndarray, first: int) -> int:
+        """:meth:`boxes` on arrays in the kernels' form (``offset`` ``(Np, nx)`` or ``(0, nx)``, the state
+        boxes ``(Np + 1, nx)``), the boxes ``Xlo``/``Xhi`` ``(Np + 1, nx)`` written from step ``first + 1``
+        on; returns ``broken``."""
+        horizon = Xlo.shape[0] - 1
+        if self.method == "interval":
+            return boxjit.propagate(*self.table, self.F, u_lo, u_hi, offset, x_lo, x_hi, Xlo, Xhi, first, horizon)
+        broken = horizon + 1
+        for k in range(first, horizon):
+            lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
+            broken = boxjit.next_box(lb, ub, k, offset, x_lo, x_hi, Xlo, Xhi, broken)
+        return broken
+
+
+def row_table(blocks: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> tuple[np.ndarray, ...]:
+    """The row table ``(A, C, N, b)`` of :mod:`mmps.encode.boxjit` from blocks ``(A (r, n_i), b (r,),
+    index (n_i,))`` of rows over the variables ``z[index]``."""
+    width = max(len(idx) for _, _, idx in blocks)
+    R = sum(len(b) for _, b, _ in blocks)
+    A, C, N = np.zeros((R, width)), np.zeros((R, width), np.int64), np.zeros(R, np.int64)
+    at = 0
+    for rows, _, idx in blocks:
+        r, n = len(rows), len(idx)
+        A[at: at + r, :n], C[at: at + r, :n], N[at: at + r] = rows, idx, n
+        at += r
+    return A, C, N, np.concatenate([b for _, b, _ in blocks]).astype(float)
 
 
 class MpcTightener:
@@ -267,8 +242,13 @@ class MpcTightener:
         full = mpc.space
         self.functions = [f for f, _ in mpc.dynamics]
         self.index = [idx for _, idx in mpc.dynamics]
-        self.x_lo, self.x_hi = mpc.declared_lo[:nx], mpc.declared_hi[:nx]
-        self.u_lo, self.u_hi = mpc.declared_lo[nx:], mpc.declared_hi[nx:]
+        self.x_lo, self.x_hi = mpc.declared_lo[:nx].copy(), mpc.declared_hi[:nx].copy()
+        self.u_lo, self.u_hi = mpc.declared_lo[nx:].copy(), mpc.declared_hi[nx:].copy()
+        self.n = full.n
+        self._x_lo = np.ascontiguousarray(np.broadcast_to(self.x_lo, (mpc.horizon + 1, nx)))  # per step
+        self._x_hi = np.ascontiguousarray(np.broadcast_to(self.x_hi, (mpc.horizon + 1, nx)))
+        self._x_cols = np.ascontiguousarray(mpc.x_cols[1:])
+        self._no_offset = np.zeros((0, nx))
         self.propagator = Propagator(self.functions, self.index, full.n, method)
         self.groups = []
         by_key = {}
@@ -302,25 +282,15 @@ class MpcTightener:
         costed column, and ``e_x(k, s) >= |x_s(k) - x_ref,s(k)|``; so each term is at most
         ``cutoff - offset``, and ``|x_s(k) - x_ref,s(k)| <= (cutoff - offset) / Theta_s(k)``."""
         a, mpc = self.arrays, self.mpc
-        costed = a.cost != 0
-        if np.any(a.cost < 0) or np.any(a.lb[costed] < 0) or not np.isfinite(cutoff):
-            return None
-        slack = max(cutoff - a.offset, 0.0)
-        slack += 1e-7 * (1.0 + abs(slack))  # the solvers' feasibility tolerance on the incumbent's rows
-        theta = a.cost[mpc.ex_cols]  # (Np, nx)
-        with np.errstate(divide="ignore"):
-            half = np.where(theta > 0, slack / np.where(theta > 0, theta, 1.0), np.inf)
-        lo = np.full((mpc.horizon + 1, mpc.nx), -np.inf)
-        hi = np.full((mpc.horizon + 1, mpc.nx), np.inf)
-        lo[1:], hi[1:] = mpc.xref - half, mpc.xref + half
-        return lo, hi
+        lo, hi = np.empty((mpc.horizon + 1, mpc.nx)), np.empty((mpc.horizon + 1, mpc.nx))
+        ok = boxjit.objective_boxes(a.cost, a.lb, mpc.ex_cols, np.asarray(mpc.xref, float), float(a.offset),
+                                    float(cutoff), lo, hi)
+        return (lo, hi) if ok else None
 
     def cutoff_tightens(self, cutoff: float) -> bool:
         """Whether the objective boxes of ``cutoff`` cut the current state boxes (from :meth:`update`)."""
         ob = self.objective_boxes(cutoff)
-        if ob is None or self.X_lo is None:
-            return False
-        return bool(np.any(ob[0][1:] > self.X_lo[1:]) or np.any(ob[1][1:] < self.X_hi[1:]))
+        return ob is not None and self.X_lo is not None and boxjit.cuts(*ob, self.X_lo, self.X_hi)
 
     def boxes(self, x0, cutoff: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """``(Z_lo, Z_hi)`` of shape ``(Np, n)``: the boxes of ``z(k) = (x(k), u(k))``, ``k = 0..Np-1``,
@@ -331,33 +301,37 @@ class MpcTightener:
     def _boxes(self, x0, cutoff: float | None) -> tuple[np.ndarray, np.ndarray, int]:
         """:meth:`boxes` and the first step ``j >= 1`` whose box may differ from the last update's
         (``1`` unless this is the cutoff pass after a plain one for the same ``x0``; ``Np + 1``: none)."""
-        Np = self.mpc.horizon
+        Np, nx = self.mpc.horizon, self.mpc.nx
         x0 = np.asarray(x0, float).reshape(-1)
         offset = self.mpc.offset
-        x_lo, x_hi = self.x_lo, self.x_hi
+        x_lo, x_hi = self._x_lo, self._x_hi
         ob = None if cutoff is None else self.objective_boxes(cutoff)
-        warm, first = None, 1
+        Rlo, Rhi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
+        first = 0
         if ob is not None:
-            x_lo, x_hi = np.maximum(x_lo, ob[0]), np.minimum(x_hi, ob[1])
             raw = self._raw
-            if raw is not None and np.array_equal(raw[0], x0) and _same(raw[1], offset):
-                Rlo, Rhi, broken = raw[2], raw[3], raw[4]
-                # max(max(lb, x_lo), ob_lo) = max(lb, max(x_lo, ob_lo)) exactly: a step whose raw box the
-                # objective box contains keeps it, and so does every step before the first one that changes
-                cut = np.any(x_lo[1:] > Rlo[1:], axis=1) | np.any(x_hi[1:] < Rhi[1:], axis=1)
-                cut[broken - 1:] = True  # a step set to the declared box gets the narrower one now
-                first = int(np.argmax(cut)) + 1 if cut.any() else Np + 1
-                warm = (Rlo, Rhi, first)
-        Xlo, Xhi = self.propagator.boxes(x0, self.u_lo, self.u_hi, x_lo, x_hi, Np, offset, warm)
+            warm = raw is not None and np.array_equal(raw[0], x0) and _same(raw[1], offset)
+            R = raw[2:] if warm else (ob[0], ob[1], Np + 1)
+            j = boxjit.cut_boxes(self.x_lo, self.x_hi, *ob, *R)
+            x_lo, x_hi = ob
+            if warm:  # propagation starts at box j - 1, the raw one
+                first = max(j - 1, 0)
+                Rlo[: first + 1], Rhi[: first + 1] = R[0][: first + 1], R[1][: first + 1]
+        if first == 0:
+            Rlo[0] = Rhi[0] = x0
+        broken = self.propagator.run(self.u_lo, self.u_hi, self._offset(), x_lo, x_hi, Rlo, Rhi, first)
         if cutoff is None:
-            self._raw = (x0.copy(), None if offset is None else offset.copy(), Xlo, Xhi, self.propagator.broken)
-        pad = 1e-9 * (1.0 + np.abs(Xlo) + np.abs(Xhi))  # float rounding of the interval sums
-        Xlo, Xhi = Xlo - pad, Xhi + pad
-        Xlo[0] = Xhi[0] = x0
-        self.X_lo, self.X_hi = Xlo, Xhi
-        Zlo = np.hstack([Xlo[:Np], np.tile(self.u_lo, (Np, 1))])
-        Zhi = np.hstack([Xhi[:Np], np.tile(self.u_hi, (Np, 1))])
-        return Zlo, Zhi, first
+            self._raw = (x0.copy(), None if offset is None else offset.copy(), Rlo, Rhi, broken)
+        self.X_lo, self.X_hi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
+        Zlo, Zhi = np.empty((Np, self.n)), np.empty((Np, self.n))
+        boxjit.padded(Rlo, Rhi, x0, self.u_lo, self.u_hi, self.X_lo, self.X_hi, Zlo, Zhi)
+        return Zlo, Zhi, first + 1
+
+    def _offset(self) -> np.ndarray:
+        """The model's offset ``(Np, nx)``, or an empty array for none (as :func:`mmps.encode.boxjit.next_box`
+        takes it)."""
+        d = self.mpc.offset
+        return self._no_offset if d is None else np.ascontiguousarray(d, float)
 
     def update(self, x0, cutoff: float | None = None) -> dict[str, float]:
         """Tighten for the measured state ``x0`` (and, with ``cutoff``, for the plans at least as good
@@ -366,20 +340,16 @@ class MpcTightener:
         declared width)."""
         Zlo, Zhi, first = self._boxes(x0, cutoff)
         a = self.arrays
-        s = slice(first - 1, self.mpc.horizon)  # z(k) of step k lies in the box of x(k)
-        if first <= self.mpc.horizon:
+        if first <= self.mpc.horizon:  # z(k) of step k lies in the box of x(k)
             for st in self.stacks:
-                st.tighten(a, Zlo[s][:, st.z_index], Zhi[s][:, st.z_index], s, self.fix_modes)
-        if self.state_bounds:
-            cols = self.mpc.x_cols[1:]
-            a.lb[cols] = np.maximum(self.X_lo[1:], self.x_lo)
-            a.ub[cols] = np.minimum(self.X_hi[1:], self.x_hi)
-        width = (self.X_hi[1:] - self.X_lo[1:]) / np.where(self.x_hi > self.x_lo, self.x_hi - self.x_lo, 1.0)
-        total_m = sum(st.total_m() for st in self.stacks)
+                st.tighten(a, Zlo, Zhi, first - 1, self.fix_modes)
+        share = boxjit.state_bounds(self.X_lo, self.X_hi, self.x_lo, self.x_hi, self._x_cols, self.state_bounds, a.lb,
+                                    a.ub)
+        total_m = sum(boxjit.total(st.M) for st in self.stacks)  # padding holds 0
         self.stats = {"m_ratio": total_m / self.declared_m if self.declared_m else 1.0,
                       "fixed": sum(st.fixed for st in self.stacks),
                       "relaxed_sides": sum(int(c.lower_implied.sum() + c.upper_implied.sum()) for c in self.sides),
-                      "box_share": float(np.clip(width, 0, 1).mean())}
+                      "box_share": share}
         return self.stats
 
 
@@ -391,9 +361,10 @@ class _Stack:
     """The maxes over the same variables ``z_index``, tightened together: every mode ``phi_i`` and
     every pairwise difference ``phi_k - phi_i`` of every max (padded to the largest mode count; a
     missing mode has constant ``-inf``), and the differences ``p_i - m_j`` of the MMPS constraints
-    whose sides these maxes are, stacked into one array of affine rows and bounded over every step's
-    box by one :func:`box_range` call. Row for row that is the computation of each max alone (the
-    same products and sums), so M, bounds and fixings are the same floats.
+    whose sides these maxes are, stacked into one row table and bounded over every step's box by one
+    compiled call (:func:`mmps.encode.boxjit.stack_tighten`). Row for row that is :func:`box_range`
+    of each max alone (the same products and the same summation), so M, bounds and fixings are the
+    same floats as :func:`big_m_pairwise` and :func:`dominated_modes` give.
 
     The results of every step are kept (``M``, ``y`` bounds, the upper bounds of the mode binaries,
     the boxes), so an update of some steps writes all of them with a few gathers; the encodings' ``M``,
@@ -424,7 +395,8 @@ class _Stack:
             consts.append((f.plus.b[:, None] - f.minus.b[None, :]).ravel())
             self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus), members.index(c.minus)))
             at += f.plus.count * f.minus.count
-        self.A, self.b_rows = np.concatenate(rows), np.concatenate(consts)
+        self.table = row_table([(np.concatenate(rows), np.concatenate(consts), self.z_index)])
+        self.counts = np.array([g.modes.count for g in groups], np.int64)
         # what every step writes, as flat (target, source in the (Np, G, P) results) pairs
         self.y = np.stack([g.y for g in groups], axis=1).ravel()  # (Np * G,)
         hi_rows = np.zeros((horizon, G, P), np.int64)
@@ -457,41 +429,19 @@ class _Stack:
     def fixed(self) -> int:
         return int(self.fixed_steps.sum())
 
-    def total_m(self) -> float:
-        return float(self.M.sum())  # padding holds 0
-
-    def tighten(self, a, lo: np.ndarray, hi: np.ndarray, s: slice, fix: bool) -> None:
-        """Bound the steps ``s`` (boxes ``lo``/``hi`` of shape ``(K, n)``) and write every step's M, ``y``
-        bounds and fixings, and the implied sides of the constraints."""
-        G, P = self.shape
-        K = lo.shape[0]
-        lb, ub = box_range(self.A, self.b_rows, lo, hi)  # (K, rows)
-        c1, c2 = G * P, G * P + G * P * P
-        lbm, ubm = lb[:, :c1].reshape(K, G, P), ub[:, :c1].reshape(K, G, P)
-        mx = np.maximum.reduce
-        self.y_lb[s], self.y_ub[s] = mx(lbm, 2), mx(ubm, 2)
-        self.M[s] = np.maximum(mx(ub[:, c1:c2].reshape(K, G, P, P), 3), 0.0)  # 0 for a single mode, padding
-        self.box_lo[s], self.box_hi[s] = lo, hi
-        a.lb[self.y], a.ub[self.y] = self.y_lb.ravel(), self.y_ub.ravel()
-        M = self.M.ravel()
-        a.data[self.data_tgt] = M[self.data_src]
-        a.row_hi[self.hi_tgt] = (self.b + self.M).ravel()[self.hi_src]
+    def tighten(self, a, Zlo: np.ndarray, Zhi: np.ndarray, k0: int, fix: bool) -> None:
+        """Bound the steps ``k0..`` (boxes ``Zlo``/``Zhi`` of ``z(k)``, shape ``(Np, n)``) and write every
+        step's M, ``y`` bounds and fixings, and the implied sides of the constraints."""
+        LB, UB = boxjit.stack_tighten(*self.table, Zlo, Zhi, k0, self.z_index, self.counts, self.fixable, DOMINANCE_TOL,
+                                      fix, self.y_lb, self.y_ub, self.M, self.d_ub, self.fixed_steps, self.box_lo,
+                                      self.box_hi)
+        boxjit.write_stack(self.y, self.y_lb, self.y_ub, self.M, self.b, self.data_src, self.data_tgt, self.hi_src,
+                           self.hi_tgt, self.d_src, self.d_tgt, self.d_ub, fix, a.lb, a.ub, a.data, a.row_hi)
         for i in self.logs:
             self.groups[i].write_log(a, self.M[:, i, : self.groups[i].modes.count])
-        if fix:
-            dom = np.logical_or.reduce(lb[:, c1:c2].reshape(K, G, P, P) > DOMINANCE_TOL, 3) | ~self.valid
-            dom[np.logical_and.reduce(dom, 2)] = False  # cannot happen for exact arithmetic; keep every mode
-            self.d_ub[s] = np.where(dom, 0.0, 1.0)
-            self.fixed_steps[s] = (dom & self.fixable).sum(axis=(1, 2))
-            a.ub[self.d_tgt] = self.d_ub.ravel()[self.d_src]
-        else:
-            self.fixed_steps[s] = 0
         self._link()
         for c, (at, p, q, gp, gm) in zip(self.sides, self.side_rows, strict=True):
-            dlb, dub = lb[:, at: at + p * q].reshape(K, p, q), ub[:, at: at + p * q].reshape(K, p, q)
-            glb = np.maximum(mx(lbm[:, gp, :p], 1) - mx(ubm[:, gm, :q], 1), mx(np.minimum.reduce(dlb, 2), 1))
-            gub = np.minimum(mx(ubm[:, gp, :p], 1) - mx(lbm[:, gm, :q], 1), np.minimum.reduce(mx(dub, 1), 1))
-            c.relax(a, glb, gub, s)
+            c.relax(a, LB, UB, k0, (at, p, q, gp * self.shape[1], gm * self.shape[1]))
 
     def _link(self) -> None:
         """Point every encoding's ``M``, ``box_lo``, ``box_hi`` at this stack's rows (when some are not)."""
@@ -527,18 +477,15 @@ class _ConstraintSides:
         self.lower_implied = np.zeros(len(encs), bool)
         self.upper_implied = np.zeros(len(encs), bool)
 
-    def relax(self, a, lb: np.ndarray, ub: np.ndarray, steps: slice) -> None:
-        """Take the ranges ``[lb, ub]`` of ``g`` over the boxes of ``steps`` and write every step's rows (after
-        :class:`_Stack` wrote their M): the rows of an implied side get an infinite bound."""
-        tol = 1e-9
-        g_lo, g_hi = self.g_lo[steps], self.g_hi[steps]
-        self.lower_implied[steps] = lb >= g_lo + tol * (1 + np.abs(g_lo))
-        self.upper_implied[steps] = ub <= g_hi - tol * (1 + np.abs(g_hi))
-        low, up = self.lower_implied, self.upper_implied
-        a.row_hi[self.p_hi_rows[low]] = np.inf
-        a.row_hi[self.m_hi_rows[up]] = np.inf
-        a.row_lo[self.m_lo_rows] = np.where(low[:, None], -np.inf, self.m_lo_b)
-        a.row_lo[self.p_lo_rows] = np.where(up[:, None], -np.inf, self.p_lo_b)
+    def relax(self, a, LB: np.ndarray, UB: np.ndarray, k0: int, rows: tuple[int, int, int, int, int]) -> None:
+        """From the ranges ``LB``/``UB`` of a stack's rows over the boxes of steps ``k0..`` (``rows = (at, p,
+        q, plus at, minus at)``: where its differences and modes are), the range of ``g`` at each of those
+        steps, which sides it implies, and every step's rows (after :class:`_Stack` wrote their M): the
+        rows of an implied side get an infinite bound."""
+        at, p, q, gp, gm = rows
+        boxjit.relax_sides(LB, UB, k0, at, p, q, gp, gm, self.g_lo, self.g_hi, 1e-9, self.lower_implied,
+                           self.upper_implied, self.p_hi_rows, self.m_hi_rows, self.p_lo_rows, self.m_lo_rows,
+                           self.p_lo_b, self.m_lo_b, a.row_lo, a.row_hi)
 
     def free_sides(self, k: int) -> list:
         """The max encodings of step ``k`` whose binaries select nothing (their only rows dropped)."""
