@@ -72,6 +72,26 @@ def _pairwise(t, start, n):
     return ret
 
 
+def row_table(blocks) -> tuple[np.ndarray, ...]:
+    """The row table ``(A, C, N, b)`` from blocks ``(A (r, n_i), b (r,), index (n_i,))`` of rows over the
+    variables ``z[index]``. A row over fewer than ``_UNROLL`` variables keeps only its nonzero
+    coefficients: numpy adds those one by one, and leaving out a zero term changes no sum (but the sign
+    of a zero, which the kernels' ``0 +`` settles); a longer row keeps every position (numpy's pairwise
+    blocks depend on them)."""
+    width = max(len(idx) for _, _, idx in blocks)
+    R = sum(len(b) for _, b, _ in blocks)
+    A, C, N = np.zeros((R, width)), np.zeros((R, width), np.int64), np.zeros(R, np.int64)
+    r = 0
+    for rows, _, idx in blocks:
+        idx = np.asarray(idx, np.int64)
+        for row in np.asarray(rows, float):
+            keep = np.flatnonzero(row) if len(idx) < _UNROLL else np.arange(len(idx))
+            N[r] = keep.size
+            A[r, : keep.size], C[r, : keep.size] = row[keep], idx[keep]
+            r += 1
+    return A, C, N, np.concatenate([np.asarray(b, float) for _, b, _ in blocks])
+
+
 @njit(cache=True, inline="always")
 def _max(a, b):
     """``np.maximum`` of two floats (NaN-propagating), without its ufunc call."""
@@ -351,3 +371,22 @@ def total(a):
     """``a.sum()`` of a contiguous array, as numpy sums it."""
     f = a.ravel()
     return 0.0 + _pairwise(f, 0, f.shape[0])
+
+
+def warm() -> None:
+    """Compile the kernels (or load them from numba's cache) for the argument types the tightener passes,
+    on a one-row problem, so that no control step pays it."""
+    f1, f2, f3 = np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1, 1))
+    i1, i2, j2 = np.zeros(1, np.int64), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.int32)
+    b1, b2 = np.zeros(1, bool), np.zeros((1, 1), bool)
+    table = (f2, i2, np.ones(1, np.int64), f1)
+    propagate(*table, np.zeros((1, 5), np.int64), f1, f1, f2, f2, f2, np.zeros((2, 1)), np.zeros((2, 1)), 1, 1)
+    LB, UB = stack_tighten(*table, f2, f2, 0, i1, i1, b2, 1e-9, True, f2, f2, f3, f3, i1, f2, f2)
+    write_stack(i1, f2, f2, f3, f2, i1, i1, i1, i1, i1, i1, f3, True, f1, f1, f1, f1)
+    relax_sides(LB, UB, 0, 0, 1, 1, 0, 0, f1, f1, 1e-9, b1, b1, i2, i2, i2, i2, f2, f2, f1, f1)
+    objective_boxes(f1, f1, j2, f2, 0.0, np.inf, f2, f2)
+    cuts(f2, f2, f2, f2)
+    cut_boxes(f1, f1, f2, f2, f2, f2, 1)
+    padded(f2, f2, f1, f1, f1, f2, f2, f2, f2)
+    state_bounds(f2, f2, f1, f1, j2, False, f1, f1)
+    total(f3)

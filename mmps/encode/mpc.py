@@ -130,6 +130,9 @@ class MpcModel:
     pending: ModelUpdate = field(default_factory=ModelUpdate)
     #: the offsets ``d(j)`` added to the predicted steps, ``(Np, nx)`` (:meth:`set_offset`)
     offset: np.ndarray | None = None
+    #: how often a step's encodings got new ``M`` arrays from a box (:meth:`set_step_box`, the step-0
+    #: widening of :meth:`set_initial_state`): the tightener links them to its own arrays again then
+    box_updates: int = 0
 
     # --- sizes -----------------------------------------------------------------------------------
     @property
@@ -278,6 +281,7 @@ class MpcModel:
             sub = enc.z_index
             upd.extend(enc.update_box(self.model, lo[sub], hi[sub]))
         self.boxes[k, 0], self.boxes[k, 1] = lo, hi
+        self.box_updates += 1
         return upd
 
     # --- solutions -------------------------------------------------------------------------------

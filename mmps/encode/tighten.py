@@ -143,7 +143,7 @@ class Propagator:
             dA = (f.plus.A[:, None, :] - f.minus.A[None, :, :]).reshape(P * Q, -1)  # as function_range
             db = (f.plus.b[:, None] - f.minus.b[None, :]).ravel()
             blocks.append((np.concatenate([f.plus.A, f.minus.A, dA]), np.concatenate([f.plus.b, f.minus.b, db]), idx))
-        self.table = row_table(blocks)
+        self.table = boxjit.row_table(blocks)
         self.F = np.array(F, np.int64)
 
     def ranges(self, zlo: np.ndarray, zhi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -197,20 +197,6 @@ class Propagator:
             lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
             broken = boxjit.next_box(lb, ub, k, offset, x_lo, x_hi, Xlo, Xhi, broken)
         return broken
-
-
-def row_table(blocks: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> tuple[np.ndarray, ...]:
-    """The row table ``(A, C, N, b)`` of :mod:`mmps.encode.boxjit` from blocks ``(A (r, n_i), b (r,),
-    index (n_i,))`` of rows over the variables ``z[index]``."""
-    width = max(len(idx) for _, _, idx in blocks)
-    R = sum(len(b) for _, b, _ in blocks)
-    A, C, N = np.zeros((R, width)), np.zeros((R, width), np.int64), np.zeros(R, np.int64)
-    at = 0
-    for rows, _, idx in blocks:
-        r, n = len(rows), len(idx)
-        A[at: at + r, :n], C[at: at + r, :n], N[at: at + r] = rows, idx, n
-        at += r
-    return A, C, N, np.concatenate([b for _, b, _ in blocks]).astype(float)
 
 
 class MpcTightener:
@@ -271,6 +257,7 @@ class MpcTightener:
                               members, arrays, mpc.horizon) for members in stacks.values()]
         self.declared_m = sum(float(g.M.sum()) for g in self.groups)
         self.X_lo = self.X_hi = None
+        boxjit.warm()  # the kernels compiled (or loaded from numba's cache) with the controller, not in a step
         self._raw: tuple | None = None  # (x0, offset, unpadded boxes, broken step) of the last update without cutoff
         self.stats: dict[str, float] = {}
 
@@ -342,7 +329,7 @@ class MpcTightener:
         a = self.arrays
         if first <= self.mpc.horizon:  # z(k) of step k lies in the box of x(k)
             for st in self.stacks:
-                st.tighten(a, Zlo, Zhi, first - 1, self.fix_modes)
+                st.tighten(a, Zlo, Zhi, first - 1, self.fix_modes, self.mpc.box_updates)
         share = boxjit.state_bounds(self.X_lo, self.X_hi, self.x_lo, self.x_hi, self._x_cols, self.state_bounds, a.lb,
                                     a.ub)
         total_m = sum(boxjit.total(st.M) for st in self.stacks)  # padding holds 0
@@ -368,8 +355,8 @@ class _Stack:
 
     The results of every step are kept (``M``, ``y`` bounds, the upper bounds of the mode binaries,
     the boxes), so an update of some steps writes all of them with a few gathers; the encodings' ``M``,
-    ``box_lo`` and ``box_hi`` are views of those arrays (linked again when something replaced them,
-    e.g. :meth:`MpcModel.set_step_box`)."""
+    ``box_lo`` and ``box_hi`` are views of those arrays (linked again after :meth:`MpcModel.set_step_box`
+    gave them arrays of their own, ``MpcModel.box_updates``)."""
 
     def __init__(self, groups: list[_Group], sides: list[_ConstraintSides], members: list[int], arrays, horizon: int):
         self.groups, self.sides, self.members = groups, sides, members
@@ -395,7 +382,7 @@ class _Stack:
             consts.append((f.plus.b[:, None] - f.minus.b[None, :]).ravel())
             self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus), members.index(c.minus)))
             at += f.plus.count * f.minus.count
-        self.table = row_table([(np.concatenate(rows), np.concatenate(consts), self.z_index)])
+        self.table = boxjit.row_table([(np.concatenate(rows), np.concatenate(consts), self.z_index)])
         self.counts = np.array([g.modes.count for g in groups], np.int64)
         # what every step writes, as flat (target, source in the (Np, G, P) results) pairs
         self.y = np.stack([g.y for g in groups], axis=1).ravel()  # (Np * G,)
@@ -423,13 +410,13 @@ class _Stack:
         self.d_ub = np.ones((horizon, G, P))
         self.box_lo, self.box_hi = np.zeros((horizon, n)), np.zeros((horizon, n))
         self.fixed_steps = np.zeros(horizon, np.int64)
-        self._links: list[tuple] = []
+        self._linked = -1  # the MpcModel.box_updates of the last link
 
     @property
     def fixed(self) -> int:
         return int(self.fixed_steps.sum())
 
-    def tighten(self, a, Zlo: np.ndarray, Zhi: np.ndarray, k0: int, fix: bool) -> None:
+    def tighten(self, a, Zlo: np.ndarray, Zhi: np.ndarray, k0: int, fix: bool, version: int) -> None:
         """Bound the steps ``k0..`` (boxes ``Zlo``/``Zhi`` of ``z(k)``, shape ``(Np, n)``) and write every
         step's M, ``y`` bounds and fixings, and the implied sides of the constraints."""
         LB, UB = boxjit.stack_tighten(*self.table, Zlo, Zhi, k0, self.z_index, self.counts, self.fixable, DOMINANCE_TOL,
@@ -439,21 +426,21 @@ class _Stack:
                            self.hi_tgt, self.d_src, self.d_tgt, self.d_ub, fix, a.lb, a.ub, a.data, a.row_hi)
         for i in self.logs:
             self.groups[i].write_log(a, self.M[:, i, : self.groups[i].modes.count])
-        self._link()
+        self._link(version)
         for c, (at, p, q, gp, gm) in zip(self.sides, self.side_rows, strict=True):
             c.relax(a, LB, UB, k0, (at, p, q, gp * self.shape[1], gm * self.shape[1]))
 
-    def _link(self) -> None:
-        """Point every encoding's ``M``, ``box_lo``, ``box_hi`` at this stack's rows (when some are not)."""
-        if self._links and all(e.M is m for e, m in self._links):
+    def _link(self, version: int) -> None:
+        """Point every encoding's ``M``, ``box_lo``, ``box_hi`` at this stack's rows, at the first update
+        and after the model's encodings got arrays of their own (``version``: ``MpcModel.box_updates``)."""
+        if self._linked == version:
             return
-        self._links = []
         for i, g in enumerate(self.groups):
             c = g.modes.count
             g.M = self.M[:, i, :c]
             for k, e in enumerate(g.maxes):
                 e.M, e.box_lo, e.box_hi, e.m_rule = g.M[k], self.box_lo[k], self.box_hi[k], "pairwise"
-                self._links.append((e, e.M))
+        self._linked = version
 
 
 class _ConstraintSides:
