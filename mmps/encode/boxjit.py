@@ -264,28 +264,47 @@ def write_stack(y, y_lb, y_ub, M, b, data_src, data_tgt, hi_src, hi_tgt, d_src, 
 
 
 @njit(cache=True)
-def relax_sides(LB, UB, k0, at, p, q, gp, gm, g_lo, g_hi, tol, lower, upper,
-                p_hi_rows, m_hi_rows, p_lo_rows, m_lo_rows, p_lo_b, m_lo_b, row_lo, row_hi):
-    """One MMPS constraint ``g = max(P+) - max(P-)``: its range over the boxes of steps ``k0..`` from the
-    stack's rows (:func:`difference_range`: the modes of ``P+`` at ``gp..``, of ``P-`` at ``gm..``, the differences
-    ``p_i - m_j`` at ``at + i q + j``), which of its sides each implies, and every step's rows: those of an
-    implied side get an infinite bound (:class:`mmps.encode.tighten._ConstraintSides`)."""
-    for kk in range(LB.shape[0]):
-        k, lb, ub = k0 + kk, LB[kk], UB[kk]
-        glb, gub = difference_range(lb, ub, gp, p, gm, q, at)
-        lower[k] = glb >= g_lo[k] + tol * (1 + abs(g_lo[k]))
-        upper[k] = gub <= g_hi[k] - tol * (1 + abs(g_hi[k]))
-    for k in range(lower.shape[0]):
-        if lower[k]:
-            for r in p_hi_rows[k]:
-                row_hi[r] = np.inf
-        if upper[k]:
-            for r in m_hi_rows[k]:
-                row_hi[r] = np.inf
-        for t in range(m_lo_rows.shape[1]):
-            row_lo[m_lo_rows[k, t]] = -np.inf if lower[k] else m_lo_b[k, t]
-        for t in range(p_lo_rows.shape[1]):
-            row_lo[p_lo_rows[k, t]] = -np.inf if upper[k] else p_lo_b[k, t]
+def relax_sides(LB, UB, k0, side_rows, g_lo, g_hi, tol, lower, upper, p_hi_rows, m_hi_rows, p_lo_rows, m_lo_rows,
+                p_lo_b, m_lo_b, row_lo, row_hi):
+    """The MMPS constraints ``g = max(P+) - max(P-)`` of a stack (``side_rows[c] = (at, p, q, gp, gm)``):
+    the range of each over the boxes of steps ``k0..`` from the stack's rows (:func:`difference_range`:
+    the modes of ``P+`` at ``gp..``, of ``P-`` at ``gm..``, the differences ``p_i - m_j`` at ``at + i q +
+    j``), which of its sides each implies, and every step's rows: those of an implied side get an
+    infinite bound (:class:`mmps.encode.tighten._ConstraintSides`; row arrays ``(S, Np, P)`` padded with
+    ``-1``)."""
+    for c in range(side_rows.shape[0]):
+        at, p, q, gp, gm = side_rows[c]
+        for kk in range(LB.shape[0]):
+            k = k0 + kk
+            glb, gub = difference_range(LB[kk], UB[kk], gp, p, gm, q, at)
+            lower[c, k] = glb >= g_lo[c, k] + tol * (1 + abs(g_lo[c, k]))
+            upper[c, k] = gub <= g_hi[c, k] - tol * (1 + abs(g_hi[c, k]))
+        for k in range(lower.shape[1]):
+            for t in range(p_hi_rows.shape[2]):
+                if lower[c, k] and p_hi_rows[c, k, t] >= 0:
+                    row_hi[p_hi_rows[c, k, t]] = np.inf
+                if p_lo_rows[c, k, t] >= 0:
+                    row_lo[p_lo_rows[c, k, t]] = -np.inf if upper[c, k] else p_lo_b[c, k, t]
+            for t in range(m_hi_rows.shape[2]):
+                if upper[c, k] and m_hi_rows[c, k, t] >= 0:
+                    row_hi[m_hi_rows[c, k, t]] = np.inf
+                if m_lo_rows[c, k, t] >= 0:
+                    row_lo[m_lo_rows[c, k, t]] = -np.inf if lower[c, k] else m_lo_b[c, k, t]
+
+
+@njit(cache=True)
+def tighten_stack(A, C, N, b, Zlo, Zhi, k0, z_index, counts, fixable, tol, fix, y_lb, y_ub, M, d_ub, fixed_steps,
+                  box_lo, box_hi, y, bm, data_src, data_tgt, hi_src, hi_tgt, d_src, d_tgt, side_rows, g_lo, g_hi,
+                  lower, upper, p_hi_rows, m_hi_rows, p_lo_rows, m_lo_rows, p_lo_b, m_lo_b, col_lb, col_ub, data,
+                  row_lo, row_hi):
+    """One update of a stack in one call: :func:`stack_tighten`, :func:`write_stack` and
+    :func:`relax_sides` (the sides after the M they relax)."""
+    LB, UB = stack_tighten(A, C, N, b, Zlo, Zhi, k0, z_index, counts, fixable, tol, fix, y_lb, y_ub, M, d_ub,
+                           fixed_steps, box_lo, box_hi)
+    write_stack(y, y_lb, y_ub, M, bm, data_src, data_tgt, hi_src, hi_tgt, d_src, d_tgt, d_ub, fix, col_lb, col_ub,
+                data, row_hi)
+    relax_sides(LB, UB, k0, side_rows, g_lo, g_hi, 1e-9, lower, upper, p_hi_rows, m_hi_rows, p_lo_rows, m_lo_rows,
+                p_lo_b, m_lo_b, row_lo, row_hi)
 
 
 @njit(cache=True)
@@ -381,9 +400,9 @@ def warm() -> None:
     b1, b2 = np.zeros(1, bool), np.zeros((1, 1), bool)
     table = (f2, i2, np.ones(1, np.int64), f1)
     propagate(*table, np.zeros((1, 5), np.int64), f1, f1, f2, f2, f2, np.zeros((2, 1)), np.zeros((2, 1)), 1, 1)
-    LB, UB = stack_tighten(*table, f2, f2, 0, i1, i1, b2, 1e-9, True, f2, f2, f3, f3, i1, f2, f2)
-    write_stack(i1, f2, f2, f3, f2, i1, i1, i1, i1, i1, i1, f3, True, f1, f1, f1, f1)
-    relax_sides(LB, UB, 0, 0, 1, 1, 0, 0, f1, f1, 1e-9, b1, b1, i2, i2, i2, i2, f2, f2, f1, f1)
+    i3 = np.zeros((1, 1, 1), np.int64)
+    tighten_stack(*table, f2, f2, 0, i1, i1, b2, 1e-9, True, f2, f2, f3, f3, i1, f2, f2, i1, f2, i1, i1, i1, i1, i1,
+                  i1, np.zeros((0, 5), np.int64), f2, f2, b2, b2, i3, i3, i3, i3, f3, f3, f1, f1, f1, f1, f1)
     objective_boxes(f1, f1, j2, f2, 0.0, np.inf, f2, f2)
     cuts(f2, f2, f2, f2)
     cut_boxes(f1, f1, f2, f2, f2, f2, 1)

@@ -380,7 +380,7 @@ class _Stack:
             A = f.plus.A[:, None, :] - f.minus.A[None, :, :]
             rows.append(A.reshape(-1, n))
             consts.append((f.plus.b[:, None] - f.minus.b[None, :]).ravel())
-            self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus), members.index(c.minus)))
+            self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus) * P, members.index(c.minus) * P))
             at += f.plus.count * f.minus.count
         self.table = boxjit.row_table([(np.concatenate(rows), np.concatenate(consts), self.z_index)])
         self.counts = np.array([g.modes.count for g in groups], np.int64)
@@ -410,6 +410,7 @@ class _Stack:
         self.d_ub = np.ones((horizon, G, P))
         self.box_lo, self.box_hi = np.zeros((horizon, n)), np.zeros((horizon, n))
         self.fixed_steps = np.zeros(horizon, np.int64)
+        self.side_arrays = _side_arrays(sides, self.side_rows, P, horizon)
         self._linked = -1  # the MpcModel.box_updates of the last link
 
     @property
@@ -419,16 +420,13 @@ class _Stack:
     def tighten(self, a, Zlo: np.ndarray, Zhi: np.ndarray, k0: int, fix: bool, version: int) -> None:
         """Bound the steps ``k0..`` (boxes ``Zlo``/``Zhi`` of ``z(k)``, shape ``(Np, n)``) and write every
         step's M, ``y`` bounds and fixings, and the implied sides of the constraints."""
-        LB, UB = boxjit.stack_tighten(*self.table, Zlo, Zhi, k0, self.z_index, self.counts, self.fixable, DOMINANCE_TOL,
-                                      fix, self.y_lb, self.y_ub, self.M, self.d_ub, self.fixed_steps, self.box_lo,
-                                      self.box_hi)
-        boxjit.write_stack(self.y, self.y_lb, self.y_ub, self.M, self.b, self.data_src, self.data_tgt, self.hi_src,
-                           self.hi_tgt, self.d_src, self.d_tgt, self.d_ub, fix, a.lb, a.ub, a.data, a.row_hi)
+        boxjit.tighten_stack(*self.table, Zlo, Zhi, k0, self.z_index, self.counts, self.fixable, DOMINANCE_TOL, fix,
+                             self.y_lb, self.y_ub, self.M, self.d_ub, self.fixed_steps, self.box_lo, self.box_hi,
+                             self.y, self.b, self.data_src, self.data_tgt, self.hi_src, self.hi_tgt, self.d_src,
+                             self.d_tgt, *self.side_arrays, a.lb, a.ub, a.data, a.row_lo, a.row_hi)
         for i in self.logs:
             self.groups[i].write_log(a, self.M[:, i, : self.groups[i].modes.count])
         self._link(version)
-        for c, (at, p, q, gp, gm) in zip(self.sides, self.side_rows, strict=True):
-            c.relax(a, LB, UB, k0, (at, p, q, gp * self.shape[1], gm * self.shape[1]))
 
     def _link(self, version: int) -> None:
         """Point every encoding's ``M``, ``box_lo``, ``box_hi`` at this stack's rows, at the first update
@@ -441,6 +439,24 @@ class _Stack:
             for k, e in enumerate(g.maxes):
                 e.M, e.box_lo, e.box_hi, e.m_rule = g.M[k], self.box_lo[k], self.box_hi[k], "pairwise"
         self._linked = version
+
+
+def _side_arrays(sides: list[_ConstraintSides], side_rows: list[tuple], P: int, horizon: int) -> tuple:
+    """The constraint sides of a stack as the arrays of :func:`mmps.encode.boxjit.relax_sides` (row arrays
+    padded with ``-1`` to ``P`` modes); each side's ``lower_implied``/``upper_implied`` become views of
+    their rows."""
+    S = len(sides)
+    g_lo, g_hi = np.zeros((S, horizon)), np.zeros((S, horizon))
+    lower, upper = np.zeros((S, horizon), bool), np.zeros((S, horizon), bool)
+    rows = [np.full((S, horizon, P), -1, np.int64) for _ in range(4)]
+    p_lo_b, m_lo_b = np.zeros((S, horizon, P)), np.zeros((S, horizon, P))
+    for j, c in enumerate(sides):
+        g_lo[j], g_hi[j] = c.g_lo, c.g_hi
+        for r, own in zip(rows, (c.p_hi_rows, c.m_hi_rows, c.p_lo_rows, c.m_lo_rows), strict=True):
+            r[j, :, : own.shape[1]] = own
+        p_lo_b[j, :, : c.p_lo_b.shape[1]], m_lo_b[j, :, : c.m_lo_b.shape[1]] = c.p_lo_b, c.m_lo_b
+        c.lower_implied, c.upper_implied = lower[j], upper[j]
+    return (np.array(side_rows, np.int64).reshape(S, 5), g_lo, g_hi, lower, upper, *rows, p_lo_b, m_lo_b)
 
 
 class _ConstraintSides:
@@ -463,16 +479,6 @@ class _ConstraintSides:
         self.m_lo_b = arrays.row_lo[self.m_lo_rows].copy()
         self.lower_implied = np.zeros(len(encs), bool)
         self.upper_implied = np.zeros(len(encs), bool)
-
-    def relax(self, a, LB: np.ndarray, UB: np.ndarray, k0: int, rows: tuple[int, int, int, int, int]) -> None:
-        """From the ranges ``LB``/``UB`` of a stack's rows over the boxes of steps ``k0..`` (``rows = (at, p,
-        q, plus at, minus at)``: where its differences and modes are), the range of ``g`` at each of those
-        steps, which sides it implies, and every step's rows (after :class:`_Stack` wrote their M): the
-        rows of an implied side get an infinite bound."""
-        at, p, q, gp, gm = rows
-        boxjit.relax_sides(LB, UB, k0, at, p, q, gp, gm, self.g_lo, self.g_hi, 1e-9, self.lower_implied,
-                           self.upper_implied, self.p_hi_rows, self.m_hi_rows, self.p_lo_rows, self.m_lo_rows,
-                           self.p_lo_b, self.m_lo_b, a.row_lo, a.row_hi)
 
     def free_sides(self, k: int) -> list:
         """The max encodings of step ``k`` whose binaries select nothing (their only rows dropped)."""

@@ -16,6 +16,7 @@ import time
 from functools import cached_property
 
 import numpy as np
+from numba import njit
 
 from mmps.mpc.stages import Incumbent
 
@@ -33,6 +34,8 @@ class ModeSearch:
         from mmps.solvers.dualsimplex import warm
 
         warm()  # the fixed-mode LPs' kernel compiled (or loaded from numba's cache) with the controller, not in a step
+        one = np.zeros((1, 1), np.int64)
+        _switch_ties(np.zeros((1, 1)), np.zeros(1), one, np.zeros((0, 0)), np.zeros(1), one, np.zeros(1, bool), 1e-7)
 
     def reset(self) -> None:
         """Drop the persistent LP and its basis (a new closed loop starts cold, as a new controller)."""
@@ -56,7 +59,7 @@ class ModeSearch:
             return v
         mpc = self.mpc
         Z = np.hstack([v[mpc.x_cols[:-1]], v[mpc.u_cols]])  # z(k), k = 0..Np-1
-        for mx in self._maxes:
+        for mx in self._sided:
             ks = np.flatnonzero(mx.free())
             if ks.size:
                 mx.set(v, ks, mx.modes.active(Z[ks][:, mx.z_index]))
@@ -206,21 +209,21 @@ class ModeSearch:
         w = np.array(v, float)
         Z = np.hstack([w[mpc.x_cols[:-1]], w[mpc.u_cols]])  # z(k), k = 0..Np-1
         flips = 0
-        steps = np.arange(mpc.horizon)
-        for mx in self._maxes:
+        for mx in self._choosing:  # a max of one mode never switches
             vals = mx.modes.values(Z[:, mx.z_index])  # (Np, P); one product may round the last bit differently
-            top = vals.max(axis=1, keepdims=True)
-            cand = vals >= top - tol * (1 + np.abs(top))
-            cur = mx.active(w)
-            known = cur < mx.modes.count
-            cand[steps[known], cur[known]] = False
-            cand &= self.model.ub[mx.allowed_col] > 0.5
-            cand &= ~mx.free()[:, None]
-            rows = np.flatnonzero(cand.any(axis=1))
-            if rows.size:
-                mx.set(w, rows, np.argmax(cand[rows], axis=1))
-                flips += rows.size
+            flips += _switch_ties(vals, w, mx.binaries, mx.codes_or_none, self.model.ub, mx.allowed_col, mx.free(),
+                                  tol)
         return np.round(w[self.int_cols]), flips
+
+    @cached_property
+    def _choosing(self) -> list[_Maxes]:
+        """The maxes of more than one mode."""
+        return [mx for mx in self._maxes if mx.modes.count > 1]
+
+    @cached_property
+    def _sided(self) -> list[_Maxes]:
+        """The maxes that are a side of an MMPS constraint (whose binaries the tightening may free)."""
+        return [mx for mx in self._maxes if mx.sides is not None]
 
     @cached_property
     def _maxes(self) -> list[_Maxes]:
@@ -275,6 +278,7 @@ class _Maxes:
         e0 = encs[0]
         self.modes, self.z_index, self.sides, self.implied = e0.modes, z_index, sides, implied
         self.codes = getattr(e0, "codes", None)
+        self.codes_or_none = np.zeros((0, 0)) if self.codes is None else np.asarray(self.codes, float)  # for kernels
         self.binaries = np.array([e.d for e in encs], np.int64).reshape(len(encs), -1)
         P = self.modes.count
         self.allowed_col = (self.binaries if self.codes is None else  # the columns of _mode_col, per mode
@@ -301,6 +305,41 @@ class _Maxes:
             v[self.binaries[steps, modes]] = 1.0
         else:
             v[self.binaries[steps]] = self.codes[modes]
+
+
+@njit(cache=True)
+def _switch_ties(vals, w, binaries, codes, ub, allowed_col, free, tol):
+    """:meth:`ModeSearch.switched_binaries` for one max: at every step not ``free`` whose point ties the
+    active mode with others (``vals >= max - tol (1 + |max|)``), the first such mode whose column
+    ``allowed_col`` is not fixed off is written into ``w`` (one-hot ``binaries``, or the bits of
+    ``codes``, an empty ``codes`` meaning one-hot); returns the number of switches."""
+    Np, P = vals.shape
+    flips = 0
+    for k in range(Np):
+        if free[k]:
+            continue
+        top = vals[k, 0]
+        for i in range(1, P):
+            top = max(top, vals[k, i])
+        if codes.shape[0] == 0:  # the active mode: argmax of the binaries (one-hot), else the code's value
+            cur = 0
+            for i in range(1, binaries.shape[1]):
+                if w[binaries[k, i]] > w[binaries[k, cur]]:
+                    cur = i
+        else:
+            cur = 0
+            for bit in range(binaries.shape[1]):
+                cur += int(np.round(w[binaries[k, bit]])) << bit
+        for i in range(P):
+            if i != cur and vals[k, i] >= top - tol * (1 + abs(top)) and ub[allowed_col[k, i]] > 0.5:
+                if codes.shape[0] == 0:
+                    w[binaries[k]] = 0.0
+                    w[binaries[k, i]] = 1.0
+                else:
+                    w[binaries[k]] = codes[i]
+                flips += 1
+                break
+    return flips
 
 
 def _mode_col(enc, i: int) -> int:
