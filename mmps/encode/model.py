@@ -307,6 +307,12 @@ class ModelUpdate:
         self.row_lo.append(float(lo))
         self.row_hi.append(float(hi))
 
+    def rows(self, idx: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+        """:meth:`row` for each ``(idx[t], lo[t], hi[t])``."""
+        self.row_idx.extend(np.asarray(idx, np.int64).tolist())
+        self.row_lo.extend(np.asarray(lo, float).tolist())
+        self.row_hi.extend(np.asarray(hi, float).tolist())
+
     def coef(self, i: int, j: int, value: float) -> None:
         self.coef_row.append(int(i))
         self.coef_col.append(int(j))
@@ -334,10 +340,16 @@ class ModelUpdate:
 
 def apply_update(model: LinearModel, update: ModelUpdate) -> None:
     """Apply ``update`` to ``model`` in place."""
-    for j, lo, hi in zip(update.col_idx, update.col_lo, update.col_hi, strict=True):
-        model.lb[j], model.ub[j] = lo, hi
-    for i, lo, hi in zip(update.row_idx, update.row_lo, update.row_hi, strict=True):
-        model.row_lo[i], model.row_hi[i] = lo, hi
+    if not model.frozen:  # the bounds are lists until the model is frozen
+        for j, lo, hi in zip(update.col_idx, update.col_lo, update.col_hi, strict=True):
+            model.lb[j], model.ub[j] = lo, hi
+        for i, lo, hi in zip(update.row_idx, update.row_lo, update.row_hi, strict=True):
+            model.row_lo[i], model.row_hi[i] = lo, hi
+    else:  # one assignment per array; a repeated index takes its last value, as one by one
+        if update.col_idx:
+            model.lb[update.col_idx], model.ub[update.col_idx] = update.col_lo, update.col_hi
+        if update.row_idx:
+            model.row_lo[update.row_idx], model.row_hi[update.row_idx] = update.row_lo, update.row_hi
     for i, j, a in zip(update.coef_row, update.coef_col, update.coef_val, strict=True):
         model.set_coef(i, j, a)
     for q, pos, a, rhs in update.quad:

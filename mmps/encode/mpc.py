@@ -188,8 +188,9 @@ class MpcModel:
         upd = ModelUpdate()
         for j, v in zip(self.x_cols[0], x0, strict=True):
             upd.col(j, v, v)
-        box_lo, box_hi = self.boxes[0, 0].copy(), self.boxes[0, 1].copy()
-        if np.any(x0 < box_lo[: self.nx]) or np.any(x0 > box_hi[: self.nx]):
+        box = self.boxes[0]
+        if np.any(x0 < box[0, : self.nx]) or np.any(x0 > box[1, : self.nx]):
+            box_lo, box_hi = box[0].copy(), box[1].copy()
             box_lo[: self.nx] = np.minimum(box_lo[: self.nx], x0)
             box_hi[: self.nx] = np.maximum(box_hi[: self.nx], x0)
             upd.extend(self._step_box_update(0, box_lo, box_hi))
@@ -350,10 +351,13 @@ def _slack_bounds(pos_rows: np.ndarray, neg_rows: np.ndarray, ref, what: str) ->
     ref = np.asarray(ref, float)
     if ref.shape != pos_rows.shape or not np.all(np.isfinite(ref)):
         raise EncodeError(f"the {what} must be finite with shape {pos_rows.shape}, got {ref.shape}")
+    r = ref.ravel()
+    idx, lo, hi = np.empty(2 * r.size, np.int64), np.empty(2 * r.size), np.empty(2 * r.size)
+    idx[0::2], idx[1::2] = pos_rows.ravel(), neg_rows.ravel()  # the pos and the neg row of each entry in turn
+    lo[0::2], lo[1::2] = -INF, r
+    hi[0::2], hi[1::2] = r, INF
     upd = ModelUpdate()
-    for pos, neg, r in zip(pos_rows.ravel(), neg_rows.ravel(), ref.ravel(), strict=True):
-        upd.row(pos, -INF, r)
-        upd.row(neg, r, INF)
+    upd.rows(idx, lo, hi)
     return upd
 
 

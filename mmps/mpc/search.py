@@ -36,6 +36,7 @@ class ModeSearch:
         warm()  # the fixed-mode LPs' kernel compiled (or loaded from numba's cache) with the controller, not in a step
         one = np.zeros((1, 1), np.int64)
         _switch_ties(np.zeros((1, 1)), np.zeros(1), one, np.zeros((0, 0)), np.zeros(1), one, np.zeros(1, bool), 1e-7)
+        _within(np.zeros(1), np.zeros(1), np.zeros(1), self.int_cols)
 
     def reset(self) -> None:
         """Drop the persistent LP and its basis (a new closed loop starts cold, as a new controller)."""
@@ -240,8 +241,8 @@ class ModeSearch:
 
     def solve_fixed_lp(self, binaries) -> tuple[np.ndarray | None, float]:
         """Solve the LP with ``v[integer_cols] = binaries``; ``(solution or None, solver seconds)``."""
-        lo, hi = self.model.lb[self.int_cols], self.model.ub[self.int_cols]
-        if np.any(binaries < lo - 0.5) or np.any(binaries > hi + 0.5):
+        binaries = np.asarray(binaries, float)
+        if not _within(binaries, self.model.lb, self.model.ub, self.int_cols):
             return None, 0.0  # a mode fixed off by the tightening
         if self._lp is None:
             from mmps.solvers.fixedlp import FixedModeLp
@@ -305,6 +306,15 @@ class _Maxes:
             v[self.binaries[steps, modes]] = 1.0
         else:
             v[self.binaries[steps]] = self.codes[modes]
+
+
+@njit(cache=True)
+def _within(values, lb, ub, cols):
+    """Whether ``lb[cols] - 0.5 <= values <= ub[cols] + 0.5`` (binaries within their bounds)."""
+    for t in range(cols.shape[0]):
+        if values[t] < lb[cols[t]] - 0.5 or values[t] > ub[cols[t]] + 0.5:
+            return False
+    return True
 
 
 @njit(cache=True)
