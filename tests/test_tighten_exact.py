@@ -1,7 +1,7 @@
 """The vectorised per-step work (mmps.encode.tighten's stacked maxes and warm cutoff pass, the mode
 search's all-steps boundary switches, the active modes of all steps) against the straightforward
-computation: per max and step with the module's own one-box functions, step by step. Bit for bit
-where the arithmetic is the same; the propagation (a different but exact summation) to 1e-12."""
+computation: per max and step with the module's own one-box functions, step by step, bit for bit
+(the compiled kernels sum as box_range does, tests/test_tighten_compiled.py)."""
 
 import numpy as np
 import pytest
@@ -89,8 +89,7 @@ def test_stacked_tightening_equals_the_per_max_computation(modes, cons, encoding
         Rlo, Rhi = _reference_boxes(t, x0, np.broadcast_to(t.x_lo, (mpc.horizon + 1, nx)),
                                     np.broadcast_to(t.x_hi, (mpc.horizon + 1, nx)))
         pad = 1e-9 * (1 + np.abs(Rlo) + np.abs(Rhi))
-        np.testing.assert_allclose(t.X_lo[1:], (Rlo - pad)[1:], rtol=0, atol=1e-12 * (1 + np.abs(Rlo).max()))
-        np.testing.assert_allclose(t.X_hi[1:], (Rhi + pad)[1:], rtol=0, atol=1e-12 * (1 + np.abs(Rhi).max()))
+        assert np.array_equal(t.X_lo[1:], (Rlo - pad)[1:]) and np.array_equal(t.X_hi[1:], (Rhi + pad)[1:])
         _check_against_per_max(t, Zlo, Zhi)
         assert t.stats["fixed"] == sum(int(np.sum(t.arrays.ub[e.d] == 0)) for g in t.groups if not g.log
                                        and g.modes.count > 1 for e in g.maxes)

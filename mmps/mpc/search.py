@@ -58,12 +58,10 @@ class ModeSearch:
         still feasible (those binaries are in no active row), and the reported modes are true."""
         if self.tightener is None or not self.tightener.sides:
             return v
-        mpc = self.mpc
-        Z = np.hstack([v[mpc.x_cols[:-1]], v[mpc.u_cols]])  # z(k), k = 0..Np-1
         for mx in self._sided:
             ks = np.flatnonzero(mx.free())
             if ks.size:
-                mx.set(v, ks, mx.modes.active(Z[ks][:, mx.z_index]))
+                mx.set(v, ks, mx.modes.active(v[mx.z_cols[ks]]))
         return v
 
     def first_incumbent(self, x0, prev: np.ndarray | None) -> tuple[np.ndarray | None, float, str]:
@@ -206,12 +204,10 @@ class ModeSearch:
         """The binaries of ``v`` with every max whose point ties another mode switched to that mode (the
         first such mode not fixed off; the sides freed by the tightening are left as they are). Each
         max's switch reads only its own binaries and the point ``z(k)``, so all steps go at once."""
-        mpc = self.mpc
         w = np.array(v, float)
-        Z = np.hstack([w[mpc.x_cols[:-1]], w[mpc.u_cols]])  # z(k), k = 0..Np-1
         flips = 0
         for mx in self._choosing:  # a max of one mode never switches
-            vals = mx.modes.values(Z[:, mx.z_index])  # (Np, P); one product may round the last bit differently
+            vals = mx.modes.values(w[mx.z_cols])  # (Np, P); one product may round the last bit differently
             flips += _switch_ties(vals, w, mx.binaries, mx.codes_or_none, self.model.ub, mx.allowed_col, mx.free(),
                                   tol)
         return np.round(w[self.int_cols]), flips
@@ -230,12 +226,13 @@ class ModeSearch:
     def _maxes(self) -> list[_Maxes]:
         """One :class:`_Maxes` per max (plus and minus side of every dynamics and MMPS-constraint encoding)."""
         out = []
+        z_cols = np.hstack([self.mpc.x_cols[:-1], self.mpc.u_cols]).astype(np.int64)  # the columns of z(k)
         for key, e0 in self.mpc.encodings[0].items():
             if not hasattr(e0, "plus"):
                 continue
             sides = [c for c in (self.tightener.sides if self.tightener is not None else []) if c.encs[0] is e0]
             for side, implied in (("plus", "lower_implied"), ("minus", "upper_implied")):
-                out.append(_Maxes([getattr(step[key], side) for step in self.mpc.encodings], np.asarray(e0.z_index),
+                out.append(_Maxes([getattr(step[key], side) for step in self.mpc.encodings], z_cols[:, e0.z_index],
                                   sides[0] if sides else None, implied))
         return out
 
@@ -272,12 +269,13 @@ class ModeSearch:
 
 
 class _Maxes:
-    """One max at every step, for the vectorised moves: its modes, binaries ``(Np, L)`` and which steps
-    the tightening freed (the constraint ``sides`` whose ``implied`` flag drops this max's rows)."""
+    """One max at every step, for the vectorised moves: its modes, the columns of its point ``z_cols``
+    ``(Np, n)``, binaries ``(Np, L)`` and which steps the tightening freed (the constraint ``sides`` whose
+    ``implied`` flag drops this max's rows)."""
 
-    def __init__(self, encs, z_index: np.ndarray, sides, implied: str):
+    def __init__(self, encs, z_cols: np.ndarray, sides, implied: str):
         e0 = encs[0]
-        self.modes, self.z_index, self.sides, self.implied = e0.modes, z_index, sides, implied
+        self.modes, self.z_cols, self.sides, self.implied = e0.modes, z_cols, sides, implied
         self.codes = getattr(e0, "codes", None)
         self.codes_or_none = np.zeros((0, 0)) if self.codes is None else np.asarray(self.codes, float)  # for kernels
         self.binaries = np.array([e.d for e in encs], np.int64).reshape(len(encs), -1)
