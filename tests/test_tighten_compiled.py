@@ -73,19 +73,7 @@ def test_propagated_boxes_are_the_step_by_step_reference_bit_for_bit(offset):
         if trial % 3 == 2:  # a box at step 4 beyond the reachable one: that step and the later ones break
             x_lo[4] = x_hi[4] = t.propagator.boxes(x0, t.u_lo, t.u_hi, x_lo, x_hi, Np, d)[1][4] + 1.0
         Xlo, Xhi = t.propagator.boxes(x0, t.u_lo, t.u_hi, x_lo, x_hi, Np, d)
-        if offset:  # the reference with the offset: each step's ranges shifted by d(k)
-            Rlo, Rhi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
-            Rlo[0] = Rhi[0] = x0
-            off = False
-            for k in range(Np):
-                zlo, zhi = np.concatenate([Rlo[k], t.u_lo]), np.concatenate([Rhi[k], t.u_hi])
-                r = np.array([function_range(f, zlo[i], zhi[i]) for f, i in zip(t.functions, t.index, strict=True)])
-                lo_k, hi_k = np.maximum(r[:, 0] + d[k], x_lo[k + 1]), np.minimum(r[:, 1] + d[k], x_hi[k + 1])
-                if off or np.any(lo_k > hi_k):
-                    off, lo_k, hi_k = True, x_lo[k + 1], x_hi[k + 1]
-                Rlo[k + 1], Rhi[k + 1] = lo_k, hi_k
-        else:
-            Rlo, Rhi = _reference_boxes(t, x0, x_lo, x_hi)
+        Rlo, Rhi = _reference_boxes(t, x0, x_lo, x_hi, d)
         broken += t.propagator.broken <= Np
         assert np.array_equal(Xlo, Rlo) and np.array_equal(Xhi, Rhi)
     assert broken > 0  # the declared-box branch ran

@@ -24,8 +24,9 @@ def _mpc(modes, cons, encoding, seed, Np=5):
     return p, mpc
 
 
-def _reference_boxes(t: MpcTightener, x0, x_lo, x_hi):
-    """Step by step: the range of each f_s over the previous box (function_range), clipped."""
+def _reference_boxes(t: MpcTightener, x0, x_lo, x_hi, d=None):
+    """Step by step: the range of each f_s over the previous box (function_range), shifted by the offset
+    ``d(k)`` (if any), clipped."""
     Np, nx = t.mpc.horizon, t.mpc.nx
     Xlo, Xhi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
     Xlo[0] = Xhi[0] = x0
@@ -33,6 +34,8 @@ def _reference_boxes(t: MpcTightener, x0, x_lo, x_hi):
     for k in range(Np):
         zlo, zhi = np.concatenate([Xlo[k], t.u_lo]), np.concatenate([Xhi[k], t.u_hi])
         r = np.array([function_range(f, zlo[i], zhi[i]) for f, i in zip(t.functions, t.index, strict=True)])
+        if d is not None:
+            r = r + d[k][:, None]
         lo, hi = np.maximum(r[:, 0], x_lo[k + 1]), np.minimum(r[:, 1], x_hi[k + 1])
         if broken or np.any(lo > hi):
             broken, lo, hi = True, x_lo[k + 1], x_hi[k + 1]

@@ -397,7 +397,7 @@ def warm() -> None:
     on a one-row problem, so that no control step pays it."""
     f1, f2, f3 = np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1, 1))
     i1, i2, j2 = np.zeros(1, np.int64), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.int32)
-    b1, b2 = np.zeros(1, bool), np.zeros((1, 1), bool)
+    b2 = np.zeros((1, 1), bool)
     table = (f2, i2, np.ones(1, np.int64), f1)
     propagate(*table, np.zeros((1, 5), np.int64), f1, f1, f2, f2, f2, np.zeros((2, 1)), np.zeros((2, 1)), 1, 1)
     i3 = np.zeros((1, 1, 1), np.int64)

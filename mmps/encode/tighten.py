@@ -380,7 +380,8 @@ class _Stack:
             A = f.plus.A[:, None, :] - f.minus.A[None, :, :]
             rows.append(A.reshape(-1, n))
             consts.append((f.plus.b[:, None] - f.minus.b[None, :]).ravel())
-            self.side_rows.append((at, f.plus.count, f.minus.count, members.index(c.plus) * P, members.index(c.minus) * P))
+            gp, gm = members.index(c.plus) * P, members.index(c.minus) * P  # their modes' first rows
+            self.side_rows.append((at, f.plus.count, f.minus.count, gp, gm))
             at += f.plus.count * f.minus.count
         self.table = boxjit.row_table([(np.concatenate(rows), np.concatenate(consts), self.z_index)])
         self.counts = np.array([g.modes.count for g in groups], np.int64)

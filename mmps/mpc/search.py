@@ -309,7 +309,7 @@ class _Maxes:
 @njit(cache=True)
 def _within(values, lb, ub, cols):
     """Whether ``lb[cols] - 0.5 <= values <= ub[cols] + 0.5`` (binaries within their bounds)."""
-    for t in range(cols.shape[0]):
+    for t in range(cols.shape[0]):  # noqa: SIM110 (numba compiles the loop, not all() of a generator)
         if values[t] < lb[cols[t]] - 0.5 or values[t] > ub[cols[t]] + 0.5:
             return False
     return True
