@@ -4,12 +4,12 @@ M after set_step_box, the statistics)."""
 
 import numpy as np
 import pytest
+from test_tighten_exact import _mpc, _reference_boxes  # the step-by-step references
 
 from mmps.encode import boxjit
 from mmps.encode.tighten import MpcTightener, Propagator, function_range
 from mmps.expr.affine import box_range
 from mmps.mpc.synthetic import synthetic_problem
-from tests.test_tighten_exact import _mpc, _reference_boxes
 
 
 def test_pairwise_sum_is_numpys_sum():

@@ -135,7 +135,6 @@ class Propagator:
         if method not in ("interval", "lp"):
             raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
         self.functions, self.index, self.method = list(functions), [np.asarray(i) for i in index], method
-        self.n = n
         blocks, F = [], []
         for f, idx in zip(self.functions, self.index, strict=True):
             P, Q, at = f.plus.count, f.minus.count, sum(len(r[0]) for r in blocks)
