@@ -16,13 +16,15 @@ the leaving row by dual steepest edge (the squared row norms of ``B^-1``, exact 
 updated by Forrest and Goldfarb's recurrence in between), Harris's two-pass ratio test.
 
 What the search may rely on, whatever the arithmetic's rounding: a node's *bound* is the Lagrangian
-``L(y) = sum_j min(d_j lo_j, d_j hi_j)`` over every column of ``M`` (``d = c - M'y``, recomputed from ``y``),
-a lower bound on the LP for any ``y``; a node is *cut* only when that bound reaches the cutoff; it is
-*infeasible* only when the dual ray's asymptotic slope ``sum_j min(e_j lo_j, e_j hi_j)`` is positive; an
-*optimum* only when the nonbasic columns on the wrong side of their reduced cost leave less than ``GAP_TOL``
-between the point's objective and ``L(y)`` (a reduced cost within the dual tolerance against an infinite
-bound counts at the column's own bound, as HiGHS's duals would). Anything else the kernel cannot settle
-is reported (``DUAL_INFEASIBLE``, ``STALLED``, ``SINGULAR``) for the caller to solve another way.
+``L(y) = sum_j min(d_j lo_j, d_j hi_j)`` over every column of ``M`` (``d = c - M'y``, recomputed from ``y``;
+an infinite bound replaced by a finite stand-in that holds at an optimum,
+:func:`mmps.solvers.presolve.implied_bounds`), a lower bound on the LP for any ``y``; a node is *cut* only
+when that bound reaches the cutoff; it is *infeasible* only when the dual ray's asymptotic slope
+``sum_j min(e_j lo_j, e_j hi_j)`` is positive; an *optimum* only when the columns leave less than
+``GAP_TOL`` between the point's objective and ``L(y)``. A gap left by reduced costs on the wrong side of
+their bound (Harris's tolerance leaves them) is closed by flipping boxed columns or, for a column without
+a finite range, by a primal simplex pivot bringing it into the basis. Anything else the kernel cannot
+settle is reported (``DUAL_INFEASIBLE``, ``STALLED``, ``SINGULAR``) for the caller to solve another way.
 """
 
 from __future__ import annotations
