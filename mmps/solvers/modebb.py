@@ -304,7 +304,9 @@ class _Search:
         self.ub0 = ub[self.bcols].copy()
         self.pref = self.start_modes = None  # the incumbent's mode per free group (depth first toward it)
         if start_vec is not None and free:
-            modes = np.array([int(np.argmax(start_vec[c])) for c in self.fcols], np.int64)
+            vals = start_vec[self.bcols]  # per free group its largest binary's mode (the first of equals)
+            top = np.flatnonzero(vals == np.maximum.reduceat(vals, self.offsets[:-1])[self.gid])
+            modes = self.loc[top[np.unique(self.gid[top], return_index=True)[1]]].astype(np.int64)
             self.pref = modes
             if not self.take_start(start_vec, modes):
                 self.start_modes = modes  # its LP is the search's first
@@ -321,9 +323,8 @@ class _Search:
         every row and bound (saves the LP of its modes); else ``False``."""
         w = np.array(v, float)
         w[self.fixed_cols] = self.fixed_vals
-        for i, c in enumerate(self.fcols):
-            if np.any(np.abs(w[c] - (np.arange(c.size) == modes[i])) > 0.0):
-                return False
+        if not np.array_equal(w[self.bcols], (self.loc == modes[self.gid]).astype(float)):
+            return False
         if self.a.violation(w) > START_TOL * (1.0 + np.abs(w).max()):
             return False
         self.set_incumbent(w)
