@@ -32,6 +32,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from mmps.solvers.presolve import implied_bounds
+
 #: floating-point liberties for the kernels: reassociation (vectorized sums), never the no-inf / no-NaN ones
 #: (infinite bounds are data here)
 FAST = {"reassoc", "contract", "nsz", "arcp"}
@@ -431,6 +433,16 @@ def _at_bounds(status, lo, hi, x, total):
 
 
 @njit(cache=True, fastmath=FAST)
+def _lagrangian_bound(j, dj, lo, hi, ilo, ihi):
+    """The bound of column ``j`` its term ``min(d_j lo_j, d_j hi_j)`` takes for ``d_j = dj``: the one ``dj`` leans
+    on, its stand-in when that is infinite (infinite still when the stand-in is)."""
+    b = lo[j] if dj > 0.0 else hi[j]
+    if not np.isfinite(b):
+        b = ilo[j] if dj > 0.0 else ihi[j]
+    return b
+
+
+@njit(cache=True, fastmath=FAST)
 def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
     """``sum_j min(d_j lo_j, d_j hi_j)``, an infinite bound replaced by its stand-in ``ilo, ihi`` (a bound that
     holds at some optimum, :func:`mmps.solvers.presolve.implied_bounds`), ``-inf`` when some ``d_j`` leans on
@@ -444,9 +456,7 @@ def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
         dj = d[j]
         if dj == 0.0:
             continue
-        b = lo[j] if dj > 0.0 else hi[j]
-        if not np.isfinite(b):
-            b = ilo[j] if dj > 0.0 else ihi[j]
+        b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
         if not np.isfinite(b):
             if abs(dj) > (tol_d if status[j] == BASIC else ZERO):
                 return -np.inf
@@ -657,9 +667,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 dj = d[j]  # ones on the wrong side of their reduced cost
                 if dj == 0.0:
                     continue
-                b = lo[j] if dj > 0.0 else hi[j]
-                if not np.isfinite(b):
-                    b = ilo[j] if dj > 0.0 else ihi[j]
+                b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
                 if np.isfinite(b):
                     gap += dj * (x[j] - b)
                 elif abs(dj) > (tol_d if status[j] == BASIC else ZERO):
@@ -677,7 +685,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 if (st == AT_LOWER and d[j] < 0.0) or (st == AT_UPPER and d[j] > 0.0) or st == AT_ZERO:
                     if not (np.isfinite(lo[j]) and np.isfinite(hi[j])):
                         # its part of the gap, over the stand-in bounds (a free column's below ZERO: none)
-                        b = ilo[j] if d[j] > 0.0 else ihi[j]
+                        b = _lagrangian_bound(j, d[j], lo, hi, ilo, ihi)
                         part = d[j] * (x[j] - b) if np.isfinite(b) else (np.inf if abs(d[j]) > ZERO else 0.0)
                         if part > largest:
                             enter, largest = j, part
@@ -870,8 +878,6 @@ class DenseDualLp:
     def imply(self) -> None:
         """Stand-ins for the infinite bounds at the current bounds, for the Lagrangian bound of this and of any
         LP whose bounds lie inside them (:func:`mmps.solvers.presolve.implied_bounds`)."""
-        from mmps.solvers.presolve import implied_bounds
-
         implied_bounds(self.Ap, self.Ai, self.Ax, self.Rp, self.Rj, self.Rx, self.n, self.m, self.cost, self.lo,
                        self.hi, self.ilo, self.ihi)
 

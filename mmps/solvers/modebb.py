@@ -33,7 +33,7 @@ import numpy as np
 from mmps.errors import SolverError
 from mmps.solvers import dualsimplex as ds
 from mmps.solvers import modetree as mt
-from mmps.solvers import presolve as agg
+from mmps.solvers import presolve
 from mmps.solvers.base import Capabilities, Solution, SolveOptions
 
 NAME = "modebb"
@@ -130,7 +130,7 @@ class ModeBB:
         self._lp = _NodeLp(model, threads)
         self.tree = mt.Tree()  # the node loop's arrays, its kept-basis store reused from search to search
         mt.warm()  # the kernels compiled (or loaded from numba's cache) here, not inside a timed search
-        agg.warm()
+        presolve.warm()
         group_rows = self._rows_of_groups()
         sizes = [g.size for g in self.groups]
         self.gcols = cols  # every group's binaries, group after group
@@ -217,7 +217,7 @@ class ModeBBBackend:
         self.shift, self.levers = int(shift), levers
         self.bb: ModeBB | None = None
         mt.warm()  # the kernels compiled (or loaded from numba's cache) with the controller, not in its first step
-        agg.warm()
+        presolve.warm()
 
     def solve(self, model, options: ModeBBOptions | SolveOptions | None = None, start=None) -> Solution:
         if not isinstance(options, ModeBBOptions):
@@ -292,9 +292,9 @@ class _Search:
         lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
-        self.fcols = [bb.groups[g] for g in free]
-        self.bcols = np.concatenate(self.fcols) if free else np.zeros(0, np.int64)
-        self.offsets = np.cumsum([0] + [c.size for c in self.fcols])
+        fcols = [bb.groups[g] for g in free]
+        self.bcols = np.concatenate(fcols) if free else np.zeros(0, np.int64)
+        self.offsets = np.cumsum([0] + [c.size for c in fcols])
         sizes = np.diff(self.offsets)
         self.gid = np.repeat(np.arange(len(free)), sizes)  # per entry of bcols: its free group, its mode
         self.loc = np.arange(self.bcols.size) - np.repeat(self.offsets[:-1], sizes)
@@ -517,13 +517,15 @@ class _NodeLp:
         row_hi = np.asarray(a.row_hi, float)[rows] - shift[rows]
         start = np.concatenate([[0], np.cumsum(np.bincount(rmap[self.row_of[nz]], minlength=rows.size))])
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
-        self.agg = None  # the substitution of mmps.solvers.presolve: (substituted model columns, beta, G)
-        pick = agg.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) if aggregate \
-            else None
+        # the substitution of mmps.solvers.presolve: the substituted model columns, the rows that keep their
+        # bounds (this LP's), x[sub_cols] = beta + G x[cols] as (beta, G's CSR arrays)
+        self.sub_cols = self.bound_rows = self.substitution = None
+        pick = presolve.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) \
+            if aggregate else None
         if pick is not None and (pick >= 0).any():
-            start, index, value, row_lo, row_hi, keep, sub, self.bound_rows, beta, gp, gi, gv = agg.substitute(
+            start, index, value, row_lo, row_hi, keep, sub, self.bound_rows, *self.substitution = presolve.substitute(
                 start, index, value, row_lo, row_hi, lo[cols], hi[cols], pick)
-            self.agg = (cols[sub], beta, gp, gi, gv)
+            self.sub_cols = cols[sub]
             cols, cost = cols[keep], cost[keep]
         self.cols, self.rows, self.xf = cols, rows, xf
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
@@ -539,8 +541,8 @@ class _NodeLp:
 
     def complete(self, x: np.ndarray) -> None:
         """Fill in the columns the aggregation substituted out of ``x`` (model columns), from the others."""
-        if self.agg is not None:
-            agg.complete(x, self.cols, *self.agg)
+        if self.sub_cols is not None:
+            presolve.complete(x, self.cols, self.sub_cols, *self.substitution)
 
     def _highs(self):
         """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""
@@ -598,9 +600,9 @@ class _NodeLp:
         else:
             cs[self.cols] = [v.value for v in self.basis.col_status]
             rs[self.rows] = [v.value for v in self.basis.row_status]
-        if self.agg is not None:  # a substituted column's status is its bound row's; its equality row is at bound
+        if self.sub_cols is not None:  # a substituted column's status is its bound row's; that row is at bound
             bound_rows = self.rows[self.bound_rows]
-            cs[self.agg[0]] = rs[bound_rows]
+            cs[self.sub_cols] = rs[bound_rows]
             rs[bound_rows] = int(S.kLower)
         return cs, rs
 
@@ -614,8 +616,8 @@ class _NodeLp:
         if k.ready:
             return  # the basis of this search's first LP is nearer than the last search's root
         rows = rs[self.rows]
-        if self.agg is not None:  # a bound row takes its substituted column's status
-            rows[self.bound_rows] = cs[self.agg[0]]
+        if self.sub_cols is not None:  # a bound row takes its substituted column's status
+            rows[self.bound_rows] = cs[self.sub_cols]
         if k.load_basis(ds.status_from_codes(np.concatenate([cs[self.cols], rows]))):
             return
         S = highspy.HighsBasisStatus

@@ -26,7 +26,7 @@ from numba import njit
 PIVOT_SHARE = 0.01
 #: entries this small relative to the largest term summed into them are rounding residues of a cancellation
 RESIDUE = 1e-14
-#: an implied row bound is loosened by this, relative to the sum of the magnitudes it adds up
+#: a stand-in bound is loosened by this, relative to the magnitudes it adds up
 IMPLIED_MARGIN = 1e-9
 
 
@@ -141,10 +141,7 @@ def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
             s = col_sub[j0]
             rlo[i], rhi[i] = lo[j0] - beta[s], hi[j0] - beta[s]
             for p in range(g_ptr[s], g_ptr[s + 1]):
-                c = g_idx[p]
-                mark[c], acc[c], scale[c] = i, g_val[p], abs(g_val[p])
-                touched[nt] = c
-                nt += 1
+                nt = _add(i, g_idx[p], g_val[p], mark, acc, scale, touched, nt)
         else:
             for p in range(indptr[i], indptr[i + 1]):
                 j = indices[p]
