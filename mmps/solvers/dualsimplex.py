@@ -12,8 +12,9 @@ element from the row and from the column disagree.
 
 A node differs from its parent in column bounds only, so the parent's optimal basis stays dual feasible
 (boxed columns flip to the bound their reduced cost asks for) and the dual simplex goes on from it:
-the leaving row by dual steepest edge (the squared row norms of ``B^-1``, exact at every recomputation and
-updated by Forrest and Goldfarb's recurrence in between), Harris's two-pass ratio test.
+the leaving row by its infeasibility over a weight (the squared row norms of ``B^-1``, exact at every
+recomputation and updated in between as dual Devex does, ``w_k = max(w_k, (alpha_qk / alpha_qr)^2 w_r)``: the
+exact recurrence needs ``B^-1 rho``, a dense product with ``K``, at every pivot), Harris's two-pass ratio test.
 
 What the search may rely on, whatever the arithmetic's rounding: a node's *bound* is the Lagrangian
 ``L(y) = sum_j min(d_j lo_j, d_j hi_j)`` over every column of ``M`` (``d = c - M'y``, recomputed from ``y``;
@@ -614,8 +615,6 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
     rhoR = np.zeros(cap)
     cS = np.zeros(cap)
     cL = np.zeros(m)
-    tS = np.zeros(cap)
-    tL = np.zeros(m)
     tp = np.zeros(cap)
     tq = np.zeros(cap)
     it = 0
@@ -765,20 +764,18 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 return SINGULAR, it, 0.0
             flags[UPDATES] = 0
             continue
-        # --- steepest-edge weights: w_k - 2 (c_k / piv) tau_k + (c_k / piv)^2 w_r, tau = B^-1 rho' ----------
-        _kernel_times(K, s, rhoR, tS)
-        _logical_part(Ap, Ai, Ax, m, Sc, posR, s, tS, tL)
+        # --- pricing weights, dual Devex: w_k = max(w_k, (c_k / piv)^2 w_r); the leaving row's exactly ----------
         wr = w[leave]
         for t in range(s):
             j = Sc[t]
             if j != leave and cS[t] != 0.0:
                 f = cS[t] / piv
-                w[j] = max(w[j] - 2.0 * f * tS[t] + f * f * wr, MIN_WEIGHT)
+                w[j] = max(w[j], f * f * wr)
         for i in range(m):
             j = n + i
             if posR[i] < 0 and j != leave and cL[i] != 0.0:
                 f = cL[i] / piv
-                w[j] = max(w[j] - 2.0 * f * tL[i] + f * f * wr, MIN_WEIGHT)
+                w[j] = max(w[j], f * f * wr)
         w[q] = max(wr / (piv * piv), MIN_WEIGHT)
         # --- primal step: the leaving variable to its violated bound ---------------------------------
         bound = lo[leave] if sgn > 0 else hi[leave]
