@@ -104,7 +104,7 @@ hybrid:
     S: {file: ../../../specs/fitted/model-S.yaml}
     T: {file: ../../../specs/fitted/model-T.yaml}
     C: {file: ../../../specs/fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
-    U: {file: ../../../specs/fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
+    U: {file: fitted/model-U0.yaml}   # seed 0: specs/fitted/model-U.yaml as shipped when these runs were made
     U1: {file: fitted/model-U1.yaml}  # U's command with --seed 1 --name U1 (README.md)
     U2: {file: fitted/model-U2.yaml}  # U's command with --seed 2 --name U2 (README.md)
     U3: {file: fitted/model-U3.yaml}  # U's command with --seed 3 --name U3 (README.md)
