@@ -64,7 +64,7 @@ ZERO = 1e-12
 INFEASIBLE_SLOPE = 1e-9
 #: smallest pivot magnitude the ratio test accepts
 PIVOT_TOL = 1e-9
-#: floor of an updated steepest-edge weight (the recurrence can round below a row's true norm)
+#: floor of the entering row's weight ``w_r / piv^2`` (rounding can take it to 0)
 MIN_WEIGHT = 1e-12
 
 
@@ -543,7 +543,7 @@ def solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, R
 def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, posS, posR, dim, y, d, w, x,
              flags, cutoff, max_iter, tol_p, tol_d):
     """Dual simplex from the basis ``status`` with its kernel ``(K, Sc, Rr, posS, posR, dim)``, duals ``y``,
-    reduced costs ``d`` and steepest-edge weights ``w`` (recomputed first unless ``flags[FRESH]``) at
+    reduced costs ``d`` and pricing weights ``w`` (recomputed first unless ``flags[FRESH]``) at
     bounds ``lo, hi`` (all ``n + m`` columns); ``flags[X_VALID]``: ``x`` is this basis's point at other bounds
     (only the moved columns are carried through ``K``); ``K`` is recomputed from the basis every ``REFACTOR``
     pivots, counted in ``flags[UPDATES]`` from one call to the next. Updates the basis, ``y, d, w`` and the
@@ -632,7 +632,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
     while True:
         s = dim[0]
         primal = False
-        # --- leaving column: the largest bound violation per steepest-edge weight ---------------------
+        # --- leaving column: the largest bound violation per pricing weight ----------------------------
         leave = -1
         worst = 0.0
         score = 0.0
@@ -645,7 +645,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                     continue
                 j = n + i
             e = _infeasibility(x, lo, hi, j, tol_p)
-            if e > 0.0 and e * e > score * w[j]:  # steepest edge: e^2 / ||e_r' B^-1||^2
+            if e > 0.0 and e * e > score * w[j]:  # e^2 / w_r, w_r ~ ||e_r' B^-1||^2
                 score, worst, leave = e * e / w[j], e, j
         if leave < 0 and not fresh:
             _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x)  # once more from K
