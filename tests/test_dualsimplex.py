@@ -183,3 +183,36 @@ def test_a_basis_that_is_not_one_is_refused():
     for bad in (status[:-1], one_less, one_more):  # a status of another size, m - 1 and m + 1 basic columns
         assert not k.load_basis(bad) and not k.ready
     assert k.load_basis(status) and k.ready and m == basic.size and total == status.size
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 10**6), st.sampled_from([1e-8, 1e-5, 1e-3]))
+@example(55, 1e-3)  # the ray's basic entries taken as 1 and 0: a feasible LP proven infeasible
+def test_no_claim_rests_on_the_kernel_inverse(seed, noise):
+    """With ``K`` perturbed (an updated inverse drifts), the kernel may give an LP back or take more pivots,
+    but a bound stays a lower bound and a proof of infeasibility stays one."""
+    rng = np.random.default_rng(seed)
+    started = _started(rng)
+    if started is None:
+        return
+    (A, c, lo, hi, rlo, rhi), k = started
+    n = A.shape[1]
+    lo2, hi2 = lo.copy(), hi.copy()
+    j = int(rng.integers(n))
+    v = rng.uniform(max(lo2[j], -3e4), hi2[j])
+    if rng.random() < 0.5:
+        hi2[j] = v
+    else:
+        lo2[j] = v
+    s = int(k.dim[0])
+    k.K[:s, :s] *= 1.0 + noise * rng.standard_normal((s, s))
+    k.fresh = False  # the duals, reduced costs and weights from the perturbed K
+    k.set_column_bounds(lo2, hi2)
+    code, _, bound = k.solve()
+    ref = _highs(A, c, lo2, hi2, rlo, rhi)
+    status = ref.getModelStatus()
+    if code == INFEASIBLE:
+        assert status != highspy.HighsModelStatus.kOptimal
+    elif code in (OPTIMAL, CUT) and status == highspy.HighsModelStatus.kOptimal:
+        best = ref.getInfo().objective_function_value
+        assert bound <= best + 1e-7 * (1 + abs(best))

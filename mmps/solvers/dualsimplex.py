@@ -330,6 +330,18 @@ def _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha):
 
 
 @njit(cache=True, fastmath=FAST)
+def _ray_entry(Ap, Ai, Ax, n, j, rho):
+    """``(rho' M)_j`` for a basic column: 1 for the leaving one and 0 for the others only with an exact
+    ``B^-1``; the ray's slope takes it as computed, so that a proof of infeasibility never rests on ``K``."""
+    if j >= n:
+        return -rho[j - n]
+    acc = 0.0
+    for p in range(Ap[j], Ap[j + 1]):
+        acc += rho[Ai[p]] * Ax[p]
+    return acc
+
+
+@njit(cache=True, fastmath=FAST)
 def _primal_ratio(Ap, Ai, Ax, n, m, q, up, K, Sc, posR, s, lo, hi, x, cS, cL, tol_p):
     """The basic column that leaves when the nonbasic ``q`` enters moving up (``up``) or down, by Harris's
     two-pass primal ratio test on ``x_B - t c`` (``c = sign B^-1 M_q``, into ``cS, cL``); ``(leave, sgn)`` with
@@ -733,7 +745,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 # dual unbounded: the ray y - sgn t rho; its asymptotic slope proves infeasibility when positive
                 slope = 0.0
                 for j in range(total):
-                    e = sgn * alpha[j] if status[j] != BASIC else (sgn if j == leave else 0.0)
+                    e = sgn * (alpha[j] if status[j] != BASIC else _ray_entry(Ap, Ai, Ax, n, j, rho))
                     if e == 0.0:
                         continue
                     b = lo[j] if e > 0.0 else hi[j]
