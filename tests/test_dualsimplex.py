@@ -79,6 +79,18 @@ def _started(rng):
     return data, _kernel(*data, h)
 
 
+def _one_bound_moved(rng, lo, hi):
+    """Copies of ``lo, hi`` with one column's lower or upper bound moved inside its range (a child node)."""
+    lo2, hi2 = lo.copy(), hi.copy()
+    j = int(rng.integers(lo.size))
+    v = rng.uniform(max(lo2[j], -3e4), hi2[j])
+    if rng.random() < 0.5:
+        hi2[j] = v
+    else:
+        lo2[j] = v
+    return lo2, hi2
+
+
 @settings(max_examples=150, deadline=None)
 @given(st.integers(0, 10**6))
 @example(9353)  # columns over 3e4: the basic columns' rounding-level reduced costs must count in the gap
@@ -91,13 +103,7 @@ def test_node_lps_agree_with_highs(seed):
     n = A.shape[1]
     root = k.snapshot()
     for _ in range(4):  # a chain of children, each from its parent's basis, then back to the root's
-        lo2, hi2 = k.lo[:n].copy(), k.hi[:n].copy()
-        j = int(rng.integers(n))
-        v = rng.uniform(max(lo2[j], -3e4), hi2[j])
-        if rng.random() < 0.5:
-            hi2[j] = v
-        else:
-            lo2[j] = v
+        lo2, hi2 = _one_bound_moved(rng, k.lo[:n], k.hi[:n])
         ref = _highs(A, c, lo2, hi2, rlo, rhi)
         status = ref.getModelStatus()
         k.set_column_bounds(lo2, hi2)
@@ -196,14 +202,7 @@ def test_no_claim_rests_on_the_kernel_inverse(seed, noise):
     if started is None:
         return
     (A, c, lo, hi, rlo, rhi), k = started
-    n = A.shape[1]
-    lo2, hi2 = lo.copy(), hi.copy()
-    j = int(rng.integers(n))
-    v = rng.uniform(max(lo2[j], -3e4), hi2[j])
-    if rng.random() < 0.5:
-        hi2[j] = v
-    else:
-        lo2[j] = v
+    lo2, hi2 = _one_bound_moved(rng, lo, hi)
     s = int(k.dim[0])
     k.K[:s, :s] *= 1.0 + noise * rng.standard_normal((s, s))
     k.fresh = False  # the duals, reduced costs and weights from the perturbed K
