@@ -16,6 +16,7 @@ from mmps.solvers.dualsimplex import (
     CUT,
     DUAL_INFEASIBLE,
     INFEASIBLE,
+    INFEASIBLE_SLOPE,
     OPTIMAL,
     SINGULAR,
     STALLED,
@@ -210,7 +211,7 @@ def test_no_claim_rests_on_the_kernel_inverse(seed, noise):
     code, _, bound = k.solve()
     ref = _highs(A, c, lo2, hi2, rlo, rhi)
     status = ref.getModelStatus()
-    if code == INFEASIBLE:
+    if code == INFEASIBLE and bound > INFEASIBLE_SLOPE:  # a claim (a weaker ray is handed back, as callers do)
         assert status != highspy.HighsModelStatus.kOptimal
     elif code in (OPTIMAL, CUT) and status == highspy.HighsModelStatus.kOptimal:
         best = ref.getInfo().objective_function_value

@@ -479,6 +479,24 @@ def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
 
 
 @njit(cache=True, fastmath=FAST)
+def _gap(d, x, lo, hi, ilo, ihi, status, total, tol_d):
+    """The complementarity gap ``c'x - L(y)`` column by column, ``d_j x_j - min(d_j lo_j, d_j hi_j)`` (infinite
+    bounds by their stand-ins): the basic columns' at the rounding of ``y``, the nonbasic ones' on the wrong
+    side of their reduced cost."""
+    gap = 0.0
+    for j in range(total):
+        dj = d[j]
+        if dj == 0.0:
+            continue
+        b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
+        if np.isfinite(b):
+            gap += dj * (x[j] - b)
+        elif abs(dj) > (tol_d if status[j] == BASIC else ZERO):
+            return np.inf
+    return gap
+
+
+@njit(cache=True, fastmath=FAST)
 def _eligible(st, a):
     """Whether a nonbasic column with status ``st`` limits the dual step when its reduced cost moves by
     ``t a`` (``t >= 0``): it would leave the sign its bound asks for."""
@@ -672,17 +690,14 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             rebuilt = True
             continue
         if leave < 0:
-            bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
-            gap = 0.0  # complementarity: c'x - L(y) column by column, d_j x_j - min(d_j lo_j, d_j hi_j) (infinite
-            for j in range(total):  # bounds by their stand-ins): the basic ones at the rounding of y, the nonbasic
-                dj = d[j]  # ones on the wrong side of their reduced cost
-                if dj == 0.0:
-                    continue
-                b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
-                if np.isfinite(b):
-                    gap += dj * (x[j] - b)
-                elif abs(dj) > (tol_d if status[j] == BASIC else ZERO):
-                    gap = np.inf
+            # the running duals first (L(y) holds for any y; a basic column's reduced cost against an infinite
+            # bound only at ZERO, not at the rounding tolerated for y from K), then y from K, refined
+            _reduced(Ap, Ai, Ax, n, m, cost, y, d)
+            bound = _lagrangian(d, lo, hi, ilo, ihi, status, total, ZERO)
+            gap = _gap(d, x, lo, hi, ilo, ihi, status, total, ZERO)
+            if not (np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound))):
+                bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
+                gap = _gap(d, x, lo, hi, ilo, ihi, status, total, tol_d)
             if np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound)):
                 return OPTIMAL, it, bound
             # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for; the
