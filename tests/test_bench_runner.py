@@ -93,8 +93,10 @@ def test_unreachable_peak_acceleration_is_a_clear_error():
 
 def test_runs_carry_the_preset_and_old_stores_are_read_as_their_presets():
     """The preset is part of a run's identity and of its metrics; a config stored before presets
-    existed reads as ``paper`` (a plain run) or ``fast`` (a ``realtime`` run). Both presets reach the
-    same optimum at every step."""
+    existed reads as ``paper`` (a plain run) or ``fast`` (a ``realtime`` run). Both presets prove every
+    step optimal; that the fast preset's tightened MILP has the plain one's optimum is tested on the model
+    (tests/test_realtime_tighten.py). T-BMP's optimum is not unique (``Fxf``'s l1 weight is 0), so which
+    optimal vertex a preset returns can move its trajectory a little (docs/modebb.md, the ties)."""
     from mmps.bench.store import run_key
 
     fast = RunConfig("ideal", SPEC, "T-BMP", 2, 5, steps=6, time_limit=30.0, preset="fast")
@@ -108,6 +110,6 @@ def test_runs_carry_the_preset_and_old_stores_are_read_as_their_presets():
     a, b = run_one(fast), run_one(paper)
     assert a["metrics"]["preset"] == "fast" and b["metrics"]["preset"] == "paper"
     assert a["metrics"]["statuses"] == b["metrics"]["statuses"] == {"optimal": 6}
-    assert a["metrics"]["error_mean"] == pytest.approx(b["metrics"]["error_mean"], rel=1e-4)
+    assert a["metrics"]["error_mean"] == pytest.approx(b["metrics"]["error_mean"], rel=0.1)
     nl = run_one(RunConfig("ideal", SPEC, "NL-1", 2, 5, steps=2, time_limit=5.0))
     assert nl["metrics"]["target"] == "nlp" and nl["metrics"]["preset"] is None
