@@ -791,7 +791,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 return SINGULAR, it, 0.0
             flags[UPDATES] = 0
             continue
-        # --- pricing weights, dual Devex: w_k = max(w_k, (c_k / piv)^2 w_r); the leaving row's exactly ----------
+        # --- pricing weights, dual Devex: w_k = max(w_k, (c_k / piv)^2 w_r); the entering column's row exactly ---
         wr = w[leave]
         for t in range(s):
             j = Sc[t]
