@@ -456,15 +456,16 @@ def _lagrangian_bound(j, dj, lo, hi, ilo, ihi):
 
 
 @njit(cache=True, fastmath=FAST)
-def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
-    """``sum_j min(d_j lo_j, d_j hi_j)``, an infinite bound replaced by its stand-in ``ilo, ihi`` (a bound that
-    holds at some optimum, :func:`mmps.solvers.presolve.implied_bounds`), ``-inf`` when some ``d_j`` leans on
-    a bound infinite in both. Two reduced
-    costs count as 0 there: a basic column's up to ``tol_d`` (0 in exact arithmetic; what is left is the
-    rounding of ``y``), a nonbasic column's up to ``ZERO``. (Counting a nonbasic one up to the dual tolerance,
-    as HiGHS's duals would, let a node bound pass the LP's optimum by ``tol_d`` times the column's range, seen
-    at 1e-7 relative on F-BMP's fixed-mode LPs.)"""
-    s = 0.0
+def _lagrangian(d, x, lo, hi, ilo, ihi, status, total, tol_d):
+    """``(L(y), gap)``: ``L(y) = sum_j min(d_j lo_j, d_j hi_j)``, an infinite bound replaced by its stand-in ``ilo,
+    ihi`` (a bound that holds at some optimum, :func:`mmps.solvers.presolve.implied_bounds`), and the
+    complementarity gap ``c'x - L(y)`` summed column by column, ``d_j (x_j - b_j)`` (the basic columns' at the
+    rounding of ``y``, the nonbasic ones' on the wrong side of their reduced cost); ``(-inf, inf)`` when some
+    ``d_j`` leans on a bound infinite in both. Two reduced costs count as 0 there: a basic column's up to
+    ``tol_d`` (0 in exact arithmetic; what is left is the rounding of ``y``), a nonbasic column's up to
+    ``ZERO``. (Counting a nonbasic one up to the dual tolerance, as HiGHS's duals would, let a node bound pass
+    the LP's optimum by ``tol_d`` times the column's range, seen at 1e-7 relative on F-BMP's fixed-mode LPs.)"""
+    bound = gap = 0.0
     for j in range(total):
         dj = d[j]
         if dj == 0.0:
@@ -472,28 +473,11 @@ def _lagrangian(d, lo, hi, ilo, ihi, status, total, tol_d):
         b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
         if not np.isfinite(b):
             if abs(dj) > (tol_d if status[j] == BASIC else ZERO):
-                return -np.inf
+                return -np.inf, np.inf
             continue
-        s += dj * b
-    return s
-
-
-@njit(cache=True, fastmath=FAST)
-def _gap(d, x, lo, hi, ilo, ihi, status, total, tol_d):
-    """The complementarity gap ``c'x - L(y)`` column by column, ``d_j x_j - min(d_j lo_j, d_j hi_j)`` (infinite
-    bounds by their stand-ins): the basic columns' at the rounding of ``y``, the nonbasic ones' on the wrong
-    side of their reduced cost."""
-    gap = 0.0
-    for j in range(total):
-        dj = d[j]
-        if dj == 0.0:
-            continue
-        b = _lagrangian_bound(j, dj, lo, hi, ilo, ihi)
-        if np.isfinite(b):
-            gap += dj * (x[j] - b)
-        elif abs(dj) > (tol_d if status[j] == BASIC else ZERO):
-            return np.inf
-    return gap
+        bound += dj * b
+        gap += dj * (x[j] - b)
+    return bound, gap
 
 
 @njit(cache=True, fastmath=FAST)
@@ -536,13 +520,14 @@ def _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y):
 
 
 @njit(cache=True, fastmath=FAST)
-def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, s, y, d, tol_d):
-    """``L(y)`` over every column at the basis's duals ``y = B^-T c_B`` recomputed from ``K`` (the updated ones
-    drift), ``d`` recomputed from ``y``: valid for any ``y``, and tight at an optimal basis."""
+def _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, s, y, d, x, tol_d):
+    """:func:`_lagrangian` (``L(y)`` and the gap at ``x``) over every column at the basis's duals ``y = B^-T c_B``
+    recomputed from ``K`` (the updated ones drift), ``d`` recomputed from ``y``: valid for any ``y``, and tight
+    at an optimal basis."""
     _duals(m, cost, K, Sc, Rr, s, y)
     _refine_duals(Ap, Ai, Ax, cost, K, Sc, Rr, s, y)
     _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-    return _lagrangian(d, lo, hi, ilo, ihi, status, n + m, tol_d)
+    return _lagrangian(d, x, lo, hi, ilo, ihi, status, n + m, tol_d)
 
 
 @njit(cache=True, fastmath=FAST)
@@ -693,11 +678,10 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             # the running duals first (L(y) holds for any y; a basic column's reduced cost against an infinite
             # bound only at ZERO, not at the rounding tolerated for y from K), then y from K, refined
             _reduced(Ap, Ai, Ax, n, m, cost, y, d)
-            bound = _lagrangian(d, lo, hi, ilo, ihi, status, total, ZERO)
-            gap = _gap(d, x, lo, hi, ilo, ihi, status, total, ZERO)
+            bound, gap = _lagrangian(d, x, lo, hi, ilo, ihi, status, total, ZERO)
             if not (np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound))):
-                bound = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
-                gap = _gap(d, x, lo, hi, ilo, ihi, status, total, tol_d)
+                bound, gap = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, x,
+                                    tol_d)
             if np.isfinite(bound) and gap <= GAP_TOL * (1.0 + abs(bound)):
                 return OPTIMAL, it, bound
             # a duality gap: nonbasic columns on the side their (tolerated) reduced cost does not ask for; the
@@ -838,7 +822,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             flags[UPDATES] = 0
         if not primal and obj >= cutoff and not checked_cutoff:
             # the running dual objective says the cutoff is passed: confirm with the exact Lagrangian
-            bound_now = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, tol_d)
+            bound_now, _ = _bound(Ap, Ai, Ax, n, m, cost, lo, hi, ilo, ihi, status, K, Sc, Rr, dim[0], y, d, x,
+                                  tol_d)
             if bound_now >= cutoff:
                 return CUT, it, bound_now
             checked_cutoff = True  # rounding: check again only at the end
