@@ -58,6 +58,8 @@ HIGHS_STATUS = np.array([1, 0, 2, 3], np.int8)
 _FROM_HIGHS = np.array([AT_LOWER, BASIC, AT_UPPER, AT_ZERO, AT_ZERO], np.int8)
 #: pivots between two recomputations of the kernel inverse, at least (or |S|, the kernel's order)
 REFACTOR = 60
+#: the rounding of the Lagrangian's sum, per unit of the magnitude of its terms (a few units of double precision)
+ROUNDING = 1e-15
 #: a reduced cost or ray entry this small counts as 0 against an infinite bound
 ZERO = 1e-12
 #: a dual ray proves an LP infeasible when its asymptotic slope exceeds this (the callers' test of ``INFEASIBLE``)
@@ -464,8 +466,9 @@ def _lagrangian(d, x, lo, hi, ilo, ihi, status, total, tol_d):
     ``d_j`` leans on a bound infinite in both. Two reduced costs count as 0 there: a basic column's up to
     ``tol_d`` (0 in exact arithmetic; what is left is the rounding of ``y``), a nonbasic column's up to
     ``ZERO``. (Counting a nonbasic one up to the dual tolerance, as HiGHS's duals would, let a node bound pass
-    the LP's optimum by ``tol_d`` times the column's range, seen at 1e-7 relative on F-BMP's fixed-mode LPs.)"""
-    bound = gap = 0.0
+    the LP's optimum by ``tol_d`` times the column's range, seen at 1e-7 relative on F-BMP's fixed-mode LPs.)
+    The bound is lowered, and the gap widened, by the sum's rounding, ``ROUNDING sum_j |d_j b_j|``."""
+    bound = gap = size = 0.0
     for j in range(total):
         dj = d[j]
         if dj == 0.0:
@@ -475,9 +478,12 @@ def _lagrangian(d, x, lo, hi, ilo, ihi, status, total, tol_d):
             if abs(dj) > (tol_d if status[j] == BASIC else ZERO):
                 return -np.inf, np.inf
             continue
-        bound += dj * b
+        t = dj * b
+        bound += t
+        size += abs(t)
         gap += dj * (x[j] - b)
-    return bound, gap
+    slack = ROUNDING * size  # the sum's own rounding: terms of 1e9 summing to 2 leave it 1e-7 uncertain
+    return bound - slack, gap + slack
 
 
 @njit(cache=True, fastmath=FAST)
