@@ -75,6 +75,28 @@ def test_fine_tune_lowers_the_loss_it_reports():
     assert all(tuned[s].counts == model[s].counts for s in model)
 
 
+def test_fine_tune_keeps_the_zeros_it_is_told_to_keep():
+    """A zero piece and a variable a piece leaves out stay exactly zero with ``keep_zeros`` (the sparsity of the
+    MILP the model compiles to), and move without it."""
+    rng = np.random.default_rng(4)
+    space, model, seg = _toy(rng)
+    a, b = model["a"], model["b"]
+    A_plus = np.array(a.plus.A, float)
+    A_plus[1, 2] = 0.0  # the input left out of a's second + piece
+    A_minus = np.array(b.minus.A, float)
+    b_minus = np.array(b.minus.b, float)
+    A_minus[0], b_minus[0] = 0.0, 0.0  # b's first - piece the zero function
+    model = {"a": Kripfganz(ModeSet(space, A_plus, a.plus.b), a.minus),
+             "b": Kripfganz(b.plus, ModeSet(space, A_minus, b_minus))}
+    scale, span = np.ones(2), np.ones(2)
+    kept, info = fine_tune(model, ["a", "b"], seg, scale, span, space, max_iter=100, keep_zeros=True)
+    free, _ = fine_tune(model, ["a", "b"], seg, scale, span, space, max_iter=100)
+    assert info["loss_after"] < info["loss_before"]
+    assert kept["a"].plus.A[1, 2] == 0.0 and free["a"].plus.A[1, 2] != 0.0
+    assert not np.any(kept["b"].minus.A[0]) and kept["b"].minus.b[0] == 0.0
+    assert np.any(free["b"].minus.A[0])
+
+
 def test_multistep_refit_is_deterministic_and_reported():
     s = FitSettings(samples=400, test_samples=100, restarts=1, closed_loop_length=5, multistep=3,
                     multistep_segments=60, modes={"r": (2, 2), "vy": (2, 1)})

@@ -49,6 +49,9 @@ def register(subparsers) -> None:
                    "horizon) along segments around the anchors (grid C) or the training grid (default 0: off)")
     p.add_argument("--multistep-segments", type=int, default=4000, metavar="N",
                    help="--multistep: training segments (and as many held out), before mirroring (default 4000)")
+    p.add_argument("--multistep-keep-zeros", action="store_true",
+                   help="--multistep: keep the one-step fit's zero coefficients (zero pieces, variables a piece "
+                   "leaves out) zero, so the tuned model keeps its sparsity")
     p.add_argument("--bands", default=None, metavar="STATE=E1,E2,..",
                    help="fit a family of models by operating region instead of one: a member per band of STATE "
                    "between the edges (e.g. vx=27,37: three members), files model-NAME1.yaml .. (one --model)")
@@ -200,7 +203,8 @@ def context(args: argparse.Namespace):
                            domain=None if args.domain.lower() == "none" else args.domain,
                            constraint=args.constraint_function, mirror=_mirror(args.mirror),
                            closed_loop_share=args.closed_loop_share, multistep=args.multistep,
-                           multistep_segments=args.multistep_segments)
+                           multistep_segments=args.multistep_segments,
+                           multistep_keep_zeros=args.multistep_keep_zeros)
     noise = _numbers(args.closed_loop_noise, "--closed-loop-noise", float)
     if len(noise) != 2 or any(v is None or v < 0 for v in noise):
         raise MmpsError(f"--closed-loop-noise: expected X,U (two numbers >= 0), got {args.closed_loop_noise!r}")

@@ -197,16 +197,22 @@ class RolloutLoss:
 
 
 def fine_tune(model: Mapping[str, Kripfganz], states: list[str], seg: Segments, scale: np.ndarray,
-              span: np.ndarray, space: Space, max_iter: int = 300) -> tuple[dict[str, Kripfganz], dict]:
+              span: np.ndarray, space: Space, max_iter: int = 300,
+              keep_zeros: bool = False) -> tuple[dict[str, Kripfganz], dict]:
     """Minimize the multi-step loss over ``seg`` starting from ``model`` (L-BFGS); the result is kept only
-    if its loss (by a direct rollout) is lower. Returns the model and ``{loss_before, loss_after, iterations}``."""
+    if its loss (by a direct rollout) is lower. ``keep_zeros``: the coefficients that are exactly zero in the
+    increment form ``f_s - x_s`` (a zero piece, a variable a piece leaves out) stay zero, so that the tuned
+    model keeps the one-step fit's sparsity (and the MILP its structure). Returns the model and
+    ``{loss_before, loss_after, iterations}``."""
     counts = {s: model[s].counts for s in states}
     Z = np.concatenate([seg.X[:, :-1].reshape(-1, seg.X.shape[2]), seg.U.reshape(-1, seg.U.shape[2])], axis=1)
     mu, sigma = Z.mean(axis=0), Z.std(axis=0)
     sigma = np.where(sigma > 0, sigma, 1.0)
     f = RolloutLoss(seg, states, counts, scale, span, mu, sigma)
     before = rollout_errors(model, states, seg, scale, span)["loss"]
-    res = minimize(f, f.pack(model), jac=True, method="L-BFGS-B", options={"maxiter": max_iter})
+    theta = f.pack(model)
+    bounds = [(0.0, 0.0) if v == 0.0 else (None, None) for v in theta] if keep_zeros else None
+    res = minimize(f, theta, jac=True, method="L-BFGS-B", bounds=bounds, options={"maxiter": max_iter})
     tuned = f.unpack(res.x, space)
     after = rollout_errors(tuned, states, seg, scale, span)["loss"]
     info = {"loss_before": before, "loss_after": min(after, before), "iterations": int(res.nit)}

@@ -83,6 +83,8 @@ class FitSettings:
     #: (mmps.fit.multistep) along ``multistep_segments`` segments around the anchors (or the training grid)
     multistep: int = 0
     multistep_segments: int = 4000
+    #: keep the one-step fit's zero coefficients zero while fine-tuning (mmps.fit.multistep.fine_tune)
+    multistep_keep_zeros: bool = False
 
     def record(self) -> dict:
         d = asdict(self)
@@ -360,7 +362,8 @@ def fit_hybrid_model(ctx: FitContext, grid: str, progress: Callable | None = Non
         one_step = outputs
         starts = ctx.anchors if ctx.anchors is not None else train.Z
         seg = ctx.segments(starts, s.multistep_segments, s.seed)
-        outputs, tuning = fine_tune(outputs, ctx.states, seg, ctx.scale, ctx.span, ctx.problem.space)
+        outputs, tuning = fine_tune(outputs, ctx.states, seg, ctx.scale, ctx.span, ctx.problem.space,
+                                    keep_zeros=s.multistep_keep_zeros)
         held_out = ctx.segments(starts, s.multistep_segments, s.seed + 1000)
         tuning = {"horizon": s.multistep, "segments": len(seg), "train_loss": tuning,
                   "held_out": {"one_step_fit": _horizon_summary(ctx, one_step, held_out),
