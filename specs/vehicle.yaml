@@ -104,6 +104,7 @@ hybrid:
     C: {file: fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
     U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
     V: {file: fitted/model-V.yaml}   # grid C, T's modes, fitted on the rollout error over Np = 10
+    V0: {file: fitted/model-V0.yaml}  # V keeping C's zero pieces (--multistep-keep-zeros): V's accuracy, sparser MILPs
     F:                               # V's settings, one member per speed band (docs/hybridization.md, "Model family")
       family: {select: vx, bands: [27, 37], members: [{file: fitted/model-F1.yaml}, {file: fitted/model-F2.yaml},
                                                       {file: fitted/model-F3.yaml}]}
@@ -139,6 +140,7 @@ controllers:
   U-BMP: {model: U, constraints: [BMP], target: milp, solver: highs}
   V-RMP: {model: V, constraints: [RMP], target: milp, solver: highs}
   V-BMP: {model: V, constraints: [BMP], target: milp, solver: highs}
+  V0-BMP: {model: V0, constraints: [BMP], target: milp, solver: highs}
   F-RMP: {model: F, constraints: [RMP], target: milp, solver: highs}
   F-BMP: {model: F, constraints: [BMP], target: milp, solver: highs}
 

@@ -1,4 +1,4 @@
-# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name V0 --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10 --multistep-keep-zeros --anchors-file specs/fitted/anchors-C.csv --out /tmp/s9/v0`
+# MMPS prediction model fitted on grid C by `mmps fit specs/vehicle.yaml --model C --name V0 --restarts 10 --closed-loop-noise 0.01,0.15 --multistep 10 --multistep-keep-zeros --anchors-file specs/fitted/anchors-C.csv`
 outputs:
   vx:
     variables: [vx, vy, r, Fxf, Fxr, delta]
@@ -129,7 +129,7 @@ fit:
           rmse_pct_jH: {vx: 0.392744, vy: 2.577627, r: 2.473443}
           n: 310
     grid: C
-    seconds: 38.23
+    seconds: 41.62
     samples: 20000
     modes:
       vx: [1, 1]
