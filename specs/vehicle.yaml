@@ -102,7 +102,7 @@ hybrid:
     S: {file: fitted/model-S.yaml}
     T: {file: fitted/model-T.yaml}
     C: {file: fitted/model-C.yaml}   # grid C around closed loops (docs/hybridization.md, "Error budget")
-    U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10
+    U: {file: fitted/model-U.yaml}   # grid C, vy 2+2, r 4+4, fitted on the rollout error over Np = 10, its one-step zeros kept
     V: {file: fitted/model-V.yaml}   # grid C, T's modes, fitted on the rollout error over Np = 10
     V0: {file: fitted/model-V0.yaml}  # V keeping C's zero pieces (--multistep-keep-zeros): V's accuracy, sparser MILPs
     F:                               # V's settings, one member per speed band (docs/hybridization.md, "Model family")
