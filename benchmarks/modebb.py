@@ -132,7 +132,8 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no parent basis": {"parent_basis": False}, "no root basis": {"root_basis": False},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False},
-            "no aggregation": {"aggregate": False}, "pseudocosts not decayed": {"decay": 1.0}}
+            "no aggregation": {"aggregate": False}, "no l1 split": {"split": False},
+            "pseudocosts not decayed": {"decay": 1.0}}
 
 
 def ablation_rows(label: str, ctrl, shots, time_limit: float, names=None) -> list[str]:

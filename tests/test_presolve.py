@@ -1,6 +1,7 @@
-"""The substitution of mmps.solvers.presolve leaves an LP's optimum and feasibility unchanged, and the
-substituted columns come back from the others as a point of the original LP (checked with HiGHS on
-random LPs); on an MMPS-MPC model it takes one column per dynamics row."""
+"""The substitution and the l1 split of mmps.solvers.presolve leave an LP's optimum and feasibility unchanged,
+and the columns they replace come back from the others as a point of the original LP (checked with HiGHS
+on random LPs); on an MMPS-MPC model the substitution takes one column per dynamics row and the split takes
+every tracking term."""
 
 import highspy
 import numpy as np
@@ -127,3 +128,90 @@ def test_implied_bounds_hold_at_an_optimum(seed):
     assert got[0] == want[0], (got[0], want[0])
     if want[0] == "optimal":
         assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+
+
+def _l1_lp(seed: int):
+    """A random LP with l1 terms ``w/s |x_t - r_t|`` as epigraph rows ``x - s e <= r``, ``x + s e >= r`` (some
+    with one row only, some with an upper bound on ``e``, some costed ``x``), beside the rows of
+    :func:`_random_lp` over the ``x`` and other columns: ``(LP, the terms' (x, e) columns)``."""
+    rng = np.random.default_rng(seed)
+    mat, row_lo, row_hi, lo, hi, cost, integer = _random_lp(seed)
+    n, m = mat.shape[1], mat.shape[0]
+    tracked = np.flatnonzero(~integer & (rng.random(n) < 0.7))
+    cost[tracked[rng.random(tracked.size) < 0.8]] = 0.0
+    rows, rlo, rhi = [mat.toarray()], [row_lo], [row_hi]
+    terms = []
+    for k, j in enumerate(tracked):
+        e = n + k
+        r = round(float(rng.normal(0, 1.5)), 1)
+        s = float(rng.choice([1.0, 0.5, 4.0]))
+        which = rng.choice(["both", "both", "upper", "lower"])
+        for side in (("upper", "lower") if which == "both" else (which,)):
+            row = np.zeros(n + tracked.size)
+            scale = float(rng.choice([1.0, -2.0, 0.25]))  # the row may come scaled, even negated
+            row[j], row[e] = scale, (-s if side == "upper" else s) * scale
+            lo_r, hi_r = (-np.inf, r) if side == "upper" else (r, np.inf)
+            if scale < 0:
+                lo_r, hi_r = hi_r * scale, lo_r * scale
+            else:
+                lo_r, hi_r = lo_r * scale, hi_r * scale
+            rows.append(row[None, :])
+            rlo.append([lo_r])
+            rhi.append([hi_r])
+        terms.append((j, e))
+    k = tracked.size
+    full = np.vstack([np.hstack([rows[0], np.zeros((m, k))])] + rows[1:])
+    e_hi = np.where(rng.random(k) < 0.2, rng.uniform(0.5, 4, k), np.inf)
+    lo = np.concatenate([lo, np.zeros(k)])
+    hi = np.concatenate([hi, e_hi])
+    cost = np.concatenate([cost, np.round(rng.uniform(0.1, 3, k), 1)])
+    integer = np.concatenate([integer, np.zeros(k, bool)])
+    return (csr_matrix(full), np.concatenate(rlo), np.concatenate(rhi), lo, hi, cost, integer), terms
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_l1_split_keeps_the_lp(seed):
+    (mat, row_lo, row_hi, lo, hi, cost, integer), terms = _l1_lp(seed)
+    mat.sort_indices()
+    ptr, idx, val = mat.indptr.astype(np.int64), mat.indices.astype(np.int64), mat.data
+    out = agg.split_l1(ptr, idx, val, row_lo, row_hi, cost, lo, hi, integer)
+    nptr, nidx, nval, rlo, rhi, kept, ncost, nlo, nhi, ix, ie, r, s = out
+    assert set(zip(ix.tolist(), ie.tolist(), strict=True)) <= set(terms)
+    for j, e in zip(ix, ie, strict=True):  # only the terms the split is exact for
+        assert cost[j] == 0.0 and not integer[j] and lo[e] == 0.0
+    assert kept.size == mat.shape[0] - np.isin(np.arange(mat.shape[0]), np.flatnonzero(mat[:, ie].getnnz(1))).sum()
+    want = _lp(mat, row_lo, row_hi, lo, hi, cost)
+    got = _lp(csr_matrix((nval, nidx, nptr), shape=(kept.size, mat.shape[1])), rlo, rhi, nlo, nhi, ncost)
+    assert got[0] == want[0], (got[0], want[0])
+    if want[0] != "optimal":
+        return
+    assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+    x = got[2].copy()
+    agg.unsplit(x, ix, ie, r, s)
+    act = mat @ x
+    tol = 1e-8 * (1.0 + np.abs(mat).max() * (1.0 + np.abs(x).max()))
+    assert np.all(act >= row_lo - tol) and np.all(act <= row_hi + tol)
+    assert np.all(x >= lo - tol) and np.all(x <= hi + tol)
+    assert abs(cost @ x - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+
+
+def test_l1_split_takes_every_tracking_term():
+    """On an MMPS-MPC model every weighted state and input term's two rows go, and ``x`` keeps its box exactly."""
+    mpc, a, groups = _small(3, 2, (2, 2), (2, 1), 3, False)
+    m = a.matrix().tocsr()
+    m.sort_indices()
+    lo, hi = np.asarray(a.lb, float), np.asarray(a.ub, float)
+    out = agg.split_l1(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, np.asarray(a.row_lo, float),
+                       np.asarray(a.row_hi, float), np.asarray(a.cost, float), lo, hi, np.asarray(a.is_int, bool))
+    ix, ie, r = out[9], out[10], out[11]
+    want_x = np.concatenate([mpc.x_cols[1:].ravel(), mpc.u_cols.ravel()])
+    want_e = np.concatenate([mpc.ex_cols.ravel(), mpc.eu_cols.ravel()])
+    weighted = np.asarray(a.cost)[want_e] > 0
+    want_x, want_e = want_x[weighted], want_e[weighted]
+    assert weighted.sum() >= 6
+    assert sorted(zip(ix.tolist(), ie.tolist(), strict=True)) == sorted(zip(want_x.tolist(), want_e.tolist(),
+                                                                              strict=True))
+    assert out[5].size == a.num_rows - 2 * ix.size
+    nlo, nhi = out[7], out[8]
+    assert np.array_equal(r + nlo[ix] - nhi[ie], lo[ix]) and np.array_equal(r + nhi[ix] - nlo[ie], hi[ix])

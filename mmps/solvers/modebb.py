@@ -62,8 +62,9 @@ class ModeBBOptions:
     ``parent_basis`` (a node's LP starts from its parent's optimal basis, else from the last LP's);
     ``branching`` (``"pseudocost"``; ``"fractional"``: the least decided group, ``"order"``: the first free
     group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
-    step's bounds fix and the rows that hold on the step's box); ``aggregate`` (continuous columns substituted
-    out by their equality rows, :mod:`mmps.solvers.presolve`)."""
+    step's bounds fix and the rows that hold on the step's box); ``split`` (the l1 tracking terms' epigraph
+    rows replaced by ``x = r + p - n``); ``aggregate`` (continuous columns substituted out by their equality
+    rows); both :mod:`mmps.solvers.presolve`."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -75,6 +76,7 @@ class ModeBBOptions:
     parent_basis: bool = True
     branching: str = "pseudocost"
     reduce: bool = True
+    split: bool = True
     aggregate: bool = True
     threads: int = 1
 
@@ -289,7 +291,7 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate, self.opt.split)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         fcols = [bb.groups[g] for g in free]
@@ -350,7 +352,7 @@ class _Search:
         if opt.root_basis:
             self.root_start()  # the previous search's root: a near basis
         search = (self.base_lo, self.base_hi, self.bcols, self.gid, self.loc, self.ub0, self.offsets, self.free_arr,
-                  self.fixed_cols, self.fixed_vals, np.asarray(self.a.cost, float), bb.pc_sum, bb.pc_cnt,
+                  self.fixed_cols, self.fixed_vals, lp.var_cost, bb.pc_sum, bb.pc_cnt,
                   BRANCHING[opt.branching], best_x)
         cur[4][:] = self.pref if self.pref is not None else -1
         lp_t = (k.Ap, k.Ai, k.Ax, k.Rp, k.Rj, k.Rx, k.n, k.m, k.cost, k.lo, k.hi, k.ilo, k.ihi, lp.cols, lp.xf, k.tol_p,
@@ -400,7 +402,7 @@ class _Search:
         lp.fallbacks += int(I[mt.HANDED_BACK])
         if I[mt.ROOT] == 1:
             bb.root_basis = lp.model_basis(tree.cur[7])
-        if np.isfinite(tree.F[mt.BEST]):
+        if tree.F[mt.BEST] < self.best:  # the loop's own incumbent, in the LP's columns
             lp.complete(best_x)
             self.set_incumbent(best_x)
 
@@ -489,11 +491,14 @@ class _NodeLp:
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
-             aggregate: bool = True) -> None:
+             aggregate: bool = True, split: bool = True) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given;
-        ``aggregate``: continuous columns substituted out by their equality rows (:mod:`mmps.solvers.presolve`)."""
+        ``split``: the l1 terms as ``x = r + p - n`` (``p, n`` in the places of ``x, e``: ``lo, hi`` take their
+        bounds in place, :attr:`var_cost` their costs); ``aggregate``: continuous columns substituted out by
+        their equality rows (both :mod:`mmps.solvers.presolve`). The LP's points are in those columns until
+        :meth:`complete`."""
         from scipy.sparse import csr_matrix
 
         a = self.a
@@ -519,6 +524,15 @@ class _NodeLp:
         index, value = cmap[J[nz]], np.asarray(A, float)[nz]
         # the substitution of mmps.solvers.presolve: the substituted model columns, the rows that keep their
         # bounds (this LP's), x[sub_cols] = beta + G x[cols] as (beta, G's CSR arrays)
+        self.var_cost, self.split = np.array(a.cost, float), None
+        if split:
+            out = presolve.split_l1(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols],
+                                    np.asarray(a.is_int, bool)[cols])
+            if out[9].size:
+                start, index, value, row_lo, row_hi, kept, cost, lo[cols], hi[cols] = out[:9]
+                rows = rows[kept]
+                self.var_cost[cols] = cost
+                self.split = (cols[out[9]], cols[out[10]], out[11], out[12])  # model columns of x and e, r, s
         self.sub_cols = self.bound_rows = self.substitution = None
         pick = presolve.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) \
             if aggregate else None
@@ -540,9 +554,12 @@ class _NodeLp:
         self.dense.imply()  # at the search's base box: they hold at every node
 
     def complete(self, x: np.ndarray) -> None:
-        """Fill in the columns the aggregation substituted out of ``x`` (model columns), from the others."""
+        """``x`` (model columns) from a point of this LP: the columns the aggregation substituted out filled in
+        from the others, then the split terms' ``x`` and ``e`` from their ``p`` and ``n``."""
         if self.sub_cols is not None:
             presolve.complete(x, self.cols, self.sub_cols, *self.substitution)
+        if self.split is not None:
+            presolve.unsplit(x, *self.split)
 
     def _highs(self):
         """The ``Highs`` object holding this search's LP at the current bounds (passed on first use)."""

@@ -9,6 +9,15 @@ it sits in one equality row alone and one per row, so no substituted column appe
 ``Gamma``: the substitution is one pass over the rows and ``x_j`` comes back exactly from the others. On the
 MMPS-MPC models these are the dynamics rows ``x(k+1) = y+ - y-``: fewer basic columns in the kernel.
 
+**The l1 terms split.** A costly column ``e >= 0`` (cost ``w``) in just the rows ``x - s e <= r`` and ``x + s e >=
+r`` (``s > 0``; the epigraph of ``w/s |x - r|``) with a costless continuous ``x`` becomes ``x = r + p - n``,
+``s e = p + n``: ``p`` takes ``x``'s column (its entries, cost ``w/s``), ``n`` takes ``e``'s (``x``'s entries negated,
+cost ``w/s``), the two rows go, and ``x in [lo, hi]`` becomes the bounds ``p in [(lo - r)+, (hi - r)+]``,
+``n in [(r - hi)+, (r - lo)+]``, whose images ``r + p - n`` are exactly ``[lo, hi]``. An optimum has ``min(p, n) = 0``
+where it matters, so the LP's optimum is unchanged. A term missing one row (it holds on the box) is split only
+when the box puts ``x`` on that row's side of ``r``. In a basis ``x`` and ``e`` were both basic with one of the two
+rows tight; now one of ``p, n`` is: one column fewer in the kernel per tracked term.
+
 **Implied bounds.** The dense kernel's node bound is the Lagrangian ``L(y) = sum_j min(d_j lo_j, d_j hi_j)``;
 a reduced cost a rounding error on the wrong side of an infinite bound makes it ``-inf`` (or, counted as
 0, lets it pass the optimum by that error times how far the column can move). With a finite bound that
@@ -169,6 +178,122 @@ def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
 
 
 @njit(cache=True)
+def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
+    """The l1 terms split (module docstring) of the LP ``row_lo <= A x <= row_hi`` (CSR), bounds ``[lo, hi]``.
+    Returns the new rows' CSR, their bounds, ``keep`` (the old indices of the rows kept), the new cost and
+    bounds, and the terms ``(jx, je, r, s)``: ``x[jx] = r + p - n`` and ``e[je] = (p + n) / s`` from the new
+    columns ``p = jx``, ``n = je``."""
+    m, n = row_lo.size, cost.size
+    c_nnz = np.zeros(n, np.int64)
+    for q in range(indptr[m]):
+        c_nnz[indices[q]] += 1
+    c_rows = np.full((n, 2), -1, np.int64)  # the rows of each column in at most two rows
+    for i in range(m):
+        for q in range(indptr[i], indptr[i + 1]):
+            j = indices[q]
+            if c_nnz[j] <= 2:
+                c_rows[j, 0 if c_rows[j, 0] < 0 else 1] = i
+    partner = np.full(n, -1, np.int64)  # jx -> je of its term
+    drop = np.zeros(m, np.bool_)
+    t_x, t_e, t_r, t_s = (np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n), np.empty(n))
+    nt = 0
+    for je in range(n):
+        if integer[je] or not cost[je] > 0.0 or lo[je] != 0.0 or c_nnz[je] == 0 or c_nnz[je] > 2:
+            continue
+        jx, ok, r, s, sides = -1, True, 0.0, 0.0, 0  # sides: 1 the upper row (x - s e <= r), 2 the lower
+        for k in range(c_nnz[je]):
+            i = c_rows[je, k]
+            if indptr[i + 1] - indptr[i] != 2:
+                ok = False
+                break
+            a = b = 0.0
+            other = -1
+            for q in range(indptr[i], indptr[i + 1]):
+                if indices[q] == je:
+                    b = data[q]
+                else:
+                    other, a = indices[q], data[q]
+            if a == 0.0 or (jx >= 0 and other != jx):
+                ok = False
+                break
+            jx = other
+            t, low, high = b / a, row_lo[i] / a, row_hi[i] / a
+            if a < 0.0:
+                low, high = high, low
+            if t < 0.0 and np.isinf(low) and low < 0.0 and np.isfinite(high):
+                side, ri, si = 1, high, -t
+            elif t > 0.0 and np.isinf(high) and high > 0.0 and np.isfinite(low):
+                side, ri, si = 2, low, t
+            else:
+                ok = False
+                break
+            if sides & side or (sides and (ri != r or si != s)):
+                ok = False
+                break
+            sides |= side
+            r, s = ri, si
+        if not ok or jx < 0 or integer[jx] or cost[jx] != 0.0 or partner[jx] >= 0 or partner[je] >= 0:
+            continue
+        if (sides == 2 and hi[jx] > r) or (sides == 1 and lo[jx] < r):
+            continue  # the missing row does not hold on x's box: the term is one-sided there
+        if hi[je] < max(hi[jx] - r, r - lo[jx]) / s:
+            continue  # e's own upper bound would couple p and n
+        partner[jx], partner[je] = je, jx
+        t_x[nt], t_e[nt], t_r[nt], t_s[nt] = jx, je, r, s
+        nt += 1
+        for k in range(c_nnz[je]):
+            drop[c_rows[je, k]] = True
+    n_keep = m - drop.sum()
+    keep = np.empty(n_keep, np.int64)
+    out_ptr = np.zeros(n_keep + 1, np.int64)
+    out_idx = np.empty(indptr[m] * 2, np.int64)
+    out_val = np.empty(indptr[m] * 2)
+    rlo, rhi = np.empty(n_keep), np.empty(n_keep)
+    shift = np.zeros(n)
+    for k in range(nt):
+        shift[t_x[k]] = t_r[k]
+    t, nnz = 0, 0
+    for i in range(m):
+        if drop[i]:
+            continue
+        keep[t] = i
+        rlo[t], rhi[t] = row_lo[i], row_hi[i]
+        start = nnz
+        for q in range(indptr[i], indptr[i + 1]):
+            j, v = indices[q], data[q]
+            out_idx[nnz], out_val[nnz] = j, v
+            nnz += 1
+            if partner[j] >= 0:  # x's entry (e's are in dropped rows only): p keeps it, n takes it negated
+                out_idx[nnz], out_val[nnz] = partner[j], -v
+                nnz += 1
+                rlo[t] -= v * shift[j]
+                rhi[t] -= v * shift[j]
+        order = np.argsort(out_idx[start:nnz])
+        out_idx[start:nnz], out_val[start:nnz] = out_idx[start:nnz][order], out_val[start:nnz][order]
+        t += 1
+        out_ptr[t] = nnz
+    new_cost, new_lo, new_hi = cost.copy(), lo.copy(), hi.copy()
+    for k in range(nt):
+        jx, je, r, s = t_x[k], t_e[k], t_r[k], t_s[k]
+        w = cost[je] / s
+        new_cost[jx] = new_cost[je] = w
+        new_lo[jx], new_hi[jx] = max(lo[jx] - r, 0.0), max(hi[jx] - r, 0.0)
+        new_lo[je], new_hi[je] = max(r - hi[jx], 0.0), max(r - lo[jx], 0.0)
+    return (out_ptr, out_idx[:nnz], out_val[:nnz], rlo, rhi, keep, new_cost, new_lo, new_hi, t_x[:nt], t_e[:nt],
+            t_r[:nt], t_s[:nt])
+
+
+@njit(cache=True)
+def unsplit(x, ix, ie, r, s):
+    """``x = r + p - n`` and ``e = (p + n) / s`` of the split terms, ``x`` holding ``p`` and ``n`` at the places
+    ``ix, ie`` of ``x`` and ``e``."""
+    for k in range(ix.size):
+        p, q = x[ix[k]], x[ie[k]]
+        x[ix[k]] = r[k] + p - q
+        x[ie[k]] = (p + q) / s[k]
+
+
+@njit(cache=True)
 def complete(x, cols, subs, beta, g_ptr, g_idx, g_val):
     """``x[subs] = beta + G x[cols]`` in the caller's column indices (``cols``: the kept columns)."""
     for s in range(subs.size):
@@ -255,6 +380,10 @@ def warm() -> None:
     pick = choose(ptr, idx, val, one, one, np.zeros(2), np.zeros(2, np.bool_))
     out = substitute(ptr, idx, val, one, one, lo, hi, pick)
     complete(np.zeros(2), out[5], out[6], out[8], out[9], out[10], out[11])
+    two = np.array([0, 2, 4]), np.array([0, 1, 0, 1]), np.array([1.0, -1.0, 1.0, 1.0])
+    cut = split_l1(*two, np.array([-np.inf, 0.0]), np.array([0.0, np.inf]), np.array([0.0, 1.0]), np.array([-1.0, 0.0]),
+                   np.array([1.0, np.inf]), np.zeros(2, np.bool_))
+    unsplit(np.zeros(2), *cut[9:])
     by_cols = np.array([0, 1, 2]), np.array([0, 0]), val
     bounds = np.array([0.0, 0.0, -np.inf]), np.array([np.inf, 1.0, 1.0])
     implied_bounds(*by_cols, ptr, idx, val, 2, 1, np.ones(3), *bounds, np.zeros(3), np.zeros(3))
