@@ -164,7 +164,7 @@ def _l1_lp(seed: int):
     e_hi = np.where(rng.random(k) < 0.2, rng.uniform(0.5, 4, k), np.inf)
     lo = np.concatenate([lo, np.zeros(k)])
     hi = np.concatenate([hi, e_hi])
-    cost = np.concatenate([cost, np.round(rng.uniform(0.1, 3, k), 1)])
+    cost = np.concatenate([cost, np.where(rng.random(k) < 0.2, 0.0, np.round(rng.uniform(0.1, 3, k), 1))])
     integer = np.concatenate([integer, np.zeros(k, bool)])
     return (csr_matrix(full), np.concatenate(rlo), np.concatenate(rhi), lo, hi, cost, integer), terms
 
@@ -176,10 +176,11 @@ def test_l1_split_keeps_the_lp(seed):
     mat.sort_indices()
     ptr, idx, val = mat.indptr.astype(np.int64), mat.indices.astype(np.int64), mat.data
     out = agg.split_l1(ptr, idx, val, row_lo, row_hi, cost, lo, hi, integer)
-    nptr, nidx, nval, rlo, rhi, kept, ncost, nlo, nhi, ix, ie, r, s = out
+    nptr, nidx, nval, rlo, rhi, kept, ncost, nlo, nhi, ix, ie, r, s, kind = out
     assert set(zip(ix.tolist(), ie.tolist(), strict=True)) <= set(terms)
-    for j, e in zip(ix, ie, strict=True):  # only the terms the split is exact for
-        assert cost[j] == 0.0 and not integer[j] and lo[e] == 0.0
+    for j, e, k in zip(ix, ie, kind, strict=True):  # only the terms the split (kind 0) or the drop is exact for
+        assert lo[e] == 0.0 and (cost[j] == 0.0 and not integer[j] and cost[e] > 0.0 if k == 0 else
+                                 cost[e] == 0.0 and hi[e] == np.inf)
     assert kept.size == mat.shape[0] - np.isin(np.arange(mat.shape[0]), np.flatnonzero(mat[:, ie].getnnz(1))).sum()
     want = _lp(mat, row_lo, row_hi, lo, hi, cost)
     got = _lp(csr_matrix((nval, nidx, nptr), shape=(kept.size, mat.shape[1])), rlo, rhi, nlo, nhi, ncost)
@@ -188,7 +189,7 @@ def test_l1_split_keeps_the_lp(seed):
         return
     assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
     x = got[2].copy()
-    agg.unsplit(x, ix, ie, r, s)
+    agg.unsplit(x, ix, ie, r, s, kind)
     act = mat @ x
     tol = 1e-8 * (1.0 + np.abs(mat).max() * (1.0 + np.abs(x).max()))
     assert np.all(act >= row_lo - tol) and np.all(act <= row_hi + tol)
@@ -197,21 +198,22 @@ def test_l1_split_keeps_the_lp(seed):
 
 
 def test_l1_split_takes_every_tracking_term():
-    """On an MMPS-MPC model every weighted state and input term's two rows go, and ``x`` keeps its box exactly."""
+    """On an MMPS-MPC model every state and input term's two rows go (split when weighted, dropped when not),
+    and a split ``x`` keeps its box exactly."""
     mpc, a, groups = _small(3, 2, (2, 2), (2, 1), 3, False)
     m = a.matrix().tocsr()
     m.sort_indices()
     lo, hi = np.asarray(a.lb, float), np.asarray(a.ub, float)
     out = agg.split_l1(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data, np.asarray(a.row_lo, float),
                        np.asarray(a.row_hi, float), np.asarray(a.cost, float), lo, hi, np.asarray(a.is_int, bool))
-    ix, ie, r = out[9], out[10], out[11]
+    ix, ie, r, kind = out[9], out[10], out[11], out[13]
     want_x = np.concatenate([mpc.x_cols[1:].ravel(), mpc.u_cols.ravel()])
     want_e = np.concatenate([mpc.ex_cols.ravel(), mpc.eu_cols.ravel()])
-    weighted = np.asarray(a.cost)[want_e] > 0
-    want_x, want_e = want_x[weighted], want_e[weighted]
-    assert weighted.sum() >= 6
+    weighted = np.asarray(a.cost)[ie] > 0
+    assert weighted.sum() >= 6 and (~weighted).sum() >= 3 and np.array_equal(kind == 0, weighted)
     assert sorted(zip(ix.tolist(), ie.tolist(), strict=True)) == sorted(zip(want_x.tolist(), want_e.tolist(),
                                                                               strict=True))
     assert out[5].size == a.num_rows - 2 * ix.size
     nlo, nhi = out[7], out[8]
+    ix, ie, r = ix[weighted], ie[weighted], r[weighted]
     assert np.array_equal(r + nlo[ix] - nhi[ie], lo[ix]) and np.array_equal(r + nhi[ix] - nlo[ie], hi[ix])

@@ -532,7 +532,7 @@ class _NodeLp:
                 start, index, value, row_lo, row_hi, kept, cost, lo[cols], hi[cols] = out[:9]
                 rows = rows[kept]
                 self.var_cost[cols] = cost
-                self.split = (cols[out[9]], cols[out[10]], out[11], out[12])  # model columns of x and e, r, s
+                self.split = (cols[out[9]], cols[out[10]], *out[11:])  # model columns of x and e, r, s, kind
         self.sub_cols = self.bound_rows = self.substitution = None
         pick = presolve.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) \
             if aggregate else None

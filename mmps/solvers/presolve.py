@@ -16,7 +16,8 @@ cost ``w/s``), the two rows go, and ``x in [lo, hi]`` becomes the bounds ``p in 
 ``n in [(r - hi)+, (r - lo)+]``, whose images ``r + p - n`` are exactly ``[lo, hi]``. An optimum has ``min(p, n) = 0``
 where it matters, so the LP's optimum is unchanged. A term missing one row (it holds on the box) is split only
 when the box puts ``x`` on that row's side of ``r``. In a basis ``x`` and ``e`` were both basic with one of the two
-rows tight; now one of ``p, n`` is: one column fewer in the kernel per tracked term.
+rows tight; now one of ``p, n`` is: one column fewer in the kernel per tracked term. A costless ``e`` without an
+upper bound (a term weighted 0) meets its rows whatever ``x`` is: the rows go and ``e`` is filled in afterwards.
 
 **Implied bounds.** The dense kernel's node bound is the Lagrangian ``L(y) = sum_j min(d_j lo_j, d_j hi_j)``;
 a reduced cost a rounding error on the wrong side of an infinite bound makes it ``-inf`` (or, counted as
@@ -195,10 +196,11 @@ def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
                 c_rows[j, 0 if c_rows[j, 0] < 0 else 1] = i
     partner = np.full(n, -1, np.int64)  # jx -> je of its term
     drop = np.zeros(m, np.bool_)
-    t_x, t_e, t_r, t_s = (np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n), np.empty(n))
+    t_x, t_e, t_r, t_s, t_k = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n), np.empty(n), \
+        np.empty(n, np.int64)
     nt = 0
     for je in range(n):
-        if integer[je] or not cost[je] > 0.0 or lo[je] != 0.0 or c_nnz[je] == 0 or c_nnz[je] > 2:
+        if integer[je] or cost[je] < 0.0 or lo[je] != 0.0 or c_nnz[je] == 0 or c_nnz[je] > 2:
             continue
         jx, ok, r, s, sides = -1, True, 0.0, 0.0, 0  # sides: 1 the upper row (x - s e <= r), 2 the lower
         for k in range(c_nnz[je]):
@@ -232,14 +234,23 @@ def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
                 break
             sides |= side
             r, s = ri, si
-        if not ok or jx < 0 or integer[jx] or cost[jx] != 0.0 or partner[jx] >= 0 or partner[je] >= 0:
+        if not ok or jx < 0:
+            continue
+        if cost[je] == 0.0:  # a costless e with no upper bound meets its rows whatever x is: they go
+            if hi[je] == np.inf:
+                t_x[nt], t_e[nt], t_r[nt], t_s[nt], t_k[nt] = jx, je, r, s, sides
+                nt += 1
+                for k in range(c_nnz[je]):
+                    drop[c_rows[je, k]] = True
+            continue
+        if integer[jx] or cost[jx] != 0.0 or partner[jx] >= 0:
             continue
         if (sides == 2 and hi[jx] > r) or (sides == 1 and lo[jx] < r):
             continue  # the missing row does not hold on x's box: the term is one-sided there
         if hi[je] < max(hi[jx] - r, r - lo[jx]) / s:
             continue  # e's own upper bound would couple p and n
-        partner[jx], partner[je] = je, jx
-        t_x[nt], t_e[nt], t_r[nt], t_s[nt] = jx, je, r, s
+        partner[jx] = je
+        t_x[nt], t_e[nt], t_r[nt], t_s[nt], t_k[nt] = jx, je, r, s, 0
         nt += 1
         for k in range(c_nnz[je]):
             drop[c_rows[je, k]] = True
@@ -251,7 +262,8 @@ def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
     rlo, rhi = np.empty(n_keep), np.empty(n_keep)
     shift = np.zeros(n)
     for k in range(nt):
-        shift[t_x[k]] = t_r[k]
+        if t_k[k] == 0:
+            shift[t_x[k]] = t_r[k]
     t, nnz = 0, 0
     for i in range(m):
         if drop[i]:
@@ -263,7 +275,7 @@ def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
             j, v = indices[q], data[q]
             out_idx[nnz], out_val[nnz] = j, v
             nnz += 1
-            if partner[j] >= 0:  # x's entry (e's are in dropped rows only): p keeps it, n takes it negated
+            if partner[j] >= 0:  # a split x's entry (e's are in dropped rows only): p keeps it, n takes it negated
                 out_idx[nnz], out_val[nnz] = partner[j], -v
                 nnz += 1
                 rlo[t] -= v * shift[j]
@@ -275,22 +287,30 @@ def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
     new_cost, new_lo, new_hi = cost.copy(), lo.copy(), hi.copy()
     for k in range(nt):
         jx, je, r, s = t_x[k], t_e[k], t_r[k], t_s[k]
+        if t_k[k] != 0:
+            continue
         w = cost[je] / s
         new_cost[jx] = new_cost[je] = w
         new_lo[jx], new_hi[jx] = max(lo[jx] - r, 0.0), max(hi[jx] - r, 0.0)
         new_lo[je], new_hi[je] = max(r - hi[jx], 0.0), max(r - lo[jx], 0.0)
     return (out_ptr, out_idx[:nnz], out_val[:nnz], rlo, rhi, keep, new_cost, new_lo, new_hi, t_x[:nt], t_e[:nt],
-            t_r[:nt], t_s[:nt])
+            t_r[:nt], t_s[:nt], t_k[:nt])
 
 
 @njit(cache=True)
-def unsplit(x, ix, ie, r, s):
-    """``x = r + p - n`` and ``e = (p + n) / s`` of the split terms, ``x`` holding ``p`` and ``n`` at the places
-    ``ix, ie`` of ``x`` and ``e``."""
+def unsplit(x, ix, ie, r, s, kind):
+    """The terms' ``x`` and ``e`` in model columns, ``x`` holding ``p`` and ``n`` at the places ``ix, ie`` of a
+    split term's (``kind`` 0): ``x = r + p - n``, ``e = (p + n) / s``; a dropped term's (``kind``: its rows, 1 the
+    upper, 2 the lower, 3 both) ``e`` is the least its rows allow, after every split term's ``x``."""
     for k in range(ix.size):
-        p, q = x[ix[k]], x[ie[k]]
-        x[ix[k]] = r[k] + p - q
-        x[ie[k]] = (p + q) / s[k]
+        if kind[k] == 0:
+            p, q = x[ix[k]], x[ie[k]]
+            x[ix[k]] = r[k] + p - q
+            x[ie[k]] = (p + q) / s[k]
+    for k in range(ix.size):
+        if kind[k] != 0:
+            d = x[ix[k]] - r[k]
+            x[ie[k]] = max(0.0, d / s[k] if kind[k] & 1 else 0.0, -d / s[k] if kind[k] & 2 else 0.0)
 
 
 @njit(cache=True)
