@@ -97,7 +97,7 @@ problems = st.tuples(st.integers(0, 10_000), st.sampled_from([1, 2]), st.sampled
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(problems, st.sampled_from([{}, {"branching": "order", "dual_bounds": False},
                                   {"reduced_cost_fixing": False, "root_basis": False, "parent_basis": False},
-                                  {"reduce": False}, {"branching": "fractional"}, {"split": False},
+                                  {"reduce": False}, {"branching": "fractional"}, {"split": False, "complement": False},
                                   {"parent_basis": False, "node_limit": 10**6}]))
 def test_optimum_is_the_brute_force_and_highs_optimum(case, levers):
     seed, nx, modes, cmodes, horizon, squeeze = case

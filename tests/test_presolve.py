@@ -1,4 +1,5 @@
-"""The substitution and the l1 split of mmps.solvers.presolve leave an LP's optimum and feasibility unchanged,
+"""The substitution, the l1 split and the complements of mmps.solvers.presolve leave an LP's optimum and
+feasibility unchanged,
 and the columns they replace come back from the others as a point of the original LP (checked with HiGHS
 on random LPs); on an MMPS-MPC model the substitution takes one column per dynamics row and the split takes
 every tracking term."""
@@ -217,3 +218,54 @@ def test_l1_split_takes_every_tracking_term():
     nlo, nhi = out[7], out[8]
     ix, ie, r = ix[weighted], ie[weighted], r[weighted]
     assert np.array_equal(r + nlo[ix] - nhi[ie], lo[ix]) and np.array_equal(r + nhi[ix] - nlo[ie], hi[ix])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.sampled_from([(0.0, 1.0), (1.0, 1.0), (0.0, 0.0)]),
+       st.sampled_from([(0.0, 1.0), (1.0, 1.0), (0.0, 0.0)]))
+def test_complements_keep_the_lp(seed, box0, box1):
+    """Random LPs with one-hot pairs ``a d0 + a d1 = a`` (``a`` scaled as the equilibrated models' rows): with
+    ``d1 = 1 - d0`` and the first pair's node bounds ``box0, box1`` put on ``d0``, the same LP; ``d1`` comes back."""
+    rng = np.random.default_rng(seed)
+    mat, row_lo, row_hi, lo, hi, cost, integer = _random_lp(seed)
+    n, m = mat.shape[1], mat.shape[0]
+    pairs = int(rng.integers(1, 3))
+    coupling = np.round(rng.normal(0, 2, (m, 2 * pairs)), 1) * (rng.random((m, 2 * pairs)) < 0.5)
+    extra = np.hstack([mat.toarray(), coupling])
+    one_hot = np.zeros((pairs, n + 2 * pairs))
+    a = rng.choice([1.0, 2.0, 0.5], pairs)
+    for k in range(pairs):
+        one_hot[k, n + 2 * k: n + 2 * k + 2] = a[k]
+    full = csr_matrix(np.vstack([extra, one_hot]))
+    full.sort_indices()
+    rlo, rhi = np.concatenate([row_lo, a]), np.concatenate([row_hi, a])
+    lo, hi = np.concatenate([lo, np.zeros(2 * pairs)]), np.concatenate([hi, np.ones(2 * pairs)])
+    d_cost = np.where(np.arange(2 * pairs) % 2 == 0, np.round(rng.normal(0, 1, 2 * pairs), 1), 0.0)
+    cost = np.concatenate([cost, d_cost])
+    integer = np.concatenate([integer, np.ones(2 * pairs, bool)])
+    out = agg.complement(full.indptr.astype(np.int64), full.indices.astype(np.int64), full.data, rlo, rhi, cost, lo,
+                         hi, integer)
+    ptr, idx, val, nrlo, nrhi, rows, cols, d0, d1 = out
+    assert np.array_equal(d0, n + 2 * np.arange(pairs)) and np.array_equal(d1, d0 + 1)
+    node_lo, node_hi = lo.copy(), hi.copy()
+    (node_lo[n], node_hi[n]), (node_lo[n + 1], node_hi[n + 1]) = box0, box1
+    want = _lp(full, rlo, rhi, node_lo, node_hi, cost)
+    clo, chi = node_lo[cols].copy(), node_hi[cols].copy()
+    place = np.searchsorted(cols, d0)
+    clo[place] = np.maximum(clo[place], 1.0 - node_hi[d1])
+    chi[place] = np.minimum(chi[place], 1.0 - node_lo[d1])
+    if np.any(clo > chi):  # the node loop closes such a node as infeasible
+        assert want[0] != "optimal"
+        return
+    got = _lp(csr_matrix((val, idx, ptr), shape=(rows.size, cols.size)), nrlo, nrhi, clo, chi, cost[cols])
+    assert got[0] == want[0], (got[0], want[0])
+    if want[0] != "optimal":
+        return
+    assert abs(got[1] - want[1]) <= 1e-8 * max(1.0, abs(want[1]))
+    x = np.zeros(n + 2 * pairs)
+    x[cols] = got[2]
+    x[d1] = 1.0 - x[d0]
+    act = full @ x
+    tol = 1e-8 * (1.0 + np.abs(full).max() * (1.0 + np.abs(x).max()))
+    assert np.all(act >= rlo - tol) and np.all(act <= rhi + tol)
+    assert np.all(x >= node_lo - tol) and np.all(x <= node_hi + tol)

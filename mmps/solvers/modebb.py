@@ -62,9 +62,9 @@ class ModeBBOptions:
     ``parent_basis`` (a node's LP starts from its parent's optimal basis, else from the last LP's);
     ``branching`` (``"pseudocost"``; ``"fractional"``: the least decided group, ``"order"``: the first free
     group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
-    step's bounds fix and the rows that hold on the step's box); ``split`` (the l1 tracking terms' epigraph
-    rows replaced by ``x = r + p - n``); ``aggregate`` (continuous columns substituted out by their equality
-    rows); both :mod:`mmps.solvers.presolve`."""
+    step's bounds fix and the rows that hold on the step's box); ``complement`` (a two-mode group's second
+    binary as ``1 - d0``); ``split`` (the l1 tracking terms' epigraph rows replaced by ``x = r + p - n``);
+    ``aggregate`` (continuous columns substituted out by their equality rows); all :mod:`mmps.solvers.presolve`."""
 
     time_limit: float | None = None
     mip_gap: float = 1e-9
@@ -76,6 +76,7 @@ class ModeBBOptions:
     parent_basis: bool = True
     branching: str = "pseudocost"
     reduce: bool = True
+    complement: bool = True
     split: bool = True
     aggregate: bool = True
     threads: int = 1
@@ -291,7 +292,8 @@ class _Search:
             pick[first[np.unique(gof[first], return_index=True)[1]]] = True  # the start's mode if allowed
             self._fix(inert, pick)
         fixed |= inert
-        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate, self.opt.split)
+        lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate, self.opt.split,
+                self.opt.complement)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         fcols = [bb.groups[g] for g in free]
@@ -356,7 +358,7 @@ class _Search:
                   BRANCHING[opt.branching], best_x)
         cur[4][:] = self.pref if self.pref is not None else -1
         lp_t = (k.Ap, k.Ai, k.Ax, k.Rp, k.Rj, k.Rx, k.n, k.m, k.cost, k.lo, k.hi, k.ilo, k.ihi, lp.cols, lp.xf, k.tol_p,
-                k.tol_d)
+                k.tol_d, *lp.comp)
         kernel = (k.status, k.K, k.Sc, k.Rr, k.posS, k.posR, k.dim, k.y, k.d, k.w, k.x, k.flags)
         levers = np.array([opt.parent_basis, opt.dual_bounds, opt.reduced_cost_fixing], np.int64)
         node_limit = -1 if opt.node_limit is None else int(opt.node_limit)
@@ -375,9 +377,9 @@ class _Search:
                 break
             why = HANDED_BACK_WHY.get(int(I[mt.HANDED_CODE]), "no basis")
             self.handed_back[why] = self.handed_back.get(why, 0) + 1
-            lp.set_bounds(lo, hi)  # the node LP the kernel could not settle: HiGHS from its last basis
-            lp.cutoff(F[mt.CUT_AT])
-            st, val, x, rc = lp.solve_highs()
+            # the node LP the kernel could not settle: HiGHS from its last basis
+            st, val, x, rc = lp.solve_highs(F[mt.CUT_AT]) if lp.set_bounds(lo, hi) else ("infeasible", np.inf, None,
+                                                                                           None)
             I[mt.LAST_ITERATIONS] = lp.last_iterations
             outcome = {"optimal": mt.OPTIMAL, "infeasible": mt.INFEASIBLE, "cut": mt.CUT}.get(st, mt.FAILED)
             if outcome == mt.OPTIMAL:
@@ -491,14 +493,15 @@ class _NodeLp:
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
-             aggregate: bool = True, split: bool = True) -> None:
+             aggregate: bool = True, split: bool = True, complement: bool = True) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given;
-        ``split``: the l1 terms as ``x = r + p - n`` (``p, n`` in the places of ``x, e``: ``lo, hi`` take their
-        bounds in place, :attr:`var_cost` their costs); ``aggregate``: continuous columns substituted out by
-        their equality rows (both :mod:`mmps.solvers.presolve`). The LP's points are in those columns until
-        :meth:`complete`."""
+        ``complement``: a two-binary one-hot row's second binary as ``1 - d0`` (its bounds then act on ``d0``:
+        :attr:`comp`); ``split``: the l1 terms as ``x = r + p - n`` (``p, n`` in the places of ``x, e``: ``lo, hi``
+        take their bounds in place, :attr:`var_cost` their costs); ``aggregate``: continuous columns substituted
+        out by their equality rows (all three :mod:`mmps.solvers.presolve`). The LP's points are in those columns
+        until :meth:`complete`."""
         from scipy.sparse import csr_matrix
 
         a = self.a
@@ -525,6 +528,14 @@ class _NodeLp:
         # the substitution of mmps.solvers.presolve: the substituted model columns, the rows that keep their
         # bounds (this LP's), x[sub_cols] = beta + G x[cols] as (beta, G's CSR arrays)
         self.var_cost, self.split = np.array(a.cost, float), None
+        d0 = d1 = np.zeros(0, np.int64)
+        if complement:
+            out = presolve.complement(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols],
+                                      np.asarray(a.is_int, bool)[cols])
+            if out[8].size:
+                start, index, value, row_lo, row_hi, kept_rows, kept_cols = out[:7]
+                d0, d1 = cols[out[7]], cols[out[8]]
+                rows, cols, cost = rows[kept_rows], cols[kept_cols], cost[kept_cols]
         if split:
             out = presolve.split_l1(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols],
                                     np.asarray(a.is_int, bool)[cols])
@@ -542,6 +553,9 @@ class _NodeLp:
             self.sub_cols = cols[sub]
             cols, cost = cols[keep], cost[keep]
         self.cols, self.rows, self.xf = cols, rows, xf
+        place = np.full(a.num_cols, -1, np.int64)
+        place[cols] = np.arange(cols.size)
+        self.comp = (place[d0], d1, d0)  # per pair: d0's place in this LP, d1 and d0 (model columns)
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds of the next HiGHS solve
         self.basis, self.last_ok = None, True
@@ -556,6 +570,7 @@ class _NodeLp:
     def complete(self, x: np.ndarray) -> None:
         """``x`` (model columns) from a point of this LP: the columns the aggregation substituted out filled in
         from the others, then the split terms' ``x`` and ``e`` from their ``p`` and ``n``."""
+        x[self.comp[1]] = 1.0 - x[self.comp[2]]
         if self.sub_cols is not None:
             presolve.complete(x, self.cols, self.sub_cols, *self.substitution)
         if self.split is not None:
@@ -581,9 +596,14 @@ class _NodeLp:
             self.h_lo, self.h_hi = self.lo.copy(), self.hi.copy()  # the bounds HiGHS holds
         return self.h
 
-    def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> None:
-        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns)."""
+    def set_bounds(self, lo: np.ndarray, hi: np.ndarray) -> bool:
+        """Set the loaded columns' bounds to those of ``[lo, hi]`` (model columns; a complement's on its ``d0``);
+        ``False`` when that leaves a column no value."""
         self.lo, self.hi = lo[self.cols], hi[self.cols]
+        k, d1, _ = self.comp
+        self.lo[k] = np.maximum(self.lo[k], 1.0 - hi[d1])
+        self.hi[k] = np.minimum(self.hi[k], 1.0 - lo[d1])
+        return bool(np.all(self.lo[k] <= self.hi[k]))
 
     def _sync_highs(self) -> None:
         """Pass HiGHS the bounds that differ from those it holds."""
@@ -646,12 +666,13 @@ class _NodeLp:
         self._highs().setBasis(b)
         self.last_ok = True
 
-    def solve_highs(self, retry: bool = True):
+    def solve_highs(self, cutoff: float = np.inf, retry: bool = True):
         """HiGHS on the LP at the current bounds: ``(status, value, x, reduced costs)``, status ``optimal``,
-        ``infeasible``, ``cut`` (worth at least the cutoff) or HiGHS's status text; an optimal basis goes to
-        the dense kernel."""
+        ``infeasible``, ``cut`` (worth at least ``cutoff``) or HiGHS's status text; an optimal basis goes to
+        the dense kernel. Points in model columns, a complement's ``d1`` as ``1 - d0`` (reduced cost 0)."""
         import highspy
 
+        self.cutoff(cutoff)
         h = self.h
         self._sync_highs()
         if self.basis is not None and not self.last_ok:
@@ -668,6 +689,7 @@ class _NodeLp:
             sol = h.getSolution()
             x, rc = self.xf.copy(), np.zeros(self.xf.size)
             x[self.cols], rc[self.cols] = sol.col_value, sol.col_dual
+            x[self.comp[1]] = 1.0 - x[self.comp[2]]
             # the basic columns from the statuses, not getBasicVariables (HiGHS 1.16 can crash there when
             # it solved an LP without a factorization)
             self.dense.load_basis(ds.status_from_highs(self.basis.col_status, self.basis.row_status))
@@ -679,5 +701,5 @@ class _NodeLp:
         if retry:  # numerical trouble from a warm basis: once more from scratch
             h.clearSolver()
             self.basis, self.last_ok = None, True
-            return self.solve_highs(retry=False)
+            return self.solve_highs(cutoff, retry=False)
         return h.modelStatusToString(ms), np.nan, None, None

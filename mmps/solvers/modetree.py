@@ -407,7 +407,7 @@ def resume(search, kernel, store, stack, cur, I, F, levers, outcome, val, xm, rc
 def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi, xm, rcm):
     """The loop from the stack as it is, until an event (module docstring). At ``LP`` the current entry is in
     ``cur`` and its bounds (model columns) in ``lo, hi``."""
-    Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, kilo, kihi, cols, xf, tol_p, tol_d = lp
+    Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, kilo, kihi, cols, xf, tol_p, tol_d, comp_k, comp_1, comp_0 = lp
     base_lo, base_hi, bcols, gid, loc, ub0, offsets, free_arr, fixed_cols, fixed_vals, cost, pc_sum, pc_cnt, \
         rule, best_x = search
     status, K, Sc, Rr, posS, posR, dim, y, d, w, x, flags = kernel
@@ -451,6 +451,18 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
         for k in range(n):
             klo[k] = lo[cols[k]]
             khi[k] = hi[cols[k]]
+        empty = False
+        for c in range(comp_k.size):  # a complement d1 = 1 - d0 (mmps.solvers.presolve): d1's bounds on d0
+            k = comp_k[c]
+            klo[k] = max(klo[k], 1.0 - hi[comp_1[c]])
+            khi[k] = min(khi[k], 1.0 - lo[comp_1[c]])
+            empty = empty or klo[k] > khi[k]
+        if empty:
+            I[LAST_ITERATIONS] = 0
+            ev = resume(search, kernel, store, stack, cur, I, F, levers, INFEASIBLE, np.inf, xm, rcm)
+            if ev != DONE:
+                return ev
+            continue
         cutoff = F[CUT_AT] if np.isfinite(best) else np.inf
         try:
             code, it, bound = ds.solve(Ap, Ai, Ax, Rp, Rj, Rx, n, m, kcost, klo, khi, kilo, kihi, status, K, Sc, Rr,
@@ -467,6 +479,8 @@ def run(lp, search, kernel, store, stack, cur, I, F, levers, node_limit, lo, hi,
             for k in range(n):
                 xm[cols[k]] = x[k]
                 rcm[cols[k]] = d[k]
+            for c in range(comp_k.size):
+                xm[comp_1[c]] = 1.0 - xm[comp_0[c]]
             outcome, val = OPTIMAL, bound + F[OFFSET]
         elif code == ds.CUT:
             outcome, val = CUT, np.inf
@@ -538,8 +552,9 @@ def warm() -> None:
     search = (np.zeros(2), np.ones(2), ints, np.zeros(2, np.int64), ints.copy(), np.ones(2), np.array([0, 2]),
               np.zeros(1, np.int64), np.zeros(0, np.int64), np.zeros(0), np.array([1.0, 2.0]), np.zeros((1, 2)),
               np.zeros((1, 2)), 0, np.zeros(2))
+    none = np.zeros(0, np.int64)
     lp_t = (lp.Ap, lp.Ai, lp.Ax, lp.Rp, lp.Rj, lp.Rx, lp.n, lp.m, lp.cost, lp.lo, lp.hi, lp.ilo, lp.ihi, ints.copy(),
-            np.zeros(2), lp.tol_p, lp.tol_d)
+            np.zeros(2), lp.tol_p, lp.tol_d, none, none, none)
     kernel = (lp.status, lp.K, lp.Sc, lp.Rr, lp.posS, lp.posR, lp.dim, lp.y, lp.d, lp.w, lp.x, lp.flags)
     levers = np.ones(3, np.int64)
     tree.F[BEST] = tree.F[CUT_AT] = np.inf

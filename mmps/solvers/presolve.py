@@ -19,6 +19,11 @@ when the box puts ``x`` on that row's side of ``r``. In a basis ``x`` and ``e`` 
 rows tight; now one of ``p, n`` is: one column fewer in the kernel per tracked term. A costless ``e`` without an
 upper bound (a term weighted 0) meets its rows whatever ``x`` is: the rows go and ``e`` is filled in afterwards.
 
+**Complements.** A one-hot row of two binaries, ``a d0 + a d1 = a``, gives ``d1 = 1 - d0``: ``d1``'s entries move onto
+``d0`` (negated, ``a_r1`` into the row bounds) and the row goes. Node bounds fix binaries, so ``d1``'s bounds are
+``d0``'s from then on: ``d0 in [max(lo0, 1 - hi1), min(hi0, 1 - lo1)]`` (empty: the node is infeasible), which
+the node loop applies. Fractional, both were basic with the row tight; now ``d0`` alone is.
+
 **Implied bounds.** The dense kernel's node bound is the Lagrangian ``L(y) = sum_j min(d_j lo_j, d_j hi_j)``;
 a reduced cost a rounding error on the wrong side of an infinite bound makes it ``-inf`` (or, counted as
 0, lets it pass the optimum by that error times how far the column can move). With a finite bound that
@@ -179,11 +184,73 @@ def substitute(indptr, indices, data, row_lo, row_hi, lo, hi, pick):
 
 
 @njit(cache=True)
+def complement(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
+    """The complements (module docstring) of the LP ``row_lo <= A x <= row_hi`` (CSR), bounds ``[lo, hi]``: every
+    row ``a d0 + a d1 = a`` of two binaries in ``[0, 1]`` (``d1`` costless). Returns the new rows' CSR over the kept
+    columns, their bounds, ``rows`` (the old indices of the rows kept), ``cols`` (of the columns kept) and the
+    pairs ``(d0, d1)`` in old column indices."""
+    m, n = row_lo.size, cost.size
+    other = np.full(n, -1, np.int64)  # d1 -> d0
+    drop = np.zeros(m, np.bool_)
+    for i in range(m):
+        if indptr[i + 1] - indptr[i] != 2:
+            continue
+        p = indptr[i]
+        j0, j1, a = indices[p], indices[p + 1], data[p]
+        if data[p + 1] != a or a == 0.0 or row_lo[i] != a or row_hi[i] != a or not (integer[j0] and integer[j1]):
+            continue
+        if lo[j0] != 0.0 or hi[j0] != 1.0 or lo[j1] != 0.0 or hi[j1] != 1.0 or cost[j1] != 0.0:
+            continue
+        if other[j0] >= 0 or other[j1] >= 0:
+            continue
+        other[j1] = j0
+        other[j0] = j0  # taken (a column of one pair only)
+        drop[i] = True
+    keep_col = np.ones(n, np.bool_)
+    for j in range(n):
+        if other[j] >= 0 and other[j] != j:
+            keep_col[j] = False
+    cols = np.flatnonzero(keep_col)
+    new_col = np.full(n, -1, np.int64)
+    new_col[cols] = np.arange(cols.size)
+    rows = np.flatnonzero(~drop)
+    out_ptr = np.zeros(rows.size + 1, np.int64)
+    out_idx = np.empty(indptr[m], np.int64)
+    out_val = np.empty(indptr[m])
+    rlo, rhi = row_lo[rows].copy(), row_hi[rows].copy()
+    acc = np.zeros(cols.size)
+    mark = np.full(cols.size, -1, np.int64)
+    touched = np.empty(cols.size, np.int64)
+    nnz = 0
+    for t in range(rows.size):
+        i = rows[t]
+        nt = 0
+        for q in range(indptr[i], indptr[i + 1]):
+            j, v = indices[q], data[q]
+            if not keep_col[j]:  # v d1 = v - v d0
+                rlo[t] -= v
+                rhi[t] -= v
+                j, v = other[j], -v
+            c = new_col[j]
+            if mark[c] != t:
+                mark[c], acc[c] = t, 0.0
+                touched[nt] = c
+                nt += 1
+            acc[c] += v
+        for c in np.sort(touched[:nt]):
+            if acc[c] != 0.0:
+                out_idx[nnz], out_val[nnz] = c, acc[c]
+                nnz += 1
+        out_ptr[t + 1] = nnz
+    d1 = np.flatnonzero(~keep_col)
+    return out_ptr, out_idx[:nnz], out_val[:nnz], rlo, rhi, rows, cols, other[d1], d1
+
+
+@njit(cache=True)
 def split_l1(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
     """The l1 terms split (module docstring) of the LP ``row_lo <= A x <= row_hi`` (CSR), bounds ``[lo, hi]``.
     Returns the new rows' CSR, their bounds, ``keep`` (the old indices of the rows kept), the new cost and
-    bounds, and the terms ``(jx, je, r, s)``: ``x[jx] = r + p - n`` and ``e[je] = (p + n) / s`` from the new
-    columns ``p = jx``, ``n = je``."""
+    bounds, and the terms ``(jx, je, r, s, kind)`` (:func:`unsplit`)."""
     m, n = row_lo.size, cost.size
     c_nnz = np.zeros(n, np.int64)
     for q in range(indptr[m]):
@@ -404,6 +471,8 @@ def warm() -> None:
     cut = split_l1(*two, np.array([-np.inf, 0.0]), np.array([0.0, np.inf]), np.array([0.0, 1.0]), np.array([-1.0, 0.0]),
                    np.array([1.0, np.inf]), np.zeros(2, np.bool_))
     unsplit(np.zeros(2), *cut[9:])
+    pair = np.array([0, 2]), np.array([0, 1]), np.array([1.0, 1.0])
+    complement(*pair, one, one, np.zeros(2), lo, hi, np.ones(2, np.bool_))
     by_cols = np.array([0, 1, 2]), np.array([0, 0]), val
     bounds = np.array([0.0, 0.0, -np.inf]), np.array([np.inf, 1.0, 1.0])
     implied_bounds(*by_cols, ptr, idx, val, 2, 1, np.ones(3), *bounds, np.zeros(3), np.zeros(3))
