@@ -317,18 +317,35 @@ def _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x):
 
 
 @njit(cache=True, fastmath=FAST)
-def _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha):
-    """``alpha_j = (e_r' B^-1 M)_j`` over the nonbasic columns of ``M = [A  -I]`` (0 for the basic ones)."""
-    for j in range(n):
-        if status[j] == BASIC:
-            alpha[j] = 0.0
+def _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, stamp):
+    """``alpha_j = (e_r' B^-1 M)_j`` over the columns of ``M = [A  -I]`` (meaningful for the nonbasic ones), by rows:
+    ``rho`` is zero outside the kernel's rows ``R`` and the leaving logical's row, so only those rows' entries
+    are summed. The columns it may be nonzero on go to ``nz`` (once each: ``mark`` takes ``stamp``); returns
+    their count."""
+    for j in range(n + m):
+        alpha[j] = 0.0
+    k = 0
+    for u in range(s + 1):
+        if u < s:
+            i = Rr[u]
+        elif leave >= n:
+            i = leave - n
+        else:
+            break
+        v = rho[i]
+        if v == 0.0:
             continue
-        a = 0.0
-        for p in range(Ap[j], Ap[j + 1]):
-            a += rho[Ai[p]] * Ax[p]
-        alpha[j] = a
-    for i in range(m):
-        alpha[n + i] = 0.0 if status[n + i] == BASIC else -rho[i]
+        for p in range(Rp[i], Rp[i + 1]):
+            j = Rj[p]
+            alpha[j] += v * Rx[p]
+            if mark[j] != stamp:
+                mark[j] = stamp
+                nz[k] = j
+                k += 1
+        alpha[n + i] = -v
+        nz[k] = n + i
+        k += 1
+    return k
 
 
 @njit(cache=True, fastmath=FAST)
@@ -632,6 +649,9 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
         _at_bounds(status, lo, hi, x, total)
         _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, dim[0], x)
     alpha = np.zeros(total)
+    nz = np.empty(total, np.int64)  # the pivot row's possibly nonzero columns
+    mark = np.full(total, -1, np.int64)
+    n_nz = rows_priced = 0
     rho = np.zeros(m)
     rhoR = np.zeros(cap)
     cS = np.zeros(cap)
@@ -725,7 +745,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             if leave < 0:
                 return STALLED, it, 0.0
             _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
-            _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha)
+            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, rows_priced)
+            rows_priced += 1
             step = -d[q] / alpha[q]  # the dual step that zeroes d_q
         if it >= max_iter:
             return LIMIT, it, 0.0
@@ -734,10 +755,12 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             delta = worst
             # --- pivot row: alpha_j = (e_r' B^-1 M)_j ---------------------------------------------------
             _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
-            _pivot_row(Ap, Ai, Ax, n, m, status, rho, alpha)
+            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, rows_priced)
+            rows_priced += 1
             # --- Harris ratio test over the columns that keep d dual feasible as t grows --------------------
             theta_max = np.inf
-            for j in range(total):
+            for t_ in range(n_nz):
+                j = nz[t_]
                 st = status[j]
                 if st == BASIC or lo[j] == hi[j]:
                     continue
@@ -762,7 +785,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
                 return INFEASIBLE, it, slope
             q = -1
             best = 0.0
-            for j in range(total):
+            for t_ in range(n_nz):
+                j = nz[t_]
                 st = status[j]
                 if st == BASIC or lo[j] == hi[j]:
                     continue
@@ -808,7 +832,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
         st_ = step
         for i in range(m):
             y[i] -= st_ * rho[i]
-        for j in range(total):
+        for t_ in range(n_nz):
+            j = nz[t_]
             if status[j] != BASIC:
                 d[j] += st_ * alpha[j]
         d[q] = 0.0
