@@ -317,13 +317,14 @@ def _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, s, x):
 
 
 @njit(cache=True, fastmath=FAST)
-def _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, stamp):
+def _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, n_nz, mark, stamp):
     """``alpha_j = (e_r' B^-1 M)_j`` over the columns of ``M = [A  -I]`` (meaningful for the nonbasic ones), by rows:
     ``rho`` is zero outside the kernel's rows ``R`` and the leaving logical's row, so only those rows' entries
-    are summed. The columns it may be nonzero on go to ``nz`` (once each: ``mark`` takes ``stamp``); returns
-    their count."""
-    for j in range(n + m):
-        alpha[j] = 0.0
+    are summed. ``alpha`` holds the last pivot row, nonzero only on its ``nz[:n_nz]``: those are cleared first.
+    The columns the new one may be nonzero on go to ``nz`` (once each: ``mark`` takes ``stamp``); returns their
+    count."""
+    for t in range(n_nz):
+        alpha[nz[t]] = 0.0
     k = 0
     for u in range(s + 1):
         if u < s:
@@ -648,8 +649,8 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
     else:
         _at_bounds(status, lo, hi, x, total)
         _primal(Ap, Ai, Ax, Rp, Rj, Rx, n, m, status, K, Sc, Rr, posR, dim[0], x)
-    alpha = np.zeros(total)
-    nz = np.empty(total, np.int64)  # the pivot row's possibly nonzero columns
+    alpha = np.zeros(total)  # the pivot row, nonzero only on nz[:n_nz]
+    nz = np.empty(total, np.int64)
     mark = np.full(total, -1, np.int64)
     n_nz = rows_priced = 0
     rho = np.zeros(m)
@@ -745,7 +746,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             if leave < 0:
                 return STALLED, it, 0.0
             _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
-            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, rows_priced)
+            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, n_nz, mark, rows_priced)
             rows_priced += 1
             step = -d[q] / alpha[q]  # the dual step that zeroes d_q
         if it >= max_iter:
@@ -755,7 +756,7 @@ def _iterate(Ap, Ai, Ax, Rp, Rj, Rx, n, m, cost, lo, hi, ilo, ihi, status, K, Sc
             delta = worst
             # --- pivot row: alpha_j = (e_r' B^-1 M)_j ---------------------------------------------------
             _row(Rp, Rj, Rx, n, m, leave, K, Rr, posS, s, rhoR, rho)
-            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, mark, rows_priced)
+            n_nz = _pivot_row(Rp, Rj, Rx, n, m, Rr, s, leave, rho, alpha, nz, n_nz, mark, rows_priced)
             rows_priced += 1
             # --- Harris ratio test over the columns that keep d dual feasible as t grows --------------------
             theta_max = np.inf

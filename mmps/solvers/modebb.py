@@ -528,24 +528,23 @@ class _NodeLp:
         # the substitution of mmps.solvers.presolve: the substituted model columns, the rows that keep their
         # bounds (this LP's), x[sub_cols] = beta + G x[cols] as (beta, G's CSR arrays)
         self.var_cost, self.split = np.array(a.cost, float), None
+        is_int = np.asarray(a.is_int, bool)
         d0 = d1 = np.zeros(0, np.int64)
         if complement:
-            out = presolve.complement(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols],
-                                      np.asarray(a.is_int, bool)[cols])
+            out = presolve.complement(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols], is_int[cols])
             if out[8].size:
                 start, index, value, row_lo, row_hi, kept_rows, kept_cols = out[:7]
                 d0, d1 = cols[out[7]], cols[out[8]]
                 rows, cols, cost = rows[kept_rows], cols[kept_cols], cost[kept_cols]
         if split:
-            out = presolve.split_l1(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols],
-                                    np.asarray(a.is_int, bool)[cols])
+            out = presolve.split_l1(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols], is_int[cols])
             if out[9].size:
                 start, index, value, row_lo, row_hi, kept, cost, lo[cols], hi[cols] = out[:9]
                 rows = rows[kept]
                 self.var_cost[cols] = cost
                 self.split = (cols[out[9]], cols[out[10]], *out[11:])  # model columns of x and e, r, s, kind
         self.sub_cols = self.bound_rows = self.substitution = None
-        pick = presolve.choose(start, index, value, row_lo, row_hi, cost, np.asarray(a.is_int, bool)[cols]) \
+        pick = presolve.choose(start, index, value, row_lo, row_hi, cost, is_int[cols]) \
             if aggregate else None
         if pick is not None and (pick >= 0).any():
             start, index, value, row_lo, row_hi, keep, sub, self.bound_rows, *self.substitution = presolve.substitute(
@@ -553,9 +552,7 @@ class _NodeLp:
             self.sub_cols = cols[sub]
             cols, cost = cols[keep], cost[keep]
         self.cols, self.rows, self.xf = cols, rows, xf
-        place = np.full(a.num_cols, -1, np.int64)
-        place[cols] = np.arange(cols.size)
-        self.comp = (place[d0], d1, d0)  # per pair: d0's place in this LP, d1 and d0 (model columns)
+        self.comp = (np.searchsorted(cols, d0), d1, d0)  # per pair: d0's place in this LP (cols ascend), d1, d0
         self.offset = float(a.offset) + float(np.asarray(a.cost, float) @ xf)
         self.lo, self.hi = lo[cols].copy(), hi[cols].copy()  # the bounds of the next HiGHS solve
         self.basis, self.last_ok = None, True
@@ -568,8 +565,9 @@ class _NodeLp:
         self.dense.imply()  # at the search's base box: they hold at every node
 
     def complete(self, x: np.ndarray) -> None:
-        """``x`` (model columns) from a point of this LP: the columns the aggregation substituted out filled in
-        from the others, then the split terms' ``x`` and ``e`` from their ``p`` and ``n``."""
+        """``x`` (model columns) from a point of this LP: the complements' ``d1 = 1 - d0``, the columns the
+        aggregation substituted out filled in from the others, then the split terms' ``x`` and ``e`` from their
+        ``p`` and ``n``."""
         x[self.comp[1]] = 1.0 - x[self.comp[2]]
         if self.sub_cols is not None:
             presolve.complete(x, self.cols, self.sub_cols, *self.substitution)

@@ -218,7 +218,7 @@ def complement(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
     out_idx = np.empty(indptr[m], np.int64)
     out_val = np.empty(indptr[m])
     rlo, rhi = row_lo[rows].copy(), row_hi[rows].copy()
-    acc = np.zeros(cols.size)
+    acc, scale = np.zeros(cols.size), np.zeros(cols.size)
     mark = np.full(cols.size, -1, np.int64)
     touched = np.empty(cols.size, np.int64)
     nnz = 0
@@ -231,12 +231,7 @@ def complement(indptr, indices, data, row_lo, row_hi, cost, lo, hi, integer):
                 rlo[t] -= v
                 rhi[t] -= v
                 j, v = other[j], -v
-            c = new_col[j]
-            if mark[c] != t:
-                mark[c], acc[c] = t, 0.0
-                touched[nt] = c
-                nt += 1
-            acc[c] += v
+            nt = _add(t, new_col[j], v, mark, acc, scale, touched, nt)
         for c in np.sort(touched[:nt]):
             if acc[c] != 0.0:
                 out_idx[nnz], out_val[nnz] = c, acc[c]
