@@ -113,7 +113,7 @@ SUFFIXES = {"gain": ("offset_gain", float), "decay": ("offset_decay", float), "n
 def variant(c: str) -> tuple[str, dict]:
     """``"T-BMP+offset+decay=0.8"`` -> ``("T-BMP", {"offset": True, "offset_decay": 0.8})``; ``+realtime``:
     the ``realtime`` preset (hybrid controllers), ``+ni=N`` its (or ``fast``'s) integer horizon, ``+modebb``
-    the mode branch and bound as the exact back end."""
+    the mode branch and bound as the exact back end (the default), ``+highs`` HiGHS."""
     name, *extras = c.split("+")
     opts: dict = {}
     for e in extras:
@@ -122,13 +122,13 @@ def variant(c: str) -> tuple[str, dict]:
             opts["offset"] = True
         elif e == "realtime":
             opts["preset"] = "realtime"
-        elif e == "modebb":
-            opts["solver"] = "modebb"
+        elif e in ("modebb", "highs"):
+            opts["solver"] = e
         elif key in SUFFIXES and value:
             opts[SUFFIXES[key][0]] = SUFFIXES[key][1](value)
         else:
             raise SystemExit(f"unknown controller suffix {e!r} in {c!r}: +offset, +gain=A, +decay=R, +realtime, "
-                             "+ni=N, +modebb")
+                             "+ni=N, +modebb, +highs")
     if {"offset_gain", "offset_decay"} & set(opts) and not opts.get("offset"):
         raise SystemExit(f"{c!r}: +gain / +decay need +offset")
     return name, opts

@@ -10,20 +10,22 @@ one per (controller, Np, path), measured in one run on this machine, one thread 
 Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.HybridController`
 (:data:`HYBRID_PATHS`, one lever each over the ``fast`` preset):
 
-- ``paper``       the ``paper`` preset (declared-box M, shifted binaries as MIP start, HiGHS defaults);
-- ``fast-none``   the fast preset without tightening and incumbent (HiGHS defaults);
+- ``paper``       the ``paper`` preset on HiGHS (declared-box M, shifted binaries as MIP start, HiGHS defaults);
+- ``fast-none``   the fast preset on HiGHS without tightening and incumbent (HiGHS defaults);
 - ``fast-boxes``  + reachable boxes: per-step pairwise M, dominated modes fixed off, implied constraint
   sides dropped (no incumbent, HiGHS defaults);
-- ``fast``        the ``fast`` preset, the default: + the fixed-mode LP incumbent with the local search
-  (MILP; MIQCP: the shifted binaries), the cutoff boxes and :data:`mmps.mpc.stages.FAST_HIGHS`;
-- ``fast-nosides``, ``fast-nocut``, ``fast-nosearch``, ``fast-fullsearch``, ``fast-highs``: without the
-  implied-side relaxation, the cutoff boxes, the local search, with the full search at every step,
-  with HiGHS's default settings;
+- ``fast-highs``  + the fixed-mode LP incumbent with the local search (MILP; MIQCP: the shifted binaries), the
+  cutoff boxes and :data:`mmps.mpc.stages.FAST_HIGHS`: the ``fast`` preset with HiGHS as its back end;
+- ``fast``        the ``fast`` preset, the default: for one-hot MILPs the mode branch and bound ``modebb`` as
+  the back end (exact; MIQCP: SCIP);
+- ``fast-nosides``, ``fast-nocut``, ``fast-nosearch``, ``fast-fullsearch``, ``fast-highs-defaults``: HiGHS's
+  path without the implied-side relaxation, the cutoff boxes, the local search, with the full search at every
+  step, with HiGHS's default settings;
 - ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``,
   ``fast-noscale`` (the model as built, not equilibrated);
 - ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
 - ``fast-offset`` offset-free: the model's last one-step error added to the prediction (``Estimate``);
-- ``fast-modebb`` the mode branch and bound as the back end (exact); ``realtime``: the ``realtime``
+- ``realtime``: the ``realtime``
   preset (inexact: modebb with ``Ni = 3``, no local search and no cutoff re-tightening; docs/controller.md),
   ``realtime-offset`` the same with the offset estimate (issue 17's controllers at their real-time setting);
 - ``rt``          ``fast`` with a per-step budget (``--budget``, default 50 ms): the best incumbent at the
@@ -60,22 +62,22 @@ sys.path.insert(0, str(ROOT))
 
 #: the hybrid paths: HybridController options over the fast preset (one lever each, docs/controller.md)
 HYBRID_PATHS = {
-    "paper": {"preset": "paper"},
-    "fast-none": {"tighten": "none", "incumbent": "none", "highs_options": None},
-    "fast-boxes": {"incumbent": "none", "highs_options": None},
+    "paper": {"preset": "paper", "solver": "highs"},
+    "fast-none": {"tighten": "none", "incumbent": "none", "highs_options": None, "solver": "highs"},
+    "fast-boxes": {"incumbent": "none", "highs_options": None, "solver": "highs"},
+    "fast-highs": {"solver": "highs"},
     "fast": {},
-    "fast-nosides": {"relax_sides": False},
-    "fast-nocut": {"cutoff": False},
-    "fast-nosearch": {"local_search": 0},
-    "fast-fullsearch": {"quiet_steps": 10**9},
-    "fast-highs": {"highs_options": None},
+    "fast-nosides": {"relax_sides": False, "solver": "highs"},
+    "fast-nocut": {"cutoff": False, "solver": "highs"},
+    "fast-nosearch": {"local_search": 0, "solver": "highs"},
+    "fast-fullsearch": {"quiet_steps": 10**9, "solver": "highs"},
+    "fast-highs-defaults": {"highs_options": None, "solver": "highs"},
     "fast-lp": {"tighten": "lp"},
     "fast-log": {"encoding": "log"},
     "fast-scip": {"solver": "scip"},
     "fast-gurobi": {"solver": "gurobi"},
     "fast-noscale": {"scale": False},
     "fast-ni2": {"integer_horizon": 2},
-    "fast-modebb": {"solver": "modebb"},
     "fast-offset": {"offset": True},
     "realtime": {"preset": "realtime"},
     "realtime-offset": {"preset": "realtime", "offset": True},
@@ -83,7 +85,7 @@ HYBRID_PATHS = {
     "rt-gurobi": {"budget": None, "solver": "gurobi"},
 }
 PATHS = (*HYBRID_PATHS, "pyomo", "cvxpy", "cvxpy-rebuild", "NL-1", "NL-5")
-DEFAULT_PATHS = ("paper", "fast-none", "fast-boxes", "fast", "fast-log", "fast-scip", "fast-gurobi", "fast-modebb",
+DEFAULT_PATHS = ("paper", "fast-none", "fast-boxes", "fast-highs", "fast", "fast-log", "fast-scip", "fast-gurobi",
                  "realtime", "rt", "pyomo", "cvxpy", "NL-1", "NL-5")
 
 

@@ -36,9 +36,9 @@ sys.path.insert(0, str(ROOT))
 
 #: the measured paths: HybridController options
 PATHS = {
+    "fast-highs": {"solver": "highs"},
     "fast": {},
-    "fast-modebb": {"solver": "modebb"},
-    "ni2-modebb": {"solver": "modebb", "integer_horizon": 2, "local_search": 0, "cutoff": False},
+    "ni2": {"integer_horizon": 2, "cutoff": False},
     "realtime": {"preset": "realtime"},
 }
 SPEC = ROOT / "specs" / "vehicle.yaml"

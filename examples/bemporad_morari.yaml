@@ -58,7 +58,7 @@ hybrid:
         - {center: [0, 0], Q: [[0.01, 0], [0, 0.01]]}
 
 controllers:
-  MMPS-box: {model: MMPS, constraints: [box], target: milp, solver: highs}
+  MMPS-box: {model: MMPS, constraints: [box], target: milp}
   MMPS-disc: {model: MMPS, constraints: [disc], target: miqcp, solver: scip}
   NL-1: {model: nonlinear, constraints: [], target: nlp, starts: 1}
 

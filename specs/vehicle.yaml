@@ -122,27 +122,29 @@ controllers:
   NL-5: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 5, options: {bounds: *ratios}}
   # beyond the paper: the real-time iteration, one SQP step per control step
   NL-RTI: {model: nonlinear, constraints: [nonlinear], target: nlp, options: {method: rti, bounds: *ratios}}
-  R-RMP: {model: R, constraints: [RMP], target: milp, solver: highs}
-  R-BMP: {model: R, constraints: [BMP], target: milp, solver: highs}
+  # hybrid controllers: MILP ones solved by the mode branch and bound (modebb) unless `solver:` names
+  # highs, scip or gurobi; MIQCP ones by SCIP (docs/spec.md)
+  R-RMP: {model: R, constraints: [RMP], target: milp}
+  R-BMP: {model: R, constraints: [BMP], target: milp}
   R-REL: {model: R, constraints: [REL], target: miqcp, solver: scip}
   R-BEL: {model: R, constraints: [BEL], target: miqcp, solver: scip}
-  S-RMP: {model: S, constraints: [RMP], target: milp, solver: highs}
-  S-BMP: {model: S, constraints: [BMP], target: milp, solver: highs}
+  S-RMP: {model: S, constraints: [RMP], target: milp}
+  S-BMP: {model: S, constraints: [BMP], target: milp}
   S-REL: {model: S, constraints: [REL], target: miqcp, solver: scip}
   S-BEL: {model: S, constraints: [BEL], target: miqcp, solver: scip}
-  T-RMP: {model: T, constraints: [RMP], target: milp, solver: highs}
-  T-BMP: {model: T, constraints: [BMP], target: milp, solver: highs}
+  T-RMP: {model: T, constraints: [RMP], target: milp}
+  T-BMP: {model: T, constraints: [BMP], target: milp}
   T-REL: {model: T, constraints: [REL], target: miqcp, solver: scip}
   T-BEL: {model: T, constraints: [BEL], target: miqcp, solver: scip}
-  C-RMP: {model: C, constraints: [RMP], target: milp, solver: highs}
-  C-BMP: {model: C, constraints: [BMP], target: milp, solver: highs}
-  U-RMP: {model: U, constraints: [RMP], target: milp, solver: highs}
-  U-BMP: {model: U, constraints: [BMP], target: milp, solver: highs}
-  V-RMP: {model: V, constraints: [RMP], target: milp, solver: highs}
-  V-BMP: {model: V, constraints: [BMP], target: milp, solver: highs}
-  V0-BMP: {model: V0, constraints: [BMP], target: milp, solver: highs}
-  F-RMP: {model: F, constraints: [RMP], target: milp, solver: highs}
-  F-BMP: {model: F, constraints: [BMP], target: milp, solver: highs}
+  C-RMP: {model: C, constraints: [RMP], target: milp}
+  C-BMP: {model: C, constraints: [BMP], target: milp}
+  U-RMP: {model: U, constraints: [RMP], target: milp}
+  U-BMP: {model: U, constraints: [BMP], target: milp}
+  V-RMP: {model: V, constraints: [RMP], target: milp}
+  V-BMP: {model: V, constraints: [BMP], target: milp}
+  V0-BMP: {model: V0, constraints: [BMP], target: milp}
+  F-RMP: {model: F, constraints: [RMP], target: milp}
+  F-BMP: {model: F, constraints: [BMP], target: milp}
 
 mpc:
   horizon: 10

@@ -133,7 +133,7 @@ def test_solve_milp_and_scip_agree_and_report_modes(tiny, capsys):
 def test_solve_human_output(tiny, capsys):
     assert main(["solve", str(tiny), "--time-limit", "10", "--mip-gap", "0.0", "--threads", "1"]) == 0
     out = capsys.readouterr().out
-    assert "milp with highs, horizon 4: optimal" in out and "objective" in out
+    assert "milp with modebb, horizon 4: optimal" in out and "objective" in out
 
 
 @pytest.mark.parametrize("argv,message", [

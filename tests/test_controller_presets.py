@@ -41,6 +41,32 @@ def test_presets_set_their_stages():
     assert miqcp.stages.incumbent.incumbent == "none" and dict(miqcp.options.scip_options) == FAST_SCIP
 
 
+def test_the_back_end_is_modebb_unless_the_spec_or_the_caller_names_one():
+    problem = load(BM)
+    assert problem.controllers["MMPS-box"].solver is None  # the shipped specs name none
+    assert make_controller(problem, "MMPS-box").solver == "modebb"
+    assert make_controller(problem, "MMPS-box", preset="paper").solver == "modebb"
+    assert make_controller(problem, "MMPS-box", encoding="log").solver == "highs"  # modebb branches on one-hot
+    assert make_controller(problem, "MMPS-box", solver="highs").solver == "highs"
+    assert make_controller(problem, "MMPS-disc").solver == "scip"
+    named = load(SCALAR)  # exact-diamond says solver: highs
+    assert named.controllers["exact-diamond"].solver == "highs"
+    assert make_controller(named, "exact-diamond").solver == "highs"
+    assert make_controller(named, "exact-diamond", solver="modebb").solver == "modebb"
+
+
+def test_the_default_back_end_and_highs_agree_along_a_closed_loop():
+    problem = load(BM)
+    ours, theirs = (make_controller(problem, "MMPS-box", mip_gap=0.0, solver=s) for s in (None, "highs"))
+    ref, x, plant = problem.mpc.reference, problem.mpc.initial_state, make_plant(problem)
+    assert ours.solver == "modebb"
+    for k in range(12):
+        a, b = (c.step(k, x, ref.window(k, c.horizon)) for c in (ours, theirs))
+        assert a.status == b.status == "optimal"
+        assert abs(a.objective - b.objective) <= 1e-7 * max(1.0, abs(b.objective))
+        x = plant.step(k, x, a.u)
+
+
 def test_bad_presets_and_options_are_refused_with_the_fix():
     problem = load(SCALAR)
     with pytest.raises(MmpsError, match="did you mean 'paper'"):

@@ -67,7 +67,7 @@ def test_every_fixing_agrees_with_highs(seed):
 def test_fixed_mode_lps_along_an_f_bmp_loop():
     problem, system = problem_and_system(SPEC)
     ref = maneuver_reference(SPEC, 1)
-    ctrl = make_controller(problem, "F-BMP", 10, mip_gap=1e-9)
+    ctrl = make_controller(problem, "F-BMP", 10, mip_gap=1e-9, solver="highs")  # HiGHS: its local search chains LPs
     seen = []
     solve = fixedlp.FixedModeLp.solve
 

@@ -51,8 +51,8 @@ hybrid:
     BMP: {file: fitted/constraint-BMP.yaml}
 
 controllers:
-  T-RMP: {model: T, constraints: [RMP], target: milp, solver: highs}
-  T-BMP: {model: T, constraints: [BMP], target: milp, solver: highs}
+  T-RMP: {model: T, constraints: [RMP], target: milp}
+  T-BMP: {model: T, constraints: [BMP], target: milp}
   NL-1: {model: nonlinear, constraints: [nonlinear], target: nlp, starts: 1}
 
 mpc:

@@ -235,6 +235,7 @@ def run_one(config: dict[str, Any] | RunConfig) -> dict[str, Any]:
     metrics = dict(result.metrics)
     metrics.update(
         target=problem.controllers[cfg.controller].target, preset=cfg.preset, build_time=build_time,
+        backend=getattr(controller, "solver", "ipopt"),  # the MIP back end (NL controllers: IPOPT)
         builds=result.builds, peak_acceleration_ref=peak_ref, steering_scale=scale, plant=cfg.plant,
         initial_error=result.initial_error, threads=os.environ.get("OMP_NUM_THREADS"),
     )

@@ -19,9 +19,10 @@ import numpy as np
 from mmps.bench.store import Row
 
 RUN_COLUMNS = [
-    "scenario", "controller", "target", "preset", "maneuver", "horizon", "mu", "disturbance", "peak_acceleration",
-    "peak_acceleration_ref", "steps", "time_limit", "status", "error_mean", "error_max", "time_mean", "time_p95",
-    "time_max", "fallbacks", "violations", "build_time", "wall_time", "code_version", "spec_hash", "failure",
+    "scenario", "controller", "target", "backend", "preset", "maneuver", "horizon", "mu", "disturbance",
+    "peak_acceleration", "peak_acceleration_ref", "steps", "time_limit", "status", "error_mean", "error_max",
+    "time_mean", "time_p95", "time_max", "fallbacks", "violations", "build_time", "wall_time", "code_version",
+    "spec_hash", "failure",
 ]
 
 
@@ -43,7 +44,8 @@ def target_of(row: Row) -> str:
 def flat(row: Row) -> dict[str, Any]:
     c, m = row.config, row.metrics
     return {
-        "scenario": c.scenario, "controller": c.controller, "target": target_of(row), "preset": c.preset,
+        "scenario": c.scenario, "controller": c.controller, "target": target_of(row), "backend": m.get("backend"),
+        "preset": c.preset,
         "maneuver": c.maneuver,
         "horizon": c.horizon, "mu": c.mu,
         "disturbance": None if c.disturbance is None else "mu={2:g} on [{0:g},{1:g})T".format(*c.disturbance),

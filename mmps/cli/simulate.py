@@ -110,8 +110,8 @@ def register(subparsers) -> None:
     p.add_argument("--steps", type=count, help="control steps (default: the spec's mpc.steps, or the reference)")
     p.add_argument("--time-limit", type=seconds, help="solver time limit per control step in seconds")
     p.add_argument("--mip-gap", type=gap, help="relative MIP gap of the hybrid controllers")
-    p.add_argument("--solver", help="back end of a hybrid controller (highs, scip, gurobi; modebb: the mode branch and "
-                        "bound, MILP only), overriding the spec")
+    p.add_argument("--solver", help="back end of a hybrid controller, overriding the spec (MILP: modebb, the mode "
+                        "branch and bound, by default; highs, scip, gurobi; MIQCP: scip)")
     p.add_argument("--jit", action=argparse.BooleanOptionalAction, default=None,
                    help="NL controllers: compile the NLP's derivatives with the C compiler (default: when one is "
                         "on the PATH; built once per machine, cached by the NLP's hash)")

@@ -32,7 +32,8 @@ def register(subparsers) -> None:
                                           "(or --x0) and print the input sequence, objective, status, active modes.")
     add_selection_args(p)
     p.add_argument("--solver", choices=["highs", "scip", "gurobi", "ipopt", "modebb"], default=None,
-                   help="default: the controller's solver, else highs (milp), scip (miqcp), ipopt (nlp)")
+                   help="default: the controller's solver, else modebb (milp; highs with --encoding log), scip "
+                        "(miqcp), ipopt (nlp)")
     p.add_argument("--x0", nargs="+", default=None, metavar="V",
                    help="initial state: one number per state in order, or NAME=VALUE pairs")
     p.add_argument("--time-limit", type=seconds, default=DEFAULT_TIME_LIMIT,
@@ -86,7 +87,7 @@ def _x0(tokens: list[str] | None, names: list[str]):
 def run(args: argparse.Namespace) -> int:
     from mmps.encode.compile import initial_state, reference_window, select
     from mmps.encode.mpc import size_warning
-    from mmps.solvers import Solution, backend, check_capabilities
+    from mmps.solvers import Solution, backend, check_capabilities, default_solver
     from mmps.solvers.quiet import silence_stdout
     from mmps.spec import load
     from mmps.spec.limits import check_horizon
@@ -109,8 +110,7 @@ def run(args: argparse.Namespace) -> int:
         if sel.target == "nlp" and (args.budget is not None or stage_options(args) or args.preset != "fast"):
             raise MmpsError("--preset, --budget, --integer-horizon and --stage choose how a hybrid controller solves "
                             "its MILP / MIQCP; this is an NLP")
-        default = {"milp": "highs", "miqcp": "scip", "nlp": "ipopt"}[sel.target]
-        solver = args.solver or sel.solver or default
+        solver = args.solver or sel.solver or default_solver(sel.target, args.encoding)
         mod = backend(solver)
         if sel.target == "nlp":
             check_capabilities(solver, mod.CAPABILITIES, integer=False, quadratic=False, nonlinear=True,

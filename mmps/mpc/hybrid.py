@@ -39,6 +39,7 @@ from mmps.errors import MmpsError
 from mmps.mpc.controller import Plan, PlanController
 from mmps.mpc.result import StepResult
 from mmps.mpc.stages import Stages, preset_stages
+from mmps.solvers import default_solver
 from mmps.solvers.base import Solution, SolveOptions
 from mmps.spec.problem import ControllerSpec, HybridModel, Problem
 
@@ -124,11 +125,11 @@ class HybridController(PlanController):
         n, m = len(problem.states), len(problem.inputs)
         super().__init__(spec.name, horizon, np.clip(np.zeros(m), problem.lo[n:], problem.hi[n:]))
         ses = self.stages.session
-        self.solver = ses.solver or spec.solver or ("highs" if spec.target == "milp" else "scip")
+        self.encoding = encoding
+        self.solver = ses.solver or spec.solver or default_solver(spec.target, encoding)
         if self.solver == "modebb" and "local_search" not in options:
             # modebb's dive toward the start's modes finds what the local search would, for less (docs/modebb.md)
             self.stages = self.stages.with_options(local_search=0)
-        self.encoding = encoding
         tl = DEFAULT_TIME_LIMIT if ses.time_limit is None else max(float(ses.time_limit), MIN_SOLVER_TIME)
         self.options = SolveOptions(time_limit=tl, mip_gap=ses.mip_gap, threads=ses.threads,
                                     highs_options=dict(ses.highs_options) or None,

@@ -43,6 +43,6 @@ def synthetic_problem(nx: int = 3, nu: int = 3, modes: tuple[int, int] = (2, 2),
     ref = Reference(times=t.astype(float), states=X, inputs=U, source=f"synthetic rollout seed {seed}")
     mpc = MpcSettings(horizon=10, theta_x=np.ones(nx), theta_u=np.zeros(nu), reference=ref,
                       initial_state=X[0] + 0.5, steps=steps)
-    ctrl = {"SYN": ControllerSpec("SYN", "SYN", tuple(cons), "milp", "highs")}
+    ctrl = {"SYN": ControllerSpec("SYN", "SYN", tuple(cons), "milp")}  # the default back end
     return Problem(name=f"synthetic-{seed}", file=None, states=states, inputs=inputs,
                    hybrid_models={"SYN": model}, hybrid_constraints=cons, controllers=ctrl, mpc=mpc)

@@ -36,6 +36,15 @@ def backend(name: str):
     return mod
 
 
+def default_solver(target: str, encoding: str = "onehot") -> str:
+    """The back end of a problem whose controller and spec name none: for a MILP of one-hot mode binaries the mode
+    branch and bound ``modebb`` (the same optima as HiGHS at a fraction of its time on MMPS-MPC, docs/modebb.md),
+    for the logarithmic encoding HiGHS; SCIP for MIQCP, IPOPT for NLP."""
+    if target == "milp":
+        return "modebb" if encoding == "onehot" else "highs"
+    return {"miqcp": "scip", "nlp": "ipopt"}[target]
+
+
 def solve(model: LinearModel, solver: str = "highs", options: SolveOptions | None = None,
           start: tuple | None = None) -> Solution:
     """Solve a :class:`LinearModel` with the named back end (capabilities checked first)."""
@@ -46,4 +55,4 @@ def solve(model: LinearModel, solver: str = "highs", options: SolveOptions | Non
 
 
 __all__ = ["HAS_SOLUTION", "STATUSES", "Capabilities", "Solution", "SolveOptions", "check_capabilities",
-           "backend", "solve", "to_pyomo", "MIP_SOLVERS", "SOLVERS"]
+           "backend", "default_solver", "solve", "to_pyomo", "MIP_SOLVERS", "SOLVERS"]
