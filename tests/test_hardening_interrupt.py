@@ -24,7 +24,9 @@ def test_ctrl_c_writes_the_steps_done(tmp_path, controller):
     proc = subprocess.Popen([sys.executable, "-m", "mmps", "simulate", str(SCALAR), "-c", controller,
                              "--steps", "200000", "--out", str(out)], cwd=ROOT,
                             env={**os.environ, "PYTHONPATH": str(ROOT)},
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            # a terminal's Ctrl-C, even when this suite runs where SIGINT is ignored (a background job)
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     err = bytearray()
 
     def read() -> None:  # drain stderr (the progress bar) so the child never blocks on a full pipe
