@@ -42,7 +42,7 @@ hybrid:
         - {center: [-2.0, 0.0], Q: [[0.111, 0.0], [0.0, 1.0]]}
 
 controllers:
-  exact-diamond: {model: exact, constraints: [diamond], target: milp, solver: highs}
+  exact-diamond: {model: exact, constraints: [diamond], target: milp, solver: highs}   # names its back end (default: modebb)
   PWL-ellipses: {model: PWL, constraints: [ellipses], target: miqcp, solver: scip}
   NL-1: {model: nonlinear, constraints: [], target: nlp, starts: 1}
 
