@@ -108,6 +108,9 @@ hybrid:
     F:                               # V's settings, one member per speed band (docs/hybridization.md, "Model family")
       family: {select: vx, bands: [27, 37], members: [{file: fitted/model-F1.yaml}, {file: fitted/model-F2.yaml},
                                                       {file: fitted/model-F3.yaml}]}
+    UF:                              # U's modes per speed band, F's edges: item 5's richer model (docs/hybridization.md)
+      family: {select: vx, bands: [27, 37], members: [{file: fitted/model-UF1.yaml}, {file: fitted/model-UF2.yaml},
+                                                      {file: fitted/model-UF3.yaml}]}
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}
     BMP: {file: fitted/constraint-BMP.yaml}
@@ -145,6 +148,7 @@ controllers:
   V0-BMP: {model: V0, constraints: [BMP], target: milp}
   F-RMP: {model: F, constraints: [RMP], target: milp}
   F-BMP: {model: F, constraints: [BMP], target: milp}
+  UF-BMP: {model: UF, constraints: [BMP], target: milp}
 
 mpc:
   horizon: 10
