@@ -27,29 +27,24 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 def loop_rows(spec: str, controller: str, per_maneuver: int, seed: int, steps: int, horizon: int):
     """The rows ``(x_k, u_k)`` of ``controller``'s loops on the training maneuvers, and a line per loop."""
     import numpy as np
-    from model_accuracy import CASES, variant
+    from controller_choice import case_label, loop_cases
+    from model_accuracy import variant
 
     from mmps.bench.runner import make_run_plant, problem_and_system
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller
     from mmps.system import FrictionSchedule
-    from mmps.system.maneuvers import validation_maneuvers
 
     problem, system = problem_and_system(spec)
-    generated = validation_maneuvers(system, per_maneuver, seed=seed)
-    mu_offset, offset_maneuvers = CASES["offset"]
-    cases = [(None, g) for g in generated] + [(mu_offset, g) for g in generated
-                                              if g.maneuver.number in offset_maneuvers]
     name, options = variant(controller)
     rows, lines = [], []
-    for mu, g in cases:
+    for mu, g in loop_cases(system, per_maneuver, seed):
         ref = g.reference()
         ctrl = make_controller(problem, name, horizon, **options)
         r = closed_loop(problem, ctrl, make_run_plant(spec, "single-track", FrictionSchedule.constant(mu)), ref,
                         steps, x0=ref.states[0])
         rows.append(np.hstack([r.states[:-1], r.inputs]))
-        lines.append(f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name}: "
-                     f"{len(r.inputs)} rows, mean error {r.metrics['error_mean']:.2f} %")
+        lines.append(f"{case_label(mu, g)}: {len(r.inputs)} rows, mean error {r.metrics['error_mean']:.2f} %")
     return np.vstack(rows), lines
 
 

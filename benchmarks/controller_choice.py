@@ -68,23 +68,38 @@ def ranked(scores: dict[str, dict]) -> list[str]:
     return sorted(scores, key=lambda c: (-scores[c]["met"], scores[c]["mean"], scores[c]["cpu_median_ms"]))
 
 
+def loop_cases(system, per_maneuver: int, seed: int) -> list[tuple]:
+    """``(plant mu, generated maneuver)`` per closed loop: every variant of
+    :func:`mmps.system.maneuvers.validation_maneuvers` at nominal friction (``None``), those of the offset case's
+    maneuvers (3 and 5) at its ``mu``."""
+    from model_accuracy import CASES
+
+    from mmps.system.maneuvers import validation_maneuvers
+
+    generated = validation_maneuvers(system, per_maneuver, seed=seed)
+    mu_offset, offset_maneuvers = CASES["offset"]
+    return [(None, g) for g in generated] + [(mu_offset, g) for g in generated
+                                             if g.maneuver.number in offset_maneuvers]
+
+
+def case_label(mu, g) -> str:
+    """``mu0 m1 variant 1`` / ``mu 0.7 m3 variant 2``: a loop of :func:`loop_cases`."""
+    return f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
+
+
 class Validation:
     """The validation closed loops: variants of every maneuver at nominal friction, those of 3 and 5 at
     ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
 
     def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10):
-        from model_accuracy import CASES, track, variant
+        from model_accuracy import track, variant
 
         from mmps.bench.runner import problem_and_system
         from mmps.mpc.factory import make_controller
-        from mmps.system.maneuvers import validation_maneuvers
 
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.problem, system = problem_and_system(spec)
-        generated = validation_maneuvers(system, per_maneuver, seed=seed)
-        mu_offset, offset_maneuvers = CASES["offset"]
-        self.cases = [(None, g) for g in generated] + [(mu_offset, g) for g in generated
-                                                       if g.maneuver.number in offset_maneuvers]
+        self.cases = loop_cases(system, per_maneuver, seed)
         self.nl = {}
         for c in ("NL-1", "NL-1+offset"):
             name, opts = variant(c)
@@ -115,8 +130,7 @@ class Validation:
                 "mean": float(np.mean(means)), "cpu_median_ms": float(np.median(cpu))}
 
     def labels(self) -> list[str]:
-        return [f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
-                for mu, g in self.cases]
+        return [case_label(mu, g) for mu, g in self.cases]
 
 
 def header(what: str, labels: list[str], nl: dict[str, list]) -> str:
