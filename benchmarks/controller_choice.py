@@ -82,30 +82,48 @@ def loop_cases(system, per_maneuver: int, seed: int) -> list[tuple]:
                                              if g.maneuver.number in offset_maneuvers]
 
 
+def plant_reference(spec: str, plant_name: str, g):
+    """The closed loop's reference for the generated maneuver ``g`` on ``plant_name``: its own single-track run,
+    or the higher-fidelity plant driven by its input profile from the same start
+    (:func:`mmps.system.highfidelity.generate_reference`, as ``scripts/make_maneuvers.py`` makes the test's)."""
+    if plant_name == "single-track":
+        return g.reference()
+    from mmps.bench.runner import make_run_plant
+    from mmps.system.highfidelity import generate_reference
+    from mmps.system.maneuvers import Generated
+
+    tr = generate_reference(make_run_plant(spec, plant_name), g.maneuver, g.trajectory.states[0])
+    return Generated(g.maneuver, tr).reference()
+
+
 def case_label(mu, g) -> str:
     """``mu0 m1 variant 1`` / ``mu 0.7 m3 variant 2``: a loop of :func:`loop_cases`."""
     return f"{'mu0' if mu is None else f'mu {mu:g}'} m{g.maneuver.number} {g.maneuver.name.rsplit(', ', 1)[-1]}"
 
 
 class Validation:
-    """The validation closed loops: variants of every maneuver at nominal friction, those of 3 and 5 at
-    ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
+    """The validation closed loops on ``plant`` (``single-track`` or ``high-fidelity``): variants of every maneuver
+    at nominal friction, those of 3 and 5 at ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case
+    (the ratio's reference)."""
 
-    def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10):
+    def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10,
+                 plant: str = "single-track"):
         from model_accuracy import track, variant
 
         from mmps.bench.runner import problem_and_system
         from mmps.mpc.factory import make_controller
 
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
+        self.plant = plant
         self.problem, system = problem_and_system(spec)
         self.cases = loop_cases(system, per_maneuver, seed)
+        self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
         for c in ("NL-1", "NL-1+offset"):
             name, opts = variant(c)
             ctrl = make_controller(self.problem, name, horizon, system=system, jit=True, **opts)
-            self.nl[c] = [track(self.problem, ctrl, g.reference(), spec, "single-track", mu, steps)["mean"]
-                          if mu is not None else None for mu, g in self.cases]
+            self.nl[c] = [track(self.problem, ctrl, ref, spec, plant, mu, steps)["mean"] if mu is not None else None
+                          for (mu, _), ref in zip(self.cases, self.refs, strict=True)]
 
     def score(self, controller: str, problem=None) -> dict:
         """The closed loops of ``controller`` (a model_accuracy controller string) in ``problem`` (default the
@@ -118,9 +136,9 @@ class Validation:
         problem = self.problem if problem is None else problem
         name, options = self.variant(controller)
         means, met, cpu = [], [], []
-        for i, (mu, g) in enumerate(self.cases):
+        for i, ((mu, _), ref) in enumerate(zip(self.cases, self.refs, strict=True)):
             ctrl = make_controller(problem, name, self.horizon, **options)  # one per run: no state carries over
-            r = self.track(problem, ctrl, g.reference(), self.spec, "single-track", mu, self.steps)
+            r = self.track(problem, ctrl, ref, self.spec, self.plant, mu, self.steps)
             e = r["mean"]
             ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())
             means.append(e)
@@ -150,10 +168,11 @@ def line(label: str, c: dict) -> str:
 def merged(parts: list[dict]) -> dict:
     """Saved runs (``--json``) of disjoint candidate sets joined into one, refused unless they ran the same
     validation cases with the same NL references (the rule's denominators)."""
-    out = {"cases": parts[0]["cases"], "nl": parts[0]["nl"], "scores": {}}
+    plant = parts[0].get("plant", "single-track")
+    out = {"cases": parts[0]["cases"], "plant": plant, "nl": parts[0]["nl"], "scores": {}}
     for i, p in enumerate(parts):
-        if p["cases"] != out["cases"] or p["nl"] != out["nl"]:
-            raise SystemExit(f"--merge: part {i + 1} ran other validation cases or NL references than part 1")
+        if p["cases"] != out["cases"] or p["nl"] != out["nl"] or p.get("plant", "single-track") != plant:
+            raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant or NL references than part 1")
         for c, s in p["scores"].items():
             if c in out["scores"]:
                 raise SystemExit(f"--merge: candidate {c!r} is in two parts")
@@ -184,6 +203,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="comma-separated controller strings (default: %(default)s)")
     ap.add_argument("--per-maneuver", type=int, default=3, help="validation variants per maneuver (default 3)")
     ap.add_argument("--validation-seed", type=int, default=0)
+    ap.add_argument("--plant", default="single-track", choices=("single-track", "high-fidelity"),
+                    help="the closed loops' plant; high-fidelity: each variant's reference generated on it too")
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
                     help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
@@ -196,14 +217,14 @@ def main(argv: list[str] | None = None) -> int:
         from mmps.spec import load
 
         candidates = parse_candidates(args.candidates, load(args.spec))
-        judge = Validation(args.spec, args.per_maneuver, args.validation_seed)
+        judge = Validation(args.spec, args.per_maneuver, args.validation_seed, plant=args.plant)
         print(header("candidate", judge.labels(), judge.nl), flush=True)
         scores = {}
         for c in candidates:
             scores[c] = judge.score(c)
             print(line(c, scores[c]), flush=True)
-        run = {"cases": judge.labels(), "nl": judge.nl, "scores": scores}
-        note = f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}"
+        run = {"cases": judge.labels(), "plant": args.plant, "nl": judge.nl, "scores": scores}
+        note = f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}, {args.plant} plant"
         print()
     run["ranking"] = report(run, note)
     if args.json:
