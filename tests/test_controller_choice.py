@@ -1,5 +1,5 @@
-"""benchmarks/controller_choice.py: candidate strings checked before any closed loop, the fixed ranking, and the
-merge of saved runs (the closed loops themselves are the benchmark, not tested here)."""
+"""benchmarks/controller_choice.py: candidate strings checked before any closed loop, the fixed ranking, the
+merge of saved runs, the higher-fidelity references (the closed loops themselves are the benchmark, not tested here)."""
 
 from __future__ import annotations
 
@@ -49,5 +49,24 @@ def test_merge_joins_disjoint_runs_of_the_same_cases_only():
     with pytest.raises(SystemExit, match="two parts"):
         cc.merged([a, a])
     other = {**b, "nl": {"NL-1": [None, 8.1], "NL-1+offset": [None, 7.5]}}
-    with pytest.raises(SystemExit, match="other validation cases or NL references"):
+    with pytest.raises(SystemExit, match="other validation cases, plant or NL references"):
         cc.merged([a, other])
+    with pytest.raises(SystemExit, match="plant"):
+        cc.merged([a, {**b, "plant": "high-fidelity"}])  # a part without "plant" ran the single-track plant
+
+
+def test_high_fidelity_reference_of_a_test_maneuver_is_the_shipped_file():
+    """``plant_reference`` drives the higher-fidelity plant as ``scripts/make_maneuvers.py`` did for the test's
+    references: for test maneuvers 1 and 4 (a cornering one with the pre-roll) it gives the shipped files."""
+    import numpy as np
+
+    from mmps.bench.runner import maneuver_reference, problem_and_system
+    from mmps.system.maneuvers import MANEUVERS, generate
+
+    spec = str(ROOT / "specs" / "vehicle.yaml")
+    _, system = problem_and_system(spec)
+    for m in (1, 4):
+        got = cc.plant_reference(spec, "high-fidelity", generate(system, MANEUVERS[m]))
+        shipped = maneuver_reference(spec, m, "high-fidelity")
+        np.testing.assert_allclose(got.states, shipped.states, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(got.inputs, shipped.inputs, rtol=0, atol=1e-6)

@@ -153,8 +153,8 @@ class Budget:
 
 @dataclass(frozen=True)
 class Session:
-    """The MIP back end: ``solver`` (``None``: HiGHS for MILP, SCIP for MIQCP), ``time_limit`` (s per
-    step), relative ``mip_gap``, ``threads``, verbatim ``highs_options`` / ``scip_options``
+    """The MIP back end: ``solver`` (``None``: :func:`mmps.solvers.default_solver`, modebb for one-hot MILP),
+    ``time_limit`` (s per step), relative ``mip_gap``, ``threads``, verbatim ``highs_options`` / ``scip_options``
     (validated when the controller is built), and ``scale``: hand the back end the equilibrated model
     (:class:`mmps.encode.scaling.Equilibrated`, power-of-two row and column factors; MILP only)."""
 
