@@ -145,3 +145,18 @@ def test_a_bad_anchors_file_is_named_with_what_is_wrong(tmp_path, capsys, conten
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
     assert main(["fit", str(SPEC), "--model", "C,T", "--name", "X"]) == 2
+
+
+def test_budget_on_the_high_fidelity_plant(problem):
+    """On the higher-fidelity plant the floor is NL-1 on the spec's single-track model: NL-1's own budget is all
+    floor, T-BMP's terms add up, and its prediction errors roll out from the loop's hidden states (the one-step
+    error of the applied input is the loop's own, ``M(x_k, u_k) - x_{k+1}``)."""
+    ref = maneuver_reference(str(SPEC), 3, "high-fidelity")
+    hf = PlantSetup("high-fidelity", spec=str(SPEC))
+    nl = error_budget(problem, "NL-1", ref, steps=3, plant=hf)
+    assert abs(nl.mean["constraint"]) <= RUN_TOL and abs(nl.mean["model"]) <= RUN_TOL
+    b = error_budget(problem, "T-BMP", ref, steps=4, plant=hf, n_inputs=30, n_dirs=4)
+    assert abs(_sum(b) - b.measured["error_mean"]) <= ADD_TOL and b.plant == "high-fidelity"
+    assert b.prediction["horizon_rmse_pct"]["r"] > 0.1
+    with pytest.raises(MmpsError, match="spec file"):
+        PlantSetup("high-fidelity").build(problem, [])

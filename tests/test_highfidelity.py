@@ -139,3 +139,22 @@ def test_simulate_cli_drives_the_high_fidelity_plant_on_its_own_references(tmp_p
     out = json.loads(capsys.readouterr().out)
     assert out["settings"]["plant"] == "high-fidelity" and out["metrics"]["steps"] == 3
     assert any(f.endswith("-hf.csv") for f in out["files"])
+
+
+def test_a_fork_goes_on_from_the_hidden_states_of_its_step(setup):
+    """``fork(k)`` steps exactly as the run did from step ``k`` (lagged actuators and load transfer included) and
+    leaves the run's own history alone."""
+    problem, hf = setup
+    plant = HighFidelityPlant(hf, problem.state_names, problem.input_names)
+    rng = np.random.default_rng(3)
+    lo, hi = problem.lo[3:], problem.hi[3:]
+    x = np.array([25.0, 0.0, 0.0])
+    X, U = [x], []
+    for k in range(6):
+        u = rng.uniform(0.3 * lo, 0.3 * hi)
+        x = plant.step(k, x, u)
+        X.append(x)
+        U.append(u)
+    for k in (0, 2, 5):
+        np.testing.assert_allclose(plant.fork(k).step(k, X[k], U[k]), X[k + 1], rtol=0, atol=1e-12)
+    assert len(plant.history) == 6

@@ -13,7 +13,8 @@ The three terms add up to the measured ``E[C]`` by construction (a telescoping s
 closed loops; :func:`error_budget` checks it against the separately measured run within
 :data:`ADD_TOL`), and a term is zero when its part is exact: ``A = C_P`` makes ``X(A) = X(C_P)``, an
 MMPS plant equal to ``M`` makes ``X(A) = C``. Under a friction offset the nonlinear ``F`` keeps
-``mu0``, so the floor also holds the model error every controller shares.
+``mu0``, and on the higher-fidelity plant ``F`` is the spec's own (single-track) model, so there the floor
+also holds the model error every controller shares.
 
 Along ``C``'s own closed loop the budget also measures (no closed-loop counterfactual needed):
 
@@ -67,17 +68,31 @@ class ApproxConstrainedNL(NonlinearController):
 
 @dataclass
 class PlantSetup:
-    """The plant of a budget: ``"nonlinear"`` (friction ``mu``) or the name of a hybrid model used as
+    """The plant of a budget: ``"nonlinear"`` (friction ``mu``), ``"high-fidelity"`` (the plant beside the spec
+    file ``spec``, :mod:`mmps.system.highfidelity`; no controller's model) or the name of a hybrid model used as
     an exact MMPS plant (its true constraints are then the controller's hybrid constraints)."""
 
     kind: str = "nonlinear"
     mu: float | None = None
+    spec: str | None = None
+
+    @property
+    def nonlinear(self) -> bool:
+        """A plant whose exact-model controller is NL-1 on the spec's own model (the floor)."""
+        return self.kind in ("nonlinear", "high-fidelity")
 
     def build(self, problem: Problem, constraints: list[HybridConstraint], system=None) -> Plant:
         from mmps.mpc.factory import make_plant
 
         if self.kind == "nonlinear":
             return make_plant(problem, mu=self.mu, system=system)
+        if self.kind == "high-fidelity":
+            from mmps.bench.runner import make_run_plant
+            from mmps.system import FrictionSchedule
+
+            if self.spec is None:
+                raise MmpsError("the high-fidelity plant needs the spec file it sits beside")
+            return make_run_plant(self.spec, self.kind, FrictionSchedule.constant(self.mu))
         if self.kind not in problem.hybrid_models:
             raise MmpsError(f"plant {self.kind!r}: not 'nonlinear' nor a hybrid model of {problem.name!r} "
                             f"({', '.join(problem.hybrid_models)})")
@@ -133,7 +148,7 @@ def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup,
     from mmps.mpc.factory import make_controller
 
     cons = [problem.hybrid_constraints[c] for c in spec.constraints if c in problem.hybrid_constraints]
-    if plant.kind == "nonlinear":
+    if plant.nonlinear:
         # the floor is the spec's NL-1 when it declares one (its path-constraint form and options), so that
         # the floor is the NL-1 every benchmark reports
         nl1 = problem.controllers.get("NL-1")
@@ -194,7 +209,7 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
                  {k: _run_summary(v) for k, v in loops.items()})
     own = model_plant(problem, spec.model, cons)  # the controller's own model (or family) as a plant
     if diagnostics and own is not None:
-        if plant.kind == "nonlinear":  # cross-check, not a term: the controller on its own model as the plant
+        if plant.nonlinear:  # cross-check, not a term: the controller on its own model as the plant
             out.runs["on_own_model"] = _run_summary(closed_loop(problem, ctrl, own, reference, steps, x0=x0))
         out.prediction = prediction_errors(problem, own, P, loops["controller"])
         out.split = step_split(problem, own, loops["controller"])
@@ -227,9 +242,10 @@ def prediction_errors(problem: Problem, model: HybridPlant | FamilyPlant, plant:
         U = np.clip(U, problem.lo[n:], problem.hi[n:])
         xm, xp = rec.x.copy(), rec.x.copy()
         M = model.at(rec.x)
+        P = plant.fork(rec.k) if hasattr(plant, "fork") else plant  # a plant with hidden states goes on from k
         d, e = [], []
         for j in range(Np):
-            xm, xp = M.step(rec.k + j, xm, U[j]), plant.step(rec.k + j, xp, U[j])
+            xm, xp = M.step(rec.k + j, xm, U[j]), P.step(rec.k + j, xp, U[j])
             d.append(xm - xp)
             r = ref[min(rec.k + j + 1, len(ref) - 1)]
             num = float(np.linalg.norm((xm - xp) * scale))

@@ -94,7 +94,8 @@ def register(subparsers) -> None:
     d.add_argument("--horizon", type=int, default=None, help="Np of --diagnose (default: the spec's)")
     d.add_argument("--steps", type=int, default=None, help="closed-loop steps of --diagnose (default: the spec's)")
     d.add_argument("--plant", default="nonlinear",
-                   help="plant of --diagnose: 'nonlinear' or a hybrid model name (an exact MMPS plant)")
+                   help="plant of --diagnose: 'nonlinear', 'high-fidelity' (the plant beside the spec, tracking its "
+                   "own references) or a hybrid model name (an exact MMPS plant)")
     p.set_defaults(run=run)
 
 
@@ -454,6 +455,7 @@ def _diagnose(args: argparse.Namespace) -> int:
     from mmps.bench.budget import PlantSetup, error_budget
     from mmps.cli.simulate import load_reference
     from mmps.spec import load
+    from mmps.system.highfidelity import REFERENCE_DIR
 
     spec = Path(args.spec)
     problem = load(spec)
@@ -468,10 +470,10 @@ def _diagnose(args: argparse.Namespace) -> int:
     rows = []
     for mu in mus:
         for m in maneuvers:
-            ref = load_reference(problem, spec, m)
+            ref = load_reference(problem, spec, m, REFERENCE_DIR if args.plant == "high-fidelity" else "maneuvers")
             for c in names:
                 b = error_budget(problem, c, ref, steps=args.steps, horizon=args.horizon,
-                                 plant=PlantSetup(args.plant, mu))
+                                 plant=PlantSetup(args.plant, mu, str(spec)))
                 rows.append({"maneuver": m} | b.as_dict())
                 if not args.json:
                     _print_budget(rows[-1])

@@ -97,6 +97,16 @@ class HighFidelityPlant:
         self.full = z
         return z[self.idx].copy()
 
+    def fork(self, k: int) -> HighFidelityPlant:
+        """A copy that goes on from the start of step ``k`` of this plant's run (its hidden states then), with
+        its own history: rolling a plan out from a recorded step leaves this run untouched."""
+        import copy
+
+        other = copy.copy(self)
+        other.history = list(self.history[:k])
+        other.full = self.history[k][: self.system.nx].copy() if k < len(self.history) else self.full
+        return other
+
     def constraints(self, k: int, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """The plant's constraints at the state it had at the start of step ``k`` (or would have now)."""
         z = self.history[k][: self.system.nx] if k < len(self.history) else self.full_state(x, u)
