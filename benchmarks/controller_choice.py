@@ -1,7 +1,8 @@
 """The best hybrid controller chosen without the test (issue 17): candidates judged on validation closed loops.
 
-A candidate is any hybrid controller string of ``benchmarks/model_accuracy.py`` (model or family, constraint
-approximation, estimator settings: ``V-BMP+offset``, ``F-BMP+offset+gain=1+decay=0.8``, ``U-BMP+offset+realtime``).
+A candidate is any controller string of ``benchmarks/model_accuracy.py`` (model or family, constraint
+approximation, estimator settings: ``V-BMP+offset``, ``F-BMP+offset+gain=1+decay=0.8``, ``U-BMP+offset+realtime``;
+an NL one such as ``NL-1+offset+gain=1`` tunes the baseline alike).
 Each tracks the validation maneuvers (:func:`mmps.system.maneuvers.validation_maneuvers`: variants of the five
 with their sizes and speeds scaled, none of them a benchmark reference), every variant at nominal friction and
 those of maneuvers 3 and 5 at ``mu = 0.7`` beside NL-1 and NL-1 + offset, ``Np = 10``, 40 steps, the same loop
@@ -41,8 +42,8 @@ TARGET_IDEAL, TARGET_RATIO = 2.0, 1.2
 
 def parse_candidates(text: str, problem) -> list[str]:
     """The comma-separated candidate strings, each checked before any closed loop runs: a known suffix
-    (:func:`model_accuracy.variant`), a controller of the spec, a hybrid one (the rule compares against NL-1),
-    no duplicates."""
+    (:func:`model_accuracy.variant`), a controller of the spec, no duplicates. An NL candidate (``NL-1+offset+gain=1``)
+    tunes the baseline the same way: judged against the same NL-1 and NL-1 + offset runs."""
     from model_accuracy import variant
 
     out = [c.strip() for c in text.split(",")]
@@ -51,11 +52,7 @@ def parse_candidates(text: str, problem) -> list[str]:
     for c in out:
         name, _ = variant(c)
         if name not in problem.controllers:
-            hybrid = sorted(k for k, v in problem.controllers.items() if v.target != "nlp")
-            raise SystemExit(f"candidate {c!r}: no controller {name!r} in the spec (hybrid ones: {', '.join(hybrid)})")
-        if problem.controllers[name].target == "nlp":
-            raise SystemExit(f"candidate {c!r}: {name!r} is an NL controller; the rule compares hybrid ones against "
-                             "NL-1")
+            raise SystemExit(f"candidate {c!r}: no controller {name!r} in the spec ({', '.join(problem.controllers)})")
     dup = sorted({c for c in out if out.count(c) > 1})
     if dup:
         raise SystemExit(f"candidate {dup[0]!r} given twice")
@@ -116,6 +113,7 @@ class Validation:
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.plant = plant
         self.problem, system = problem_and_system(spec)
+        self.system = system
         self.cases = loop_cases(system, per_maneuver, seed)
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
@@ -135,9 +133,13 @@ class Validation:
 
         problem = self.problem if problem is None else problem
         name, options = self.variant(controller)
+        nl = problem.controllers[name].target == "nlp"
+        if nl:  # compiled once (--jit, as the references); reset() at each run's start forgets everything
+            nl_ctrl = make_controller(problem, name, self.horizon, system=self.system, jit=True, **options)
         means, met, cpu = [], [], []
         for i, ((mu, _), ref) in enumerate(zip(self.cases, self.refs, strict=True)):
-            ctrl = make_controller(problem, name, self.horizon, **options)  # one per run: no state carries over
+            # a hybrid controller is built per run: no state (incumbents, step counters) carries over
+            ctrl = nl_ctrl if nl else make_controller(problem, name, self.horizon, **options)
             r = self.track(problem, ctrl, ref, self.spec, self.plant, mu, self.steps)
             e = r["mean"]
             ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())

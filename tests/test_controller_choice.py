@@ -27,7 +27,8 @@ PROBLEM = SimpleNamespace(controllers={"NL-1": SimpleNamespace(target="nlp"), "V
 def test_candidates_are_parsed_and_bad_ones_refused_by_name():
     assert cc.parse_candidates(" V-BMP+offset+gain=1+decay=0.8 ,F-BMP", PROBLEM) == ["V-BMP+offset+gain=1+decay=0.8",
                                                                                     "F-BMP"]
-    for text, words in [("V-BMP,X-BMP", "'X-BMP'"), ("NL-1+offset", "NL controller"), ("V-BMP,,F-BMP", "empty"),
+    assert cc.parse_candidates("NL-1+offset+gain=1", PROBLEM) == ["NL-1+offset+gain=1"]  # the baseline, tuned alike
+    for text, words in [("V-BMP,X-BMP", "'X-BMP'"), ("V-BMP,,F-BMP", "empty"),
                         ("F-BMP,F-BMP", "twice"), ("V-BMP+gain=1", r"need \+offset"), ("V-BMP+offst", "'offst'")]:
         with pytest.raises(SystemExit, match=words):
             cc.parse_candidates(text, PROBLEM)
