@@ -104,8 +104,8 @@ class Validation:
     (the ratio's reference)."""
 
     def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10,
-                 plant: str = "single-track"):
-        from model_accuracy import track, variant
+                 plant: str = "single-track", rate_bounds: str | None = None):
+        from model_accuracy import track, variant, with_rate_bounds
 
         from mmps.bench.runner import problem_and_system
         from mmps.mpc.factory import make_controller
@@ -113,6 +113,7 @@ class Validation:
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.plant = plant
         self.problem, system = problem_and_system(spec)
+        self.problem = with_rate_bounds(self.problem, rate_bounds)
         self.system = system
         self.cases = loop_cases(system, per_maneuver, seed)
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
@@ -173,8 +174,10 @@ def merged(parts: list[dict]) -> dict:
     plant = parts[0].get("plant", "single-track")
     out = {"cases": parts[0]["cases"], "plant": plant, "nl": parts[0]["nl"], "scores": {}}
     for i, p in enumerate(parts):
-        if p["cases"] != out["cases"] or p["nl"] != out["nl"] or p.get("plant", "single-track") != plant:
-            raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant or NL references than part 1")
+        if (p["cases"] != out["cases"] or p["nl"] != out["nl"] or p.get("plant", "single-track") != plant
+                or p.get("rate_bounds") != parts[0].get("rate_bounds")):
+            raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant, rate bounds or NL references "
+                             "than part 1")
         for c, s in p["scores"].items():
             if c in out["scores"]:
                 raise SystemExit(f"--merge: candidate {c!r} is in two parts")
@@ -207,6 +210,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation-seed", type=int, default=0)
     ap.add_argument("--plant", default="single-track", choices=("single-track", "high-fidelity"),
                     help="the closed loops' plant; high-fidelity: each variant's reference generated on it too")
+    ap.add_argument("--rate-bounds", default=None, metavar="U=R,..",
+                    help="input-rate bounds for every controller of the run (NL references too), e.g. delta=0.05")
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
                     help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
@@ -219,14 +224,18 @@ def main(argv: list[str] | None = None) -> int:
         from mmps.spec import load
 
         candidates = parse_candidates(args.candidates, load(args.spec))
-        judge = Validation(args.spec, args.per_maneuver, args.validation_seed, plant=args.plant)
+        judge = Validation(args.spec, args.per_maneuver, args.validation_seed, plant=args.plant,
+                           rate_bounds=args.rate_bounds)
         print(header("candidate", judge.labels(), judge.nl), flush=True)
         scores = {}
         for c in candidates:
             scores[c] = judge.score(c)
             print(line(c, scores[c]), flush=True)
         run = {"cases": judge.labels(), "plant": args.plant, "nl": judge.nl, "scores": scores}
-        note = f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}, {args.plant} plant"
+        if args.rate_bounds:
+            run["rate_bounds"] = args.rate_bounds
+        note = (f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}, {args.plant} plant"
+                + (f", rate bounds {args.rate_bounds}" if args.rate_bounds else ""))
         print()
     run["ranking"] = report(run, note)
     if args.json:

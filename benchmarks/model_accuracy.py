@@ -58,14 +58,40 @@ class CpuTimed:
         return getattr(self.ctrl, name)
 
 
+def with_rate_bounds(problem, text: str | None):
+    """``problem`` with the input-rate bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` added to its MPC
+    settings (every controller of the run, NL and hybrid alike; the spec's ``mpc.rate_bounds``); ``None``: as is."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    if not text:
+        return problem
+    names = problem.input_names
+    du = np.full(len(names), np.inf) if problem.mpc.du_max is None else np.array(problem.mpc.du_max, float)
+    for item in text.split(","):
+        key, _, value = item.partition("=")
+        key = key.strip()
+        if key not in names:
+            raise SystemExit(f"--rate-bounds {text!r}: {key!r} is not an input ({', '.join(names)})")
+        try:
+            r = float(value)
+        except ValueError:
+            r = -1.0
+        if not r > 0:
+            raise SystemExit(f"--rate-bounds {text!r}: {key}'s bound must be a positive number, got {value!r}")
+        du[names.index(key)] = r
+    return replace(problem, mpc=replace(problem.mpc, du_max=du))
+
+
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
-        spec: str, plant_name: str = "single-track") -> list[dict]:
+        spec: str, plant_name: str = "single-track", rate_bounds: str | None = None) -> list[dict]:
     from mmps.bench.runner import maneuver_reference
     from mmps.mpc.factory import make_controller
     from mmps.spec import load
     from mmps.system import System
 
-    problem = load(spec)
+    problem = with_rate_bounds(load(spec), rate_bounds)
     system = System.from_problem(problem)
     # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
     # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
@@ -166,11 +192,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--spec", default=str(ROOT / "specs" / "vehicle.yaml"))
     p.add_argument("--plant", default="single-track", choices=("single-track", "high-fidelity"),
                    help="the closed loop's plant and its references (default %(default)s)")
+    p.add_argument("--rate-bounds", default=None, metavar="U=R,..",
+                   help="input-rate bounds |u(k) - u(k-1)| <= R for every controller of the run, e.g. delta=0.05")
     p.add_argument("--json", default=None, metavar="FILE", help="write the raw numbers here")
     a = p.parse_args(argv)
     rows = run([c.strip() for c in a.controllers.split(",") if c.strip()],
                [c.strip() for c in a.cases.split(",") if c.strip()], a.budget, not a.no_jit, a.steps, a.horizon,
-               a.spec, a.plant)
+               a.spec, a.plant, a.rate_bounds)
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=2))
     return 0

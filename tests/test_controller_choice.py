@@ -50,7 +50,7 @@ def test_merge_joins_disjoint_runs_of_the_same_cases_only():
     with pytest.raises(SystemExit, match="two parts"):
         cc.merged([a, a])
     other = {**b, "nl": {"NL-1": [None, 8.1], "NL-1+offset": [None, 7.5]}}
-    with pytest.raises(SystemExit, match="other validation cases, plant or NL references"):
+    with pytest.raises(SystemExit, match="other validation cases, plant, rate bounds or NL references"):
         cc.merged([a, other])
     with pytest.raises(SystemExit, match="plant"):
         cc.merged([a, {**b, "plant": "high-fidelity"}])  # a part without "plant" ran the single-track plant
