@@ -155,11 +155,10 @@ class Validation:
 
 
 def header(what: str, labels: list[str], nl: dict[str, list]) -> str:
-    """The table's head and its NL-1 / NL-1 + offset row (the mu 0.7 runs' references)."""
+    """The table's head and its row of NL references (NL-1 / NL-1 + offset: the mu 0.7 runs' denominators)."""
+    cells = ("" if v[0] is None else " / ".join(f"{a:.2f}" for a in v) for v in zip(*nl.values(), strict=True))
     return (f"| {what} | " + " | ".join(labels) + " | met | mean | CPU ms |\n|---|" + "---|" * len(labels)
-            + "---|---|---|\n| NL-1 / NL-1 + offset | "
-            + " | ".join("" if a is None else f"{a:.2f} / {b:.2f}" for a, b in zip(*nl.values(), strict=True))
-            + " | | | |")
+            + f"---|---|---|\n| {' / '.join(nl)} | " + " | ".join(cells) + " | | | |")
 
 
 def line(label: str, c: dict) -> str:
@@ -182,6 +181,31 @@ def merged(parts: list[dict]) -> dict:
             if c in out["scores"]:
                 raise SystemExit(f"--merge: candidate {c!r} is in two parts")
             out["scores"][c] = s
+    return out
+
+
+def rescored(parts: list[dict]) -> dict:
+    """Saved runs of the same cases and plant made under other MPC settings (``--rate-bounds``) joined into one:
+    each candidate named with its run's rate bounds, every run's rule re-applied against the best of all the parts'
+    NL references (per ``mu = 0.7`` run the lowest NL-1 / NL-1 + offset mean of any part)."""
+    base = parts[0]
+    nl: dict[str, list] = {}
+    for i, p in enumerate(parts):
+        if p["cases"] != base["cases"] or p.get("plant", "single-track") != base.get("plant", "single-track"):
+            raise SystemExit(f"--merge --best-nl: part {i + 1} ran other validation cases or plant than part 1")
+        tag = f" [rate {p['rate_bounds']}]" if p.get("rate_bounds") else ""
+        nl.update({f"{c}{tag}": v for c, v in p["nl"].items()})
+    best = [None if v[0] is None else min(v) for v in zip(*nl.values(), strict=True)]
+    out = {"cases": base["cases"], "plant": base.get("plant", "single-track"), "nl": {"best NL": best}, "scores": {}}
+    for p in parts:
+        tag = f" [rate {p['rate_bounds']}]" if p.get("rate_bounds") else ""
+        for c, sc in p["scores"].items():
+            ok = [e < TARGET_IDEAL if b is None else e <= TARGET_RATIO * b
+                  for e, b in zip(sc["means"], best, strict=True)]
+            if f"{c}{tag}" in out["scores"]:
+                raise SystemExit(f"--merge --best-nl: candidate {c!r}{tag} is in two parts")
+            out["scores"][f"{c}{tag}"] = {**sc, "met_runs": ok, "met": int(sum(ok))}
+    out["nl_all"] = nl
     return out
 
 
@@ -215,11 +239,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
                     help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
+    ap.add_argument("--best-nl", action="store_true",
+                    help="with --merge: parts of other MPC settings (--rate-bounds), every run judged against the best "
+                    "NL reference of any part")
     args = ap.parse_args(argv)
 
     if args.merge:
-        run = merged([json.loads(Path(f).read_text()) for f in args.merge])
-        note = f"merged from {len(args.merge)} runs"
+        parts = [json.loads(Path(f).read_text()) for f in args.merge]
+        run = rescored(parts) if args.best_nl else merged(parts)
+        note = f"merged from {len(args.merge)} runs" + (", against the best NL of any" if args.best_nl else "")
     else:
         from mmps.spec import load
 

@@ -71,3 +71,19 @@ def test_high_fidelity_reference_of_a_test_maneuver_is_the_shipped_file():
         shipped = maneuver_reference(spec, m, "high-fidelity")
         np.testing.assert_allclose(got.states, shipped.states, rtol=0, atol=1e-6)
         np.testing.assert_allclose(got.inputs, shipped.inputs, rtol=0, atol=1e-6)
+
+
+def test_best_nl_merge_rejudges_every_run_against_the_best_reference_of_any_part():
+    cases = ["mu0 m1", "mu 0.7 m3"]
+    a = {"cases": cases, "nl": {"NL-1": [None, 8.0], "NL-1+offset": [None, 9.0]},
+         "scores": {"x": {"means": [1.0, 9.5], "met_runs": [True, True], "met": 2, "mean": 5.25, "cpu_median_ms": 1}}}
+    b = {"cases": cases, "rate_bounds": "delta=0.05", "nl": {"NL-1": [None, 7.0], "NL-1+offset": [None, 7.5]},
+         "scores": {"x": {"means": [2.5, 8.0], "met_runs": [False, True], "met": 1, "mean": 5.25, "cpu_median_ms": 1}}}
+    run = cc.rescored([a, b])
+    assert run["nl"]["best NL"] == [None, 7.0]
+    assert run["scores"]["x"]["met_runs"] == [True, False]  # 9.5 > 1.2 x 7.0: the other part's NL was better
+    assert run["scores"]["x [rate delta=0.05]"]["met"] == 1
+    assert cc.header("candidate", cases, run["nl"]).endswith("| best NL |  | 7.00 | | | |")
+    assert cc.header("candidate", cases, a["nl"]).endswith("| NL-1 / NL-1+offset |  | 8.00 / 9.00 | | | |")
+    with pytest.raises(SystemExit, match="other validation cases"):
+        cc.rescored([a, {**b, "cases": ["mu0 m2", "mu 0.7 m3"]}])
