@@ -8,6 +8,7 @@ mean / max tracking error (%) and median CPU time per step (ms, ``time.process_t
 mean against NL-1's (and against the best NL-1 variant of the run, e.g. ``NL-1+offset``), and the issue's
 targets (mean within 1.2x of NL-1 on maneuvers 3 and 5 at mu = 0.7; below 2 % mean in the ideal case on every
 maneuver); ``--plant high-fidelity`` runs both cases on the higher-fidelity plant and its references;
+``--rate-bounds delta=0.05`` adds input-rate bounds to every controller of the run (NL and hybrid alike);
 ``--json FILE`` keeps the raw numbers::
 
     python benchmarks/model_accuracy.py                                   # T-BMP, C-BMP, U-BMP vs NL-1
