@@ -87,3 +87,26 @@ def test_best_nl_merge_rejudges_every_run_against_the_best_reference_of_any_part
     assert cc.header("candidate", cases, a["nl"]).endswith("| NL-1 / NL-1+offset |  | 8.00 / 9.00 | | | |")
     with pytest.raises(SystemExit, match="other validation cases"):
         cc.rescored([a, {**b, "cases": ["mu0 m2", "mu 0.7 m3"]}])
+
+
+def test_rate_bounds_of_a_run_are_the_specs_rate_bounds(tmp_path):
+    """``--rate-bounds delta=0.05`` gives every controller of a run the MPC settings a spec with
+    ``mpc.rate_bounds: {delta: 0.05}`` would; a bad item is refused by name."""
+    import model_accuracy as ma  # beside controller_choice (its sys.path entry)
+    import numpy as np
+    import yaml
+
+    from mmps.spec import load
+    text = (ROOT / "examples" / "bemporad_morari.yaml").read_text()
+    data = yaml.safe_load(text)
+    problem = load(ROOT / "examples" / "bemporad_morari.yaml")
+    u = problem.input_names[0]
+    data["mpc"]["rate_bounds"] = {u: 0.05}
+    path = tmp_path / "rated.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    expected = load(path).mpc.du_max
+    np.testing.assert_array_equal(ma.with_rate_bounds(problem, f"{u}=0.05").mpc.du_max, expected)
+    assert ma.with_rate_bounds(problem, None) is problem
+    for bad, words in [("nope=1", "'nope' is not an input"), (f"{u}=-1", "positive number"), (f"{u}=x", "positive")]:
+        with pytest.raises(SystemExit, match=words):
+            ma.with_rate_bounds(problem, bad)
