@@ -88,6 +88,11 @@ def test_cli_diagnose(capsys):
     assert "floor" in out and "constraint" in out and "dominant" in out
     assert main(["fit", str(SPEC), "--diagnose", "T-BMX", "--maneuver", "3"]) == 2
     assert "T-BMP" in capsys.readouterr().err
+    # the estimator of the diagnosed controller, on the higher-fidelity plant and its own reference
+    assert main(["fit", str(SPEC), "--diagnose", "T-BMP", "--maneuver", "3", "--steps", "2", "--plant",
+                 "high-fidelity", "--stage", "offset=true", "--stage", "offset_gain=0.25"]) == 0
+    out = capsys.readouterr().out
+    assert "T-BMP offset=True offset_gain=0.25 maneuver 3" in out and "(high-fidelity plant)" in out
 
 
 def test_grid_c_and_its_refit_are_deterministic_for_a_seed():

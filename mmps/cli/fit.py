@@ -84,6 +84,8 @@ def register(subparsers) -> None:
     p.add_argument("--sweep", action="store_true", help="with --model: report accuracy against mode count instead")
     p.add_argument("--plot", metavar="DIR", default=None, help="write figures into DIR")
     p.add_argument("--json", action="store_true", help="print the reports as JSON")
+    from mmps.cli.simulate import stage_option
+
     d = p.add_argument_group("error budget (--diagnose, mmps.bench.budget; docs/hybridization.md)")
     d.add_argument("--diagnose", default=None, metavar="CTRL,..",
                    help="instead of fitting: the error budget of these controllers along their closed loops "
@@ -93,6 +95,9 @@ def register(subparsers) -> None:
                    "spec's mu0 (default none)")
     d.add_argument("--horizon", type=int, default=None, help="Np of --diagnose (default: the spec's)")
     d.add_argument("--steps", type=int, default=None, help="closed-loop steps of --diagnose (default: the spec's)")
+    d.add_argument("--stage", action="append", type=stage_option, default=[], metavar="KEY=VALUE",
+                   help="--diagnose: a stage option of the diagnosed hybrid controllers (docs/controller.md), e.g. "
+                   "offset=true, offset_gain=0.25; repeatable")
     d.add_argument("--plant", default="nonlinear",
                    help="plant of --diagnose: 'nonlinear', 'high-fidelity' (the plant beside the spec, tracking its "
                    "own references) or a hybrid model name (an exact MMPS plant)")
@@ -473,8 +478,8 @@ def _diagnose(args: argparse.Namespace) -> int:
             ref = load_reference(problem, spec, m, REFERENCE_DIR if args.plant == "high-fidelity" else "maneuvers")
             for c in names:
                 b = error_budget(problem, c, ref, steps=args.steps, horizon=args.horizon,
-                                 plant=PlantSetup(args.plant, mu, str(spec)))
-                rows.append({"maneuver": m} | b.as_dict())
+                                 plant=PlantSetup(args.plant, mu, str(spec)), **dict(args.stage))
+                rows.append({"maneuver": m, "stage": dict(args.stage)} | b.as_dict())
                 if not args.json:
                     _print_budget(rows[-1])
     if args.json:
@@ -485,9 +490,10 @@ def _diagnose(args: argparse.Namespace) -> int:
 def _print_budget(r: dict) -> None:
     mu = "mu0" if r["mu"] is None else f"mu {r['mu']:g}"
     t, mx = r["mean"], r["max"]
-    print(f"{r['controller']} maneuver {r['maneuver']} {mu} Np={r['horizon']} ({r['plant']} plant): tracking error "
-          f"mean {t['total']:.2f} % = floor {t['floor']:.2f} + constraint {t['constraint']:+.2f} + model "
-          f"{t['model']:+.2f}  (max {mx['total']:.2f} = {mx['floor']:.2f} {mx['constraint']:+.2f} "
+    stage = "".join(f" {k}={v}" for k, v in r.get("stage", {}).items())
+    print(f"{r['controller']}{stage} maneuver {r['maneuver']} {mu} Np={r['horizon']} ({r['plant']} plant): "
+          f"tracking error mean {t['total']:.2f} % = floor {t['floor']:.2f} + constraint {t['constraint']:+.2f} "
+          f"+ model {t['model']:+.2f}  (max {mx['total']:.2f} = {mx['floor']:.2f} {mx['constraint']:+.2f} "
           f"{mx['model']:+.2f}); dominant: {r['dominant']}")
     p = r.get("prediction")
     if p:
