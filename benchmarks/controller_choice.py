@@ -112,15 +112,14 @@ class Validation:
 
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.plant = plant
-        self.problem, system = problem_and_system(spec)
-        self.problem = with_rate_bounds(self.problem, rate_bounds)
-        self.system = system
-        self.cases = loop_cases(system, per_maneuver, seed)
+        problem, self.system = problem_and_system(spec)
+        self.problem = with_rate_bounds(problem, rate_bounds)
+        self.cases = loop_cases(self.system, per_maneuver, seed)
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
         for c in ("NL-1", "NL-1+offset"):
             name, opts = variant(c)
-            ctrl = make_controller(self.problem, name, horizon, system=system, jit=True, **opts)
+            ctrl = make_controller(self.problem, name, horizon, system=self.system, jit=True, **opts)
             self.nl[c] = [track(self.problem, ctrl, ref, spec, plant, mu, steps)["mean"] if mu is not None else None
                           for (mu, _), ref in zip(self.cases, self.refs, strict=True)]
 
@@ -167,13 +166,22 @@ def line(label: str, c: dict) -> str:
     return f"| {label} | {cells} | {c['met']} | {c['mean']:.2f} | {c['cpu_median_ms']:.0f} |"
 
 
+def _plant(part: dict) -> str:
+    """A saved run's plant (runs saved before the plant was recorded ran the single-track one)."""
+    return part.get("plant", "single-track")
+
+
+def _rate_tag(part: dict) -> str:
+    """`` [rate delta=0.05]`` for a saved run made with ``--rate-bounds``, else empty."""
+    return f" [rate {part['rate_bounds']}]" if part.get("rate_bounds") else ""
+
+
 def merged(parts: list[dict]) -> dict:
     """Saved runs (``--json``) of disjoint candidate sets joined into one, refused unless they ran the same
     validation cases with the same NL references (the rule's denominators)."""
-    plant = parts[0].get("plant", "single-track")
-    out = {"cases": parts[0]["cases"], "plant": plant, "nl": parts[0]["nl"], "scores": {}}
+    out = {"cases": parts[0]["cases"], "plant": _plant(parts[0]), "nl": parts[0]["nl"], "scores": {}}
     for i, p in enumerate(parts):
-        if (p["cases"] != out["cases"] or p["nl"] != out["nl"] or p.get("plant", "single-track") != plant
+        if (p["cases"] != out["cases"] or p["nl"] != out["nl"] or _plant(p) != out["plant"]
                 or p.get("rate_bounds") != parts[0].get("rate_bounds")):
             raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant, rate bounds or NL references "
                              "than part 1")
@@ -191,14 +199,13 @@ def rescored(parts: list[dict]) -> dict:
     base = parts[0]
     nl: dict[str, list] = {}
     for i, p in enumerate(parts):
-        if p["cases"] != base["cases"] or p.get("plant", "single-track") != base.get("plant", "single-track"):
+        if p["cases"] != base["cases"] or _plant(p) != _plant(base):
             raise SystemExit(f"--merge --best-nl: part {i + 1} ran other validation cases or plant than part 1")
-        tag = f" [rate {p['rate_bounds']}]" if p.get("rate_bounds") else ""
-        nl.update({f"{c}{tag}": v for c, v in p["nl"].items()})
+        nl.update({f"{c}{_rate_tag(p)}": v for c, v in p["nl"].items()})
     best = [None if v[0] is None else min(v) for v in zip(*nl.values(), strict=True)]
-    out = {"cases": base["cases"], "plant": base.get("plant", "single-track"), "nl": {"best NL": best}, "scores": {}}
+    out = {"cases": base["cases"], "plant": _plant(base), "nl": {"best NL": best}, "scores": {}}
     for p in parts:
-        tag = f" [rate {p['rate_bounds']}]" if p.get("rate_bounds") else ""
+        tag = _rate_tag(p)
         for c, sc in p["scores"].items():
             ok = [e < TARGET_IDEAL if b is None else e <= TARGET_RATIO * b
                   for e, b in zip(sc["means"], best, strict=True)]
