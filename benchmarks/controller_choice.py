@@ -104,8 +104,8 @@ class Validation:
     (the ratio's reference)."""
 
     def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10,
-                 plant: str = "single-track", rate_bounds: str | None = None):
-        from model_accuracy import track, variant, with_rate_bounds
+                 plant: str = "single-track", rate_bounds: str | None = None, rate_weights: str | None = None):
+        from model_accuracy import track, variant, with_rate_terms
 
         from mmps.bench.runner import problem_and_system
         from mmps.mpc.factory import make_controller
@@ -113,7 +113,7 @@ class Validation:
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.plant = plant
         problem, self.system = problem_and_system(spec)
-        self.problem = with_rate_bounds(problem, rate_bounds)
+        self.problem = with_rate_terms(problem, rate_bounds, rate_weights)
         self.cases = loop_cases(self.system, per_maneuver, seed)
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
@@ -171,9 +171,15 @@ def _plant(part: dict) -> str:
     return part.get("plant", "single-track")
 
 
+#: a saved run's MPC settings beyond the spec's: its key, and its name in a candidate's tag
+RATE_TERMS = {"rate_bounds": "rate", "rate_weights": "rate weights"}
+
+
 def _rate_tag(part: dict) -> str:
-    """`` [rate delta=0.05]`` for a saved run made with ``--rate-bounds``, else empty."""
-    return f" [rate {part['rate_bounds']}]" if part.get("rate_bounds") else ""
+    """`` [rate delta=0.05]`` / `` [rate delta=0.05; rate weights delta=0.2]`` for a saved run made with
+    ``--rate-bounds`` / ``--rate-weights``, else empty."""
+    tags = [f"{name} {part[key]}" for key, name in RATE_TERMS.items() if part.get(key)]
+    return f" [{'; '.join(tags)}]" if tags else ""
 
 
 def merged(parts: list[dict]) -> dict:
@@ -182,8 +188,8 @@ def merged(parts: list[dict]) -> dict:
     out = {"cases": parts[0]["cases"], "plant": _plant(parts[0]), "nl": parts[0]["nl"], "scores": {}}
     for i, p in enumerate(parts):
         if (p["cases"] != out["cases"] or p["nl"] != out["nl"] or _plant(p) != out["plant"]
-                or p.get("rate_bounds") != parts[0].get("rate_bounds")):
-            raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant, rate bounds or NL references "
+                or _rate_tag(p) != _rate_tag(parts[0])):
+            raise SystemExit(f"--merge: part {i + 1} ran other validation cases, plant, rate terms or NL references "
                              "than part 1")
         for c, s in p["scores"].items():
             if c in out["scores"]:
@@ -193,9 +199,9 @@ def merged(parts: list[dict]) -> dict:
 
 
 def rescored(parts: list[dict]) -> dict:
-    """Saved runs of the same cases and plant made under other MPC settings (``--rate-bounds``) joined into one:
-    each candidate named with its run's rate bounds, every run's rule re-applied against the best of all the parts'
-    NL references (per ``mu = 0.7`` run the lowest NL-1 / NL-1 + offset mean of any part)."""
+    """Saved runs of the same cases and plant made under other MPC settings (``--rate-bounds``, ``--rate-weights``)
+    joined into one: each candidate named with its run's rate terms, every run's rule re-applied against the best of
+    all the parts' NL references (per ``mu = 0.7`` run the lowest NL-1 / NL-1 + offset mean of any part)."""
     base = parts[0]
     nl: dict[str, list] = {}
     for i, p in enumerate(parts):
@@ -243,12 +249,14 @@ def main(argv: list[str] | None = None) -> int:
                     help="the closed loops' plant; high-fidelity: each variant's reference generated on it too")
     ap.add_argument("--rate-bounds", default=None, metavar="U=R,..",
                     help="input-rate bounds for every controller of the run (NL references too), e.g. delta=0.05")
+    ap.add_argument("--rate-weights", default=None, metavar="U=W,..",
+                    help="l1 input-rate weights for every controller of the run (NL references too), e.g. delta=0.2")
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
                     help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
     ap.add_argument("--best-nl", action="store_true",
-                    help="with --merge: parts of other MPC settings (--rate-bounds), every run judged against the best "
-                    "NL reference of any part")
+                    help="with --merge: parts of other MPC settings (--rate-bounds, --rate-weights), every run judged "
+                    "against the best NL reference of any part")
     args = ap.parse_args(argv)
 
     if args.merge:
@@ -260,17 +268,16 @@ def main(argv: list[str] | None = None) -> int:
 
         candidates = parse_candidates(args.candidates, load(args.spec))
         judge = Validation(args.spec, args.per_maneuver, args.validation_seed, plant=args.plant,
-                           rate_bounds=args.rate_bounds)
+                           rate_bounds=args.rate_bounds, rate_weights=args.rate_weights)
         print(header("candidate", judge.labels(), judge.nl), flush=True)
         scores = {}
         for c in candidates:
             scores[c] = judge.score(c)
             print(line(c, scores[c]), flush=True)
         run = {"cases": judge.labels(), "plant": args.plant, "nl": judge.nl, "scores": scores}
-        if args.rate_bounds:
-            run["rate_bounds"] = args.rate_bounds
+        run.update({key: getattr(args, key) for key in RATE_TERMS if getattr(args, key)})
         note = (f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}, {args.plant} plant"
-                + (f", rate bounds {args.rate_bounds}" if args.rate_bounds else ""))
+                f"{_rate_tag(run)}")
         print()
     run["ranking"] = report(run, note)
     if args.json:

@@ -59,40 +59,53 @@ class CpuTimed:
         return getattr(self.ctrl, name)
 
 
-def with_rate_bounds(problem, text: str | None):
-    """``problem`` with the input-rate bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` added to its MPC
-    settings (every controller of the run, NL and hybrid alike; the spec's ``mpc.rate_bounds``); ``None``: as is."""
+def with_rate_terms(problem, bounds: str | None = None, weights: str | None = None):
+    """``problem`` with input-rate terms added to its MPC settings, for every controller of the run (NL and hybrid
+    alike): the bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` (the spec's ``mpc.rate_bounds``) and the
+    l1 weights ``w |u(k) - u(k-1)|`` of ``"delta=0.2"`` (``mpc.weights.delta_inputs``); ``None``: as is."""
     from dataclasses import replace
 
     import numpy as np
 
-    if not text:
-        return problem
+    mpc = problem.mpc
+    if bounds:
+        du = np.full(len(problem.input_names), np.inf) if mpc.du_max is None else np.array(mpc.du_max, float)
+        mpc = replace(mpc, du_max=_per_input(problem, bounds, "--rate-bounds", du, strict=True))
+    if weights:
+        w = np.zeros(len(problem.input_names)) if mpc.theta_du is None else np.array(mpc.theta_du, float)
+        mpc = replace(mpc, theta_du=_per_input(problem, weights, "--rate-weights", w, strict=False))
+    return problem if mpc is problem.mpc else replace(problem, mpc=mpc)
+
+
+def _per_input(problem, text: str, flag: str, out, strict: bool):
+    """``out`` (one entry per input) with the ``input=value`` items of ``text`` written in; each value must be
+    positive (``strict``) or nonnegative, each name an input."""
     names = problem.input_names
-    du = np.full(len(names), np.inf) if problem.mpc.du_max is None else np.array(problem.mpc.du_max, float)
     for item in text.split(","):
         key, _, value = item.partition("=")
         key = key.strip()
         if key not in names:
-            raise SystemExit(f"--rate-bounds {text!r}: {key!r} is not an input ({', '.join(names)})")
+            raise SystemExit(f"{flag} {text!r}: {key!r} is not an input ({', '.join(names)})")
         try:
-            r = float(value)
+            v = float(value)
         except ValueError:
-            r = -1.0
-        if not r > 0:
-            raise SystemExit(f"--rate-bounds {text!r}: {key}'s bound must be a positive number, got {value!r}")
-        du[names.index(key)] = r
-    return replace(problem, mpc=replace(problem.mpc, du_max=du))
+            v = float("nan")
+        if not (v > 0 if strict else v >= 0) or v == float("inf"):
+            kind = "a positive" if strict else "a nonnegative"
+            raise SystemExit(f"{flag} {text!r}: {key}'s value must be {kind} number, got {value!r}")
+        out[names.index(key)] = v
+    return out
 
 
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
-        spec: str, plant_name: str = "single-track", rate_bounds: str | None = None) -> list[dict]:
+        spec: str, plant_name: str = "single-track", rate_bounds: str | None = None,
+        rate_weights: str | None = None) -> list[dict]:
     from mmps.bench.runner import maneuver_reference
     from mmps.mpc.factory import make_controller
     from mmps.spec import load
     from mmps.system import System
 
-    problem = with_rate_bounds(load(spec), rate_bounds)
+    problem = with_rate_terms(load(spec), rate_bounds, rate_weights)
     system = System.from_problem(problem)
     # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
     # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
@@ -195,11 +208,13 @@ def main(argv: list[str] | None = None) -> int:
                    help="the closed loop's plant and its references (default %(default)s)")
     p.add_argument("--rate-bounds", default=None, metavar="U=R,..",
                    help="input-rate bounds |u(k) - u(k-1)| <= R for every controller of the run, e.g. delta=0.05")
+    p.add_argument("--rate-weights", default=None, metavar="U=W,..",
+                   help="l1 input-rate weights W |u(k) - u(k-1)| for every controller of the run, e.g. delta=0.2")
     p.add_argument("--json", default=None, metavar="FILE", help="write the raw numbers here")
     a = p.parse_args(argv)
     rows = run([c.strip() for c in a.controllers.split(",") if c.strip()],
                [c.strip() for c in a.cases.split(",") if c.strip()], a.budget, not a.no_jit, a.steps, a.horizon,
-               a.spec, a.plant, a.rate_bounds)
+               a.spec, a.plant, a.rate_bounds, a.rate_weights)
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=2))
     return 0

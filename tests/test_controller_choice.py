@@ -50,7 +50,7 @@ def test_merge_joins_disjoint_runs_of_the_same_cases_only():
     with pytest.raises(SystemExit, match="two parts"):
         cc.merged([a, a])
     other = {**b, "nl": {"NL-1": [None, 8.1], "NL-1+offset": [None, 7.5]}}
-    with pytest.raises(SystemExit, match="other validation cases, plant, rate bounds or NL references"):
+    with pytest.raises(SystemExit, match="other validation cases, plant, rate terms or NL references"):
         cc.merged([a, other])
     with pytest.raises(SystemExit, match="plant"):
         cc.merged([a, {**b, "plant": "high-fidelity"}])  # a part without "plant" ran the single-track plant
@@ -89,9 +89,10 @@ def test_best_nl_merge_rejudges_every_run_against_the_best_reference_of_any_part
         cc.rescored([a, {**b, "cases": ["mu0 m2", "mu 0.7 m3"]}])
 
 
-def test_rate_bounds_of_a_run_are_the_specs_rate_bounds(tmp_path):
-    """``--rate-bounds delta=0.05`` gives every controller of a run the MPC settings a spec with
-    ``mpc.rate_bounds: {delta: 0.05}`` would; a bad item is refused by name."""
+def test_rate_terms_of_a_run_are_the_specs_rate_terms(tmp_path):
+    """``--rate-bounds delta=0.05 --rate-weights delta=0.2`` give every controller of a run the MPC settings a spec
+    with ``mpc.rate_bounds: {delta: 0.05}`` and ``mpc.weights.delta_inputs: {delta: 0.2}`` would; a bad item is
+    refused by name."""
     import model_accuracy as ma  # beside controller_choice (its sys.path entry)
     import numpy as np
     import yaml
@@ -102,11 +103,30 @@ def test_rate_bounds_of_a_run_are_the_specs_rate_bounds(tmp_path):
     problem = load(ROOT / "examples" / "bemporad_morari.yaml")
     u = problem.input_names[0]
     data["mpc"]["rate_bounds"] = {u: 0.05}
+    data["mpc"]["weights"]["delta_inputs"] = {u: 0.2}
     path = tmp_path / "rated.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
-    expected = load(path).mpc.du_max
-    np.testing.assert_array_equal(ma.with_rate_bounds(problem, f"{u}=0.05").mpc.du_max, expected)
-    assert ma.with_rate_bounds(problem, None) is problem
-    for bad, words in [("nope=1", "'nope' is not an input"), (f"{u}=-1", "positive number"), (f"{u}=x", "positive")]:
+    expected = load(path).mpc
+    got = ma.with_rate_terms(problem, f"{u}=0.05", f"{u}=0.2").mpc
+    np.testing.assert_array_equal(got.du_max, expected.du_max)
+    np.testing.assert_array_equal(got.theta_du, expected.theta_du)
+    only = ma.with_rate_terms(problem, weights=f"{u}=0").mpc
+    assert only.du_max is None and np.all(only.theta_du == 0)  # a zero weight is allowed, a zero bound is not
+    assert ma.with_rate_terms(problem) is problem
+    for bounds, weights, words in [("nope=1", None, "--rate-bounds 'nope=1': 'nope' is not an input"),
+                                   (f"{u}=-1", None, "positive number"), (f"{u}=x", None, "positive"),
+                                   (f"{u}=0", None, "positive"), (None, f"{u}=-0.1", "--rate-weights .* nonnegative"),
+                                   (None, f"{u}=inf", "nonnegative")]:
         with pytest.raises(SystemExit, match=words):
-            ma.with_rate_bounds(problem, bad)
+            ma.with_rate_terms(problem, bounds, weights)
+
+
+def test_merge_refuses_parts_of_other_rate_terms_and_tags_them():
+    cases = ["mu0 m1"]
+    score = {"means": [1.0], "met_runs": [True], "met": 1, "mean": 1.0, "cpu_median_ms": 1}
+    a = {"cases": cases, "nl": {"NL-1": [None]}, "rate_bounds": "delta=0.05", "scores": {"x": score}}
+    b = {**a, "rate_weights": "delta=0.2", "scores": {"y": score}}
+    assert cc._rate_tag(b) == " [rate delta=0.05; rate weights delta=0.2]"
+    with pytest.raises(SystemExit, match="rate terms"):
+        cc.merged([a, b])
+    assert set(cc.rescored([a, b])["scores"]) == {"x [rate delta=0.05]", "y [rate delta=0.05; rate weights delta=0.2]"}
