@@ -13,6 +13,7 @@ choice, to be run on the test afterwards (``benchmarks/model_accuracy.py``)::
 
     python benchmarks/controller_choice.py                                   # the default candidates
     python benchmarks/controller_choice.py --candidates V-BMP+offset,F-BMP+offset --json out.json
+    python benchmarks/controller_choice.py --validation-seed 0,1 --candidates ...    # two draws, one ranking (42 runs)
 
 ``benchmarks/band_edges.py --closed-loop`` judges band edges of a family with the same :class:`Validation`.
 """
@@ -79,6 +80,29 @@ def loop_cases(system, per_maneuver: int, seed: int) -> list[tuple]:
                                              if g.maneuver.number in offset_maneuvers]
 
 
+def validation_cases(system, per_maneuver: int, seeds: tuple[int, ...]) -> tuple[list[tuple], list[str]]:
+    """The closed loops of every draw in ``seeds`` (:func:`loop_cases`, one draw after the other) and their labels;
+    with more than one draw each label says its seed (``seed 1 mu0 m1 variant 2``), so the draws' runs stay apart."""
+    cases: list[tuple] = []
+    labels: list[str] = []
+    for seed in seeds:
+        drawn = loop_cases(system, per_maneuver, seed)
+        cases += drawn
+        labels += [(f"seed {seed} " if len(seeds) > 1 else "") + case_label(mu, g) for mu, g in drawn]
+    return cases, labels
+
+
+def parse_seeds(text: str) -> tuple[int, ...]:
+    """``"0"`` or ``"0,1"``: the validation draws of one run (argparse type)."""
+    try:
+        seeds = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: comma-separated integers expected, e.g. 0,1") from None
+    if len(set(seeds)) != len(seeds):
+        raise argparse.ArgumentTypeError(f"{text!r}: a seed given twice")
+    return seeds
+
+
 def plant_reference(spec: str, plant_name: str, g):
     """The closed loop's reference for the generated maneuver ``g`` on ``plant_name``: its own single-track run,
     or the higher-fidelity plant driven by its input profile from the same start
@@ -100,10 +124,10 @@ def case_label(mu, g) -> str:
 
 class Validation:
     """The validation closed loops on ``plant`` (``single-track`` or ``high-fidelity``): variants of every maneuver
-    at nominal friction, those of 3 and 5 at ``mu = 0.7``; NL-1 and NL-1 + offset run once per ``mu = 0.7`` case
-    (the ratio's reference)."""
+    at nominal friction, those of 3 and 5 at ``mu = 0.7``, for one draw (``seed``) or several (a tuple of seeds, one
+    ranking over all of their runs); NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
 
-    def __init__(self, spec: str, per_maneuver: int, seed: int, steps: int = 40, horizon: int = 10,
+    def __init__(self, spec: str, per_maneuver: int, seed: int | tuple[int, ...], steps: int = 40, horizon: int = 10,
                  plant: str = "single-track", rate_bounds: str | None = None, rate_weights: str | None = None):
         from model_accuracy import track, variant, with_rate_terms
 
@@ -114,7 +138,8 @@ class Validation:
         self.plant = plant
         problem, self.system = problem_and_system(spec)
         self.problem = with_rate_terms(problem, rate_bounds, rate_weights)
-        self.cases = loop_cases(self.system, per_maneuver, seed)
+        self.cases, self._labels = validation_cases(self.system, per_maneuver,
+                                                    (seed,) if isinstance(seed, int) else tuple(seed))
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
         for c in ("NL-1", "NL-1+offset"):
@@ -150,7 +175,7 @@ class Validation:
                 "mean": float(np.mean(means)), "cpu_median_ms": float(np.median(cpu))}
 
     def labels(self) -> list[str]:
-        return [case_label(mu, g) for mu, g in self.cases]
+        return list(self._labels)
 
 
 def header(what: str, labels: list[str], nl: dict[str, list]) -> str:
@@ -244,7 +269,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--candidates", default=CANDIDATES,
                     help="comma-separated controller strings (default: %(default)s)")
     ap.add_argument("--per-maneuver", type=int, default=3, help="validation variants per maneuver (default 3)")
-    ap.add_argument("--validation-seed", type=int, default=0)
+    ap.add_argument("--validation-seed", type=parse_seeds, default=(0,), metavar="S[,S..]",
+                    help="the validation draw, or several (0,1: one ranking over both draws' runs; default 0)")
     ap.add_argument("--plant", default="single-track", choices=("single-track", "high-fidelity"),
                     help="the closed loops' plant; high-fidelity: each variant's reference generated on it too")
     ap.add_argument("--rate-bounds", default=None, metavar="U=R,..",
@@ -276,7 +302,8 @@ def main(argv: list[str] | None = None) -> int:
             print(line(c, scores[c]), flush=True)
         run = {"cases": judge.labels(), "plant": args.plant, "nl": judge.nl, "scores": scores}
         run.update({key: getattr(args, key) for key in RATE_TERMS if getattr(args, key)})
-        note = (f"{args.per_maneuver} variants per maneuver, seed {args.validation_seed}, {args.plant} plant"
+        seeds = ",".join(map(str, args.validation_seed))
+        note = (f"{args.per_maneuver} variants per maneuver, seed {seeds}, {args.plant} plant"
                 f"{_rate_tag(run)}")
         print()
     run["ranking"] = report(run, note)

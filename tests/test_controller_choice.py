@@ -3,6 +3,7 @@ merge of saved runs, the higher-fidelity references (the closed loops themselves
 
 from __future__ import annotations
 
+import argparse
 import importlib.util
 from pathlib import Path
 from types import SimpleNamespace
@@ -130,3 +131,21 @@ def test_merge_refuses_parts_of_other_rate_terms_and_tags_them():
     with pytest.raises(SystemExit, match="rate terms"):
         cc.merged([a, b])
     assert set(cc.rescored([a, b])["scores"]) == {"x [rate delta=0.05]", "y [rate delta=0.05; rate weights delta=0.2]"}
+
+
+def test_several_validation_draws_keep_their_runs_apart():
+    """``--validation-seed 0,1``: the second draw's runs follow the first's, every label says its seed, and a single
+    draw keeps the labels saved runs were made with (so they still merge)."""
+    from mmps.bench.runner import problem_and_system
+
+    _, system = problem_and_system(str(ROOT / "specs" / "vehicle.yaml"))
+    one, one_labels = cc.validation_cases(system, 1, (0,))
+    both, labels = cc.validation_cases(system, 1, (0, 1))
+    assert one_labels == [cc.case_label(mu, g) for mu, g in one] == [cc.case_label(mu, g) for mu, g in both[:len(one)]]
+    assert len(both) == 2 * len(one) == len(set(labels))
+    assert labels[0] == f"seed 0 {one_labels[0]}" and labels[len(one)].startswith("seed 1 ")
+    assert both[0][1].maneuver != both[len(one)][1].maneuver  # another draw, not the same variant again
+    assert cc.parse_seeds("0,1") == (0, 1)
+    for bad in ("0,0", "a", "0,,1"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            cc.parse_seeds(bad)
