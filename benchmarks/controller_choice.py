@@ -103,17 +103,18 @@ def parse_seeds(text: str) -> tuple[int, ...]:
     return seeds
 
 
-def plant_reference(spec: str, plant_name: str, g):
+def plant_reference(spec: str, plant_name: str, g, params: dict[str, float] | None = None):
     """The closed loop's reference for the generated maneuver ``g`` on ``plant_name``: its own single-track run,
-    or the higher-fidelity plant driven by its input profile from the same start
-    (:func:`mmps.system.highfidelity.generate_reference`, as ``scripts/make_maneuvers.py`` makes the test's)."""
+    or the higher-fidelity plant (its parameter values ``params`` replaced) driven by its input profile from the
+    same start (:func:`mmps.system.highfidelity.generate_reference`, as ``scripts/make_maneuvers.py`` makes the
+    test's)."""
     if plant_name == "single-track":
         return g.reference()
     from mmps.bench.runner import make_run_plant
     from mmps.system.highfidelity import generate_reference
     from mmps.system.maneuvers import Generated
 
-    tr = generate_reference(make_run_plant(spec, plant_name), g.maneuver, g.trajectory.states[0])
+    tr = generate_reference(make_run_plant(spec, plant_name, params=params), g.maneuver, g.trajectory.states[0])
     return Generated(g.maneuver, tr).reference()
 
 

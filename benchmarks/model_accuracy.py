@@ -128,16 +128,18 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
     return rows
 
 
-def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int) -> dict:
-    """One closed loop of ``ctrl`` on ``ref`` (plant friction ``mu``, ``None``: nominal): mean / max tracking
-    error (%), CPU and wall times per step (ms), violations and fallbacks."""
+def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int,
+          plant_params: dict[str, float] | None = None) -> dict:
+    """One closed loop of ``ctrl`` on ``ref`` (plant friction ``mu``, ``None``: nominal; ``plant_params``: values
+    replaced in the higher-fidelity plant): mean / max tracking error (%), CPU and wall times per step (ms),
+    violations and fallbacks."""
     import numpy as np
 
     from mmps.bench.runner import make_run_plant
     from mmps.mpc import closed_loop
     from mmps.system import FrictionSchedule
 
-    plant = make_run_plant(spec, plant_name, FrictionSchedule.constant(mu))
+    plant = make_run_plant(spec, plant_name, FrictionSchedule.constant(mu), plant_params)
     timed = CpuTimed(ctrl)
     r = closed_loop(problem, timed, plant, ref, steps, x0=ref.states[0])
     return {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],

@@ -113,6 +113,34 @@ def test_steering_follows_its_rate_limit_and_lag(setup):
     assert 0 < d <= rate * hf.sample_time + 1e-12
 
 
+def test_a_plant_with_parameter_values_replaced_switches_an_effect_off(setup):
+    """``params``: the steering lag and rate limit made negligible, the actuator reaches the command in one step;
+    the plant's other values stay, an unknown name is refused, and the single-track plant takes no overrides."""
+    import importlib.util
+
+    from mmps.bench.runner import make_run_plant
+    from mmps.errors import MmpsError, SpecError
+
+    problem, hf = setup
+    fast = HighFidelityPlant(hf, problem.state_names, problem.input_names, params={"tau_delta": 0.005,
+                                                                                   "rate_delta": 100.0})
+    assert fast.params_at(0.0)[hf.param_index("tau_delta")] == 0.005
+    assert fast.params_at(0.0)[hf.param_index("h")] == hf.p0[hf.param_index("h")]
+    fast.step(0, np.array([20.0, 0, 0]), np.array([0.0, 0.0, 0.0]))
+    fast.step(1, fast.full[fast.idx], np.array([0.0, 0.0, 0.3]))
+    assert fast.full[hf.state_names.index("delta_act")] == pytest.approx(0.3, abs=1e-3)
+    with pytest.raises(SpecError, match="'tau_steer'"):
+        HighFidelityPlant(hf, problem.state_names, problem.input_names, params={"tau_steer": 0.01})
+    with pytest.raises(MmpsError, match="high-fidelity"):
+        make_run_plant(str(SPEC), "single-track", params={"h": 0.0})
+    # benchmarks/plant_effects.py switches the shipped plant's effects off by these names
+    spec = importlib.util.spec_from_file_location("plant_effects", SPEC.parents[1] / "benchmarks" / "plant_effects.py")
+    effects = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(effects)
+    for params in effects.VARIANTS.values():
+        HighFidelityPlant(hf, problem.state_names, problem.input_names, params=params)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["T-BMP", "NL-1"])
 def test_a_short_closed_loop_on_the_high_fidelity_plant(setup, name):

@@ -82,21 +82,24 @@ def _maneuver(spec: str, maneuver: int, plant: str, digest: str):
                               Where(str(path)))
 
 
-def make_run_plant(spec: str, plant: str, friction=None):
-    """The closed loop's plant: ``single-track`` (the spec's nonlinear system) or ``high-fidelity``."""
+def make_run_plant(spec: str, plant: str, friction=None, params: dict[str, float] | None = None):
+    """The closed loop's plant: ``single-track`` (the spec's nonlinear system) or ``high-fidelity``; ``params``
+    replaces parameter values of the higher-fidelity plant (:class:`~mmps.system.highfidelity.HighFidelityPlant`)."""
     from mmps.system.highfidelity import PLANTS
 
     problem, system = problem_and_system(spec)
     if plant == "single-track":
         from mmps.mpc import SystemPlant
 
+        if params:
+            raise MmpsError("parameter overrides are for the high-fidelity plant (the single-track one is the spec's)")
         return SystemPlant(system, friction)
     if plant == "high-fidelity":
         from mmps.bench.versions import spec_hash
         from mmps.system.highfidelity import HighFidelityPlant, spec_path
 
         hf = _high_fidelity(spec, spec_hash(str(spec_path(spec))))
-        return HighFidelityPlant(hf, problem.state_names, problem.input_names, friction)
+        return HighFidelityPlant(hf, problem.state_names, problem.input_names, friction, params=params)
     raise MmpsError(f"unknown plant {plant!r}; expected one of {', '.join(PLANTS)}")
 
 

@@ -41,10 +41,11 @@ def load_system(spec: str | Path) -> System:
 
 
 class HighFidelityPlant:
-    """The plant :class:`System` ``hf`` seen through ``states`` / ``inputs`` (the controllers' names)."""
+    """The plant :class:`System` ``hf`` seen through ``states`` / ``inputs`` (the controllers' names); ``params``
+    replaces some of its parameter values (``{"tau_delta": 0.005}``: a plant with one effect switched off)."""
 
     def __init__(self, hf: System, states: list[str], inputs: list[str], friction=None,
-                 friction_parameter: str = "mu0"):
+                 friction_parameter: str = "mu0", params: dict[str, float] | None = None):
         missing = [n for n in states if n not in hf.state_names]
         if missing or list(inputs) != list(hf.input_names):
             raise MmpsError(f"the higher-fidelity plant must have the states {states} among its own "
@@ -57,6 +58,7 @@ class HighFidelityPlant:
                        if n.endswith("_act") and n[: -len("_act")] in inputs}
         self.schedule = friction if isinstance(friction, FrictionSchedule) else FrictionSchedule.constant(friction)
         self.imu = hf.param_index(friction_parameter) if friction_parameter in hf.param_names else None
+        self.p_base = hf.params(**(params or {}))
         self.constraint_names = list(hf.constraint_names)
         self.constraint_lo = np.asarray(hf.constraint_lo, float)
         self.constraint_hi = np.asarray(hf.constraint_hi, float)
@@ -70,9 +72,9 @@ class HighFidelityPlant:
         self.history = []
 
     def params_at(self, t: float) -> np.ndarray:
-        p = self.system.p0.copy()
+        p = self.p_base.copy()
         if self.imu is not None:
-            p[self.imu] = self.schedule(t, self.system.p0[self.imu])
+            p[self.imu] = self.schedule(t, self.p_base[self.imu])
         return p
 
     def full_state(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
