@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         raise SystemExit(f"--variants: {unknown[0]!r} is not one of {', '.join(VARIANTS)}")
     controllers = [c.strip() for c in args.controllers.split(",") if c.strip()]
-    print("| plant | controller | mean %, nominal loops | mean %, mu 0.7 loops | nominal loops per maneuver | median CPU |",
+    print("| plant | controller | mean %, nominal | mean %, mu 0.7 | nominal, per maneuver | median CPU |",
           "|---|---|---|---|---|---|", sep="\n", flush=True)
     out = run(args.spec, controllers, {v: VARIANTS[v] for v in names}, args.per_maneuver, args.validation_seed,
               args.rate_bounds, args.rate_weights)
