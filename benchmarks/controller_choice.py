@@ -129,8 +129,9 @@ class Validation:
     ranking over all of their runs); NL-1 and NL-1 + offset run once per ``mu = 0.7`` case (the ratio's reference)."""
 
     def __init__(self, spec: str, per_maneuver: int, seed: int | tuple[int, ...], steps: int = 40, horizon: int = 10,
-                 plant: str = "single-track", rate_bounds: str | None = None, rate_weights: str | None = None):
-        from model_accuracy import track, variant, with_rate_terms
+                 plant: str = "single-track", rate_bounds: str | None = None, rate_weights: str | None = None,
+                 actuator_lags: str | None = None):
+        from model_accuracy import track, variant, with_mpc_terms
 
         from mmps.bench.runner import problem_and_system
         from mmps.mpc.factory import make_controller
@@ -138,7 +139,7 @@ class Validation:
         self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
         self.plant = plant
         problem, self.system = problem_and_system(spec)
-        self.problem = with_rate_terms(problem, rate_bounds, rate_weights)
+        self.problem = with_mpc_terms(problem, rate_bounds, rate_weights, actuator_lags)
         self.cases, self._labels = validation_cases(self.system, per_maneuver,
                                                     (seed,) if isinstance(seed, int) else tuple(seed))
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
@@ -198,13 +199,13 @@ def _plant(part: dict) -> str:
 
 
 #: a saved run's MPC settings beyond the spec's: its key, and its name in a candidate's tag
-RATE_TERMS = {"rate_bounds": "rate", "rate_weights": "rate weights"}
+MPC_TERMS = {"rate_bounds": "rate", "rate_weights": "rate weights", "actuator_lags": "lags"}
 
 
 def _rate_tag(part: dict) -> str:
-    """`` [rate delta=0.05]`` / `` [rate delta=0.05; rate weights delta=0.2]`` for a saved run made with
-    ``--rate-bounds`` / ``--rate-weights``, else empty."""
-    tags = [f"{name} {part[key]}" for key, name in RATE_TERMS.items() if part.get(key)]
+    """`` [rate delta=0.05]`` / `` [rate delta=0.05; rate weights delta=0.2; lags delta=0.05]`` for a saved run made
+    with ``--rate-bounds`` / ``--rate-weights`` / ``--actuator-lags``, else empty."""
+    tags = [f"{name} {part[key]}" for key, name in MPC_TERMS.items() if part.get(key)]
     return f" [{'; '.join(tags)}]" if tags else ""
 
 
@@ -225,9 +226,10 @@ def merged(parts: list[dict]) -> dict:
 
 
 def rescored(parts: list[dict]) -> dict:
-    """Saved runs of the same cases and plant made under other MPC settings (``--rate-bounds``, ``--rate-weights``)
-    joined into one: each candidate named with its run's rate terms, every run's rule re-applied against the best of
-    all the parts' NL references (per ``mu = 0.7`` run the lowest NL-1 / NL-1 + offset mean of any part)."""
+    """Saved runs of the same cases and plant made under other MPC settings (``--rate-bounds``, ``--rate-weights``,
+    ``--actuator-lags``) joined into one: each candidate named with its run's terms, every run's rule re-applied
+    against the best of all the parts' NL references (per ``mu = 0.7`` run the lowest NL-1 / NL-1 + offset mean of
+    any part)."""
     base = parts[0]
     nl: dict[str, list] = {}
     for i, p in enumerate(parts):
@@ -278,12 +280,14 @@ def main(argv: list[str] | None = None) -> int:
                     help="input-rate bounds for every controller of the run (NL references too), e.g. delta=0.05")
     ap.add_argument("--rate-weights", default=None, metavar="U=W,..",
                     help="l1 input-rate weights for every controller of the run (NL references too), e.g. delta=0.2")
+    ap.add_argument("--actuator-lags", default=None, metavar="U=TAU,..",
+                    help="actuator time constants (s) every controller of the run predicts with (NL references too)")
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--merge", nargs="+", default=None, metavar="JSON",
                     help="no closed loops: join saved runs of disjoint candidate sets and rank them together")
     ap.add_argument("--best-nl", action="store_true",
-                    help="with --merge: parts of other MPC settings (--rate-bounds, --rate-weights), every run judged "
-                    "against the best NL reference of any part")
+                    help="with --merge: parts of other MPC settings (--rate-bounds, --rate-weights, --actuator-lags), "
+                    "every run judged against the best NL reference of any part")
     args = ap.parse_args(argv)
 
     if args.merge:
@@ -295,14 +299,15 @@ def main(argv: list[str] | None = None) -> int:
 
         candidates = parse_candidates(args.candidates, load(args.spec))
         judge = Validation(args.spec, args.per_maneuver, args.validation_seed, plant=args.plant,
-                           rate_bounds=args.rate_bounds, rate_weights=args.rate_weights)
+                           rate_bounds=args.rate_bounds, rate_weights=args.rate_weights,
+                           actuator_lags=args.actuator_lags)
         print(header("candidate", judge.labels(), judge.nl), flush=True)
         scores = {}
         for c in candidates:
             scores[c] = judge.score(c)
             print(line(c, scores[c]), flush=True)
         run = {"cases": judge.labels(), "plant": args.plant, "nl": judge.nl, "scores": scores}
-        run.update({key: getattr(args, key) for key in RATE_TERMS if getattr(args, key)})
+        run.update({key: getattr(args, key) for key in MPC_TERMS if getattr(args, key)})
         seeds = ",".join(map(str, args.validation_seed))
         note = (f"{args.per_maneuver} variants per maneuver, seed {seeds}, {args.plant} plant"
                 f"{_rate_tag(run)}")

@@ -59,21 +59,27 @@ class CpuTimed:
         return getattr(self.ctrl, name)
 
 
-def with_rate_terms(problem, bounds: str | None = None, weights: str | None = None):
-    """``problem`` with input-rate terms added to its MPC settings, for every controller of the run (NL and hybrid
-    alike): the bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` (the spec's ``mpc.rate_bounds``) and the
-    l1 weights ``w |u(k) - u(k-1)|`` of ``"delta=0.2"`` (``mpc.weights.delta_inputs``); ``None``: as is."""
+def with_mpc_terms(problem, rate_bounds: str | None = None, rate_weights: str | None = None,
+                   actuator_lags: str | None = None):
+    """``problem`` with MPC terms added to its settings, for every controller of the run (NL and hybrid alike): the
+    bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` (the spec's ``mpc.rate_bounds``), the l1 weights
+    ``w |u(k) - u(k-1)|`` of ``"delta=0.2"`` (``mpc.weights.delta_inputs``) and the actuator time constants of
+    ``"delta=0.05"`` in seconds (``mpc.actuator_lags``, :mod:`mmps.mpc.actuators`); ``None``: as is."""
     from dataclasses import replace
 
     import numpy as np
 
     mpc = problem.mpc
-    if bounds:
+    if rate_bounds:
         du = np.full(len(problem.input_names), np.inf) if mpc.du_max is None else np.array(mpc.du_max, float)
-        mpc = replace(mpc, du_max=_per_input(problem, bounds, "--rate-bounds", du, strict=True))
-    if weights:
+        mpc = replace(mpc, du_max=_per_input(problem, rate_bounds, "--rate-bounds", du, strict=True))
+    if rate_weights:
         w = np.zeros(len(problem.input_names)) if mpc.theta_du is None else np.array(mpc.theta_du, float)
-        mpc = replace(mpc, theta_du=_per_input(problem, weights, "--rate-weights", w, strict=False))
+        mpc = replace(mpc, theta_du=_per_input(problem, rate_weights, "--rate-weights", w, strict=False))
+    if actuator_lags:
+        tau = _per_input(problem, actuator_lags, "--actuator-lags", np.zeros(len(problem.input_names)), strict=True)
+        names = [u.strip() for u in (item.partition("=")[0] for item in actuator_lags.split(","))]
+        mpc = replace(mpc, actuator_lags={u: float(tau[problem.input_names.index(u)]) for u in names})
     return problem if mpc is problem.mpc else replace(problem, mpc=mpc)
 
 
@@ -99,13 +105,13 @@ def _per_input(problem, text: str, flag: str, out, strict: bool):
 
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,
         spec: str, plant_name: str = "single-track", rate_bounds: str | None = None,
-        rate_weights: str | None = None) -> list[dict]:
+        rate_weights: str | None = None, actuator_lags: str | None = None) -> list[dict]:
     from mmps.bench.runner import maneuver_reference
     from mmps.mpc.factory import make_controller
     from mmps.spec import load
     from mmps.system import System
 
-    problem = with_rate_terms(load(spec), rate_bounds, rate_weights)
+    problem = with_mpc_terms(load(spec), rate_bounds, rate_weights, actuator_lags)
     system = System.from_problem(problem)
     # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
     # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
@@ -212,11 +218,14 @@ def main(argv: list[str] | None = None) -> int:
                    help="input-rate bounds |u(k) - u(k-1)| <= R for every controller of the run, e.g. delta=0.05")
     p.add_argument("--rate-weights", default=None, metavar="U=W,..",
                    help="l1 input-rate weights W |u(k) - u(k-1)| for every controller of the run, e.g. delta=0.2")
+    p.add_argument("--actuator-lags", default=None, metavar="U=TAU,..",
+                   help="first-order actuator time constants (s) every controller of the run predicts with, "
+                   "e.g. delta=0.05,Fxf=0.08,Fxr=0.08")
     p.add_argument("--json", default=None, metavar="FILE", help="write the raw numbers here")
     a = p.parse_args(argv)
     rows = run([c.strip() for c in a.controllers.split(",") if c.strip()],
                [c.strip() for c in a.cases.split(",") if c.strip()], a.budget, not a.no_jit, a.steps, a.horizon,
-               a.spec, a.plant, a.rate_bounds, a.rate_weights)
+               a.spec, a.plant, a.rate_bounds, a.rate_weights, a.actuator_lags)
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=2))
     return 0

@@ -37,13 +37,13 @@ def run(spec: str, controllers: list[str], variants: dict[str, dict], per_maneuv
     """Per variant and controller the mean tracking error (%) of every validation loop, and its median CPU ms."""
     import numpy as np
     from controller_choice import case_label, loop_cases, plant_reference
-    from model_accuracy import track, variant, with_rate_terms
+    from model_accuracy import track, variant, with_mpc_terms
 
     from mmps.bench.runner import problem_and_system
     from mmps.mpc.factory import make_controller
 
     problem, system = problem_and_system(spec)
-    problem = with_rate_terms(problem, rate_bounds, rate_weights)
+    problem = with_mpc_terms(problem, rate_bounds, rate_weights)
     cases = loop_cases(system, per_maneuver, seed)
     out = {"cases": [case_label(mu, g) for mu, g in cases], "variants": {}}
     for vname, params in variants.items():

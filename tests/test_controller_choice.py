@@ -91,9 +91,9 @@ def test_best_nl_merge_rejudges_every_run_against_the_best_reference_of_any_part
 
 
 def test_rate_terms_of_a_run_are_the_specs_rate_terms(tmp_path):
-    """``--rate-bounds delta=0.05 --rate-weights delta=0.2`` give every controller of a run the MPC settings a spec
-    with ``mpc.rate_bounds: {delta: 0.05}`` and ``mpc.weights.delta_inputs: {delta: 0.2}`` would; a bad item is
-    refused by name."""
+    """``--rate-bounds delta=0.05 --rate-weights delta=0.2 --actuator-lags delta=0.3`` give every controller of a run
+    the MPC settings a spec with ``mpc.rate_bounds: {delta: 0.05}``, ``mpc.weights.delta_inputs: {delta: 0.2}`` and
+    ``mpc.actuator_lags: {delta: 0.3}`` would; a bad item is refused by name."""
     import model_accuracy as ma  # beside controller_choice (its sys.path entry)
     import numpy as np
     import yaml
@@ -106,20 +106,22 @@ def test_rate_terms_of_a_run_are_the_specs_rate_terms(tmp_path):
     data["mpc"]["rate_bounds"] = {u: 0.05}
     data["mpc"]["weights"]["delta_inputs"] = {u: 0.2}
     path = tmp_path / "rated.yaml"
+    data["mpc"]["actuator_lags"] = {u: 0.3}
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     expected = load(path).mpc
-    got = ma.with_rate_terms(problem, f"{u}=0.05", f"{u}=0.2").mpc
+    got = ma.with_mpc_terms(problem, f"{u}=0.05", f"{u}=0.2", f"{u}=0.3").mpc
     np.testing.assert_array_equal(got.du_max, expected.du_max)
     np.testing.assert_array_equal(got.theta_du, expected.theta_du)
-    only = ma.with_rate_terms(problem, weights=f"{u}=0").mpc
+    assert got.actuator_lags == expected.actuator_lags == {u: 0.3}
+    only = ma.with_mpc_terms(problem, rate_weights=f"{u}=0").mpc
     assert only.du_max is None and np.all(only.theta_du == 0)  # a zero weight is allowed, a zero bound is not
-    assert ma.with_rate_terms(problem) is problem
+    assert ma.with_mpc_terms(problem) is problem
     for bounds, weights, words in [("nope=1", None, "--rate-bounds 'nope=1': 'nope' is not an input"),
                                    (f"{u}=-1", None, "positive number"), (f"{u}=x", None, "positive"),
                                    (f"{u}=0", None, "positive"), (None, f"{u}=-0.1", "--rate-weights .* nonnegative"),
                                    (None, f"{u}=inf", "nonnegative")]:
         with pytest.raises(SystemExit, match=words):
-            ma.with_rate_terms(problem, bounds, weights)
+            ma.with_mpc_terms(problem, bounds, weights)
 
 
 def test_merge_refuses_parts_of_other_rate_terms_and_tags_them():

@@ -273,7 +273,8 @@ def _per_name(scope: Scope, where: Where, raw: Any, names: list[str], positive: 
 def mpc_terms(scope: Scope, where: Where, m: dict, weights: dict, p) -> dict[str, Any]:
     """The optional terms of ``mpc:`` as :class:`~mmps.spec.problem.MpcSettings` fields:
     ``weights: {delta_inputs: {u: w}, terminal: {x: w}}`` (terminal: states not listed keep ``Theta_x``),
-    ``rate_bounds: {u: R}``, ``soft_bounds: {states: W | {x: W}, margin: 0.1}``, ``objective: l1 | quadratic``."""
+    ``rate_bounds: {u: R}``, ``soft_bounds: {states: W | {x: W}, margin: 0.1}``, ``objective: l1 | quadratic``,
+    ``actuator_lags: {u: tau}`` (seconds)."""
     xs, us = p.state_names, p.input_names
     out: dict[str, Any] = {}
     if "objective" in m:
@@ -289,6 +290,8 @@ def mpc_terms(scope: Scope, where: Where, m: dict, weights: dict, p) -> dict[str
     if m.get("rate_bounds") is not None:
         r = _per_name(scope, where / "rate_bounds", m["rate_bounds"], us, True)
         out["du_max"] = np.array([r.get(u, np.inf) for u in us])
+    if m.get("actuator_lags") is not None:
+        out["actuator_lags"] = _per_name(scope, where / "actuator_lags", m["actuator_lags"], us, True)
     if m.get("soft_bounds") is not None:
         sw = where / "soft_bounds"
         sb = sw.mapping(m["soft_bounds"], required=("states",), optional=("margin",),

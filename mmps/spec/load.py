@@ -340,7 +340,8 @@ class _Loader:
     def mpc(self, raw: Any, p: Problem) -> MpcSettings:
         w = self.w / "mpc"
         m = w.mapping(raw, required=("horizon", "weights", "reference"),
-                      optional=("initial_state", "steps", "rate_bounds", "soft_bounds", "objective"))
+                      optional=("initial_state", "steps", "rate_bounds", "soft_bounds", "objective",
+                                "actuator_lags"))
         horizon = (w / "horizon").integer(m["horizon"], 1, MAX_HORIZON)
         ww = w / "weights"
         wm = ww.mapping(m["weights"], optional=("states", "inputs", "delta_inputs", "terminal"))

@@ -173,6 +173,8 @@ class MpcSettings:
     soft_states: np.ndarray | None = None
     soft_margin: float = 0.1
     objective: Literal["l1", "quadratic"] = "l1"
+    #: first-order actuator time constants ``{input: tau}`` in seconds (:mod:`mmps.mpc.actuators`)
+    actuator_lags: dict[str, float] | None = None
 
 
 @dataclass
