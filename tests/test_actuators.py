@@ -145,13 +145,19 @@ def test_spec_actuator_lags_are_read_and_checked(tmp_path):
     import yaml
 
     data = yaml.safe_load((ROOT / "examples" / "bemporad_morari.yaml").read_text())
-    u = data and next(iter(data["inputs"]))
+    u = next(iter(data["inputs"]))
     for lags, words in [({"nope": 0.1}, "actuator_lags"), ({u: -0.1}, "positive")]:
         data["mpc"]["actuator_lags"] = lags
         path = tmp_path / "lags.yaml"
         path.write_text(yaml.safe_dump(data, sort_keys=False))
         with pytest.raises(SpecError, match=words):
             load(path)
+    from mmps.cli.validate import summary
+
+    data["mpc"]["actuator_lags"] = {u: 0.1}
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    problem = load(path)
+    assert problem.mpc.actuator_lags == {u: 0.1} and f"actuator lags {u} 0.1 s" in summary(problem)
 
 
 def test_the_factory_wraps_every_controller_and_refuses_ellipsoids(vehicle):

@@ -42,7 +42,9 @@ def summary(p: Problem) -> str:
     if p.controllers:
         parts.append(f"controllers {', '.join(p.controllers)}")
     if p.mpc is not None:
-        parts.append(f"mpc Np={p.mpc.horizon}, {p.mpc.steps} steps")
+        lags = p.mpc.actuator_lags
+        parts.append(f"mpc Np={p.mpc.horizon}, {p.mpc.steps} steps"
+                     + (", actuator lags " + ", ".join(f"{u} {t:g} s" for u, t in lags.items()) if lags else ""))
     return "; ".join(parts)
 
 
