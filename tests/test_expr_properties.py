@@ -152,3 +152,25 @@ def ir_extend(kids):
 @given(st.recursive(st.one_of(NUM, SYM), ir_extend, max_leaves=10))
 def test_to_text_round_trip(expr):
     assert parse(to_text(expr), NAMES) == expr
+
+
+@SETTINGS
+@given(st.integers(2, 4).flatmap(lambda n: st.tuples(st.just(n), st.integers(1, 4), st.integers(0, 3),
+                                                    st.lists(COEF, min_size=4 * n + 4, max_size=4 * n + 4),
+                                                    st.lists(st.floats(0, 1), min_size=2 * n, max_size=2 * n))))
+def test_padding_keeps_the_function_and_no_copy_is_ever_the_max(case):
+    """``Kripfganz.padded``: on every point of the box the padded function equals the original, and the copies
+    lie strictly below the first mode, so no copy is ever active (its binary is always 0)."""
+    from mmps.expr import Kripfganz, ModeSet
+
+    n, p, extra, coef, t = case
+    space = Space.of(NAMES[:n])
+    A, b = np.array(coef[: p * n]).reshape(p, n), np.array(coef[4 * n: 4 * n + p])
+    lo, hi = -np.abs(np.array(t[:n])) - 0.5, np.abs(np.array(t[n:])) + 0.5
+    k = Kripfganz(ModeSet(space, A, b), ModeSet(space, np.zeros((1, n)), np.zeros(1)))
+    padded = k.padded(p + extra, 1 + extra, lo, hi)
+    assert padded.counts == (p + extra, 1 + extra)
+    Z = np.random.default_rng(int(1e6 * t[0])).uniform(lo, hi, (200, n))
+    np.testing.assert_allclose(padded.evaluate(Z), k.evaluate(Z), rtol=0, atol=1e-12)
+    plus, minus = padded.active(Z)
+    assert np.all(plus < p) and np.all(minus < 1)

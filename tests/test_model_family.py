@@ -165,11 +165,28 @@ BAD = [
     (_family(bands=[7]), "hybrid.models.F.family.bands[0]", "a band edge must lie inside x's bounds (-5, 5), found 7"),
     (_family(bands="1"), "hybrid.models.F.family.bands", "expected a list of band edges"),
     (_family(members=[PWL]), "hybrid.models.F.family.members", "1 band edges make 2 bands, so 2 members; found 1"),
-    (_family(members=[PWL, THREE_MODES]), "hybrid.models.F.family.members[1]",
-     "every member needs the same mode counts (one MILP layout): member 1 has x 2+2, member 2 has x 3+2"),
     (_family(members=[_family(), PWL]), "hybrid.models.F.family.members[0]", "a member is a model"),
     ({"family": {"select": "x", "bands": [1.0]}}, "hybrid.models.F.family", "missing required key 'members'"),
 ]
+
+
+def test_members_of_fewer_modes_are_padded_to_one_layout_and_solve_as_before():
+    """A member with 2+2 modes beside one with 3+2: padded to 3+2, the same function on the box (random points),
+    recorded under ``fit``; the family's MILP on the padded member has the optimum of the member's own MILP."""
+    import numpy as np
+
+    p = loads(_spec(_family(members=[PWL, THREE_MODES])), file=SCALAR)
+    small, big = p.model_families["F"].members
+    assert small.modes == big.modes == {"x": (3, 2)} and small.fit["padded_from"] == "x 2+2"
+    plain = p.hybrid_models["PWL"].outputs["x"]
+    Z = np.random.default_rng(0).uniform(p.lo, p.hi, (500, len(p.lo)))
+    np.testing.assert_array_equal(small.outputs["x"].evaluate(Z), plain.evaluate(Z))
+    for x0 in (-2.0, 0.5):  # both in the padded member's band (x < 1)
+        fam = make_controller(p, "F-diamond", NP).step(0, np.array([x0]), p.mpc.reference.window(0, NP))
+        own = make_controller(p, "PWL-diamond", NP).step(0, np.array([x0]), p.mpc.reference.window(0, NP))
+        assert fam.status == own.status == "optimal" and fam.info["member"] == 1
+        assert fam.objective == pytest.approx(own.objective, rel=1e-9, abs=1e-9)
+    assert big.fit.get("padded_from") is None
 
 
 @pytest.mark.parametrize("family, path, message", BAD, ids=[f"case{i}" for i in range(len(BAD))])

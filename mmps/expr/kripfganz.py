@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mmps.errors import ExprError
-from mmps.expr.affine import ModeSet, Space
+from mmps.expr.affine import ModeSet, Space, box_range
 from mmps.expr.tree import Leaf, Max, Min, Node, Scale, Sum, add, affine, maximum, scale
 
 #: Refuse conversions that would create more modes than this in one max (Minkowski sums grow
@@ -66,6 +66,13 @@ class Kripfganz:
     def prune(self, lo=None, hi=None) -> Kripfganz:
         """Drop duplicate and dominated modes (over the box ``[lo, hi]`` when given)."""
         return Kripfganz(prune_modes(self.plus, lo, hi), prune_modes(self.minus, lo, hi))
+
+    def padded(self, plus: int, minus: int, lo, hi) -> Kripfganz:
+        """The same function with ``plus`` / ``minus`` modes (at least its own counts; ``lo``, ``hi``: the box of
+        its space): each side filled up with copies of its first mode lowered by more than that mode's range over
+        the box, so a copy is below the first mode everywhere in it and never the max (its binary then fixed by
+        any interval tightening). A family's members share one MILP layout this way (``hybrid.models``)."""
+        return Kripfganz(pad_modes(self.plus, plus, lo, hi), pad_modes(self.minus, minus, lo, hi))
 
     def to_tree(self) -> Node:
         """The equivalent expression tree ``max(plus) - max(minus)``."""
@@ -150,6 +157,22 @@ def _convert(node: Node) -> tuple[ModeSet, ModeSet]:
         p, m = _convert(neg)
         return m, p
     raise ExprError(f"not an MMPS node: {type(node).__name__}")
+
+
+def pad_modes(ms: ModeSet, count: int, lo, hi) -> ModeSet:
+    """``ms`` with ``count`` modes: copies of mode 0 lowered by ``ub_0 - lb_0 + 1`` (its range over the box plus
+    one) appended, which leaves ``max`` unchanged on the box (:meth:`Kripfganz.padded`)."""
+    if count < ms.count:
+        raise ExprError(f"cannot pad {ms.count} modes down to {count}")
+    if count == ms.count:
+        return ms
+    lb, ub = box_range(ms.A[:1], ms.b[:1], lo, hi)
+    drop = float(ub[0] - lb[0]) + 1.0
+    if not np.isfinite(drop):
+        raise ExprError("padding needs a finite box for the variables of the modes")
+    extra = count - ms.count
+    return ModeSet(ms.space, np.vstack([ms.A, np.repeat(ms.A[:1], extra, 0)]),
+                   np.concatenate([ms.b, np.full(extra, ms.b[0] - drop)]))
 
 
 def prune_modes(ms: ModeSet, lo=None, hi=None, tol: float = 1e-12) -> ModeSet:

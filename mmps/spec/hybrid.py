@@ -11,6 +11,7 @@ subset ``variables`` of ``z`` (columns of ``A`` in that order; other variables g
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -96,7 +97,8 @@ def hybrid_model(scope: Scope, where: Where, name: str, raw: Any, states: list[s
 def model_family(scope: Scope, where: Where, name: str, raw: Any, states: list[str]) -> ModelFamily:
     """``{family: {select: state, bands: [e_1, .., e_K], members: [model, ..]}}``: ``K + 1`` models, member
     ``i`` used in the band ``e_i <= x_select < e_(i+1)``; each member is what ``models:`` takes (``{file:
-    path}`` or inline ``{outputs: ...}``), all with the same mode counts (one MILP layout)."""
+    path}`` or inline ``{outputs: ...}``); a member with fewer modes than another is padded to the largest
+    counts (:func:`_padded`), so all share one MILP layout."""
     m = where.mapping(raw, required=("family",), optional=("description",))
     fw = where / "family"
     f = fw.mapping(m["family"], required=("select", "bands", "members"),
@@ -123,12 +125,26 @@ def model_family(scope: Scope, where: Where, name: str, raw: Any, states: list[s
     for i, item in enumerate(items):
         if isinstance(item, dict) and "family" in item:
             raise mw.at(i).error("a member is a model ({file: path} or {outputs: ...}), not a family")
-        member = hybrid_model(scope, mw.at(i), f"{name}{i + 1}", item, states)
-        if members and member.modes != members[0].modes:
-            raise mw.at(i).error(f"every member needs the same mode counts (one MILP layout): member 1 has "
-                                 f"{_counts(members[0])}, member {i + 1} has {_counts(member)}")
-        members.append(member)
-    return ModelFamily(name, select, index, tuple(bands), tuple(members))
+        members.append(hybrid_model(scope, mw.at(i), f"{name}{i + 1}", item, states))
+    return ModelFamily(name, select, index, tuple(bands), tuple(_padded(scope, members)))
+
+
+def _padded(scope: Scope, members: list[HybridModel]) -> list[HybridModel]:
+    """The members with every state's function padded to the largest counts of any member (one MILP layout;
+    :meth:`~mmps.expr.Kripfganz.padded`: the same functions on the box), recorded under ``fit["padded_from"]``."""
+    names = list(scope.space.names)
+    top = {s: tuple(max(m.modes[s][j] for m in members) for j in (0, 1)) for s in members[0].modes}
+    out = []
+    for m in members:
+        if m.modes == top:
+            out.append(m)
+            continue
+        outputs = {}
+        for s, k in m.outputs.items():
+            idx = [names.index(v) for v in k.space.names]
+            outputs[s] = k.padded(*top[s], scope.lo[idx], scope.hi[idx])
+        out.append(replace(m, outputs=outputs, fit={**m.fit, "padded_from": _counts(m)}))
+    return out
 
 
 def _counts(model: HybridModel) -> str:
