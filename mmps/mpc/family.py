@@ -3,7 +3,7 @@
 One MPC problem per member is compiled once (:meth:`HybridController.compile`); each step picks the
 member of the band holding the measured state (``family.member_of(x0)``) and solves that member's MILP,
 exactly as :class:`~mmps.mpc.hybrid.HybridController` solves its one model: still one MILP per step, still
-exact for the member used. The members have the same mode counts (the loader pads the smaller ones), so their problems have the same
+exact for the member used. The members have the same mode counts (padded by the loader), so their problems have the same
 columns and everything carried from step to step stays valid across a switch: the previous plan and
 solution vector (the shifted-plan start, the fixed-mode LP's modes, the fallback), ``u(-1)``, the
 offset estimate. The estimate is measured with the member that predicts now,

@@ -68,7 +68,7 @@ class HybridModel:
 class ModelFamily:
     """MMPS prediction models by operating region: member ``i`` (0-based) predicts when the measured state
     ``select`` lies in band ``i``, ``bands[i-1] <= x_select < bands[i]`` (``bands`` increasing, the outer
-    bands open); ``len(members) = len(bands) + 1``. The members have the same mode counts (the loader pads the smaller ones), so their MPC
+    bands open); ``len(members) = len(bands) + 1``. The members have the same mode counts, so their MPC
     problems have the same variables (a plan of one member is a start for another)."""
 
     name: str
