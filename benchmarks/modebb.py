@@ -133,7 +133,7 @@ ABLATION = {"defaults": {}, "fractional branching": {"branching": "fractional"},
             "no dual bounds": {"dual_bounds": False}, "no reduced-cost fixing": {"reduced_cost_fixing": False},
             "pseudocosts not shifted": {"shift": 0}, "full node LP (not reduced)": {"reduce": False},
             "no aggregation": {"aggregate": False}, "no l1 split": {"split": False},
-            "no complements": {"complement": False},
+            "no complements": {"complement": False}, "no row merge": {"merge": False},
             "pseudocosts not decayed": {"decay": 1.0}}
 
 

@@ -6,6 +6,7 @@ every tracking term."""
 
 import highspy
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.sparse import csr_matrix
@@ -269,3 +270,27 @@ def test_complements_keep_the_lp(seed, box0, box1):
     tol = 1e-8 * (1.0 + np.abs(full).max() * (1.0 + np.abs(x).max()))
     assert np.all(act >= rlo - tol) and np.all(act <= rhi + tol)
     assert np.all(x >= node_lo - tol) and np.all(x <= node_hi + tol)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_merging_rows_of_the_same_entries_keeps_the_lp(seed):
+    """Random LPs with some rows repeated under other bounds (as a one-mode max's ``y >= phi``, ``y <= phi``):
+    ``merge_parallel`` keeps one row per set of entries, with the intersected bounds, and the LP's status and
+    optimum are unchanged."""
+    mat, row_lo, row_hi, lo, hi, cost, _ = _random_lp(seed)
+    rng = np.random.default_rng(seed)
+    rep = rng.integers(0, mat.shape[0], int(rng.integers(1, 4)))
+    dense = np.vstack([mat.toarray(), mat.toarray()[rep]])
+    act_lo, act_hi = row_lo[rep] - rng.uniform(-0.5, 1, rep.size), row_hi[rep] + rng.uniform(-0.5, 1, rep.size)
+    row_lo2, row_hi2 = np.concatenate([row_lo, np.minimum(act_lo, act_hi)]), np.concatenate([row_hi, act_hi])
+    full = csr_matrix(dense)
+    full.sort_indices()
+    ptr, idx, val, rlo, rhi, kept = agg.merge_parallel(full.indptr.astype(np.int64), full.indices.astype(np.int64),
+                                                       full.data, row_lo2, row_hi2)
+    assert kept.size == len({(tuple(full[i].indices), tuple(full[i].data)) for i in range(full.shape[0])})
+    merged = csr_matrix((val, idx, ptr), shape=(kept.size, full.shape[1]))
+    want, got = _lp(full, row_lo2, row_hi2, lo, hi, cost), _lp(merged, rlo, rhi, lo, hi, cost)
+    assert got[0] == want[0]
+    if want[0] == "optimal":
+        assert got[1] == pytest.approx(want[1], rel=1e-7, abs=1e-7)

@@ -64,6 +64,7 @@ class ModeBBOptions:
     group in the given order, i.e. the earliest step); ``reduce`` (the node LP without the columns the
     step's bounds fix and the rows that hold on the step's box); ``complement`` (a two-mode group's second
     binary as ``1 - d0``); ``split`` (the l1 tracking terms' epigraph rows replaced by ``x = r + p - n``);
+    ``merge`` (rows with the same entries joined, e.g. a one-mode max's two rows into its equality);
     ``aggregate`` (continuous columns substituted out by their equality rows); all :mod:`mmps.solvers.presolve`."""
 
     time_limit: float | None = None
@@ -78,6 +79,7 @@ class ModeBBOptions:
     reduce: bool = True
     complement: bool = True
     split: bool = True
+    merge: bool = True
     aggregate: bool = True
     threads: int = 1
 
@@ -293,7 +295,7 @@ class _Search:
             self._fix(inert, pick)
         fixed |= inert
         lp.load(self.base_lo, self.base_hi, self.opt.reduce, holds, self.opt.aggregate, self.opt.split,
-                self.opt.complement)
+                self.opt.complement, self.opt.merge)
         free = np.flatnonzero(~fixed).tolist()
         self.free = free
         fcols = [bb.groups[g] for g in free]
@@ -493,15 +495,15 @@ class _NodeLp:
         self.fallbacks = 0  # node LPs the dense kernel handed to HiGHS
 
     def load(self, lo: np.ndarray, hi: np.ndarray, reduce: bool = True, holds: np.ndarray | None = None,
-             aggregate: bool = True, split: bool = True, complement: bool = True) -> None:
+             aggregate: bool = True, split: bool = True, complement: bool = True, merge: bool = True) -> None:
         """Load the LP of the model at column bounds ``[lo, hi]`` (the search's base: node bounds stay
         inside it, so a row that holds on this box holds at every node); ``holds``: rows known to hold on a
         box that contains ``[lo, hi]`` (:func:`redundant_rows`), computed here when not given;
         ``complement``: a two-binary one-hot row's second binary as ``1 - d0`` (its bounds then act on ``d0``:
         :attr:`comp`); ``split``: the l1 terms as ``x = r + p - n`` (``p, n`` in the places of ``x, e``: ``lo, hi``
-        take their bounds in place, :attr:`var_cost` their costs); ``aggregate``: continuous columns substituted
-        out by their equality rows (all three :mod:`mmps.solvers.presolve`). The LP's points are in those columns
-        until :meth:`complete`."""
+        take their bounds in place, :attr:`var_cost` their costs); ``merge``: rows with the same entries joined;
+        ``aggregate``: continuous columns substituted out by their equality rows (all
+        :mod:`mmps.solvers.presolve`). The LP's points are in those columns until :meth:`complete`."""
         from scipy.sparse import csr_matrix
 
         a = self.a
@@ -529,6 +531,9 @@ class _NodeLp:
         # bounds (this LP's), x[sub_cols] = beta + G x[cols] as (beta, G's CSR arrays)
         self.var_cost, self.split = np.array(a.cost, float), None
         is_int = np.asarray(a.is_int, bool)
+        if merge:
+            start, index, value, row_lo, row_hi, kept = presolve.merge_parallel(start, index, value, row_lo, row_hi)
+            rows = rows[kept]
         d0 = d1 = np.zeros(0, np.int64)
         if complement:
             out = presolve.complement(start, index, value, row_lo, row_hi, cost, lo[cols], hi[cols], is_int[cols])

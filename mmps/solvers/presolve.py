@@ -45,6 +45,60 @@ RESIDUE = 1e-14
 IMPLIED_MARGIN = 1e-9
 
 
+#: the fixed random weights of :func:`merge_parallel`'s projection of a row
+PROJECTION_SEED = 0
+
+
+def merge_parallel(indptr, indices, data, row_lo, row_hi):
+    """Rows with exactly the same entries joined into one with the intersection of their bounds (a one-mode
+    max's ``y >= phi`` and ``y <= phi`` with its binary fixed become the equality ``y = phi``): the CSR arrays
+    and bounds of the kept rows (the first of each set), and which rows they are. Rows are sorted by a random
+    projection of their entries; neighbours in that order are compared entry by entry."""
+    n = int(indices.max()) + 1 if indices.size else 1
+    weights = np.random.default_rng(PROJECTION_SEED).uniform(1.0, 2.0, n) if n > _W[0].size else _W[0][:n]
+    lo, hi = np.array(row_lo, float), np.array(row_hi, float)
+    keep = _merge(indptr, indices, data, lo, hi, weights)
+    if keep.all():
+        return indptr, indices, data, lo, hi, np.arange(lo.size)
+    lens = np.diff(indptr)
+    kept = np.flatnonzero(keep)
+    take = np.repeat(keep, lens)
+    return np.concatenate([[0], np.cumsum(lens[kept])]), indices[take], data[take], lo[kept], hi[kept], kept
+
+
+_W = [np.random.default_rng(PROJECTION_SEED).uniform(1.0, 2.0, 4096)]
+
+
+@njit(cache=True)
+def _merge(indptr, indices, data, lo, hi, weights):
+    """The rows to keep; a dropped row's bounds intersected into those of the first row of its set (in place)."""
+    m = lo.size
+    sig = np.empty(m)
+    for i in range(m):
+        acc = 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            acc += data[p] * weights[indices[p]]
+        sig[i] = acc
+    order = np.argsort(sig, kind="mergesort")
+    keep = np.ones(m, np.bool_)
+    lead = order[0] if m else 0
+    for t in range(1, m):
+        a, b = order[t - 1], order[t]
+        same = sig[a] == sig[b] and indptr[a + 1] - indptr[a] == indptr[b + 1] - indptr[b]
+        if same:
+            for q in range(indptr[b + 1] - indptr[b]):
+                if indices[indptr[a] + q] != indices[indptr[b] + q] or data[indptr[a] + q] != data[indptr[b] + q]:
+                    same = False
+                    break
+        if same:
+            keep[b] = False
+            lo[lead] = max(lo[lead], lo[b])
+            hi[lead] = min(hi[lead], hi[b])
+        else:
+            lead = b
+    return keep
+
+
 @njit(cache=True)
 def choose(indptr, indices, data, row_lo, row_hi, cost, integer):
     """Per row the column it substitutes out (-1: none): for an equality row of two or more entries, among its
