@@ -183,3 +183,28 @@ def test_a_short_closed_loop_predicting_the_actuators_on_the_high_fidelity_plant
     r = closed_loop(p, make_controller(p, "T-BMP", 5), make_run_plant(spec, "high-fidelity"), ref, 4,
                     x0=ref.states[0])
     assert r.states.shape == (5, 3) and r.metrics["fallbacks"] == 0 and np.isfinite(r.metrics["error_mean"])
+
+
+def test_a_discrete_model_reads_the_lags_mean_and_needs_its_sample_time(tmp_path):
+    """A discrete model: ``u`` replaced by ``(1 - beta) a + beta u`` in its equations, ``a+ = alpha a + (1 - alpha)
+    u`` (as the MMPS forms); without ``sample_time`` the lags are refused by name."""
+    import yaml
+
+    from mmps.system import System
+
+    data = yaml.safe_load((ROOT / "examples" / "bemporad_morari.yaml").read_text())
+    data["mpc"]["actuator_lags"] = {"u": 0.2}
+    path = tmp_path / "bm.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    with pytest.raises(MmpsError, match="sample_time"):
+        with_actuators(load(path), {"u": 0.2})
+    data["model"]["sample_time"] = 0.1
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    problem = load(path)
+    lagged = System.from_problem(with_actuators(problem, {"u": 0.2}))
+    alpha, beta = coefficients(0.2, 0.1)
+    x, a, u = np.array([0.3, -0.2]), 0.1, 0.5
+    got = np.asarray(lagged.step(np.array([*x, a]), np.array([u])), float).ravel()
+    want = np.asarray(System.from_problem(problem).step(x, np.array([(1 - beta) * a + beta * u])), float).ravel()
+    np.testing.assert_allclose(got[:2], want, rtol=1e-12, atol=1e-12)
+    assert got[2] == pytest.approx(alpha * a + (1 - alpha) * u, rel=1e-12)

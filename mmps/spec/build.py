@@ -152,7 +152,8 @@ class ProblemBuilder:
 
     def mpc(self, horizon: int, weights: Mapping[str, Any], reference: Mapping[str, Any],
             initial_state: Mapping[str, float] | None = None, steps: int | None = None, **terms: Any) -> None:
-        """The ``mpc:`` section; ``terms``: ``rate_bounds``, ``soft_bounds`` (``docs/spec.md``)."""
+        """The ``mpc:`` section; ``terms``: ``rate_bounds``, ``soft_bounds``, ``objective``, ``actuator_lags``
+        (``docs/spec.md``)."""
         self.data["mpc"] = _drop_none(horizon=horizon, weights=weights, reference=reference,
                                       initial_state=initial_state, steps=steps, **terms)
 
