@@ -131,12 +131,11 @@ class Validation:
     def __init__(self, spec: str, per_maneuver: int, seed: int | tuple[int, ...], steps: int = 40, horizon: int = 10,
                  plant: str = "single-track", rate_bounds: str | None = None, rate_weights: str | None = None,
                  actuator_lags: str | None = None):
-        from model_accuracy import track, variant, with_mpc_terms
+        from model_accuracy import per_run, track, with_mpc_terms
 
         from mmps.bench.runner import problem_and_system
-        from mmps.mpc.factory import make_controller
 
-        self.spec, self.steps, self.horizon, self.track, self.variant = spec, steps, horizon, track, variant
+        self.spec, self.steps, self.horizon, self.track, self.per_run = spec, steps, horizon, track, per_run
         self.plant = plant
         problem, self.system = problem_and_system(spec)
         self.problem = with_mpc_terms(problem, rate_bounds, rate_weights, actuator_lags)
@@ -145,8 +144,7 @@ class Validation:
         self.refs = [plant_reference(spec, plant, g) for _, g in self.cases]
         self.nl = {}
         for c in ("NL-1", "NL-1+offset"):
-            name, opts = variant(c)
-            ctrl = make_controller(self.problem, name, horizon, system=self.system, jit=True, **opts)
+            ctrl = per_run(self.problem, c, horizon, self.system)()
             self.nl[c] = [track(self.problem, ctrl, ref, spec, plant, mu, steps)["mean"] if mu is not None else None
                           for (mu, _), ref in zip(self.cases, self.refs, strict=True)]
 
@@ -156,18 +154,11 @@ class Validation:
         runs meeting the rule, the mean of the means and the median of the runs' median CPU ms."""
         import numpy as np
 
-        from mmps.mpc.factory import make_controller
-
         problem = self.problem if problem is None else problem
-        name, options = self.variant(controller)
-        nl = problem.controllers[name].target == "nlp"
-        if nl:  # compiled once (--jit, as the references); reset() at each run's start forgets everything
-            nl_ctrl = make_controller(problem, name, self.horizon, system=self.system, jit=True, **options)
+        build = self.per_run(problem, controller, self.horizon, self.system)  # NL compiled once, as the references
         means, met, cpu = [], [], []
         for i, ((mu, _), ref) in enumerate(zip(self.cases, self.refs, strict=True)):
-            # a hybrid controller is built per run: no state (incumbents, step counters) carries over
-            ctrl = nl_ctrl if nl else make_controller(problem, name, self.horizon, **options)
-            r = self.track(problem, ctrl, ref, self.spec, self.plant, mu, self.steps)
+            r = self.track(problem, build(), ref, self.spec, self.plant, mu, self.steps)
             e = r["mean"]
             ok = e < TARGET_IDEAL if mu is None else e <= TARGET_RATIO * min(v[i] for v in self.nl.values())
             means.append(e)

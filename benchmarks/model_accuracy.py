@@ -70,23 +70,27 @@ def with_mpc_terms(problem, rate_bounds: str | None = None, rate_weights: str | 
     import numpy as np
 
     mpc = problem.mpc
+    names = problem.input_names
     if rate_bounds:
-        du = np.full(len(problem.input_names), np.inf) if mpc.du_max is None else np.array(mpc.du_max, float)
-        mpc = replace(mpc, du_max=_per_input(problem, rate_bounds, "--rate-bounds", du, strict=True))
+        du = np.full(len(names), np.inf) if mpc.du_max is None else np.array(mpc.du_max, float)
+        for u, v in _per_input(problem, rate_bounds, "--rate-bounds", strict=True).items():
+            du[names.index(u)] = v
+        mpc = replace(mpc, du_max=du)
     if rate_weights:
-        w = np.zeros(len(problem.input_names)) if mpc.theta_du is None else np.array(mpc.theta_du, float)
-        mpc = replace(mpc, theta_du=_per_input(problem, rate_weights, "--rate-weights", w, strict=False))
+        w = np.zeros(len(names)) if mpc.theta_du is None else np.array(mpc.theta_du, float)
+        for u, v in _per_input(problem, rate_weights, "--rate-weights", strict=False).items():
+            w[names.index(u)] = v
+        mpc = replace(mpc, theta_du=w)
     if actuator_lags:
-        tau = _per_input(problem, actuator_lags, "--actuator-lags", np.zeros(len(problem.input_names)), strict=True)
-        names = [u.strip() for u in (item.partition("=")[0] for item in actuator_lags.split(","))]
-        mpc = replace(mpc, actuator_lags={u: float(tau[problem.input_names.index(u)]) for u in names})
+        mpc = replace(mpc, actuator_lags=_per_input(problem, actuator_lags, "--actuator-lags", strict=True))
     return problem if mpc is problem.mpc else replace(problem, mpc=mpc)
 
 
-def _per_input(problem, text: str, flag: str, out, strict: bool):
-    """``out`` (one entry per input) with the ``input=value`` items of ``text`` written in; each value must be
-    positive (``strict``) or nonnegative, each name an input."""
+def _per_input(problem, text: str, flag: str, strict: bool) -> dict[str, float]:
+    """The ``input=value`` items of ``text`` in their order; each value must be positive (``strict``) or
+    nonnegative and finite, each name an input."""
     names = problem.input_names
+    out = {}
     for item in text.split(","):
         key, _, value = item.partition("=")
         key = key.strip()
@@ -99,7 +103,7 @@ def _per_input(problem, text: str, flag: str, out, strict: bool):
         if not (v > 0 if strict else v >= 0) or v == float("inf"):
             kind = "a positive" if strict else "a nonnegative"
             raise SystemExit(f"{flag} {text!r}: {key}'s value must be {kind} number, got {value!r}")
-        out[names.index(key)] = v
+        out[key] = v
     return out
 
 
@@ -107,31 +111,36 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
         spec: str, plant_name: str = "single-track", rate_bounds: str | None = None,
         rate_weights: str | None = None, actuator_lags: str | None = None) -> list[dict]:
     from mmps.bench.runner import maneuver_reference
-    from mmps.mpc.factory import make_controller
     from mmps.spec import load
     from mmps.system import System
 
     problem = with_mpc_terms(load(spec), rate_bounds, rate_weights, actuator_lags)
     system = System.from_problem(problem)
-    # NL controllers are built once (their reset() forgets everything); hybrid ones per run, so that no
-    # state of an earlier maneuver (e.g. the incumbent search's step counter) carries over
-    variants = {c: variant(c) for c in controllers}
-    nl = {c: make_controller(problem, name, horizon, system=system, jit=jit, **opts)
-          for c, (name, opts) in variants.items() if problem.controllers[name].target == "nlp"}
-
-    def build(c: str):
-        name, opts = variants[c]
-        return nl[c] if c in nl else make_controller(problem, name, horizon, budget=budget, **opts)
+    build = {c: per_run(problem, c, horizon, system, jit=jit, budget=budget) for c in controllers}
     rows = []
     for case in cases:
         mu, maneuvers = CASES[case]
         for m in maneuvers:
             ref = maneuver_reference(spec, m, plant_name)
             row = {"case": case, "mu": mu, "maneuver": m,
-                   "results": {c: track(problem, build(c), ref, spec, plant_name, mu, steps) for c in controllers}}
+                   "results": {c: track(problem, build[c](), ref, spec, plant_name, mu, steps) for c in controllers}}
             rows.append(row)
             print(_line(row), flush=True)
     return rows
+
+
+def per_run(problem, controller: str, horizon: int, system, jit: bool = True, budget: float | None = None):
+    """A zero-argument callable giving the controller of the string ``controller`` for each closed loop: an NL one
+    built once (compiled with ``jit``; its ``reset()`` at a loop's start forgets everything), a hybrid one built
+    anew each time (``budget`` s per step), so that no state of an earlier loop (incumbents, the search's step
+    counter) carries over."""
+    from mmps.mpc.factory import make_controller
+
+    name, opts = variant(controller)
+    if problem.controllers[name].target == "nlp":
+        ctrl = make_controller(problem, name, horizon, system=system, jit=jit, **opts)
+        return lambda: ctrl
+    return lambda: make_controller(problem, name, horizon, budget=budget, **opts)
 
 
 def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int,

@@ -36,25 +36,22 @@ def run(spec: str, controllers: list[str], variants: dict[str, dict], per_maneuv
         rate_bounds: str | None, rate_weights: str | None, steps: int = 40, horizon: int = 10) -> dict:
     """Per variant and controller the mean tracking error (%) of every validation loop, and its median CPU ms."""
     import numpy as np
-    from controller_choice import case_label, loop_cases, plant_reference
-    from model_accuracy import track, variant, with_mpc_terms
+    from controller_choice import plant_reference, validation_cases
+    from model_accuracy import per_run, track, with_mpc_terms
 
     from mmps.bench.runner import problem_and_system
-    from mmps.mpc.factory import make_controller
 
     problem, system = problem_and_system(spec)
     problem = with_mpc_terms(problem, rate_bounds, rate_weights)
-    cases = loop_cases(system, per_maneuver, seed)
-    out = {"cases": [case_label(mu, g) for mu, g in cases], "variants": {}}
+    cases, labels = validation_cases(system, per_maneuver, (seed,))
+    out = {"cases": labels, "variants": {}}
     for vname, params in variants.items():
         refs = [plant_reference(spec, "high-fidelity", g, params) for _, g in cases]
         res = out["variants"][vname] = {"params": params, "controllers": {}}
         for c in controllers:
-            name, opts = variant(c)
-            nl = problem.controllers[name].target == "nlp"
-            shared = make_controller(problem, name, horizon, system=system, jit=True, **opts) if nl else None
-            runs = [track(problem, shared or make_controller(problem, name, horizon, **opts), ref, spec,
-                          "high-fidelity", mu, steps, params) for (mu, _), ref in zip(cases, refs, strict=True)]
+            build = per_run(problem, c, horizon, system)
+            runs = [track(problem, build(), ref, spec, "high-fidelity", mu, steps, params)
+                    for (mu, _), ref in zip(cases, refs, strict=True)]
             res["controllers"][c] = {"means": [r["mean"] for r in runs],
                                      "cpu_median_ms": float(np.median([r["cpu_median_ms"] for r in runs]))}
             print(line(vname, c, out["cases"], res["controllers"][c]), flush=True)
