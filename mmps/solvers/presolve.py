@@ -34,6 +34,8 @@ value its rows push it to at most, a logical's its row's activity over the base 
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numba import njit
 
@@ -45,8 +47,14 @@ RESIDUE = 1e-14
 IMPLIED_MARGIN = 1e-9
 
 
-#: the fixed random weights of :func:`merge_parallel`'s projection of a row
+#: the seed of :func:`merge_parallel`'s fixed random projection of a row
 PROJECTION_SEED = 0
+
+
+@lru_cache(maxsize=4)
+def _projection(size: int) -> np.ndarray:
+    """``size`` fixed weights in [1, 2) (a prefix of the same stream for every size)."""
+    return np.random.default_rng(PROJECTION_SEED).uniform(1.0, 2.0, size)
 
 
 def merge_parallel(indptr, indices, data, row_lo, row_hi):
@@ -55,7 +63,7 @@ def merge_parallel(indptr, indices, data, row_lo, row_hi):
     and bounds of the kept rows (the first of each set), and which rows they are. Rows are sorted by a random
     projection of their entries; neighbours in that order are compared entry by entry."""
     n = int(indices.max()) + 1 if indices.size else 1
-    weights = np.random.default_rng(PROJECTION_SEED).uniform(1.0, 2.0, n) if n > _W[0].size else _W[0][:n]
+    weights = _projection(max(4096, 1 << (n - 1).bit_length()))
     lo, hi = np.array(row_lo, float), np.array(row_hi, float)
     keep = _merge(indptr, indices, data, lo, hi, weights)
     if keep.all():
@@ -64,9 +72,6 @@ def merge_parallel(indptr, indices, data, row_lo, row_hi):
     kept = np.flatnonzero(keep)
     take = np.repeat(keep, lens)
     return np.concatenate([[0], np.cumsum(lens[kept])]), indices[take], data[take], lo[kept], hi[kept], kept
-
-
-_W = [np.random.default_rng(PROJECTION_SEED).uniform(1.0, 2.0, 4096)]
 
 
 @njit(cache=True)
