@@ -111,6 +111,9 @@ hybrid:
     UF:                              # U's modes per speed band, F's edges: item 5's richer model (docs/hybridization.md)
       family: {select: vx, bands: [27, 37], members: [{file: fitted/model-UF1.yaml}, {file: fitted/model-UF2.yaml},
                                                       {file: fitted/model-UF3.yaml}]}
+    UFG:                             # UF with a high-speed member fitted around the higher-fidelity car's loops
+      family: {select: vx, bands: [27, 37], members: [{file: fitted/model-UF1.yaml}, {file: fitted/model-UF2.yaml},
+                                                      {file: fitted/model-UG3.yaml}]}
   constraints:
     RMP: {file: fitted/constraint-RMP.yaml}
     BMP: {file: fitted/constraint-BMP.yaml}
@@ -149,6 +152,7 @@ controllers:
   F-RMP: {model: F, constraints: [RMP], target: milp}
   F-BMP: {model: F, constraints: [BMP], target: milp}
   UF-BMP: {model: UF, constraints: [BMP], target: milp}
+  UFG-BMP: {model: UFG, constraints: [BMP], target: milp}
 
 mpc:
   horizon: 10
