@@ -151,12 +151,13 @@ class Validation:
     def score(self, controller: str, problem=None) -> dict:
         """The closed loops of ``controller`` (a model_accuracy controller string) in ``problem`` (default the
         spec's): per run the mean error, whether it meets the rule, its median CPU ms per step; the count of
-        runs meeting the rule, the mean of the means and the median of the runs' median CPU ms."""
+        runs meeting the rule, the mean of the means, the median of the runs' median CPU ms, the worst run's p95 CPU
+        ms and the steps not proven optimal (a ``+budget=S`` stop)."""
         import numpy as np
 
         problem = self.problem if problem is None else problem
         build = self.per_run(problem, controller, self.horizon, self.system)  # NL compiled once, as the references
-        means, met, cpu = [], [], []
+        means, met, cpu, p95, unproven = [], [], [], [], []
         for i, ((mu, _), ref) in enumerate(zip(self.cases, self.refs, strict=True)):
             r = self.track(problem, build(), ref, self.spec, self.plant, mu, self.steps)
             e = r["mean"]
@@ -164,8 +165,11 @@ class Validation:
             means.append(e)
             met.append(bool(ok))
             cpu.append(r["cpu_median_ms"])
-        return {"means": means, "met_runs": met, "cpu_ms": cpu, "met": int(sum(met)),
-                "mean": float(np.mean(means)), "cpu_median_ms": float(np.median(cpu))}
+            p95.append(r["cpu_p95_ms"])
+            unproven.append(r["unproven"])
+        return {"means": means, "met_runs": met, "cpu_ms": cpu, "cpu_p95": p95, "unproven": unproven,
+                "met": int(sum(met)), "mean": float(np.mean(means)), "cpu_median_ms": float(np.median(cpu)),
+                "cpu_p95_max_ms": float(np.max(p95)), "unproven_steps": int(sum(unproven))}
 
     def labels(self) -> list[str]:
         return list(self._labels)
@@ -252,7 +256,10 @@ def report(run: dict, note: str) -> list[str]:
     print("\nranking (most runs meeting the rule, then the lower mean of means, then the lower median CPU ms):")
     for i, c in enumerate(order, 1):
         s = run["scores"][c]
-        print(f"{i:2d}. {c}: {s['met']} of {len(run['cases'])}, mean {s['mean']:.2f} %, {s['cpu_median_ms']:.0f} ms")
+        tail = (f" (worst p95 {s['cpu_p95_max_ms']:.0f} ms, {s['unproven_steps']} steps unproven)"
+                if "cpu_p95_max_ms" in s else "")  # runs saved before the tail was recorded lack it
+        print(f"{i:2d}. {c}: {s['met']} of {len(run['cases'])}, mean {s['mean']:.2f} %, {s['cpu_median_ms']:.0f} ms"
+              f"{tail}")
     print(f"\nchoice: {order[0]}")
     return order
 

@@ -132,22 +132,23 @@ def run(controllers: list[str], cases: list[str], budget: float | None, jit: boo
 def per_run(problem, controller: str, horizon: int, system, jit: bool = True, budget: float | None = None):
     """A zero-argument callable giving the controller of the string ``controller`` for each closed loop: an NL one
     built once (compiled with ``jit``; its ``reset()`` at a loop's start forgets everything), a hybrid one built
-    anew each time (``budget`` s per step), so that no state of an earlier loop (incumbents, the search's step
-    counter) carries over."""
+    anew each time (``budget`` s per step unless the string says ``+budget=S``), so that no state of an earlier
+    loop (incumbents, the search's step counter) carries over."""
     from mmps.mpc.factory import make_controller
 
     name, opts = variant(controller)
     if problem.controllers[name].target == "nlp":
         ctrl = make_controller(problem, name, horizon, system=system, jit=jit, **opts)
         return lambda: ctrl
-    return lambda: make_controller(problem, name, horizon, budget=budget, **opts)
+    opts.setdefault("budget", budget)
+    return lambda: make_controller(problem, name, horizon, **opts)
 
 
 def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int,
           plant_params: dict[str, float] | None = None) -> dict:
     """One closed loop of ``ctrl`` on ``ref`` (plant friction ``mu``, ``None``: nominal; ``plant_params``: values
     replaced in the higher-fidelity plant): mean / max tracking error (%), CPU and wall times per step (ms),
-    violations and fallbacks."""
+    violations, fallbacks and the steps not proven optimal."""
     import numpy as np
 
     from mmps.bench.runner import make_run_plant
@@ -160,17 +161,20 @@ def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, step
     return {"mean": r.metrics["error_mean"], "max": r.metrics["error_max"],
             "cpu_median_ms": 1e3 * float(np.median(timed.cpu)), "cpu_p95_ms": 1e3 * float(np.percentile(timed.cpu, 95)),
             "median_ms": 1e3 * r.metrics["time_median"], "p95_ms": 1e3 * r.metrics["time_p95"],
-            "violations": r.metrics["violations"], "fallbacks": r.metrics["fallbacks"]}
+            "violations": r.metrics["violations"], "fallbacks": r.metrics["fallbacks"],
+            "unproven": sum(st != "optimal" for st in r.statuses)}
 
 
 #: the ``+key=value`` suffixes of a controller name: the Estimate stage's options, the integer horizon
-SUFFIXES = {"gain": ("offset_gain", float), "decay": ("offset_decay", float), "ni": ("integer_horizon", int)}
+SUFFIXES = {"gain": ("offset_gain", float), "decay": ("offset_decay", float), "ni": ("integer_horizon", int),
+            "budget": ("budget", float)}
 
 
 def variant(c: str) -> tuple[str, dict]:
     """``"T-BMP+offset+decay=0.8"`` -> ``("T-BMP", {"offset": True, "offset_decay": 0.8})``; ``+realtime``:
-    the ``realtime`` preset (hybrid controllers), ``+ni=N`` its (or ``fast``'s) integer horizon, ``+modebb``
-    the mode branch and bound as the exact back end (the default), ``+highs`` HiGHS."""
+    the ``realtime`` preset (hybrid controllers), ``+ni=N`` its (or ``fast``'s) integer horizon, ``+budget=S`` a
+    hybrid controller's time budget per step (s; the best plan found when it is up), ``+modebb`` the mode branch
+    and bound as the exact back end (the default), ``+highs`` HiGHS."""
     name, *extras = c.split("+")
     opts: dict = {}
     for e in extras:
@@ -185,7 +189,7 @@ def variant(c: str) -> tuple[str, dict]:
             opts[SUFFIXES[key][0]] = SUFFIXES[key][1](value)
         else:
             raise SystemExit(f"unknown controller suffix {e!r} in {c!r}: +offset, +gain=A, +decay=R, +realtime, "
-                             "+ni=N, +modebb, +highs")
+                             "+ni=N, +budget=S, +modebb, +highs")
     if {"offset_gain", "offset_decay"} & set(opts) and not opts.get("offset"):
         raise SystemExit(f"{c!r}: +gain / +decay need +offset")
     return name, opts
