@@ -51,9 +51,11 @@ def parse_candidates(text: str, problem) -> list[str]:
     if not all(out):
         raise SystemExit(f"--candidates {text!r}: an empty candidate (two commas, or one at an end)")
     for c in out:
-        name, _ = variant(c)
+        name, opts = variant(c)
         if name not in problem.controllers:
             raise SystemExit(f"candidate {c!r}: no controller {name!r} in the spec ({', '.join(problem.controllers)})")
+        if "budget" in opts and problem.controllers[name].target == "nlp":
+            raise SystemExit(f"candidate {c!r}: +budget is a hybrid controller's time budget, {name!r} is an NLP")
     dup = sorted({c for c in out if out.count(c) > 1})
     if dup:
         raise SystemExit(f"candidate {dup[0]!r} given twice")

@@ -29,8 +29,10 @@ def test_candidates_are_parsed_and_bad_ones_refused_by_name():
     assert cc.parse_candidates(" V-BMP+offset+gain=1+decay=0.8 ,F-BMP", PROBLEM) == ["V-BMP+offset+gain=1+decay=0.8",
                                                                                     "F-BMP"]
     assert cc.parse_candidates("NL-1+offset+gain=1", PROBLEM) == ["NL-1+offset+gain=1"]  # the baseline, tuned alike
+    assert cc.parse_candidates("V-BMP+offset+budget=0.02", PROBLEM) == ["V-BMP+offset+budget=0.02"]
     for text, words in [("V-BMP,X-BMP", "'X-BMP'"), ("V-BMP,,F-BMP", "empty"),
-                        ("F-BMP,F-BMP", "twice"), ("V-BMP+gain=1", r"need \+offset"), ("V-BMP+offst", "'offst'")]:
+                        ("F-BMP,F-BMP", "twice"), ("V-BMP+gain=1", r"need \+offset"), ("V-BMP+offst", "'offst'"),
+                        ("NL-1+budget=0.02", "an NLP")]:
         with pytest.raises(SystemExit, match=words):
             cc.parse_candidates(text, PROBLEM)
 
@@ -151,3 +153,14 @@ def test_several_validation_draws_keep_their_runs_apart():
     for bad in ("0,0", "a", "0,,1"):
         with pytest.raises(argparse.ArgumentTypeError):
             cc.parse_seeds(bad)
+
+
+def test_budget_suffix_reaches_the_hybrid_controller_and_the_run_default_does_not_override_it():
+    from model_accuracy import per_run
+
+    from mmps.bench.runner import problem_and_system
+
+    problem, system = problem_and_system(str(ROOT / "specs" / "vehicle.yaml"))
+    assert per_run(problem, "T-BMP+budget=0.02", 3, system, budget=0.5)().stages.budget.seconds == 0.02
+    assert per_run(problem, "T-BMP", 3, system, budget=0.5)().stages.budget.seconds == 0.5
+    assert per_run(problem, "T-BMP", 3, system)().stages.budget.seconds is None
