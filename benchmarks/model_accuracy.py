@@ -144,11 +144,16 @@ def per_run(problem, controller: str, horizon: int, system, jit: bool = True, bu
     return lambda: make_controller(problem, name, horizon, **opts)
 
 
+#: the step statuses where the solver's own optimality test passed (global for a MILP, local for an NLP); any
+#: other step stopped at a time limit or budget, or failed
+CERTIFIED = ("optimal", "locally_optimal")
+
+
 def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, steps: int,
           plant_params: dict[str, float] | None = None) -> dict:
     """One closed loop of ``ctrl`` on ``ref`` (plant friction ``mu``, ``None``: nominal; ``plant_params``: values
     replaced in the higher-fidelity plant): mean / max tracking error (%), CPU and wall times per step (ms),
-    violations, fallbacks and the steps not proven optimal."""
+    violations, fallbacks and the steps whose solver did not pass its optimality test (:data:`CERTIFIED`)."""
     import numpy as np
 
     from mmps.bench.runner import make_run_plant
@@ -162,7 +167,8 @@ def track(problem, ctrl, ref, spec: str, plant_name: str, mu: float | None, step
             "cpu_median_ms": 1e3 * float(np.median(timed.cpu)), "cpu_p95_ms": 1e3 * float(np.percentile(timed.cpu, 95)),
             "median_ms": 1e3 * r.metrics["time_median"], "p95_ms": 1e3 * r.metrics["time_p95"],
             "violations": r.metrics["violations"], "fallbacks": r.metrics["fallbacks"],
-            "unproven": sum(st != "optimal" for st in r.statuses)}
+            "unproven": sum(st not in CERTIFIED for st in r.statuses)}
+
 
 
 #: the ``+key=value`` suffixes of a controller name: the Estimate stage's options, the integer horizon
