@@ -61,50 +61,15 @@ class CpuTimed:
 
 def with_mpc_terms(problem, rate_bounds: str | None = None, rate_weights: str | None = None,
                    actuator_lags: str | None = None):
-    """``problem`` with MPC terms added to its settings, for every controller of the run (NL and hybrid alike): the
-    bounds ``|u(k) - u(k-1)| <= R`` of ``"delta=0.05,Fxr=500"`` (the spec's ``mpc.rate_bounds``), the l1 weights
-    ``w |u(k) - u(k-1)|`` of ``"delta=0.2"`` (``mpc.weights.delta_inputs``) and the actuator time constants of
-    ``"delta=0.05"`` in seconds (``mpc.actuator_lags``, :mod:`mmps.mpc.actuators`); ``None``: as is."""
-    from dataclasses import replace
+    """:func:`mmps.spec.terms.with_mpc_terms` for these scripts' flags: a bad item stops the script with its
+    message, no traceback."""
+    from mmps.errors import MmpsError
+    from mmps.spec.terms import with_mpc_terms as terms
 
-    import numpy as np
-
-    mpc = problem.mpc
-    names = problem.input_names
-    if rate_bounds:
-        du = np.full(len(names), np.inf) if mpc.du_max is None else np.array(mpc.du_max, float)
-        for u, v in _per_input(problem, rate_bounds, "--rate-bounds", strict=True).items():
-            du[names.index(u)] = v
-        mpc = replace(mpc, du_max=du)
-    if rate_weights:
-        w = np.zeros(len(names)) if mpc.theta_du is None else np.array(mpc.theta_du, float)
-        for u, v in _per_input(problem, rate_weights, "--rate-weights", strict=False).items():
-            w[names.index(u)] = v
-        mpc = replace(mpc, theta_du=w)
-    if actuator_lags:
-        mpc = replace(mpc, actuator_lags=_per_input(problem, actuator_lags, "--actuator-lags", strict=True))
-    return problem if mpc is problem.mpc else replace(problem, mpc=mpc)
-
-
-def _per_input(problem, text: str, flag: str, strict: bool) -> dict[str, float]:
-    """The ``input=value`` items of ``text`` in their order; each value must be positive (``strict``) or
-    nonnegative and finite, each name an input."""
-    names = problem.input_names
-    out = {}
-    for item in text.split(","):
-        key, _, value = item.partition("=")
-        key = key.strip()
-        if key not in names:
-            raise SystemExit(f"{flag} {text!r}: {key!r} is not an input ({', '.join(names)})")
-        try:
-            v = float(value)
-        except ValueError:
-            v = float("nan")
-        if not (v > 0 if strict else v >= 0) or v == float("inf"):
-            kind = "a positive" if strict else "a nonnegative"
-            raise SystemExit(f"{flag} {text!r}: {key}'s value must be {kind} number, got {value!r}")
-        out[key] = v
-    return out
+    try:
+        return terms(problem, rate_bounds, rate_weights, actuator_lags)
+    except MmpsError as exc:
+        raise SystemExit(str(exc)) from None
 
 
 def run(controllers: list[str], cases: list[str], budget: float | None, jit: bool, steps: int, horizon: int,

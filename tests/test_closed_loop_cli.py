@@ -6,6 +6,7 @@ import csv
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from mmps.cli import main
@@ -40,6 +41,8 @@ def test_simulate_json_output_is_clean(tmp_path, capsys):
     (["--controller", "exact-diamond", "--maneuver", "2"], "unknown maneuver 2"),
     (["--controller", "exact-diamond", "--mu", "0.8"], "--mu / --disturbance"),
     (["--controller", "exact-diamond", "--horizon", "0"], "--horizon/-N: expected a whole number >= 1"),
+    (["--controller", "exact-diamond", "--rate-bounds", "v=1"], "--rate-bounds 'v=1': 'v' is not an input (u)"),
+    (["--controller", "NL-1", "--rate-weights", "u=-1"], "u's value must be a nonnegative number"),
 ])
 def test_simulate_errors_exit_2(tmp_path, capsys, argv, message):
     try:
@@ -57,3 +60,18 @@ def test_unknown_option_exit_2(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["simulate", SCALAR, "--controller", "NL-1", "--bogus"])
     assert exc.value.code == 2
+
+
+def test_rate_bound_flag_bounds_the_applied_moves_and_keeps_its_own_files(tmp_path):
+    """``--rate-bounds u=0.05`` is the spec's ``mpc.rate_bounds`` for one run: every applied move is within it (the
+    unbounded run moves more), and the run's files carry a digest of the terms."""
+    def moves(extra):
+        rc = main(["simulate", SCALAR, "-c", "exact-diamond", "--horizon", "3", "--steps", "6", *extra,
+                   "--out", str(tmp_path), "--no-progress"])
+        assert rc == 0
+        [f] = [p for p in tmp_path.glob("*.csv") if ("mpc" in p.name) == bool(extra)]
+        u = [float(r["u"]) for r in csv.DictReader(f.open()) if r["u"] != ""]
+        return float(np.max(np.abs(np.diff(u))))
+
+    assert moves([]) > 0.05
+    assert moves(["--rate-bounds", "u=0.05"]) <= 0.05 + 1e-9

@@ -116,6 +116,12 @@ def register(subparsers) -> None:
                    help="NL controllers: compile the NLP's derivatives with the C compiler (default: when one is "
                         "on the PATH; built once per machine, cached by the NLP's hash)")
     add_preset_arguments(p)
+    p.add_argument("--rate-bounds", metavar="U=R,..", help="input-rate bounds |u(k) - u(k-1)| <= R for this run, "
+                   "e.g. delta=0.05 (the spec's mpc.rate_bounds; NL and hybrid controllers alike)")
+    p.add_argument("--rate-weights", metavar="U=W,..", help="l1 input-rate weights for this run, e.g. delta=0.2 "
+                   "(mpc.weights.delta_inputs)")
+    p.add_argument("--actuator-lags", metavar="U=TAU,..", help="actuator time constants (s) the controller predicts "
+                   "with in this run, e.g. delta=0.05,Fxf=0.08 (mpc.actuator_lags)")
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
     p.add_argument("--force", action="store_true", help="replace the files of an earlier run with the same name")
@@ -153,9 +159,10 @@ def run(args: argparse.Namespace) -> int:
     from mmps.mpc.io import summary, write_csv, write_json
     from mmps.spec import load
     from mmps.spec.limits import check_horizon
+    from mmps.spec.terms import with_mpc_terms
 
     spec = Path(args.spec)
-    problem = load(spec)
+    problem = with_mpc_terms(load(spec), args.rate_bounds, args.rate_weights, args.actuator_lags)
     if args.controller not in problem.controllers:
         raise unknown("controller", args.controller, controller_names(problem))
     refuse_flags(args, "NL" if problem.controllers[args.controller].target == "nlp" else "hybrid", APPLIES)
@@ -251,6 +258,9 @@ def _stem(name: str, args) -> str:
         parts.append(f"ni{args.integer_horizon}")
     if getattr(args, "stage", None):  # a short digest: runs with other stage options keep their own files
         parts.append("st" + hashlib.sha256(repr(sorted(args.stage)).encode()).hexdigest()[:6])
+    terms = [getattr(args, k, None) for k in ("rate_bounds", "rate_weights", "actuator_lags")]
+    if any(terms):  # the same for the MPC terms of the run
+        parts.append("mpc" + hashlib.sha256(repr(terms).encode()).hexdigest()[:6])
     return "-".join(p for p in parts if p)
 
 
