@@ -165,3 +165,24 @@ def test_budget_on_the_high_fidelity_plant(problem):
     assert b.prediction["horizon_rmse_pct"]["r"] > 0.1
     with pytest.raises(MmpsError, match="spec file"):
         PlantSetup("high-fidelity").build(problem, [])
+
+
+def test_with_actuator_lags_the_floor_predicts_them_too(problem):
+    """The budget's exact runs predict with the problem's actuator lags as the diagnosed controller does, so NL-1's
+    own budget with the lags is still all floor, and the floor is NL-1 with the lags (on the higher-fidelity plant,
+    whose actuators lag, a different loop from NL-1 without them)."""
+    from mmps.bench.runner import make_run_plant
+    from mmps.spec.terms import with_mpc_terms
+
+    ref = maneuver_reference(str(SPEC), 3, "high-fidelity")
+    lagged = with_mpc_terms(problem, actuator_lags="delta=0.05,Fxf=0.08,Fxr=0.08")
+    b = error_budget(lagged, "NL-1", ref, steps=3, plant=PlantSetup("high-fidelity", spec=str(SPEC)))
+    assert abs(b.mean["constraint"]) <= RUN_TOL and abs(b.mean["model"]) <= RUN_TOL
+
+    def loop(p):
+        return closed_loop(p, make_controller(p, "NL-1", 10), make_run_plant(str(SPEC), "high-fidelity"), ref, 3,
+                           x0=ref.states[0]).metrics["error_mean"]
+
+    with_lags = loop(lagged)
+    assert abs(b.mean["floor"] - with_lags) <= RUN_TOL
+    assert abs(with_lags - loop(problem)) > 1e-3  # the lags change the loop

@@ -144,20 +144,33 @@ def _run_summary(r: LoopResult) -> dict[str, Any]:
 
 def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup, horizon: int, *, system=None,
                       **options: Any):
-    """``(X(C_P), X(A))``: the exact-model controller with the true constraints and with ``A``."""
+    """``(X(C_P), X(A))``: the exact-model controller with the true constraints and with ``A`` (predicting with the
+    problem's actuator lags as the controller does, :mod:`mmps.mpc.actuators`)."""
     from mmps.mpc.factory import make_controller
 
-    cons = [problem.hybrid_constraints[c] for c in spec.constraints if c in problem.hybrid_constraints]
     if plant.nonlinear:
+        lags = problem.mpc.actuator_lags if problem.mpc is not None else None
+        inner = problem
+        if lags:
+            from mmps.mpc.actuators import with_actuators
+            from mmps.system import System
+
+            inner = with_actuators(problem, lags)
+            system = System.from_problem(inner)
+        cons = [inner.hybrid_constraints[c] for c in spec.constraints if c in inner.hybrid_constraints]
         # the floor is the spec's NL-1 when it declares one (its path-constraint form and options), so that
         # the floor is the NL-1 every benchmark reports
         nl1 = problem.controllers.get("NL-1")
         base = nl1 if nl1 is not None and nl1.target == "nlp" and nl1.model == "nonlinear" else \
             ControllerSpec("X-true", "nonlinear", ("nonlinear",), "nlp")
-        true = NonlinearController(problem, replace(base, name="X-true"), horizon, system=system)
+        true = NonlinearController(inner, replace(base, name="X-true"), horizon, system=system)
         # a controller without hybrid constraints keeps the true ones: then A is the truth
-        approx = (ApproxConstrainedNL(problem, cons, horizon, system=system, name="X-A") if cons else
-                  NonlinearController(problem, replace(base, name="X-A"), horizon, system=system))
+        approx = (ApproxConstrainedNL(inner, cons, horizon, system=system, name="X-A") if cons else
+                  NonlinearController(inner, replace(base, name="X-A"), horizon, system=system))
+        if lags:
+            from mmps.mpc.actuators import ActuatorObserver
+
+            true, approx = ActuatorObserver(true, problem, lags), ActuatorObserver(approx, problem, lags)
         return true, approx
     # an MMPS plant: the MILP with the plant's model; its true constraints are the controller's ``A``
     names = tuple(spec.constraints)

@@ -101,6 +101,12 @@ def register(subparsers) -> None:
     d.add_argument("--plant", default="nonlinear",
                    help="plant of --diagnose: 'nonlinear', 'high-fidelity' (the plant beside the spec, tracking its "
                    "own references) or a hybrid model name (an exact MMPS plant)")
+    d.add_argument("--rate-bounds", metavar="U=R,..", help="--diagnose: input-rate bounds for every run of the "
+                   "budget, e.g. delta=0.05 (the spec's mpc.rate_bounds)")
+    d.add_argument("--rate-weights", metavar="U=W,..", help="--diagnose: l1 input-rate weights (mpc.weights."
+                   "delta_inputs)")
+    d.add_argument("--actuator-lags", metavar="U=TAU,..", help="--diagnose: actuator time constants (s) every run "
+                   "predicts with (mpc.actuator_lags)")
     p.set_defaults(run=run)
 
 
@@ -460,10 +466,11 @@ def _diagnose(args: argparse.Namespace) -> int:
     from mmps.bench.budget import PlantSetup, error_budget
     from mmps.cli.simulate import load_reference
     from mmps.spec import load
+    from mmps.spec.terms import with_mpc_terms
     from mmps.system.highfidelity import REFERENCE_DIR
 
     spec = Path(args.spec)
-    problem = load(spec)
+    problem = with_mpc_terms(load(spec), args.rate_bounds, args.rate_weights, args.actuator_lags)
     names = [c.strip() for c in args.diagnose.split(",") if c.strip()]
     for c in names:
         if c not in problem.controllers:
