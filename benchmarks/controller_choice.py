@@ -154,7 +154,7 @@ class Validation:
         """The closed loops of ``controller`` (a model_accuracy controller string) in ``problem`` (default the
         spec's): per run the mean error, whether it meets the rule, its median CPU ms per step; the count of
         runs meeting the rule, the mean of the means, the median of the runs' median CPU ms, the worst run's p95 CPU
-        ms and the steps not proven optimal (a ``+budget=S`` stop)."""
+        ms and the steps whose solver did not pass its own optimality test (a ``+budget=S`` or time-limit stop)."""
         import numpy as np
 
         problem = self.problem if problem is None else problem
