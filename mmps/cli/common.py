@@ -106,6 +106,17 @@ def scheduler(text: str) -> str:
 
 
 # --- flags that apply ------------------------------------------------------------------------------
+def add_mpc_term_arguments(p, where: str = "this run") -> None:
+    """``--rate-bounds``, ``--rate-weights``, ``--actuator-lags``: the spec's MPC terms for ``where``
+    (:func:`mmps.spec.terms.with_mpc_terms`, every controller alike)."""
+    p.add_argument("--rate-bounds", metavar="U=R,..", help=f"input-rate bounds |u(k) - u(k-1)| <= R for {where}, "
+                   "e.g. delta=0.05 (the spec's mpc.rate_bounds)")
+    p.add_argument("--rate-weights", metavar="U=W,..", help=f"l1 input-rate weights for {where}, e.g. delta=0.2 "
+                   "(mpc.weights.delta_inputs)")
+    p.add_argument("--actuator-lags", metavar="U=TAU,..", help=f"actuator time constants (s) predicted with in "
+                   f"{where}, e.g. delta=0.05,Fxf=0.08 (mpc.actuator_lags)")
+
+
 def refuse_flags(args: argparse.Namespace, kind: str, applies: dict[str, tuple[set[str], str]]) -> None:
     """Refuse a given flag that does not apply to ``kind``: ``applies[flag] = (kinds, reason)``."""
     for flag, (kinds, reason) in applies.items():

@@ -16,7 +16,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from mmps.cli.common import output_dir
+from mmps.cli.common import add_mpc_term_arguments, output_dir
 from mmps.errors import MmpsError
 
 
@@ -101,12 +101,7 @@ def register(subparsers) -> None:
     d.add_argument("--plant", default="nonlinear",
                    help="plant of --diagnose: 'nonlinear', 'high-fidelity' (the plant beside the spec, tracking its "
                    "own references) or a hybrid model name (an exact MMPS plant)")
-    d.add_argument("--rate-bounds", metavar="U=R,..", help="--diagnose: input-rate bounds for every run of the "
-                   "budget, e.g. delta=0.05 (the spec's mpc.rate_bounds)")
-    d.add_argument("--rate-weights", metavar="U=W,..", help="--diagnose: l1 input-rate weights (mpc.weights."
-                   "delta_inputs)")
-    d.add_argument("--actuator-lags", metavar="U=TAU,..", help="--diagnose: actuator time constants (s) every run "
-                   "predicts with (mpc.actuator_lags)")
+    add_mpc_term_arguments(d, "every run of --diagnose")
     p.set_defaults(run=run)
 
 

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 from mmps.cli.common import (
+    add_mpc_term_arguments,
     check_controller,
     claim,
     count,
@@ -116,12 +117,7 @@ def register(subparsers) -> None:
                    help="NL controllers: compile the NLP's derivatives with the C compiler (default: when one is "
                         "on the PATH; built once per machine, cached by the NLP's hash)")
     add_preset_arguments(p)
-    p.add_argument("--rate-bounds", metavar="U=R,..", help="input-rate bounds |u(k) - u(k-1)| <= R for this run, "
-                   "e.g. delta=0.05 (the spec's mpc.rate_bounds; NL and hybrid controllers alike)")
-    p.add_argument("--rate-weights", metavar="U=W,..", help="l1 input-rate weights for this run, e.g. delta=0.2 "
-                   "(mpc.weights.delta_inputs)")
-    p.add_argument("--actuator-lags", metavar="U=TAU,..", help="actuator time constants (s) the controller predicts "
-                   "with in this run, e.g. delta=0.05,Fxf=0.08 (mpc.actuator_lags)")
+    add_mpc_term_arguments(p)
     p.add_argument("--out", default="results/simulate", help="output directory (default: %(default)s)")
     p.add_argument("--plot", action="store_true", help="also write PNG plots")
     p.add_argument("--force", action="store_true", help="replace the files of an earlier run with the same name")
