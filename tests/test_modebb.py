@@ -215,21 +215,25 @@ class _Recorder:
 KEYS = ("lb", "ub", "row_lo", "row_hi", "data")
 
 
-@pytest.mark.parametrize("controller", ["T-BMP", "R-BMP"])
-def test_recorded_vehicle_states(controller):
+@pytest.mark.parametrize("controller, lags", [("T-BMP", None), ("R-BMP", None),
+                                              ("T-BMP", {"Fxf": 0.08})])
+def test_recorded_vehicle_states(controller, lags):
     """The tightened per-step MILPs of the fast preset at recorded states of maneuver 2 (Np = 3):
     modebb from the controller's incumbent (persistent, pseudocosts shifted), modebb cold with HiGHS node
-    LPs, the back-end entry point, HiGHS and brute force agree."""
+    LPs, the back-end entry point, HiGHS and brute force agree; with an actuator lag too."""
+    from mmps.mpc.actuators import ActuatorObserver, with_actuators
     from mmps.mpc.hybrid import HybridController
 
     problem, ref = _vehicle()
     Np = 3
-    ctrl = HybridController(problem, problem.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9,
-                            scale=False)  # the recorded data write into the model as built
+    inner = problem if lags is None else with_actuators(problem, lags)
+    hybrid = HybridController(inner, inner.controllers[controller], Np, time_limit=60.0, mip_gap=1e-9,
+                              scale=False)  # the recorded data write into the model as built
+    ctrl = hybrid if lags is None else ActuatorObserver(hybrid, problem, lags)
     rec = _Recorder()
-    ctrl.backend = rec
-    groups = mode_groups(ctrl.mpc)
-    a = ctrl.model
+    hybrid.backend = rec
+    groups = mode_groups(hybrid.mpc)
+    a = hybrid.model
     assert sorted(map(tuple, one_hot_groups(a))) == sorted(map(tuple, groups))
     bb = ModeBB(a, groups, shift=len(groups) // Np)
     for k in (0, 12, 25, 33):
@@ -276,3 +280,4 @@ def test_a_row_is_left_out_only_when_it_holds_on_the_whole_box(seed):
     somewhere_violated = np.any((act < row_lo - slack) | (act > row_hi + slack), axis=0)
     assert not np.any(holds & somewhere_violated)
     assert np.all(holds[everywhere & np.all((act >= row_lo + slack) & (act <= row_hi - slack), axis=0)])
+
