@@ -149,29 +149,23 @@ def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup,
     from mmps.mpc.factory import make_controller
 
     if plant.nonlinear:
-        lags = problem.mpc.actuator_lags if problem.mpc is not None else None
-        inner = problem
-        if lags:
-            from mmps.mpc.actuators import with_actuators
-            from mmps.system import System
+        from mmps.mpc.actuators import predicting_actuators
 
-            inner = with_actuators(problem, lags)
-            system = System.from_problem(inner)
-        cons = [inner.hybrid_constraints[c] for c in spec.constraints if c in inner.hybrid_constraints]
         # the floor is the spec's NL-1 when it declares one (its path-constraint form and options), so that
         # the floor is the NL-1 every benchmark reports
         nl1 = problem.controllers.get("NL-1")
         base = nl1 if nl1 is not None and nl1.target == "nlp" and nl1.model == "nonlinear" else \
             ControllerSpec("X-true", "nonlinear", ("nonlinear",), "nlp")
-        true = NonlinearController(inner, replace(base, name="X-true"), horizon, system=system)
-        # a controller without hybrid constraints keeps the true ones: then A is the truth
-        approx = (ApproxConstrainedNL(inner, cons, horizon, system=system, name="X-A") if cons else
-                  NonlinearController(inner, replace(base, name="X-A"), horizon, system=system))
-        if lags:
-            from mmps.mpc.actuators import ActuatorObserver
 
-            true, approx = ActuatorObserver(true, problem, lags), ActuatorObserver(approx, problem, lags)
-        return true, approx
+        def approx(p: Problem, s):
+            # a controller without hybrid constraints keeps the true ones: then A is the truth
+            cons = [p.hybrid_constraints[c] for c in spec.constraints if c in p.hybrid_constraints]
+            return (ApproxConstrainedNL(p, cons, horizon, system=s, name="X-A") if cons else
+                    NonlinearController(p, replace(base, name="X-A"), horizon, system=s))
+
+        true = predicting_actuators(problem, system, lambda p, s: NonlinearController(
+            p, replace(base, name="X-true"), horizon, system=s))
+        return true, predicting_actuators(problem, system, approx)
     # an MMPS plant: the MILP with the plant's model; its true constraints are the controller's ``A``
     names = tuple(spec.constraints)
     x_spec = ControllerSpec("X-true", plant.kind, names, spec.target, spec.solver)

@@ -254,7 +254,9 @@ def _stem(name: str, args) -> str:
         parts.append(f"ni{args.integer_horizon}")
     if getattr(args, "stage", None):  # a short digest: runs with other stage options keep their own files
         parts.append("st" + hashlib.sha256(repr(sorted(args.stage)).encode()).hexdigest()[:6])
-    terms = [getattr(args, k, None) for k in ("rate_bounds", "rate_weights", "actuator_lags")]
+    from mmps.spec.terms import FLAGS
+
+    terms = [getattr(args, k, None) for k in FLAGS]
     if any(terms):  # the same for the MPC terms of the run
         parts.append("mpc" + hashlib.sha256(repr(terms).encode()).hexdigest()[:6])
     return "-".join(p for p in parts if p)

@@ -160,6 +160,19 @@ def check_supported(problem: Problem, constraints) -> None:
                         "not ellipsoid unions")
 
 
+def predicting_actuators(problem: Problem, system, build):
+    """``build(p, system)``: a controller of ``p``. Without ``mpc.actuator_lags``, ``build(problem, system)``; with
+    them, ``build`` on :func:`with_actuators`'s problem (and its system) in an :class:`ActuatorObserver`, so that
+    every controller, the factory's or a diagnostic's, predicts with the same actuators."""
+    lags = problem.mpc.actuator_lags if problem.mpc is not None else None
+    if not lags:
+        return build(problem, system)
+    from mmps.system import System
+
+    lagged = with_actuators(problem, lags)
+    return ActuatorObserver(build(lagged, System.from_problem(lagged)), problem, lags)
+
+
 class ActuatorObserver:
     """A controller of :func:`with_actuators`'s problem in the loop of the problem without the actuators: it adds
     the actuator states to the measured ones, ``a+ = alpha a + (1 - alpha) u`` from the commands applied (clipped

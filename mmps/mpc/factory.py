@@ -54,15 +54,12 @@ def make_controller(problem: Problem, name: str, horizon: int | None = None, *, 
     if int(horizon) < 1:
         raise MmpsError(f"the horizon must be at least 1, got {horizon}")
     if problem.mpc is not None and problem.mpc.actuator_lags:  # predict with the actuators (mmps.mpc.actuators)
-        from mmps.mpc.actuators import ActuatorObserver, check_supported, with_actuators
-        from mmps.system import System
+        from mmps.mpc.actuators import check_supported, predicting_actuators
 
         check_supported(problem, spec.constraints)
-        lagged = with_actuators(problem, problem.mpc.actuator_lags)
-        inner = make_controller(lagged, name, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=solver,
-                                system=System.from_problem(lagged) if spec.target == "nlp" else None, seed=seed,
-                                jit=jit, preset=preset, budget=budget, **options)
-        return ActuatorObserver(inner, problem, problem.mpc.actuator_lags)
+        return predicting_actuators(problem, system, lambda p, s: make_controller(
+            p, name, horizon, time_limit=time_limit, mip_gap=mip_gap, solver=solver,
+            system=s if spec.target == "nlp" else None, seed=seed, jit=jit, preset=preset, budget=budget, **options))
     if spec.target == "nlp":
         hybrid_only = sorted(set(options) & stage_option_names() - ESTIMATE_OPTIONS)  # NL takes the estimator
         if preset != "fast" or budget is not None or hybrid_only:
