@@ -186,3 +186,23 @@ def test_with_actuator_lags_the_floor_predicts_them_too(problem):
     with_lags = loop(lagged)
     assert abs(b.mean["floor"] - with_lags) <= RUN_TOL
     assert abs(with_lags - loop(problem)) > 1e-3  # the lags change the loop
+
+
+def test_with_the_offset_estimate_the_floor_estimates_too(problem):
+    """A diagnosed controller's estimator options go to the exact runs too: NL-1 + offset's own budget is all floor,
+    and the floor is NL-1 + offset's loop (a different loop from NL-1 without the estimate), so the estimate's gain
+    is not booked to the model and constraint terms."""
+    from mmps.bench.runner import make_run_plant
+
+    ref = maneuver_reference(str(SPEC), 3, "high-fidelity")
+    est = {"offset": True, "offset_gain": 1.0}
+    b = error_budget(problem, "NL-1", ref, steps=4, plant=PlantSetup("high-fidelity", spec=str(SPEC)), **est)
+    assert abs(b.mean["constraint"]) <= RUN_TOL and abs(b.mean["model"]) <= RUN_TOL
+
+    def loop(**options):
+        return closed_loop(problem, make_controller(problem, "NL-1", 10, **options),
+                           make_run_plant(str(SPEC), "high-fidelity"), ref, 4, x0=ref.states[0]).metrics["error_mean"]
+
+    with_offset = loop(**est)
+    assert abs(b.mean["floor"] - with_offset) <= RUN_TOL
+    assert abs(with_offset - loop()) > 10 * RUN_TOL  # the estimate changes the loop

@@ -56,14 +56,15 @@ class ApproxConstrainedNL(NonlinearController):
 
     def __init__(self, problem: Problem, constraints: list[HybridConstraint], horizon: int, *, system=None,
                  name: str = "NL-A", time_limit: float | None = None, temperature: float = NLP_TEMPERATURE,
-                 starts: int = 1):
+                 starts: int = 1, **options: Any):
         from mmps.encode.smooth import smooth_constraints
 
         n = len(problem.states)
         G, glo, ghi = smooth_constraints(constraints, problem.space, n, temperature)
         path = (G, (glo, ghi) if G is not None else None, [c.name for c in constraints] if G is not None else [])
         spec = ControllerSpec(name, "nonlinear", (), "nlp", starts=starts)
-        super().__init__(problem, spec, horizon, time_limit=time_limit, system=system, path_constraints=path)
+        super().__init__(problem, spec, horizon, time_limit=time_limit, system=system, path_constraints=path,
+                         **options)
 
 
 @dataclass
@@ -144,12 +145,17 @@ def _run_summary(r: LoopResult) -> dict[str, Any]:
 
 def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup, horizon: int, *, system=None,
                       **options: Any):
-    """``(X(C_P), X(A))``: the exact-model controller with the true constraints and with ``A`` (predicting with the
-    problem's actuator lags as the controller does, :mod:`mmps.mpc.actuators`)."""
+    """``(X(C_P), X(A))``: the exact-model controller with the true constraints and with ``A``, predicting with the
+    problem's actuator lags (:mod:`mmps.mpc.actuators`) and estimating with the estimator options in ``options``
+    (:data:`~mmps.mpc.stages.ESTIMATE_OPTIONS`) as the diagnosed controller does, so that only the model and the
+    constraints differ between the three loops."""
     from mmps.mpc.factory import make_controller
 
     if plant.nonlinear:
         from mmps.mpc.actuators import predicting_actuators
+        from mmps.mpc.stages import ESTIMATE_OPTIONS
+
+        est = {k: v for k, v in options.items() if k in ESTIMATE_OPTIONS}
 
         # the floor is the spec's NL-1 when it declares one (its path-constraint form and options), so that
         # the floor is the NL-1 every benchmark reports
@@ -160,11 +166,11 @@ def exact_controllers(problem: Problem, spec: ControllerSpec, plant: PlantSetup,
         def approx(p: Problem, s):
             # a controller without hybrid constraints keeps the true ones: then A is the truth
             cons = [p.hybrid_constraints[c] for c in spec.constraints if c in p.hybrid_constraints]
-            return (ApproxConstrainedNL(p, cons, horizon, system=s, name="X-A") if cons else
-                    NonlinearController(p, replace(base, name="X-A"), horizon, system=s))
+            return (ApproxConstrainedNL(p, cons, horizon, system=s, name="X-A", **est) if cons else
+                    NonlinearController(p, replace(base, name="X-A"), horizon, system=s, **est))
 
         true = predicting_actuators(problem, system, lambda p, s: NonlinearController(
-            p, replace(base, name="X-true"), horizon, system=s))
+            p, replace(base, name="X-true"), horizon, system=s, **est))
         return true, predicting_actuators(problem, system, approx)
     # an MMPS plant: the MILP with the plant's model; its true constraints are the controller's ``A``
     names = tuple(spec.constraints)
@@ -181,7 +187,8 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
     """The error budget of controller ``name`` tracking ``reference`` (module docstring).
 
     ``options`` go to :func:`mmps.mpc.factory.make_controller` for ``name`` (and for the exact MILP of an
-    MMPS plant), e.g. ``preset="paper"`` or ``budget=0.05``.
+    MMPS plant), e.g. ``preset="paper"`` or ``budget=0.05``; its estimator options (``offset=True``, ...) go to
+    the exact-model controllers too.
     """
     from mmps.mpc import closed_loop
     from mmps.mpc.factory import make_controller
@@ -199,8 +206,7 @@ def error_budget(problem: Problem, name: str, reference: Reference, *, steps: in
     cons = [problem.hybrid_constraints[c] for c in spec.constraints if c in problem.hybrid_constraints]
     P = plant.build(problem, cons, system)
     x0 = reference.states[0]
-    ctrl = make_controller(problem, name, horizon, system=system,
-                           **(options if spec.target != "nlp" else {}))
+    ctrl = make_controller(problem, name, horizon, system=system, **options)
     xt, xa = exact_controllers(problem, spec, plant, horizon, system=system, **options)
     loops = {}
     for key, c in (("exact_true", xt), ("exact_A", xa), ("controller", ctrl)):
