@@ -73,6 +73,15 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
     assert "ellipsoids" in yaml.safe_load((tmp_path / "constraint-BEL.yaml").read_text())
 
 
+def test_cli_names_one_constraint(tmp_path):
+    """``--name`` with one ``--constraints`` kind names its file, so a variant sits beside the shipped one."""
+    rc = main(["fit", str(SPEC), "--constraints", "BMP", "--name", "BMP3", "--constraint-modes", "BMP=3+1",
+               "--constraint-samples", "300", "--test-samples", "200", "--out", str(tmp_path)])
+    assert rc == 0 and not (tmp_path / "constraint-BMP.yaml").exists()
+    c = yaml.safe_load((tmp_path / "constraint-BMP3.yaml").read_text())
+    assert len(c["plus"]["A"]) == 3 and len(c["minus"]["A"]) == 1
+
+
 @pytest.mark.parametrize("argv,message", [
     (["--model", "Q"], "unknown 'Q'"),
     ([], "nothing to fit"),
@@ -84,6 +93,8 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
     (["--model", "T", "--domain", "nope<=1"], "not an output"),
     (["--model", "T", "--mirror", "vx"], "not symmetric"),
     (["--model", "T", "--mirror", "speed"], "not a state or input"),
+    (["--model", "T", "--constraints", "BMP", "--name", "X"], "exactly one --model or one --constraints"),
+    (["--constraints", "BMP,RMP", "--name", "X"], "exactly one --model or one --constraints"),
 ])
 def test_cli_errors(argv, message, capsys):
     assert main(["fit", str(SPEC), *argv]) == 2

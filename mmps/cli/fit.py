@@ -27,8 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("--model", action="append", default=[], metavar="GRID",
                    help="R, S or T (repeatable, or comma-separated, or 'all' for these three), or C: around the "
                    "closed loops of --anchors")
-    p.add_argument("--name", default=None, help="name of the fitted model (and its file model-NAME.yaml); default: "
-                   "the grid's letter (one --model only)")
+    p.add_argument("--name", default=None, help="name of the fitted model or constraint approximation (its file "
+                   "model-NAME.yaml or constraint-NAME.yaml); default: the grid's letter or the kind (one --model or "
+                   "one --constraints only)")
     p.add_argument("--anchors", default="NL-1,T-BMP", metavar="CTRL,..",
                    help="grid C: controllers whose closed loops (every maneuver, the plant frictions of --anchor-mu) "
                    "give the anchors (default %(default)s; MILP ones with the default preset, no budget)")
@@ -178,7 +179,7 @@ def run(args: argparse.Namespace) -> int:
     for g in grids if bands is None else []:
         reports[f"model-{g}"] = _fit_model(ctx, g, out, args)
     for k in kinds:
-        reports[f"constraint-{k}"] = _fit_constraint(ctx, k, out, args)
+        reports[f"constraint-{args.name or k}"] = _fit_constraint(ctx, k, out, args)
     if args.json:
         print(json.dumps(reports, indent=2))
     return 0
@@ -218,9 +219,10 @@ def context(args: argparse.Namespace):
     settings.x_noise, settings.u_spread = noise
     if not 0 < args.closed_loop_share <= 1:
         raise MmpsError(f"--closed-loop-share must be in (0, 1], got {args.closed_loop_share}")
-    if args.name is not None and (len(grids) != 1 or not args.name.replace("-", "").replace("_", "").isalnum()):
-        raise MmpsError("--name names one model (give exactly one --model) and must be letters, digits, - or _, "
-                        f"got {args.name!r}")
+    if args.name is not None and (len(grids) + len(kinds) != 1 or
+                                  not args.name.replace("-", "").replace("_", "").isalnum()):
+        raise MmpsError("--name names one fitted object (give exactly one --model or one --constraints) and must be "
+                        f"letters, digits, - or _, got {args.name!r}")
     bands = _bands(args, grids)
     settings.constraint_modes.update(_pairs(args.constraint_modes, "--constraint-modes"))
     for k in settings.constraint_modes:
@@ -361,7 +363,7 @@ def _fit_constraint(ctx, kind: str, out: Path, args) -> dict:
     c, report = fit_hybrid_constraint(ctx, kind)
     bar.update(1)
     bar.close()
-    _save(f"constraint-{kind}", dump_hybrid_constraint(c), f"{kind} constraint approximation fitted",
+    _save(f"constraint-{args.name or kind}", dump_hybrid_constraint(c), f"{kind} constraint approximation fitted",
           report, _print_constraint, lambda path: plot_constraint(ctx, c, path), out, args)
     return report
 
