@@ -10,6 +10,8 @@ when an effect goes is limited by that effect; what stays is the tires' share an
 
     python benchmarks/plant_effects.py                                       # NL-1, NL-1 + offset, the hf choice
     python benchmarks/plant_effects.py --controllers NL-1,UF-BMP+offset --rate-bounds delta=0.05 --json out.json
+    python benchmarks/plant_effects.py --controllers NL-1+offset --rate-bounds delta=0.05 \\
+        --actuator-lags delta=0.05,Fxf=0.08,Fxr=0.08 --variants "as is,no steering rate limit"
 """
 
 from __future__ import annotations
@@ -28,12 +30,15 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 #: the plant variants: parameter values replaced (lags of 5 ms, one RK4 substep, stand in for none)
 NO_LAGS = {"tau_delta": 0.005, "rate_delta": 100.0, "tau_F": 0.005}
 NO_LOAD_TRANSFER = {"h": 0.0, "tau_lt": 0.005}
+#: the steering lag kept, its rate limit gone: what a linear actuator prediction (``--actuator-lags``) misses
+NO_RATE_LIMIT = {"rate_delta": 100.0}
 VARIANTS = {"as is": {}, "no actuator lags": NO_LAGS, "no load transfer": NO_LOAD_TRANSFER,
-            "neither": {**NO_LAGS, **NO_LOAD_TRANSFER}}
+            "neither": {**NO_LAGS, **NO_LOAD_TRANSFER}, "no steering rate limit": NO_RATE_LIMIT}
 
 
 def run(spec: str, controllers: list[str], variants: dict[str, dict], per_maneuver: int, seed: int,
-        rate_bounds: str | None, rate_weights: str | None, steps: int = 40, horizon: int = 10) -> dict:
+        rate_bounds: str | None, rate_weights: str | None, steps: int = 40, horizon: int = 10,
+        actuator_lags: str | None = None) -> dict:
     """Per variant and controller the mean tracking error (%) of every validation loop, and its median CPU ms."""
     import numpy as np
     from controller_choice import plant_reference, validation_cases
@@ -42,7 +47,7 @@ def run(spec: str, controllers: list[str], variants: dict[str, dict], per_maneuv
     from mmps.bench.runner import problem_and_system
 
     problem, system = problem_and_system(spec)
-    problem = with_mpc_terms(problem, rate_bounds, rate_weights)
+    problem = with_mpc_terms(problem, rate_bounds, rate_weights, actuator_lags)
     cases, labels = validation_cases(system, per_maneuver, (seed,))
     out = {"cases": labels, "variants": {}}
     for vname, params in variants.items():
@@ -83,6 +88,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation-seed", type=int, default=0)
     ap.add_argument("--rate-bounds", default=None, metavar="U=R,..")
     ap.add_argument("--rate-weights", default=None, metavar="U=W,..")
+    ap.add_argument("--actuator-lags", default=None, metavar="U=TAU,..",
+                    help="actuator time constants every controller predicts with (model_accuracy.py)")
     ap.add_argument("--json", default=None, metavar="FILE")
     args = ap.parse_args(argv)
     names = [v.strip() for v in args.variants.split(",")]
@@ -93,8 +100,8 @@ def main(argv: list[str] | None = None) -> int:
     print("| plant | controller | mean %, nominal | mean %, mu 0.7 | nominal, per maneuver | median CPU |",
           "|---|---|---|---|---|---|", sep="\n", flush=True)
     out = run(args.spec, controllers, {v: VARIANTS[v] for v in names}, args.per_maneuver, args.validation_seed,
-              args.rate_bounds, args.rate_weights)
-    out.update(rate_bounds=args.rate_bounds, rate_weights=args.rate_weights)
+              args.rate_bounds, args.rate_weights, actuator_lags=args.actuator_lags)
+    out.update(rate_bounds=args.rate_bounds, rate_weights=args.rate_weights, actuator_lags=args.actuator_lags)
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=2))
     return 0
