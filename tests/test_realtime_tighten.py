@@ -221,3 +221,72 @@ def test_single_mode_maxes_get_m_zero_and_the_m_sum_is_the_solved_models():
     singles = [g for g in ctrl.tightener.groups if g.modes.count == 1]
     assert singles and all(np.all(e.M == 0) for g in singles for e in g.maxes)
     assert stats["m_ratio"] * ctrl.tightener.declared_m == pytest.approx(float(np.sum(ctrl.mpc.big_m_values())))
+
+
+def _rate_bounded(seed: int, du: float):
+    """The synthetic problem with the input-rate bound ``|u(k) - u(k-1)| <= du`` (per input, hard)."""
+    from dataclasses import replace
+
+    p = synthetic_problem(modes=(3, 2), constraint_modes=(2, 2), seed=seed)
+    return replace(p, mpc=replace(p.mpc, du_max=np.full(len(p.inputs), du)))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_rate_bounded_inputs_and_rollouts_stay_inside_their_boxes(seed):
+    """With a hard rate bound and a known ``u(-1)`` the input boxes are ``u(-1) -/+ (k + 1) du`` within the
+    declared box; every rate-respecting input sequence and its rollout stays inside the boxes the tightener
+    propagates from them, which are narrower than the declared-input ones."""
+    from mmps.mpc.plant import HybridPlant
+
+    p = _rate_bounded(seed, 0.1)
+    nx, Np = len(p.states), 5
+    c = HybridController(p, p.controllers["SYN"], Np, time_limit=30.0)
+    lo, hi = p.lo, p.hi
+    rng = np.random.default_rng(seed)
+    x0, u_prev = 0.5 * rng.uniform(lo[:nx], hi[:nx]), rng.uniform(lo[nx:], hi[nx:])
+    c.mpc.set_previous_input(None)
+    c.tightener.boxes(x0)
+    wide = c.tightener.X_hi - c.tightener.X_lo
+    c.mpc.set_previous_input(u_prev)
+    U_lo, U_hi = c.mpc.input_boxes()
+    c.tightener.boxes(x0)
+    Xlo, Xhi = c.tightener.X_lo, c.tightener.X_hi
+    assert np.all(Xhi - Xlo <= wide + 1e-12) and np.any(Xhi - Xlo < wide - 1e-6)
+    plant = HybridPlant(p, p.hybrid_models["SYN"], [])
+    inside = 0
+    for _ in range(300):
+        x, u = x0.copy(), u_prev.copy()
+        for k in range(Np):
+            step = rng.choice([-0.1, 0.1], len(u)) if rng.random() < 0.3 else rng.uniform(-0.1, 0.1, len(u))
+            u = np.clip(u + step, lo[nx:], hi[nx:])  # within the rate of u(k-1), which is in the box
+            assert np.all(u >= U_lo[k] - 1e-12) and np.all(u <= U_hi[k] + 1e-12)
+            x = plant.step(k, x, u)
+            if np.any(x < lo[:nx]) or np.any(x > hi[:nx]):
+                break  # left the declared box: no plan goes there
+            assert np.all(x >= Xlo[k + 1] - 1e-9) and np.all(x <= Xhi[k + 1] + 1e-9)
+            inside += 1
+    assert inside > 300
+
+
+@pytest.mark.parametrize("seed, du", [(0, 0.5), (2, 0.05)])
+def test_the_rate_reach_keeps_the_declared_box_optimum(seed, du):
+    """The MILP tightened with the rate reach of ``u(-1)`` has the optimum of the untightened one, at a ``u(-1)``
+    inside the box and one on its corner, and its big-M sum is below the declared-input tightening's."""
+    from mmps.mpc.controller import Plan
+
+    p = _rate_bounded(seed, du)
+    ref, x0 = p.mpc.reference, p.mpc.initial_state
+    nu, Np = len(p.inputs), 3
+    for u_prev in (0.5 * (p.lo[-nu:] + p.hi[-nu:]), p.hi[-nu:].copy()):
+        objs, ratios = [], []
+        for tighten in ("none", "interval", "interval"):
+            c = HybridController(p, p.controllers["SYN"], Np, time_limit=30.0, mip_gap=1e-9, tighten=tighten,
+                                 incumbent="none")
+            if len(objs) < 2:  # the third run: u(-1) unknown, the declared input box
+                c.previous = Plan(np.tile(u_prev, (Np, 1)), np.zeros((Np + 1, len(p.states))))
+            r = c.step(0, x0, ref.window(0, Np))
+            assert r.status == "optimal"
+            objs.append(r.objective)
+            ratios.append(c.tightener.stats["m_ratio"] if c.tightener is not None else 1.0)
+        assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7)
+        assert ratios[1] < ratios[2]

@@ -182,17 +182,18 @@ def next_box(lb, ub, k, offset, x_lo, x_hi, Xlo, Xhi, broken):
 
 
 @njit(cache=True)
-def propagate(A, C, N, b, F, u_lo, u_hi, offset, x_lo, x_hi, Xlo, Xhi, first, horizon):
-    """Boxes ``first + 1 .. horizon`` from box ``first`` (:meth:`Propagator.boxes`); returns ``broken``."""
-    nx, nu = Xlo.shape[1], u_lo.shape[0]
+def propagate(A, C, N, b, F, U_lo, U_hi, offset, x_lo, x_hi, Xlo, Xhi, first, horizon):
+    """Boxes ``first + 1 .. horizon`` from box ``first`` (:meth:`Propagator.boxes`), the inputs of step ``k`` in
+    ``[U_lo[k], U_hi[k]]`` (``(horizon, nu)``); returns ``broken``."""
+    nx, nu = Xlo.shape[1], U_lo.shape[1]
     zlo, zhi = np.empty(nx + nu), np.empty(nx + nu)
-    zlo[nx:], zhi[nx:] = u_lo, u_hi
     lb, ub = np.empty(A.shape[0]), np.empty(A.shape[0])
     flo, fhi = np.empty(nx), np.empty(nx)
     broken = horizon + 1
     for k in range(first, horizon):
         if broken > k:
             zlo[:nx], zhi[:nx] = Xlo[k], Xhi[k]
+            zlo[nx:], zhi[nx:] = U_lo[k], U_hi[k]
             row_ranges(A, C, N, b, zlo, zhi, lb, ub)
             function_ranges(F, lb, ub, flo, fhi)
         broken = next_box(flo, fhi, k, offset, x_lo, x_hi, Xlo, Xhi, broken)
@@ -354,10 +355,10 @@ def cut_boxes(x_lo, x_hi, lo, hi, Rlo, Rhi, broken):
 
 
 @njit(cache=True)
-def padded(Rlo, Rhi, x0, u_lo, u_hi, Xlo, Xhi, Zlo, Zhi):
+def padded(Rlo, Rhi, x0, U_lo, U_hi, Xlo, Xhi, Zlo, Zhi):
     """``Xlo``/``Xhi``: the boxes ``Rlo``/``Rhi`` widened by ``1e-9 (1 + |lo| + |hi|)`` (the float rounding
     of the interval sums), step 0 the point ``x0``; ``Zlo``/``Zhi`` ``(Np, n)``: the boxes of ``z(k) =
-    (x(k), u(k))``."""
+    (x(k), u(k))``, ``u(k)`` in ``[U_lo[k], U_hi[k]]``."""
     nx = Xlo.shape[1]
     for k in range(Xlo.shape[0]):
         for s in range(nx):
@@ -365,7 +366,7 @@ def padded(Rlo, Rhi, x0, u_lo, u_hi, Xlo, Xhi, Zlo, Zhi):
             Xlo[k, s], Xhi[k, s] = (x0[s], x0[s]) if k == 0 else (Rlo[k, s] - pad, Rhi[k, s] + pad)
     for k in range(Zlo.shape[0]):
         Zlo[k, :nx], Zhi[k, :nx] = Xlo[k], Xhi[k]
-        Zlo[k, nx:], Zhi[k, nx:] = u_lo, u_hi
+        Zlo[k, nx:], Zhi[k, nx:] = U_lo[k], U_hi[k]
 
 
 @njit(cache=True)
@@ -399,13 +400,13 @@ def warm() -> None:
     i1, i2, j2 = np.zeros(1, np.int64), np.zeros((1, 1), np.int64), np.zeros((1, 1), np.int32)
     b2 = np.zeros((1, 1), bool)
     table = (f2, i2, np.ones(1, np.int64), f1)
-    propagate(*table, np.zeros((1, 5), np.int64), f1, f1, f2, f2, f2, np.zeros((2, 1)), np.zeros((2, 1)), 1, 1)
+    propagate(*table, np.zeros((1, 5), np.int64), f2, f2, f2, f2, f2, np.zeros((2, 1)), np.zeros((2, 1)), 1, 1)
     i3 = np.zeros((1, 1, 1), np.int64)
     tighten_stack(*table, f2, f2, 0, i1, i1, b2, 1e-9, True, f2, f2, f3, f3, i1, f2, f2, i1, f2, i1, i1, i1, i1, i1,
                   i1, np.zeros((0, 5), np.int64), f2, f2, b2, b2, i3, i3, i3, i3, f3, f3, f1, f1, f1, f1, f1)
     objective_boxes(f1, f1, j2, f2, 0.0, np.inf, f2, f2)
     cuts(f2, f2, f2, f2)
     cut_boxes(f1, f1, f2, f2, f2, f2, 1)
-    padded(f2, f2, f1, f1, f1, f2, f2, f2, f2)
+    padded(f2, f2, f1, f2, f2, f2, f2, f2, f2)
     state_bounds(f2, f2, f1, f1, j2, False, f1, f1)
     total(f3)

@@ -133,6 +133,10 @@ class MpcModel:
     #: how often a step's encodings got new ``M`` arrays from a box (:meth:`set_step_box`, the step-0
     #: widening of :meth:`set_initial_state`): the tightener links them to its own arrays again then
     box_updates: int = 0
+    #: the hard input-rate bounds ``|u(k) - u(k-1)| <= du_max`` per input (``inf``: none), or None
+    du_max: np.ndarray | None = None
+    #: ``u(-1)`` as :meth:`set_previous_input` last set it (None: unknown)
+    u_prev: np.ndarray | None = None
 
     # --- sizes -----------------------------------------------------------------------------------
     @property
@@ -174,6 +178,18 @@ class MpcModel:
     @property
     def declared_hi(self) -> np.ndarray:
         return np.array([v.hi for v in self.states + self.inputs], float)
+
+    def input_boxes(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(U_lo, U_hi)``, ``(Np, nu)``: boxes holding every feasible ``u(k)``. The declared input box, and with
+        hard rate bounds and a known ``u(-1)`` within ``u(-1) -/+ (k + 1) du_max``: the rows ``|u(j) - u(j-1)|
+        <= du_max`` of steps ``0..k`` add up to that (blocked moves change by 0 inside a block)."""
+        lo, hi = self.declared_lo[self.nx:], self.declared_hi[self.nx:]
+        U_lo, U_hi = np.tile(lo, (self.horizon, 1)), np.tile(hi, (self.horizon, 1))
+        if self.du_max is not None and self.u_prev is not None:
+            reach = np.arange(1, self.horizon + 1)[:, None] * self.du_max[None, :]
+            np.maximum(U_lo, self.u_prev - reach, out=U_lo)
+            np.minimum(U_hi, self.u_prev + reach, out=U_hi)
+        return U_lo, U_hi
 
     def big_m_values(self) -> np.ndarray:
         return np.concatenate([e.M for step in self.encodings for e in step.values()])
@@ -220,9 +236,10 @@ class MpcModel:
         """``u(-1)``, the input applied at the previous step, for the step-0 input-rate terms (None: unknown,
         those rows become free); also handed over with the next :meth:`set_initial_state`."""
         upd = ModelUpdate()
+        u = None if u_prev is None else _vector(u_prev, self.nu, "previous input")
+        self.u_prev = u
         if not self.prev_rows:
             return upd
-        u = None if u_prev is None else _vector(u_prev, self.nu, "previous input")
         for row, i, kind, value in self.prev_rows:
             if u is None:
                 upd.row(row, -INF, INF)
@@ -509,7 +526,8 @@ def build_mpc(states: Sequence[Variable], inputs: Sequence[Variable], hybrid_mod
     boxes = np.tile(np.stack([lo, hi])[None], (horizon, 1, 1))
     mpc = MpcModel(m, target, horizon, states, inputs, hybrid_model, constraints, x_cols, u_cols, ex_cols,
                    eu_cols, ex_pos, ex_neg, eu_pos, eu_neg, np.stack(blocks), encodings, boxes, encoding=encoding,
-                   soft_cols={k: np.array(v, np.int32) for k, v in soft_cols.items()}, prev_rows=prev_rows)
+                   soft_cols={k: np.array(v, np.int32) for k, v in soft_cols.items()}, prev_rows=prev_rows,
+                   du_max=du_max)
     if x0 is None:
         x0 = np.where(np.isfinite(lo[:nx] + hi[:nx]), 0.5 * (lo[:nx] + hi[:nx]), 0.0)
     m.freeze()

@@ -1,8 +1,10 @@
 """Per-step reachable boxes of the predicted states, and the big-M values and mode fixings they give.
 
-**Propagation.** From the measured state ``x(0) = x0`` (a point) and the input box ``U``, the box of
-``x(k+1)`` is the range of ``f_s`` over ``Z_k = X_k x U``, intersected with the declared state box
-(the MPC constrains ``x(k+1)`` to it anyway). The range of ``f = max_i p_i - max_j m_j`` over a box
+**Propagation.** From the measured state ``x(0) = x0`` (a point) and the input boxes ``U_k``, the box of
+``x(k+1)`` is the range of ``f_s`` over ``Z_k = X_k x U_k``, intersected with the declared state box
+(the MPC constrains ``x(k+1)`` to it anyway). ``U_k`` is the declared input box, within ``u(-1) -/+ (k + 1)
+du_max`` when the MPC bounds the input rate and knows ``u(-1)`` (:meth:`mmps.encode.mpc.MpcModel.input_boxes`).
+The range of ``f = max_i p_i - max_j m_j`` over a box
 is bounded by interval arithmetic in two ways, both valid, and the intersection is used:
 
 - independent: ``[max_i lb(p_i) - max_j ub(m_j),  max_i ub(p_i) - max_j lb(m_j)]``;
@@ -125,6 +127,12 @@ def reachable_boxes(functions: Sequence[Kripfganz], index: Sequence[np.ndarray],
                       method).boxes(x0, u_lo, u_hi, x_lo, x_hi, horizon)
 
 
+def per_step(u, horizon: int) -> np.ndarray:
+    """An input bound, one for all steps ``(nu,)`` or one per step, as ``(horizon, nu)`` (contiguous)."""
+    u = np.asarray(u, float)
+    return np.ascontiguousarray(np.broadcast_to(u, (horizon, u.shape[-1])))
+
+
 class Propagator:
     """:func:`reachable_boxes` with the rows of every state's :func:`function_range` (its modes ``p_i``,
     ``m_j`` and differences ``p_i - m_j``, over the function's own variables) in one row table, so one
@@ -161,7 +169,8 @@ class Propagator:
 
     def boxes(self, x0, u_lo, u_hi, x_lo, x_hi, horizon: int, offset=None,
               warm: tuple[np.ndarray, np.ndarray, int] | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``;
+        """``u_lo``/``u_hi``: the input box, one for all steps ``(nu,)`` or one per step ``(Np, nu)``;
+        ``x_lo``/``x_hi``: the state box, one for all steps ``(nx,)`` or one per step ``(Np + 1, nx)``;
         ``offset``: ``d`` in ``x(k+1) = f(z(k)) + d``, one for all steps ``(nx,)`` or one per step
         ``(horizon, nx)`` (``d(k)``: the boxes shift by it, exact as ``f``'s ranges are); ``warm = (Xlo,
         Xhi, j)``: boxes of the same ``x0``, inputs and offset whose steps ``< j`` these bounds keep, so
@@ -180,20 +189,21 @@ class Propagator:
             Xlo[0] = Xhi[0] = x0
         offset = (np.zeros((0, nx)) if offset is None
                   else np.ascontiguousarray(np.broadcast_to(np.asarray(offset, float), (horizon, nx))))
-        self.broken = self.run(np.asarray(u_lo, float), np.asarray(u_hi, float), offset, x_lo, x_hi, Xlo, Xhi, first)
+        u_lo, u_hi = (per_step(u, horizon) for u in (u_lo, u_hi))
+        self.broken = self.run(u_lo, u_hi, offset, x_lo, x_hi, Xlo, Xhi, first)
         return Xlo, Xhi
 
     def run(self, u_lo: np.ndarray, u_hi: np.ndarray, offset: np.ndarray, x_lo: np.ndarray, x_hi: np.ndarray,
             Xlo: np.ndarray, Xhi: np.ndarray, first: int) -> int:
-        """:meth:`boxes` on arrays in the kernels' form (``offset`` ``(Np, nx)`` or ``(0, nx)``, the state
-        boxes ``(Np + 1, nx)``), the boxes ``Xlo``/``Xhi`` ``(Np + 1, nx)`` written from step ``first + 1``
-        on; returns ``broken``."""
+        """:meth:`boxes` on arrays in the kernels' form (the input boxes ``(Np, nu)``, ``offset`` ``(Np, nx)`` or
+        ``(0, nx)``, the state boxes ``(Np + 1, nx)``), the boxes ``Xlo``/``Xhi`` ``(Np + 1, nx)`` written from
+        step ``first + 1`` on; returns ``broken``."""
         horizon = Xlo.shape[0] - 1
         if self.method == "interval":
             return boxjit.propagate(*self.table, self.F, u_lo, u_hi, offset, x_lo, x_hi, Xlo, Xhi, first, horizon)
         broken = horizon + 1
         for k in range(first, horizon):
-            lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo]), np.concatenate([Xhi[k], u_hi]))
+            lb, ub = self.ranges(np.concatenate([Xlo[k], u_lo[k]]), np.concatenate([Xhi[k], u_hi[k]]))
             broken = boxjit.next_box(lb, ub, k, offset, x_lo, x_hi, Xlo, Xhi, broken)
         return broken
 
@@ -292,12 +302,14 @@ class MpcTightener:
         offset = self.mpc.offset
         x_lo, x_hi = self._x_lo, self._x_hi
         ob = None if cutoff is None else self.objective_boxes(cutoff)
+        U_lo, U_hi = self.mpc.input_boxes()
         Rlo, Rhi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
         first = 0
         if ob is not None:
             raw = self._raw
-            warm = raw is not None and np.array_equal(raw[0], x0) and _same(raw[1], offset)
-            R = raw[2:] if warm else (ob[0], ob[1], Np + 1)
+            warm = (raw is not None and np.array_equal(raw[0], x0) and _same(raw[1], offset)
+                    and np.array_equal(raw[5], U_lo) and np.array_equal(raw[6], U_hi))
+            R = raw[2:5] if warm else (ob[0], ob[1], Np + 1)
             j = boxjit.cut_boxes(self.x_lo, self.x_hi, *ob, *R)
             x_lo, x_hi = ob
             if warm:  # propagation starts at box j - 1, the raw one
@@ -305,12 +317,12 @@ class MpcTightener:
                 Rlo[: first + 1], Rhi[: first + 1] = R[0][: first + 1], R[1][: first + 1]
         if first == 0:
             Rlo[0] = Rhi[0] = x0
-        broken = self.propagator.run(self.u_lo, self.u_hi, self._offset(), x_lo, x_hi, Rlo, Rhi, first)
+        broken = self.propagator.run(U_lo, U_hi, self._offset(), x_lo, x_hi, Rlo, Rhi, first)
         if cutoff is None:
-            self._raw = (x0.copy(), None if offset is None else offset.copy(), Rlo, Rhi, broken)
+            self._raw = (x0.copy(), None if offset is None else offset.copy(), Rlo, Rhi, broken, U_lo, U_hi)
         self.X_lo, self.X_hi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
         Zlo, Zhi = np.empty((Np, self.n)), np.empty((Np, self.n))
-        boxjit.padded(Rlo, Rhi, x0, self.u_lo, self.u_hi, self.X_lo, self.X_hi, Zlo, Zhi)
+        boxjit.padded(Rlo, Rhi, x0, U_lo, U_hi, self.X_lo, self.X_hi, Zlo, Zhi)
         return Zlo, Zhi, first + 1
 
     def _offset(self) -> np.ndarray:
