@@ -271,7 +271,8 @@ def test_rate_bounded_inputs_and_rollouts_stay_inside_their_boxes(seed):
 @pytest.mark.parametrize("seed, du", [(0, 0.5), (2, 0.05)])
 def test_the_rate_reach_keeps_the_declared_box_optimum(seed, du):
     """The MILP tightened with the rate reach of ``u(-1)`` has the optimum of the untightened one, at a ``u(-1)``
-    inside the box and one on its corner, and its big-M sum is below the declared-input tightening's."""
+    inside the box and one on its corner, and its big-M sum is below the declared-input tightening's
+    (``rate_reach=False``, the ablation)."""
     from mmps.mpc.controller import Plan
 
     p = _rate_bounded(seed, du)
@@ -279,14 +280,14 @@ def test_the_rate_reach_keeps_the_declared_box_optimum(seed, du):
     nu, Np = len(p.inputs), 3
     for u_prev in (0.5 * (p.lo[-nu:] + p.hi[-nu:]), p.hi[-nu:].copy()):
         objs, ratios = [], []
-        for tighten in ("none", "interval", "interval"):
+        for tighten, reach in (("none", True), ("interval", True), ("interval", False)):
             c = HybridController(p, p.controllers["SYN"], Np, time_limit=30.0, mip_gap=1e-9, tighten=tighten,
-                                 incumbent="none")
-            if len(objs) < 2:  # the third run: u(-1) unknown, the declared input box
-                c.previous = Plan(np.tile(u_prev, (Np, 1)), np.zeros((Np + 1, len(p.states))))
+                                 incumbent="none", rate_reach=reach)
+            c.previous = Plan(np.tile(u_prev, (Np, 1)), np.zeros((Np + 1, len(p.states))))
             r = c.step(0, x0, ref.window(0, Np))
             assert r.status == "optimal"
             objs.append(r.objective)
             ratios.append(c.tightener.stats["m_ratio"] if c.tightener is not None else 1.0)
-        assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7)
+        assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7) and objs[0] == pytest.approx(objs[2], rel=1e-6,
+                                                                                                   abs=1e-7)
         assert ratios[1] < ratios[2]

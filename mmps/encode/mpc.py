@@ -179,13 +179,13 @@ class MpcModel:
     def declared_hi(self) -> np.ndarray:
         return np.array([v.hi for v in self.states + self.inputs], float)
 
-    def input_boxes(self) -> tuple[np.ndarray, np.ndarray]:
+    def input_boxes(self, reach: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """``(U_lo, U_hi)``, ``(Np, nu)``: boxes holding every feasible ``u(k)``. The declared input box, and with
-        hard rate bounds and a known ``u(-1)`` within ``u(-1) -/+ (k + 1) du_max``: the rows ``|u(j) - u(j-1)|
-        <= du_max`` of steps ``0..k`` add up to that (blocked moves change by 0 inside a block)."""
+        ``reach``, hard rate bounds and a known ``u(-1)`` within ``u(-1) -/+ (k + 1) du_max``: the rows ``|u(j) -
+        u(j-1)| <= du_max`` of steps ``0..k`` add up to that (blocked moves change by 0 inside a block)."""
         lo, hi = self.declared_lo[self.nx:], self.declared_hi[self.nx:]
         U_lo, U_hi = np.tile(lo, (self.horizon, 1)), np.tile(hi, (self.horizon, 1))
-        if self.du_max is not None and self.u_prev is not None:
+        if reach and self.du_max is not None and self.u_prev is not None:
             reach = np.arange(1, self.horizon + 1)[:, None] * self.du_max[None, :]
             np.maximum(U_lo, self.u_prev - reach, out=U_lo)
             np.minimum(U_hi, self.u_prev + reach, out=U_hi)

@@ -218,7 +218,8 @@ class MpcTightener:
     ``z(k)``, so no feasible point is cut off (see the module docstring). Encodings other than the
     max encodings of dynamics and MMPS constraints (e.g. ellipsoids) keep their M values.
     ``state_bounds`` also sets the bounds of the ``x(k)`` columns to the boxes; ``relax_sides`` drops
-    the rows of MMPS-constraint sides that the box implies (see the module docstring).
+    the rows of MMPS-constraint sides that the box implies (see the module docstring); ``rate_reach``
+    propagates over each step's input reach under hard rate bounds instead of the declared input box.
 
     The maxes over the same variables are tightened together (:class:`_Stack`: one interval
     evaluation of every mode and pairwise difference for all steps). An update with ``cutoff`` after
@@ -227,12 +228,12 @@ class MpcTightener:
     """
 
     def __init__(self, mpc, method: str = "interval", fix_modes: bool = True, state_bounds: bool = True,
-                 relax_sides: bool = True):
+                 relax_sides: bool = True, rate_reach: bool = True):
         if method not in ("interval", "lp"):
             raise EncodeError(f"unknown bound method {method!r}; expected 'interval' or 'lp'")
         arrays = mpc.model.freeze()
         self.mpc, self.arrays, self.method = mpc, arrays, method
-        self.fix_modes, self.state_bounds = fix_modes, state_bounds
+        self.fix_modes, self.state_bounds, self.rate_reach = fix_modes, state_bounds, rate_reach
         nx = mpc.nx
         full = mpc.space
         self.functions = [f for f, _ in mpc.dynamics]
@@ -302,7 +303,7 @@ class MpcTightener:
         offset = self.mpc.offset
         x_lo, x_hi = self._x_lo, self._x_hi
         ob = None if cutoff is None else self.objective_boxes(cutoff)
-        U_lo, U_hi = self.mpc.input_boxes()
+        U_lo, U_hi = self.mpc.input_boxes(self.rate_reach)
         Rlo, Rhi = np.empty((Np + 1, nx)), np.empty((Np + 1, nx))
         first = 0
         if ob is not None:

@@ -175,7 +175,8 @@ class HybridController(PlanController):
         ses, tg, inc = self.stages.session, self.stages.tightening, self.stages.incumbent
         scaler = Equilibrated(lm) if ses.scale and not lm.is_quadratic else None
         tightener = None if tg.tighten == "none" else MpcTightener(mpc, tg.tighten, tg.fix_modes,
-                                                                  relax_sides=tg.relax_sides)
+                                                                  relax_sides=tg.relax_sides,
+                                                                  rate_reach=tg.rate_reach)
         search = ModeSearch(mpc, tightener, inc, self.u_hold, ses.threads) if inc.incumbent == "lp" else None
         ints = mpc.integer_cols
         return Compiled(mpc, lm, backend, scaler, tightener, search,

@@ -52,12 +52,15 @@ def _choice(what: str, value: str, valid: tuple[str, ...]) -> None:
 class Tightening:
     """``tighten``: ``none`` (declared-box M), ``interval`` or ``lp`` (exact ranges, slower);
     ``fix_modes`` fixes dominated modes off; ``relax_sides`` drops implied constraint sides;
-    ``cutoff`` re-tightens inside ``|x_s(k) - ref| <= J / Theta_s`` for the incumbent's ``J``."""
+    ``cutoff`` re-tightens inside ``|x_s(k) - ref| <= J / Theta_s`` for the incumbent's ``J``;
+    ``rate_reach`` propagates over each step's input reach from ``u(-1)`` under hard rate bounds
+    (:meth:`mmps.encode.mpc.MpcModel.input_boxes`; off: the declared input box, for ablation)."""
 
     tighten: str = "interval"
     fix_modes: bool = True
     relax_sides: bool = True
     cutoff: bool = True
+    rate_reach: bool = True
 
     def __post_init__(self) -> None:
         _choice("tighten", self.tighten, ("none", "interval", "lp"))
