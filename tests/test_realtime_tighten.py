@@ -291,3 +291,22 @@ def test_the_rate_reach_keeps_the_declared_box_optimum(seed, du):
         assert objs[0] == pytest.approx(objs[1], rel=1e-6, abs=1e-7) and objs[0] == pytest.approx(objs[2], rel=1e-6,
                                                                                                    abs=1e-7)
         assert ratios[1] < ratios[2]
+
+
+def test_the_rate_reach_keeps_every_step_optimum_of_a_vehicle_loop():
+    """T-BMP with the steering rate bound on maneuver 2: with and without the rate reach every step proves the same
+    optimal objective, so the loops agree."""
+    from mmps.mpc import closed_loop
+    from mmps.mpc.factory import make_controller, make_plant
+    from mmps.spec.terms import with_mpc_terms
+
+    problem, _, ref = _vehicle()
+    problem = with_mpc_terms(problem, rate_bounds="delta=0.05")
+    runs = []
+    for reach in (True, False):
+        ctrl = make_controller(problem, "T-BMP", 5, rate_reach=reach)
+        runs.append(closed_loop(problem, ctrl, make_plant(problem), ref, 6, x0=ref.states[0]))
+    for a, b in zip(*(r.records for r in runs), strict=True):
+        assert a.result.status == b.result.status == "optimal"
+        assert a.result.objective == pytest.approx(b.result.objective, rel=1e-7, abs=1e-9)
+    assert runs[0].metrics["error_mean"] == pytest.approx(runs[1].metrics["error_mean"], abs=1e-6)
