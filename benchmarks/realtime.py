@@ -22,7 +22,8 @@ Paths (``--paths``), all but the peers and NL through :class:`mmps.mpc.hybrid.Hy
   path without the implied-side relaxation, the cutoff boxes, the local search, with the full search at every
   step, with HiGHS's default settings;
 - ``fast-lp`` (LP-exact boxes), ``fast-log`` (logarithmic encoding), ``fast-scip``, ``fast-gurobi``,
-  ``fast-noscale`` (the model as built, not equilibrated);
+  ``fast-noscale`` (the model as built, not equilibrated), ``fast-noreach`` (the declared input box in the
+  tightening instead of each step's reach under ``--rate-bounds``);
 - ``fast-ni2``    inexact: the integer horizon ``Ni = 2`` (the later steps' modes fixed to the incumbent's);
 - ``fast-offset`` offset-free: the model's last one-step error added to the prediction (``Estimate``);
 - ``realtime``: the ``realtime``
@@ -77,6 +78,7 @@ HYBRID_PATHS = {
     "fast-scip": {"solver": "scip"},
     "fast-gurobi": {"solver": "gurobi"},
     "fast-noscale": {"scale": False},
+    "fast-noreach": {"rate_reach": False},
     "fast-ni2": {"integer_horizon": 2},
     "fast-offset": {"offset": True},
     "realtime": {"preset": "realtime"},
@@ -124,6 +126,13 @@ def case(args):
 
     spec = str(Path(args.spec).resolve())
     problem, system = problem_and_system(spec)
+    from mmps.errors import MmpsError
+    from mmps.spec.terms import with_mpc_terms
+
+    try:
+        problem = with_mpc_terms(problem, args.rate_bounds, None, args.actuator_lags)
+    except MmpsError as e:
+        raise SystemExit(f"error: {e}") from None
     names = [c for c in args.controllers.split(",") if c]
     missing = [c for c in names if c not in problem.controllers]
     if missing:
@@ -259,6 +268,10 @@ def main(argv=None) -> int:
     ap.add_argument("--budget", type=float, default=0.05, help="per-step budget of path rt (s)")
     ap.add_argument("--search-share", type=float, default=0.5,
                     help="path rt: share of the budget for the mode local search (the MILP gets the rest)")
+    ap.add_argument("--rate-bounds", default=None, metavar="U=R,..",
+                    help="input-rate bounds for every controller (the vehicle), e.g. delta=0.05")
+    ap.add_argument("--actuator-lags", default=None, metavar="U=TAU,..",
+                    help="actuator time constants every controller predicts with (the vehicle)")
     ap.add_argument("--synthetic", action="store_true", help="a random MMPS model instead of the vehicle")
     ap.add_argument("--modes", default="2,2", help="synthetic: (P+, P-) per state")
     ap.add_argument("--constraint-modes", default="2,2", help="synthetic: (R+, R-) of the constraint ('' for none)")
@@ -277,8 +290,10 @@ def main(argv=None) -> int:
         print("(no NL controllers in this problem: NL-1 / NL-5 skipped)", file=sys.stderr)
     rows = []
     done = {}
+    terms = {"rate_bounds": args.rate_bounds, "actuator_lags": args.actuator_lags}
     if args.resume and args.json and Path(args.json).exists():  # rows of an interrupted run of the same job
-        done = {(r["path"], r["controller"], r["Np"]): r for r in json.loads(Path(args.json).read_text())}
+        done = {(r["path"], r["controller"], r["Np"]): r for r in json.loads(Path(args.json).read_text())
+                if r.get("terms", {"rate_bounds": None, "actuator_lags": None}) == terms}
     horizons = [int(h) for h in args.horizons.split(",")]
     for Np in horizons:
         for name in names:
@@ -287,7 +302,7 @@ def main(argv=None) -> int:
                     continue  # NL controllers do not depend on the hybrid controller
                 row = done.get((path, name, Np))
                 if row is None:
-                    row = run(path, problem, ref, plant_factory, system, name, Np, args)
+                    row = run(path, problem, ref, plant_factory, system, name, Np, args) | {"terms": terms}
                 rows.append(row)
                 if args.json:  # as it goes, atomically: an interrupted run keeps its rows (--resume)
                     tmp = Path(args.json).with_suffix(".part")
@@ -305,7 +320,8 @@ def main(argv=None) -> int:
     load = os.getloadavg()
     print(f"# real-time benchmark: {problem.name}, maneuver {args.maneuver}, {args.steps} steps, time limit "
           f"{args.time_limit:g} s, budget {1e3 * args.budget:g} ms (path rt), OMP_NUM_THREADS="
-          f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}, load average "
+          f"{os.environ.get('OMP_NUM_THREADS')}, solvers on 1 thread, HiGHS {version}, "
+          + "".join(f"{k.replace('_', ' ')} {v}, " for k, v in terms.items() if v) + "load average "
           f"{load[0]:.1f} / {load[1]:.1f} on {os.cpu_count()} cores at the end\n")
     print(table(rows))
     checked = [r for r in rows if "rt_checked" in r]
