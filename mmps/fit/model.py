@@ -68,3 +68,32 @@ def model_errors(model: Mapping[str, Kripfganz], Z: np.ndarray, Xn: np.ndarray, 
     E = np.column_stack([model[s].evaluate(Z) - Xn[:, i] for i, s in enumerate(states)])
     return ModelErrors(list(states), np.sqrt((E ** 2).mean(axis=0)), np.abs(E).max(axis=0),
                        np.asarray(span, float), len(Z))
+
+
+def gain_sign_errors(model: Mapping[str, Kripfganz], Z: np.ndarray, step: Callable[[np.ndarray, np.ndarray],
+                     np.ndarray], states: list[str], inputs: list[str], u_lo: np.ndarray, u_hi: np.ndarray,
+                     share: float = 0.1, tol: float = 1e-3) -> dict[str, dict[str, float]]:
+    """Per state ``s`` and input ``u``, the % of points ``z`` of ``Z`` where the model's one-step response to
+    ``u + h`` (``h`` = ``share`` of ``u``'s range, kept inside its box) does not have the sign of the true one.
+
+    Only points where the true change ``F_s(z + h e_u) - F_s(z)`` exceeds ``tol`` times the state's range
+    ``max - min`` over ``Z`` count, and only an opposite sign is wrong (a model without the input there, change
+    0, is not). A model can fit one-step errors well and still get an input's gain wrong where a controller
+    steers with it."""
+    nx = len(states)
+    base = step(Z[:, :nx], Z[:, nx:])
+    span = np.maximum(Z[:, :nx].max(axis=0) - Z[:, :nx].min(axis=0), 1e-12)
+    out: dict[str, dict[str, float]] = {s: {} for s in states}
+    for j, u in enumerate(inputs):
+        h = share * (u_hi[j] - u_lo[j])
+        Zp = Z.copy()
+        up = Z[:, nx + j] + h
+        Zp[:, nx + j] = np.where(up <= u_hi[j], up, Z[:, nx + j] - h)  # at the top of the box, step down
+        sign = np.where(up <= u_hi[j], 1.0, -1.0)
+        true = sign[:, None] * (step(Zp[:, :nx], Zp[:, nx:]) - base)
+        for i, s in enumerate(states):
+            mod = sign * (model[s].evaluate(Zp) - model[s].evaluate(Z))
+            clear = np.abs(true[:, i]) > tol * span[i]
+            wrong = mod[clear] * true[clear, i] < 0
+            out[s][u] = float(100 * wrong.mean()) if clear.any() else float("nan")
+    return out
