@@ -186,9 +186,9 @@ class MpcModel:
         lo, hi = self.declared_lo[self.nx:], self.declared_hi[self.nx:]
         U_lo, U_hi = np.tile(lo, (self.horizon, 1)), np.tile(hi, (self.horizon, 1))
         if reach and self.du_max is not None and self.u_prev is not None:
-            reach = np.arange(1, self.horizon + 1)[:, None] * self.du_max[None, :]
-            np.maximum(U_lo, self.u_prev - reach, out=U_lo)
-            np.minimum(U_hi, self.u_prev + reach, out=U_hi)
+            moved = np.arange(1, self.horizon + 1)[:, None] * self.du_max[None, :]  # at most by step k
+            np.maximum(U_lo, self.u_prev - moved, out=U_lo)
+            np.minimum(U_hi, self.u_prev + moved, out=U_hi)
         return U_lo, U_hi
 
     def big_m_values(self) -> np.ndarray:
