@@ -310,3 +310,20 @@ def test_the_rate_reach_keeps_every_step_optimum_of_a_vehicle_loop():
         assert a.result.status == b.result.status == "optimal"
         assert a.result.objective == pytest.approx(b.result.objective, rel=1e-7, abs=1e-9)
     assert runs[0].metrics["error_mean"] == pytest.approx(runs[1].metrics["error_mean"], abs=1e-6)
+
+
+def test_a_previous_input_out_of_reach_keeps_the_declared_input_box():
+    """``u(-1)`` farther than ``du_max`` outside the input box admits no plan: the boxes stay the declared ones
+    (never empty), and the solver reports the MILP infeasible."""
+    from mmps.mpc.controller import Plan
+
+    p = _rate_bounded(0, 0.05)
+    nx, Np = len(p.states), 3
+    c = HybridController(p, p.controllers["SYN"], Np, time_limit=30.0)
+    far = p.hi[nx:] + 1.0
+    c.mpc.set_previous_input(far)
+    U_lo, U_hi = c.mpc.input_boxes()
+    assert np.array_equal(U_lo, np.tile(p.lo[nx:], (Np, 1))) and np.array_equal(U_hi, np.tile(p.hi[nx:], (Np, 1)))
+    c.previous = Plan(np.tile(far, (Np, 1)), np.zeros((Np + 1, nx)))
+    r = c.step(0, p.mpc.initial_state, p.mpc.reference.window(0, Np))
+    assert r.status == "infeasible"

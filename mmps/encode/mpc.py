@@ -182,13 +182,15 @@ class MpcModel:
     def input_boxes(self, reach: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """``(U_lo, U_hi)``, ``(Np, nu)``: boxes holding every feasible ``u(k)``. The declared input box, and with
         ``reach``, hard rate bounds and a known ``u(-1)`` within ``u(-1) -/+ (k + 1) du_max``: the rows ``|u(j) -
-        u(j-1)| <= du_max`` of steps ``0..k`` add up to that (blocked moves change by 0 inside a block)."""
+        u(j-1)| <= du_max`` of steps ``0..k`` add up to that (blocked moves change by 0 inside a block). A ``u(-1)``
+        out of the box's reach leaves no feasible plan; the declared box is kept then, for the solver to say so."""
         lo, hi = self.declared_lo[self.nx:], self.declared_hi[self.nx:]
         U_lo, U_hi = np.tile(lo, (self.horizon, 1)), np.tile(hi, (self.horizon, 1))
         if reach and self.du_max is not None and self.u_prev is not None:
             moved = np.arange(1, self.horizon + 1)[:, None] * self.du_max[None, :]  # at most by step k
-            np.maximum(U_lo, self.u_prev - moved, out=U_lo)
-            np.minimum(U_hi, self.u_prev + moved, out=U_hi)
+            R_lo, R_hi = np.maximum(U_lo, self.u_prev - moved), np.minimum(U_hi, self.u_prev + moved)
+            if np.all(R_lo <= R_hi):
+                return R_lo, R_hi
         return U_lo, U_hi
 
     def big_m_values(self) -> np.ndarray:
