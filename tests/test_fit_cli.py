@@ -70,6 +70,10 @@ def test_cli_writes_files_and_report(tmp_path, capsys):
     m = yaml.safe_load((tmp_path / "model-R.yaml").read_text())
     assert len(m["outputs"]["r"]["plus"]["A"]) == 2 and len(m["outputs"]["r"]["minus"]["A"]) == 1
     assert m["fit"]["report"]["binaries_per_step"] == 2 + 2 + 3
+    signs = m["fit"]["report"]["gain_signs_wrong_pct"]  # every state and input, a share or None (no response)
+    assert set(signs) == {"vx", "vy", "r"} and all(set(d) == {"Fxf", "Fxr", "delta"} for d in signs.values())
+    assert all(v is None or 0 <= v <= 100 for d in signs.values() for v in d.values())
+    assert "wrong-signed input gains" in out
     assert "ellipsoids" in yaml.safe_load((tmp_path / "constraint-BEL.yaml").read_text())
 
 

@@ -403,6 +403,10 @@ def _print_model(r: dict, path: Path) -> None:
     for label, e in rows:
         cells = "".join(f"{e[s]['rmse_pct']:>8.3f} /{e[s]['max_pct']:>6.2f}" for s in r["modes"])
         print(f"  {label + ' (RMSE / max)':<34}{cells}")
+    signs = r.get("gain_signs_wrong_pct", {})
+    wrong = ", ".join(f"{s}/{u} {v:.1f}" for s, d in signs.items() for u, v in d.items() if v)
+    if signs:
+        print(f"  wrong-signed input gains, % of the held-out T grid: {wrong or 'none'}")
     ms = r.get("multistep")
     if ms:
         h, t = ms["held_out"], ms["train_loss"]

@@ -31,7 +31,7 @@ from mmps.fit.constraints import (
     rates,
 )
 from mmps.fit.grids import Samples, grid_c, grid_r, grid_s, grid_t
-from mmps.fit.model import fit_model, model_errors
+from mmps.fit.model import fit_model, gain_sign_errors, model_errors
 from mmps.fit.multistep import Segments, fine_tune, rollout_errors, segments
 from mmps.fit.sampling import feasible
 from mmps.mpc.metrics import state_scaling
@@ -397,10 +397,16 @@ def horizon_summary(r: dict, n: int) -> dict:
 
 
 def model_report(ctx: FitContext, outputs) -> dict:
-    """One-step errors on held-out T-grid samples (seed + 1000) and along every maneuver."""
+    """One-step errors on held-out T-grid samples (seed + 1000) and along every maneuver, and on the held-out
+    samples the % of wrong-signed one-step responses per state and input (:func:`~mmps.fit.model.gain_sign_errors`;
+    None where the input does not move the state)."""
     s = ctx.settings
     test = ctx.grid("T", s.test_samples, s.seed + 1000)
     report = {"held_out_T": model_errors(outputs, test.Z, test.Xn, ctx.states, ctx.span).as_dict()}
+    signs = gain_sign_errors(outputs, test.Z, ctx.step, ctx.states, ctx.problem.input_names, ctx.lo[ctx.nx:],
+                             ctx.hi[ctx.nx:])
+    report["gain_signs_wrong_pct"] = {st: {u: None if np.isnan(v) else v for u, v in d.items()}
+                                      for st, d in signs.items()}
     man = {}
     for n, Z in ctx.maneuvers.items():
         Z = Z[ctx.in_use(Z)]
