@@ -60,6 +60,7 @@ import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # model_accuracy's flags
 
 #: the hybrid paths: HybridController options over the fast preset (one lever each, docs/controller.md)
 HYBRID_PATHS = {
@@ -125,14 +126,10 @@ def case(args):
     from mmps.mpc import SystemPlant
 
     spec = str(Path(args.spec).resolve())
-    problem, system = problem_and_system(spec)
-    from mmps.errors import MmpsError
-    from mmps.spec.terms import with_mpc_terms
+    from model_accuracy import with_mpc_terms
 
-    try:
-        problem = with_mpc_terms(problem, args.rate_bounds, None, args.actuator_lags)
-    except MmpsError as e:
-        raise SystemExit(f"error: {e}") from None
+    problem, system = problem_and_system(spec)
+    problem = with_mpc_terms(problem, args.rate_bounds, None, args.actuator_lags)
     names = [c for c in args.controllers.split(",") if c]
     missing = [c for c in names if c not in problem.controllers]
     if missing:
@@ -293,7 +290,7 @@ def main(argv=None) -> int:
     terms = {"rate_bounds": args.rate_bounds, "actuator_lags": args.actuator_lags}
     if args.resume and args.json and Path(args.json).exists():  # rows of an interrupted run of the same job
         done = {(r["path"], r["controller"], r["Np"]): r for r in json.loads(Path(args.json).read_text())
-                if r.get("terms", {"rate_bounds": None, "actuator_lags": None}) == terms}
+                if r.get("terms", dict.fromkeys(terms)) == terms}
     horizons = [int(h) for h in args.horizons.split(",")]
     for Np in horizons:
         for name in names:

@@ -82,6 +82,7 @@ def gain_sign_errors(model: Mapping[str, Kripfganz], Z: np.ndarray, step: Callab
     steers with it."""
     nx = len(states)
     base = step(Z[:, :nx], Z[:, nx:])
+    at_z = {s: model[s].evaluate(Z) for s in states}
     span = np.maximum(Z[:, :nx].max(axis=0) - Z[:, :nx].min(axis=0), 1e-12)
     out: dict[str, dict[str, float]] = {s: {} for s in states}
     for j, u in enumerate(inputs):
@@ -92,7 +93,7 @@ def gain_sign_errors(model: Mapping[str, Kripfganz], Z: np.ndarray, step: Callab
         sign = np.where(up <= u_hi[j], 1.0, -1.0)
         true = sign[:, None] * (step(Zp[:, :nx], Zp[:, nx:]) - base)
         for i, s in enumerate(states):
-            mod = sign * (model[s].evaluate(Zp) - model[s].evaluate(Z))
+            mod = sign * (model[s].evaluate(Zp) - at_z[s])
             clear = np.abs(true[:, i]) > tol * span[i]
             wrong = mod[clear] * true[clear, i] < 0
             out[s][u] = float(100 * wrong.mean()) if clear.any() else float("nan")
